@@ -114,18 +114,25 @@ int ole_csc_sub(const ole_csc *A, const int *keep, int64_t n_keep, ole_csc *S)
         for (int64_t p = A->colptr[j]; p < A->colptr[j + 1]; p++) nz += keep[A->rowind[p]] >= 0;
     }
     if (csc_alloc(S, n_keep, nz)) return OLE_ENUM;
-    nz = 0;
-    for (int64_t j = 0; j < A->n; j++) {      /* keep[] is increasing on kept DOFs */
+    memset(S->colptr, 0, sizeof *S->colptr * (size_t)(n_keep + 1));
+    for (int64_t j = 0; j < A->n; j++) {      /* keep[] may reorder: count per new column */
         if (keep[j] < 0) continue;
-        S->colptr[keep[j]] = nz;
+        for (int64_t p = A->colptr[j]; p < A->colptr[j + 1]; p++)
+            if (keep[A->rowind[p]] >= 0) S->colptr[keep[j] + 1]++;
+    }
+    for (int64_t j = 0; j < n_keep; j++) S->colptr[j + 1] += S->colptr[j];
+    for (int64_t j = 0; j < A->n; j++) {
+        if (keep[j] < 0) continue;
+        int64_t c = keep[j], a = S->colptr[c], q = a;
         for (int64_t p = A->colptr[j]; p < A->colptr[j + 1]; p++) {
-            int r = keep[A->rowind[p]];
+            int64_t r = keep[A->rowind[p]];
             if (r < 0) continue;
-            S->rowind[nz] = r;
-            S->val[nz++] = A->val[p];
+            int64_t k = q++;                   /* insertion by row: columns are short */
+            while (k > a && S->rowind[k - 1] > r) { S->rowind[k] = S->rowind[k - 1]; S->val[k] = S->val[k - 1]; k--; }
+            S->rowind[k] = r;
+            S->val[k] = A->val[p];
         }
     }
-    S->colptr[n_keep] = nz;
     return OLE_OK;
 }
 

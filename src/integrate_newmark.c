@@ -1,12 +1,13 @@
 /* integrate_newmark.c: fixed-step implicit Newmark (Newmark 1959, average acceleration
  * beta = 1/4, gamma = 1/2) or HHT-alpha (Hilber, Hughes & Taylor 1977: alpha in [-1/3, 0],
  * beta = (1 - alpha)^2 / 4, gamma = 1/2 - alpha) for the system of system.c.  K_eff of the
- * catenary is KLU-factorized once, refactorized when the slack-dropper set changes; the
- * pantographs and penalty contacts are condensed exactly (Schur complement) each step. */
+ * catenary is symmetric positive definite: its band factor U D U^T (band.c, DOFs
+ * numbered along the line) is computed once and again, from the first row that changed, when
+ * the slack-dropper set changes; the pantographs and penalty contacts are condensed exactly
+ * (Schur complement) each step, from the forward substitutions of the contact loads alone. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <klu.h>
 #include "run_internal.h"
 
 /* Default step 1 ms: output is at 1 kHz, a 0.5 m element is crossed at 83 m/s
@@ -14,29 +15,23 @@
  * (average-acceleration period error (w h)^2 / 12 < 0.14 % there). */
 #define NM_DEFAULT_DT_S 1e-3
 #define NM_MAXIT 8            /* active-set passes per step */
+#define NM_WMAX 64            /* band widths beyond this are refused (mesh.c numbering gives <= 8) */
 
 typedef struct {
     const ole_system *s;
     int n, P, np, N, nd, nr, nq;
     double h, al, sc, be, ga, ca, bh, ka;   /* sc = 1 + alpha, ca = 1/(beta h^2), bh = 1/(beta h), ka = 1/(2 beta) - 1 */
-    double *ke;                             /* K_eff on K's pattern */
-    int64_t *dpos;                          /* per dropper: (c,c) (m,m) (c,m) (m,c) in K's pattern, -1 none */
-    klu_l_common kc;
-    klu_l_symbolic *sym;
-    klu_l_numeric *num;
+    int64_t *dpos;                          /* per dropper: (c,c) (m,m) (c,m) in Dk, -1 none */
+    double *Db, *Dk, *L;                    /* K_eff of all droppers taut / of the slack set, by
+                                             * diagonals; its band factor U D U^T */
+    int64_t zr[2 * OLE_MAX_PANTO];          /* Z_p = U^-1 N_p^T is nonzero on [zr[2p], zr[2p+1]) */
     unsigned char *sl_f, *sl_u, *on_u;      /* slack droppers factorized / in use; contacts in use */
     double *y0, *y1, *A0, *A1, *yp, *R, *F0, *B, *G, *g0, *g1, *yi, *App, *D, *db, *evt;
     int *evi;
     ole_contact ct[OLE_MAX_PANTO];
+    double *ex;                             /* n: dropper and contact forces (zero elsewhere) */
+    double nonfinite;                       /* NaN if the last pass met a non-finite catenary value */
 } nm_t;
-
-static int64_t kpos(const ole_csc *A, int64_t row, int64_t col)
-{
-    if (row < 0 || col < 0) return -1;
-    for (int64_t p = A->colptr[col]; p < A->colptr[col + 1]; p++)
-        if (A->rowind[p] == row) return p;
-    return -1;
-}
 
 /* A x = b in place (A row-major n x n), partial pivoting */
 static int dense_solve(int n, double *A, double *b)
@@ -71,19 +66,6 @@ static void blk(const nm_t *w, int b, int *q, int *v, int *a, int *len)
     *len = b ? w->P : w->n;
 }
 
-/* displacements of y1 given: velocities and accelerations from the Newmark relations */
-static void kinematics(nm_t *w)
-{
-    for (int b = 0, q, v, a, len; b < 2; b++) {
-        blk(w, b, &q, &v, &a, &len);
-        for (int i = 0; i < len; i++) {
-            double acc = w->ca * (w->y1[q + i] - w->y0[q + i]) - w->bh * w->y0[v + i] - w->ka * w->A0[a + i];
-            w->A1[a + i] = acc;
-            w->y1[v + i] = w->y0[v + i] + w->h * ((1 - w->ga) * w->A0[a + i] + w->ga * acc);
-        }
-    }
-}
-
 /* state at t0 + th h: Hermite cubic in the displacements, linear in the velocities */
 static void interp(nm_t *w, double th, double *y)
 {
@@ -98,50 +80,55 @@ static void interp(nm_t *w, double th, double *y)
     }
 }
 
-/* R = force residual of system.c at (t, y) with accelerations A (NULL: none); hht: the HHT
- * combination (1 + alpha) R - alpha F0 with the previous step's forces F0 */
+/* R = force rows of system.c's residual at (t, y) with accelerations A (NULL: none): catenary
+ * rows at R + n, pantograph rows at R + 2n + P; hht: the HHT combination (1 + alpha) R - alpha F0
+ * with the previous step's forces F0 */
 static void residual(nm_t *w, double t, const double *y, const double *A, int hht, double *R, ole_results *r)
 {
     int n = w->n, P = w->P;
-    memcpy(w->yp, y + n, sizeof(double) * (size_t)n);
-    memcpy(w->yp + 2 * n, y + 2 * n + P, sizeof(double) * (size_t)P);
-    for (int i = 0; i < n; i++) w->yp[n + i] = A ? A[i] / w->sc : 0.0;
-    for (int i = 0; i < P; i++) w->yp[2 * n + P + i] = A ? A[n + i] / w->sc : 0.0;
-    ole_system_residual(w->s, t, y, w->yp, R);
+    const double *a = w->yp;                /* zero unless scaled accelerations are needed */
+    if (A && w->sc == 1.0) a = A;
+    else if (A) for (int i = 0; i < n + P; i++) w->yp[i] = A[i] / w->sc;
+    ole_system_force_rows(w->s, t, y, a, a + n, R + n, R + 2 * n + P);
+    if (A && w->sc != 1.0) memset(w->yp, 0, sizeof(double) * (size_t)(n + P));
     r->res_evals++;
-    if (hht && w->al != 0.0)
-        for (int i = n; i < w->N; i++) R[i] = w->sc * R[i] - w->al * w->F0[i];
+    if (hht && w->al != 0.0) {
+        for (int i = n; i < 2 * n; i++) R[i] = w->sc * R[i] - w->al * w->F0[i];
+        for (int i = 2 * n + P; i < w->N; i++) R[i] = w->sc * R[i] - w->al * w->F0[i];
+    }
 }
 
 /* K_eff = (1+alpha)(K + gamma/(beta h) C - k of the slack droppers) + M/(beta h^2); (re)factorize */
-static int factor(nm_t *w, ole_results *r, char *err, size_t errlen)
+static int factor(nm_t *w, int first, ole_results *r, char *err, size_t errlen)
 {
-    const ole_model *m = w->s->m;
-    for (int64_t p = 0; p < m->K.nnz; p++)
-        w->ke[p] = w->sc * (m->K.val[p] + w->ga * w->bh * m->C.val[p]) + w->ca * m->M.val[p];
+    const ole_band *b = &w->s->band;
+    int64_t n = b->n, r0 = first ? 0 : n;
+    for (int d = 0; d < w->nd && !first; d++)           /* the first row a changed dropper touches */
+        if (w->sl_u[d] != w->sl_f[d])
+            for (int j = 0; j < 2; j++) {
+                int dof = j ? w->s->d_m[d] : w->s->d_c[d];
+                if (dof >= 0 && dof < r0) r0 = dof;
+            }
+    for (int64_t d = 0; d < b->wd && r0 < n; d++)
+        memcpy(w->Dk + d * n + r0, w->Db + d * n + r0, sizeof(double) * (size_t)(n - r0));
     for (int d = 0; d < w->nd; d++) {
         if (!w->sl_u[d]) continue;
-        const int64_t *q = &w->dpos[4 * d];
+        const int64_t *q = &w->dpos[3 * d];
         double k = w->sc * w->s->d_k[d];
-        for (int j = 0; j < 4; j++) if (q[j] >= 0) w->ke[q[j]] += j < 2 ? -k : k;
+        for (int j = 0; j < 3; j++) if (q[j] >= 0 && q[j] % n >= r0) w->Dk[q[j]] += j < 2 ? -k : k;
     }
     r->jac_evals++;
     r->factorizations++;
     memcpy(w->sl_f, w->sl_u, (size_t)w->nd);
-    if (w->num && klu_l_refactor(m->K.colptr, m->K.rowind, w->ke, w->sym, w->num, &w->kc) && w->kc.status == KLU_OK)
-        return OLE_OK;
-    if (w->num) klu_l_free_numeric(&w->num, &w->kc);
-    w->num = klu_l_factor(m->K.colptr, m->K.rowind, w->ke, w->sym, &w->kc);
-    if (w->num && w->kc.status == KLU_OK) return OLE_OK;
-    snprintf(err, errlen, "Newmark: factorization of the effective stiffness failed (KLU status %d)", (int)w->kc.status);
+    int64_t bad = ole_band_factor(b, w->Dk, w->L, r0);
+    if (!bad) return OLE_OK;
+    snprintf(err, errlen, "Newmark: the effective stiffness is not positive definite (unknown %lld)", (long long)bad - 1);
     return OLE_ENUM;
 }
 
 static void nm_free(nm_t *w)
 {
-    if (w->num) klu_l_free_numeric(&w->num, &w->kc);
-    if (w->sym) klu_l_free_symbolic(&w->sym, &w->kc);
-    double *d[] = { w->ke, w->y0, w->y1, w->A0, w->A1, w->yp, w->R, w->F0, w->B, w->G, w->g0, w->g1,
+    double *d[] = { w->ex, w->Db, w->Dk, w->L, w->y0, w->y1, w->A0, w->A1, w->yp, w->R, w->F0, w->B, w->G, w->g0, w->g1,
                     w->yi, w->App, w->D, w->db, w->evt };
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) free(d[i]);
     free(w->dpos); free(w->sl_f); free(w->sl_u); free(w->on_u); free(w->evi);
@@ -160,7 +147,10 @@ static int nm_setup(nm_t *w, const ole_system *s, const ole_run_opts *o, double 
     w->be = 0.25 * (1 - w->al) * (1 - w->al); w->ga = 0.5 - w->al;
     w->ca = 1 / (w->be * h * h); w->bh = 1 / (w->be * h); w->ka = 0.5 / w->be - 1;
     size_t N = (size_t)s->N, nr = (size_t)w->nr + 1, nq = (size_t)w->nq;
-    w->ke = malloc(sizeof(double) * (size_t)K->nnz);
+    w->Db = calloc(ole_band_dsize(&s->band), sizeof(double));
+    w->Dk = calloc(ole_band_dsize(&s->band), sizeof(double));
+    w->L = calloc(ole_band_lsize(&s->band), sizeof(double));
+    w->ex = calloc((size_t)n + 1, sizeof(double));
     w->y0 = calloc(N, sizeof(double)); w->y1 = calloc(N, sizeof(double)); w->yi = calloc(N, sizeof(double));
     w->yp = calloc(N, sizeof(double)); w->R = calloc(N, sizeof(double)); w->F0 = calloc(N, sizeof(double));
     w->A0 = calloc((size_t)(n + P), sizeof(double)); w->A1 = calloc((size_t)(n + P), sizeof(double));
@@ -170,18 +160,33 @@ static int nm_setup(nm_t *w, const ole_system *s, const ole_run_opts *o, double 
     w->evi = calloc(nr, sizeof(int));
     w->App = calloc((size_t)(P * P + 1), sizeof(double));
     w->D = calloc(nq * nq + 1, sizeof(double)); w->db = calloc(nq + 1, sizeof(double));
-    w->dpos = malloc(sizeof(int64_t) * (size_t)(4 * w->nd + 1));
+    w->dpos = malloc(sizeof(int64_t) * (size_t)(3 * w->nd + 1));
     w->sl_f = calloc((size_t)w->nd + 1, 1); w->sl_u = calloc((size_t)w->nd + 1, 1); w->on_u = calloc((size_t)np + 1, 1);
-    if (!w->ke || !w->y0 || !w->y1 || !w->yi || !w->yp || !w->R || !w->F0 || !w->A0 || !w->A1 || !w->B ||
+    if (s->band.w > NM_WMAX) {
+        snprintf(err, errlen, "Newmark: the mesh couples unknowns %lld places apart (at most %d)",
+                 (long long)s->band.w - 1, NM_WMAX - 1);
+        return OLE_EINPUT;
+    }
+    if (!w->ex || !w->Db || !w->Dk || !w->L || !w->y0 || !w->y1 || !w->yi || !w->yp || !w->R || !w->F0 || !w->A0 || !w->A1 || !w->B ||
         !w->G || !w->g0 || !w->g1 || !w->evt || !w->evi || !w->App || !w->D || !w->db || !w->dpos ||
         !w->sl_f || !w->sl_u || !w->on_u) {
         snprintf(err, errlen, "Newmark: out of memory (%d unknowns)", s->N);
         return OLE_ENUM;
     }
     for (int d = 0; d < w->nd; d++) {
-        int c = s->d_c[d], mm = s->d_m[d];
-        int64_t *q = &w->dpos[4 * d];
-        q[0] = kpos(K, c, c); q[1] = kpos(K, mm, mm); q[2] = kpos(K, c, mm); q[3] = kpos(K, mm, c);
+        int64_t c = s->d_c[d], mm = s->d_m[d], bn = s->band.n;
+        int64_t *q = &w->dpos[3 * d];
+        q[0] = c >= 0 ? c : -1;
+        q[1] = mm >= 0 ? mm : -1;
+        q[2] = c >= 0 && mm >= 0 ? (c > mm ? c - mm : mm - c) * bn + (c > mm ? c : mm) : -1;
+    }
+    {   /* K_eff with every dropper taut, by diagonals */
+        double *ke = malloc(sizeof(double) * (size_t)(K->nnz ? K->nnz : 1));
+        if (!ke) { snprintf(err, errlen, "Newmark: out of memory (%d unknowns)", s->N); return OLE_ENUM; }
+        for (int64_t p = 0; p < K->nnz; p++)
+            ke[p] = w->sc * (K->val[p] + w->ga * w->bh * m->C.val[p]) + w->ca * m->M.val[p];
+        ole_band_gather(&s->band, K, s->band_map, ke, w->Db);
+        free(ke);
     }
     /* pantograph chains: mass / (beta h^2) + (1 + alpha)(k + gamma/(beta h) c) */
     double mass[OLE_MAX_PANTO * OLE_MAX_PMASS];
@@ -199,37 +204,230 @@ static int nm_setup(nm_t *w, const ole_system *s, const ole_run_opts *o, double 
     for (int i = 0; i < P; i++) w->y0[2 * n + i] = o->panto_z0_m;
     ole_system_roots(s, 0.0, w->y0, w->g0);
     for (int d = 0; d < w->nd; d++) w->sl_u[d] = !(w->g0[d] > 0);
-    klu_l_defaults(&w->kc);
-    w->sym = klu_l_analyze(n, K->colptr, K->rowind, &w->kc);
-    if (!w->sym) { snprintf(err, errlen, "Newmark: KLU analysis failed (status %d)", (int)w->kc.status); return OLE_ENUM; }
     residual(w, 0.0, w->y0, NULL, 0, w->F0, r);
-    klu_l_numeric *mn = klu_l_factor(K->colptr, K->rowind, m->M.val, w->sym, &w->kc);
     r->factorizations++;
+    if (ole_band_factor(&s->band, s->Md, w->L, 0)) {
+        snprintf(err, errlen, "Newmark: the mass matrix is not positive definite");
+        return OLE_ENUM;
+    }
     for (int i = 0; i < n; i++) w->A0[i] = -w->F0[n + i];
-    int ok = mn && w->kc.status == KLU_OK && klu_l_solve(w->sym, mn, n, 1, w->A0, &w->kc);
-    if (mn) klu_l_free_numeric(&mn, &w->kc);
-    if (!ok) { snprintf(err, errlen, "Newmark: the mass matrix is singular (KLU status %d)", (int)w->kc.status); return OLE_ENUM; }
+    ole_band_solve(&s->band, w->L, w->A0);
     for (int i = 0; i < P; i++) w->A0[n + i] = -w->F0[2 * n + P + i] / mass[i];
-    return factor(w, r, err, errlen);
+    return factor(w, 1, r, err, errlen);
+}
+
+/* ---- the two passes over the catenary that make a step (a band width W known at compile
+ * time keeps the substitution windows in registers).  Pass 1, rows upwards: the predictor
+ * (first pass of a step), the residual R = K q + M p + (1+alpha) ex - alpha F0 with
+ * q = (1+alpha)(u + beta_R v), p = A + (1+alpha) alpha_R v (C = beta_R K + alpha_R M), and
+ * y = U^-1 (-R), row i as soon as R_i is known.  Pass 2, rows downwards: du = U^-T D^-1 y and the
+ * Newmark relations for the corrected row.  Each touches every array once per step. */
+typedef struct {
+    int64_t n;
+    const double *Kd, *Md, *L, *u0, *v0, *a0, *ex, *F0;
+    double *u1, *v1, *a1, *y;
+    int predict;
+    double h, hh, ca, bh, ka, g0, g1, sc, qa, pa, al;
+} nm_pass;
+
+
+/* q, p of rows [lo, hi) into qb, pb (qb[j] is row lo + j): from the predictor (first pass
+ * of a step) or from the current iterate */
+static inline __attribute__((always_inline)) void nm_prep(const nm_pass *k, int64_t lo, int64_t hi,
+                                                          double *restrict qb, double *restrict pb)
+{
+    const double *restrict u0 = k->u0, *restrict v0 = k->v0, *restrict a0 = k->a0;
+    const double *restrict u1 = k->u1, *restrict v1 = k->v1, *restrict a1 = k->a1;
+    double h = k->h, hh = k->hh, ca = k->ca, bh = k->bh, ka = k->ka, g0 = k->g0, g1 = k->g1;
+    double sc = k->sc, qa = k->qa, pa = k->pa;
+    if (k->predict)
+        for (int64_t j = lo; j < hi; j++) {
+            double u = u0[j] + h * v0[j] + hh * a0[j];
+            double a = ca * (u - u0[j]) - bh * v0[j] - ka * a0[j];
+            double v = v0[j] + g0 * a0[j] + g1 * a;
+            qb[j - lo] = sc * u + qa * v;
+            pb[j - lo] = a + pa * v;
+        }
+    else
+        for (int64_t j = lo; j < hi; j++) {
+            qb[j - lo] = sc * u1[j] + qa * v1[j];
+            pb[j - lo] = a1[j] + pa * v1[j];
+        }
+}
+
+#define NM_CHUNK 32   /* rows whose residual is formed (vectorized) before their substitution */
+/* four rows at a time (GCC / Clang vectors; two SSE2 halves on a baseline build); the
+ * element alignment makes NM_LD an unaligned load */
+typedef double nm_v4 __attribute__((vector_size(32), aligned(8)));
+#define NM_LD(p) (*(const nm_v4 *)(const void *)(p))
+/* the passes for band width w: inlined into one copy per width, so that w is a constant there */
+static inline __attribute__((always_inline)) void pass1_body(const nm_pass *k, const int64_t w)
+{
+    const int64_t n = k->n, o = w - 1;
+    const double *restrict Kd = k->Kd, *restrict Md = k->Md;
+    const double *restrict L = k->L, *restrict ex = k->ex, *F0 = k->F0;
+    double *restrict y = k->y, sc = k->sc, al = k->al;
+    double win[NM_WMAX] = { 0 };          /* win[j] = y[i - w + 1 + j], j < w - 1 */
+    /* q, p of rows i0 - o .. i1 + o - 1 of the chunk: qb[j] is row i0 - o + j */
+    double qb[NM_CHUNK + 2 * NM_WMAX] = { 0 }, pb[NM_CHUNK + 2 * NM_WMAX] = { 0 };
+    nm_prep(k, 0, o < n ? o : n, qb + o, pb + o);
+    for (int64_t i0 = 0; i0 < n; i0 += NM_CHUNK) {
+        int64_t i1 = i0 + NM_CHUNK < n ? i0 + NM_CHUNK : n, cl = i1 - i0;
+        if (i0 > 0)                       /* rows i0 - o .. i0 + o - 1 from the last chunk's end */
+            for (int64_t j = 0; j < 2 * o; j++) { qb[j] = qb[NM_CHUNK + j]; pb[j] = pb[NM_CHUNK + j]; }
+        int64_t pl = i0 + o, ph = i1 + o < n ? i1 + o : n;
+        if (pl < ph) nm_prep(k, pl, ph, qb + 2 * o, pb + 2 * o);
+        for (int64_t j = (ph > pl ? ph : pl) - i0 + o; j < cl + 2 * o; j++) qb[j] = pb[j] = 0.0;
+        const double *restrict qc = qb + o, *restrict pc = pb + o;   /* qc[i - i0]: row i */
+        int64_t i = i0;
+        for (; i + 4 <= i1; i += 4) {     /* four rows at a time, summed in registers */
+            int64_t j = i - i0;
+            nm_v4 acc = NM_LD(Kd + i) * NM_LD(qc + j) + NM_LD(Md + i) * NM_LD(pc + j) + sc * NM_LD(ex + i);
+            for (int64_t d = 1; d < w; d++)
+                acc += NM_LD(Kd + d * n + i) * NM_LD(qc + j - d) + NM_LD(Kd + d * n + i + d) * NM_LD(qc + j + d) +
+                       NM_LD(Md + d * n + i) * NM_LD(pc + j - d) + NM_LD(Md + d * n + i + d) * NM_LD(pc + j + d);
+            *(nm_v4 *)(void *)(y + i) = -acc;
+        }
+        for (; i < i1; i++) {
+            int64_t j = i - i0;
+            double a = Kd[i] * qc[j] + Md[i] * pc[j] + sc * ex[i];
+            for (int64_t d = 1; d < w; d++)
+                a += Kd[d * n + i] * qc[j - d] + Kd[d * n + i + d] * qc[j + d] +
+                     Md[d * n + i] * pc[j - d] + Md[d * n + i + d] * pc[j + d];
+            y[i] = -a;
+        }
+        if (F0) for (i = i0; i < i1; i++) y[i] += al * F0[i];
+        for (int64_t i = i0; i < i1; i++) {
+            const double *Li = L + i * w;
+            double t = y[i];
+            for (int64_t j = 0; j < w - 2; j++) t -= Li[j] * win[j];
+            double yi = t - Li[w - 2] * win[w - 2];
+            y[i] = yi;
+            for (int64_t j = 0; j < w - 2; j++) win[j] = win[j + 1];
+            win[w - 2] = yi;
+        }
+    }
+}
+
+static inline __attribute__((always_inline)) double pass2_body(const nm_pass *k, const int64_t w)
+{
+    const int64_t n = k->n;
+    const double *restrict L = k->L, *restrict y = k->y, *restrict u0 = k->u0, *restrict v0 = k->v0;
+    const double *restrict a0 = k->a0;
+    double *restrict u1 = k->u1, *restrict v1 = k->v1, *restrict a1 = k->a1;
+    double h = k->h, hh = k->hh, ca = k->ca, bh = k->bh, ka = k->ka, g0 = k->g0, g1 = k->g1;
+    double win[NM_WMAX] = { 0 };          /* win[d] = du[i + d], 1 <= d < w */
+    double chk = 0;
+    int predict = k->predict;
+    for (int64_t i = n - 1; i >= 0; i--) {
+        double s = y[i] * L[i * w + w - 1];
+        for (int64_t d = w - 1; d >= 2; d--) s -= L[(i + d) * w + w - 1 - d] * win[d];
+        double du = s - L[(i + 1) * w + w - 2] * win[1];
+        for (int64_t d = w - 1; d >= 2; d--) win[d] = win[d - 1];
+        win[1] = du;
+        double u = (predict ? u0[i] + h * v0[i] + hh * a0[i] : u1[i]) + du;
+        double a = ca * (u - u0[i]) - bh * v0[i] - ka * a0[i];
+        double v = v0[i] + g0 * a0[i] + g1 * a;
+        u1[i] = u; a1[i] = a; v1[i] = v;
+        chk += (u - u) + (v - v);
+    }
+    return chk;
+}
+
+#define NM_PASSES(W)                                                                           \
+OLE_SIMD static void pass1_##W(const nm_pass *k) { pass1_body(k, W); }                         \
+OLE_SIMD static double pass2_##W(const nm_pass *k) { return pass2_body(k, W); }
+NM_PASSES(2)
+NM_PASSES(3)
+NM_PASSES(4)
+NM_PASSES(5)
+NM_PASSES(6)
+NM_PASSES(7)
+NM_PASSES(8)
+
+typedef void (*nm_pass1_fn)(const nm_pass *);
+typedef double (*nm_pass2_fn)(const nm_pass *);
+static const nm_pass1_fn nm_p1[9] = { NULL, NULL, pass1_2, pass1_3, pass1_4, pass1_5, pass1_6, pass1_7, pass1_8 };
+static const nm_pass2_fn nm_p2[9] = { NULL, NULL, pass2_2, pass2_3, pass2_4, pass2_5, pass2_6, pass2_7, pass2_8 };
+
+static void nm_pass_init(const nm_t *w, nm_pass *k, int predict, const double *F0)
+{
+    const ole_system *s = w->s;
+    int64_t n = w->n;
+    *k = (nm_pass){ .n = n, .Kd = s->Kd, .Md = s->Md, .L = w->L, .u0 = w->y0, .v0 = w->y0 + n, .a0 = w->A0,
+                    .ex = w->ex, .F0 = F0, .u1 = w->y1, .v1 = w->y1 + n, .a1 = w->A1,
+                    .y = w->B, .predict = predict,
+                    .h = w->h, .hh = 0.5 * w->h * w->h, .ca = w->ca, .bh = w->bh, .ka = w->ka,
+                    .g0 = w->h * (1 - w->ga), .g1 = w->h * w->ga, .sc = w->sc,
+                    .qa = w->sc * s->ray_b, .pa = w->sc * s->ray_a, .al = w->al };
+}
+
+static void pass1(const nm_t *w, const nm_pass *k)
+{
+    int64_t bw = w->s->band.w;
+    if (bw <= 8 && nm_p1[bw]) nm_p1[bw](k); else pass1_body(k, bw);
+}
+
+static double pass2(const nm_t *w, const nm_pass *k)
+{
+    int64_t bw = w->s->band.w;
+    return bw <= 8 && nm_p2[bw] ? nm_p2[bw](k) : pass2_body(k, bw);
+}
+
+/* the predictor of catenary DOF i alone (the forces of droppers and contacts need it first) */
+static void predict_dof(nm_t *w, int i)
+{
+    if (i < 0) return;
+    int n = w->n;
+    w->y1[i] = w->y0[i] + w->h * w->y0[n + i] + 0.5 * w->h * w->h * w->A0[i];
+}
+
+/* the pantograph masses: predictor (du NULL) or correction by dz */
+static void panto_update(nm_t *w, const double *dz)
+{
+    int n = w->n, P = w->P;
+    double h = w->h, g0 = h * (1 - w->ga), g1 = h * w->ga;
+    for (int j = 0; j < P; j++) {
+        int q = 2 * n + j, v = 2 * n + P + j, a = n + j;
+        if (dz) w->y1[q] += dz[j];
+        else w->y1[q] = w->y0[q] + h * w->y0[v] + 0.5 * h * h * w->A0[a];
+        double acc = w->ca * (w->y1[q] - w->y0[q]) - w->bh * w->y0[v] - w->ka * w->A0[a];
+        w->A1[a] = acc;
+        w->y1[v] = w->y0[v] + g0 * w->A0[a] + g1 * acc;
+    }
+}
+
+/* sum over [lo, hi) of a_i b_i / D_i (D_i from the factor) */
+static double dot_range(const nm_t *w, const double *a, const double *b, int64_t lo, int64_t hi)
+{
+    int64_t bw = w->s->band.w;
+    const double *dinv = w->L + bw - 1;
+    double s = 0;
+    for (int64_t i = lo; i < hi; i++) s += a[i] * b[i] * dinv[i * bw];
+    return s;
 }
 
 /* one step t0 -> t1: constant-acceleration predictor, then solve / check / switch of the
  * contact and dropper states until they agree with the solution (within a state set the
  * system is linear, so one Newton solve is exact).  The solve: K_eff du + sum_p N_p^T l_p = -R_u,
  * l_p = c_p (N_p du - dz_head,p), App dz - sum_p e_head,p l_p = -R_z, c_p = (1+alpha) kc if in
- * contact; with u0 = K_eff^-1 (-R_u), X_p = K_eff^-1 N_p^T, G = N X this condenses to the dense
- * (np + P) system l_p / c_p + (G l)_p + dz_head,p = N_p u0, then du = u0 - X l. */
+ * contact.  With K_eff = U D U^T, y = U^-1 (-R_u) and Z_p = U^-1 N_p^T (a forward substitution
+ * that starts at the contact element and ends where it underflows), G = Z^T D^-1 Z is the
+ * wire's flexibility between the contacts and N_p K_eff^-1 (-R_u) = Z_p^T D^-1 y, so the dense
+ * (np + P) system l_p / c_p + (G l)_p + dz_head,p = Z_p^T D^-1 y gives l, and
+ * du = U^-T D^-1 (y - Z l). */
 static int step(nm_t *w, double t1, ole_results *r, char *err, size_t errlen)
 {
     const ole_system *s = w->s;
     int n = w->n, P = w->P, np = w->np, nq = w->nq, xdirty = 1;
-    for (int b = 0, q, v, a, len; b < 2; b++) {
-        blk(w, b, &q, &v, &a, &len);
-        for (int i = 0; i < len; i++)
-            w->y1[q + i] = w->y0[q + i] + w->h * w->y0[v + i] + 0.5 * w->h * w->h * w->A0[a + i];
+    double zdd[OLE_MAX_PANTO * OLE_MAX_PMASS];
+    nm_pass k;
+    panto_update(w, NULL);
+    for (int d = 0; d < w->nd; d++) { predict_dof(w, s->d_c[d]); predict_dof(w, s->d_m[d]); }
+    for (int p = 0; p < np; p++) {
+        ole_system_contact(s, p, t1, w->y1, &w->ct[p]);
+        for (int j = 0; j < 4; j++) predict_dof(w, w->ct[p].dof[j]);
     }
-    kinematics(w);
-    for (int p = 0; p < np; p++) ole_system_contact(s, p, t1, w->y1, &w->ct[p]);
     for (int it = 0;; it++) {
         ole_system_roots(s, t1, w->y1, w->g1);
         int same = it > 0;
@@ -246,27 +444,43 @@ static int step(nm_t *w, double t1, ole_results *r, char *err, size_t errlen)
         if (same) return OLE_OK;
         if (it == NM_MAXIT) return OLE_OK;   /* cycling (not met in the tests): keep the last pass */
         if (memcmp(w->sl_u, w->sl_f, (size_t)w->nd)) {
-            int rc = factor(w, r, err, errlen);
+            int rc = factor(w, 0, r, err, errlen);
             if (rc) return rc;
             xdirty = 1;
         }
-        residual(w, t1, w->y1, w->A1, 1, w->R, r);
-        for (int i = 0; i < n; i++) w->B[i] = -w->R[n + i];
-        for (int p = 0; p < np && xdirty; p++) {          /* X_p = K_eff^-1 N_p^T */
+        /* forces of droppers and contacts, pantograph rows (HHT-combined as the catenary's) */
+        for (int i = 0; i < P; i++) zdd[i] = w->A1[n + i] / w->sc;
+        ole_system_sparse_forces(s, t1, w->y1, zdd, w->ex, w->R + 2 * n + P);
+        r->res_evals++;
+        for (int i = 2 * n + P; i < w->N && w->al != 0.0; i++) w->R[i] = w->sc * w->R[i] - w->al * w->F0[i];
+        nm_pass_init(w, &k, it == 0, w->al != 0.0 ? w->F0 + n : NULL);
+        pass1(w, &k);
+        for (int d = 0; d < w->nd; d++) {                 /* ex back to zero */
+            if (s->d_c[d] >= 0) w->ex[s->d_c[d]] = 0;
+            if (s->d_m[d] >= 0) w->ex[s->d_m[d]] = 0;
+        }
+        for (int p = 0; p < np; p++)
+            for (int j = 0; j < 4; j++) if (w->ct[p].dof[j] >= 0) w->ex[w->ct[p].dof[j]] = 0;
+        double *y = w->B;
+        for (int p = 0; p < np && xdirty; p++) {          /* Z_p = U^-1 N_p^T */
             double *x = w->B + (size_t)(1 + p) * n;
-            memset(x, 0, sizeof(double) * (size_t)n);
-            for (int k = 0; k < 4; k++) if (w->ct[p].dof[k] >= 0) x[w->ct[p].dof[k]] = w->ct[p].N[k];
+            int64_t lo = n, hi = -1;
+            for (int64_t i = w->zr[2 * p]; i < w->zr[2 * p + 1]; i++) x[i] = 0.0;
+            for (int j = 0; j < 4; j++) {
+                int dof = w->ct[p].dof[j];
+                if (dof < 0) continue;
+                x[dof] = w->ct[p].N[j];
+                if (dof < lo) lo = dof;
+                if (dof > hi) hi = dof;
+            }
+            w->zr[2 * p] = lo;
+            w->zr[2 * p + 1] = hi < 0 ? lo : ole_band_forward(&s->band, w->L, x, lo, hi);
         }
-        if (!klu_l_solve(w->sym, w->num, n, xdirty ? 1 + np : 1, w->B, &w->kc)) {
-            snprintf(err, errlen, "Newmark: KLU solve failed at t = %.6f s (status %d)", t1, (int)w->kc.status);
-            return OLE_ENUM;
-        }
-        for (int p = 0; p < np && xdirty; p++)            /* G = N X: wire flexibility between contacts */
+        for (int p = 0; p < np && xdirty; p++)            /* G = Z^T D^-1 Z */
             for (int q = 0; q < np; q++) {
-                double g = 0;
-                for (int k = 0; k < 4; k++)
-                    if (w->ct[p].dof[k] >= 0) g += w->ct[p].N[k] * w->B[(size_t)(1 + q) * n + w->ct[p].dof[k]];
-                w->G[p * np + q] = g;
+                int64_t lo = w->zr[2 * p] > w->zr[2 * q] ? w->zr[2 * p] : w->zr[2 * q];
+                int64_t hi = w->zr[2 * p + 1] < w->zr[2 * q + 1] ? w->zr[2 * p + 1] : w->zr[2 * q + 1];
+                w->G[p * np + q] = dot_range(w, w->B + (size_t)(1 + p) * n, w->B + (size_t)(1 + q) * n, lo, hi);
             }
         xdirty = 0;
         /* unknowns: contact force increments lambda (np), pantograph displacement increments (P) */
@@ -278,7 +492,7 @@ static int step(nm_t *w, double t1, ole_results *r, char *err, size_t errlen)
             for (int q = 0; q < np; q++) row[q] = w->G[p * np + q];
             row[p] += 1 / (w->sc * s->m->desc.panto[p].contact_stiffness_N_m);
             row[np + s->zoff[p]] = 1;
-            for (int k = 0; k < 4; k++) if (w->ct[p].dof[k] >= 0) w->db[p] += w->ct[p].N[k] * w->B[w->ct[p].dof[k]];
+            w->db[p] = dot_range(w, w->B + (size_t)(1 + p) * n, y, w->zr[2 * p], w->zr[2 * p + 1]);
         }
         for (int i = 0; i < P; i++) {
             memcpy(w->D + (size_t)(np + i) * nq + np, w->App + (size_t)i * P, sizeof(double) * (size_t)P);
@@ -289,20 +503,19 @@ static int step(nm_t *w, double t1, ole_results *r, char *err, size_t errlen)
             snprintf(err, errlen, "Newmark: singular pantograph-contact system at t = %.6f s", t1);
             return OLE_ENUM;
         }
-        for (int i = 0; i < n; i++) {
-            double du = w->B[i];
-            for (int p = 0; p < np; p++) du -= w->B[(size_t)(1 + p) * n + i] * w->db[p];
-            w->y1[i] += du;
+        for (int p = 0; p < np; p++) {
+            const double *x = w->B + (size_t)(1 + p) * n;
+            for (int64_t i = w->zr[2 * p]; i < w->zr[2 * p + 1]; i++) y[i] -= w->db[p] * x[i];
         }
-        for (int j = 0; j < P; j++) w->y1[2 * n + j] += w->db[np + j];
-        kinematics(w);
+        w->nonfinite = pass2(w, &k);
+        panto_update(w, w->db + np);
     }
 }
 
 static int check_finite(const nm_t *w, double t, char *err, size_t errlen)
 {
-    double z = 0;
-    for (int i = 0; i < w->N; i++) z += 0.0 * w->y1[i];
+    double z = w->nonfinite;                 /* the catenary: from the last pass */
+    for (int i = 2 * w->n; i < w->N; i++) z += 0.0 * w->y1[i];
     if (z == 0.0) return OLE_OK;
     const ole_system *s = w->s;
     for (int i = 0; i < w->N; i++) {

@@ -178,18 +178,25 @@ static int build_masts(ole_model *m, char *err, size_t errlen)
     return OLE_OK;
 }
 
-/* dynamic DOF numbering: contact wire ends and fixed messenger supports constrained */
+/* dynamic DOF numbering: contact wire ends and fixed messenger supports constrained.
+ * The two wires' nodes are numbered together in order of x (the contact wire first
+ * where both have a node), so every element, dropper and clamp couples DOFs a few
+ * places apart: the matrices are narrow-banded and an envelope Cholesky factor of
+ * the dynamic matrices has no fill outside that band (envelope.c). */
 static void number_dofs(ole_model *m)
 {
-    int n = 0;
+    int n = 0, ic = 0, im = m->n_nodes_c, ms = 0;
     double L = m->mast_x_m[m->n_masts - 1];
-    for (int i = 0; i < m->n_nodes; i++) {
-        ole_node *nd = &m->nodes[i];
+    while (ic < m->n_nodes_c || im < m->n_nodes) {
+        int take_c = im >= m->n_nodes || (ic < m->n_nodes_c && m->nodes[ic].x_m <= m->nodes[im].x_m + X_EPS);
+        ole_node *nd = &m->nodes[take_c ? ic++ : im++];
         int fixed = 0;
         if (nd->wire == OLE_WIRE_CONTACT)
             fixed = fabs(nd->x_m) <= X_EPS || fabs(nd->x_m - L) <= X_EPS;
-        else if (m->desc.messenger_support_stiffness_N_m <= 0.0)
-            for (int s = 0; s < m->n_masts && !fixed; s++) fixed = fabs(nd->x_m - m->mast_x_m[s]) <= X_EPS;
+        else if (m->desc.messenger_support_stiffness_N_m <= 0.0) {   /* masts and nodes both by x */
+            while (ms < m->n_masts && m->mast_x_m[ms] < nd->x_m - X_EPS) ms++;
+            fixed = ms < m->n_masts && fabs(nd->x_m - m->mast_x_m[ms]) <= X_EPS;
+        }
         nd->dof_u = fixed ? -1 : n++;
         nd->dof_r = n++;
     }

@@ -144,6 +144,24 @@ static double static_height(const ole_model *m, double x)
     return element_static_height(m, i, j, N);
 }
 
+static int init_band(ole_system *s)
+{
+    const ole_model *m = s->m;
+    size_t nk = (size_t)(m->K.nnz ? m->K.nnz : 1);
+    if (ole_band_init(&s->band, &m->K)) return OLE_ENUM;
+    size_t nb = ole_band_dsize(&s->band);
+    s->band_map = malloc(sizeof *s->band_map * nk);
+    s->Kd = calloc(nb, sizeof *s->Kd);
+    s->Md = calloc(nb, sizeof *s->Md);
+    s->scr = malloc(sizeof *s->scr * (size_t)(2 * s->n + 1));
+    if (!s->band_map || !s->Kd || !s->Md || !s->scr || ole_band_map(&s->band, &m->K, s->band_map)) return OLE_ENUM;
+    ole_band_gather(&s->band, &m->K, s->band_map, m->K.val, s->Kd);
+    ole_band_gather(&s->band, &m->K, s->band_map, m->M.val, s->Md);
+    s->ray_a = m->desc.rayleigh_alpha_1_s;    /* model.c: C = beta K + alpha M */
+    s->ray_b = m->desc.rayleigh_beta_s;
+    return OLE_OK;
+}
+
 static double clampx(double x, double L) { return x < 0 ? 0 : (x > L ? L : x); }
 
 int ole_system_init(ole_system *s, const ole_model *m, const ole_run_opts *o, char *err, size_t errlen)
@@ -176,7 +194,7 @@ int ole_system_init(ole_system *s, const ole_model *m, const ole_run_opts *o, ch
         }
     }
     s->N = 2 * s->n + 2 * s->P;
-    if (init_droppers(s) || build_pattern(s) || map_pattern(s)) {
+    if (init_droppers(s) || build_pattern(s) || map_pattern(s) || init_band(s)) {
         snprintf(err, errlen, "out of memory building the Jacobian pattern (%d unknowns)", s->N);
         return OLE_ENUM;
     }
@@ -189,6 +207,7 @@ void ole_system_free(ole_system *s)
     ole_csc_free(&s->J);
     free(s->pos_Kvu); free(s->pos_Kvv); free(s->pos_uu); free(s->pos_uv);
     free(s->pos_vz); free(s->pos_zu); free(s->pos_pp); free(s->pos_drop);
+    free(s->band_map); free(s->Kd); free(s->Md); free(s->scr);
     memset(s, 0, sizeof *s);
 }
 
@@ -221,19 +240,6 @@ double ole_system_head_m(const ole_system *s, int p, const double *y)
     return s->ys0_m[p] + s->fc0_N[p] / pd->contact_stiffness_N_m + y[2 * s->n + s->zoff[p]];
 }
 
-/* r_v = M a + C v + K u on K's shared pattern */
-static void structural_forces(const ole_model *m, const double *u, const double *v, const double *a, double *rv)
-{
-    const ole_csc *K = &m->K;
-    const double *Kv = K->val, *Mv = m->M.val, *Cv = m->C.val;
-    memset(rv, 0, sizeof *rv * (size_t)K->n);
-    for (int64_t j = 0; j < K->n; j++) {
-        double uj = u[j], vj = v[j], aj = a[j];
-        for (int64_t p = K->colptr[j]; p < K->colptr[j + 1]; p++)
-            rv[K->rowind[p]] += Kv[p] * uj + Cv[p] * vj + Mv[p] * aj;
-    }
-}
-
 static double dofv(const double *u, int dof) { return dof >= 0 ? u[dof] : 0.0; }
 
 static void pantograph_residual(const ole_system *s, int p, double fc, const double *z, const double *zd,
@@ -250,13 +256,11 @@ static void pantograph_residual(const ole_system *s, int p, double fc, const dou
     }
 }
 
-void ole_system_residual(const ole_system *s, double t, const double *y, const double *yp, double *r)
+void ole_system_sparse_forces(const ole_system *s, double t, const double *y, const double *zdd,
+                              double *rv, double *rzd)
 {
     int n = s->n, P = s->P;
-    const double *u = y, *v = y + n, *z = y + 2 * n, *zd = y + 2 * n + P;
-    double *ru = r, *rv = r + n, *rz = r + 2 * n, *rzd = r + 2 * n + P;
-    for (int i = 0; i < n; i++) ru[i] = yp[i] - v[i];
-    structural_forces(s->m, u, v, yp + n, rv);
+    const double *u = y, *z = y + 2 * n, *zd = y + 2 * n + P;
     for (int d = 0; d < s->nd; d++) {
         double du = dofv(u, s->d_m[d]) - dofv(u, s->d_c[d]);
         double flin = s->d_flin0[d] + s->d_k[d] * du;
@@ -264,14 +268,33 @@ void ole_system_residual(const ole_system *s, double t, const double *y, const d
         if (s->d_c[d] >= 0) rv[s->d_c[d]] -= corr;
         if (s->d_m[d] >= 0) rv[s->d_m[d]] += corr;
     }
-    for (int i = 0; i < P; i++) rz[i] = yp[2 * n + i] - zd[i];
     for (int p = 0; p < s->np; p++) {
         ole_contact c;
         ole_system_contact(s, p, t, y, &c);
         for (int k = 0; k < 4; k++)
             if (c.dof[k] >= 0) rv[c.dof[k]] -= c.N[k] * c.force_N;
-        pantograph_residual(s, p, c.force_N, z, zd, yp + 2 * n + P, rzd);
+        pantograph_residual(s, p, c.force_N, z, zd, zdd, rzd);
     }
+}
+
+void ole_system_force_rows(const ole_system *s, double t, const double *y, const double *a, const double *zdd,
+                           double *rv, double *rzd)
+{
+    int n = s->n;
+    const double *u = y, *v = y + n;
+    double *q = s->scr, *pa = s->scr + n, al = s->ray_a, be = s->ray_b;
+    for (int i = 0; i < n; i++) { q[i] = u[i] + be * v[i]; pa[i] = a[i] + al * v[i]; }
+    ole_band_symv2(&s->band, s->Kd, q, s->Md, pa, rv);   /* M a + C v + K u */
+    ole_system_sparse_forces(s, t, y, zdd, rv, rzd);
+}
+
+void ole_system_residual(const ole_system *s, double t, const double *y, const double *yp, double *r)
+{
+    int n = s->n, P = s->P;
+    const double *v = y + n, *zd = y + 2 * n + P;
+    for (int i = 0; i < n; i++) r[i] = yp[i] - v[i];
+    for (int i = 0; i < P; i++) r[2 * n + i] = yp[2 * n + i] - zd[i];
+    ole_system_force_rows(s, t, y, yp + n, yp + 2 * n + P, r + n, r + 2 * n + P);
 }
 
 static void add(double *J, int64_t pos, double v) { if (pos >= 0) J[pos] += v; }

@@ -6,7 +6,7 @@
  * from their static positions and velocities. */
 #ifndef OLE_SYSTEM_H
 #define OLE_SYSTEM_H
-#include "olesim.h"
+#include "model_internal.h"
 
 typedef struct {
     const ole_model *m;
@@ -32,6 +32,12 @@ typedef struct {
     int64_t *pos_vz, *pos_zu;       /* np x n: head coupling, -1 where the DOF is not on the contact wire */
     int64_t *pos_pp;                /* P x (2P): pantograph rows z/zd, cols z/zd (dense small block) */
     int64_t *pos_drop;              /* nd x 4: (c,c) (m,m) (c,m) (m,c) in the u-column block */
+    /* K and M by diagonals (band.c) for the structural forces, C = beta K + alpha M */
+    ole_band band;
+    int64_t *band_map;              /* K-pattern entry -> by-diagonals position (-1: upper triangle) */
+    double *Kd, *Md;
+    double ray_a, ray_b;
+    double *scr;                    /* 2n: u + beta v, a + alpha v */
 } ole_system;
 
 int ole_system_init(ole_system *s, const ole_model *m, const ole_run_opts *o, char *err, size_t errlen);
@@ -40,6 +46,14 @@ void ole_system_free(ole_system *s);
 typedef struct { double x_m, force_N, pen_m, wire_m, N[4]; int dof[4]; int on_line; } ole_contact;
 void ole_system_contact(const ole_system *s, int p, double t, const double *y, ole_contact *c);
 void ole_system_residual(const ole_system *s, double t, const double *y, const double *yp, double *r);
+/* the force rows of the residual alone: rv (n) = M a + C v + K u + droppers - contacts and
+ * rzd (P) = pantograph mass rows, for the state y, catenary accelerations a, pantograph zdd */
+void ole_system_force_rows(const ole_system *s, double t, const double *y, const double *a, const double *zdd,
+                           double *rv, double *rzd);
+/* the same without M a + C v + K u: droppers' tension-only law and contacts added into rv
+ * (only at dropper and contact DOFs), pantograph rows set in rzd */
+void ole_system_sparse_forces(const ole_system *s, double t, const double *y, const double *zdd,
+                              double *rv, double *rzd);
 void ole_system_jacobian(const ole_system *s, double t, double cj, const double *y, double *Jval);
 /* g[0..nd-1]: dropper tension (N); g[nd + p]: contact penetration (m) */
 void ole_system_roots(const ole_system *s, double t, const double *y, double *g);
