@@ -3,11 +3,16 @@
  * y = [u, v, z, zd], the rows u' - v and z' - zd give dv = cj du - b_u and
  * dzd = cj dz - b_z, so only the displacement rows remain:
  *   (A + cj B) [du; dz] = [b_v; b_zd] + B [b_u; b_z],
- * A, B the displacement and velocity columns of the force rows.  KLU then
- * factorizes a system of n + P unknowns instead of 2 (n + P), analysed once. */
+ * A, B the displacement and velocity columns of the force rows.  The catenary
+ * block A_cc + cj B_cc = K + cj C + cj^2 M (slack droppers and contact springs
+ * included) is symmetric positive definite and banded (DOFs along the line): it
+ * is factorized U D U^T (band.c); the pantograph rows, coupled to it at the
+ * contact elements alone, are condensed onto a P x P Schur complement
+ *   S = A_zz - A_zc A_cc^-1 A_cz,
+ * with X_p = A_cc^-1 A_cz,p computed at the set-up. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <klu.h>
 #include <sundials/sundials_matrix.h>
 #include <nvector/nvector_serial.h>
 #include "model_internal.h"
@@ -15,115 +20,108 @@
 
 typedef struct {
     const ole_system *s;
-    int64_t nr;                 /* n + P */
-    ole_csc R;                  /* reduced matrix, fixed pattern */
-    int64_t *rK, *rz, *rzu, *rpp;   /* positions in R: K entries; head column / row; pantograph block */
     double *Jval;               /* the full Jacobian's values at the last set-up */
+    double *D, *L;              /* catenary block by diagonals; its factor */
+    double *X;                  /* np x n: A_cc^-1 A_cz,p */
     double *rhs;                /* n + P */
-    double *Bv;                 /* K-pattern entries of B_uv = cj M + C, contiguous for the solve */
+    double *S, *Sf;             /* P x P Schur complement; its LU factors */
+    int *piv;
+    int cdof[OLE_MAX_PANTO][4]; /* contact element DOFs of each head at the set-up (-1 none) */
+    double acz[OLE_MAX_PANTO][4], azc[OLE_MAX_PANTO][4];
     double cj;                  /* cj of the last set-up */
-    klu_l_common common;
-    klu_l_symbolic *sym;
-    klu_l_numeric *num;
+    int ok;                     /* a factorization is in place */
 } reduced_t;
 
 #define RD(S) ((reduced_t *)(S)->content)
 
-static int64_t pos(const ole_csc *A, int64_t row, int64_t col)
+/* LU with partial pivoting of the P x P row-major A in place; -1 if singular */
+static int lu_factor(int n, double *A, int *piv)
 {
-    for (int64_t p = A->colptr[col]; p < A->colptr[col + 1]; p++)
-        if (A->rowind[p] == row) return p;
-    return -1;
-}
-
-static int build_pattern(reduced_t *r)
-{
-    const ole_system *s = r->s;
-    const ole_csc *K = &s->m->K;
-    int n = s->n, P = s->P;
-    ole_triplets t = { .n = r->nr };
-    int rc = 0;
-    for (int64_t j = 0; j < n; j++)
-        for (int64_t p = K->colptr[j]; p < K->colptr[j + 1]; p++) rc |= ole_trip_add(&t, K->rowind[p], j, 0);
-    for (int p = 0; p < s->np; p++)
-        for (int i = 0; i < n; i++)
-            if (s->pos_vz[(size_t)p * n + i] >= 0) {
-                rc |= ole_trip_add(&t, i, n + s->zoff[p], 0);
-                rc |= ole_trip_add(&t, n + s->zoff[p], i, 0);
-            }
-    for (int a = 0; a < P; a++)
-        for (int b = 0; b < P; b++) rc |= ole_trip_add(&t, n + a, n + b, 0);
-    if (!rc) rc = ole_csc_from_triplets(&t, &r->R);
-    ole_trip_free(&t);
-    if (rc) return rc;
-    r->rK = malloc(sizeof(int64_t) * (size_t)K->nnz);
-    r->rz = malloc(sizeof(int64_t) * (size_t)n * (size_t)(s->np ? s->np : 1));
-    r->rzu = malloc(sizeof(int64_t) * (size_t)n * (size_t)(s->np ? s->np : 1));
-    r->rpp = malloc(sizeof(int64_t) * (size_t)(P * P + 1));
-    if (!r->rK || !r->rz || !r->rzu || !r->rpp) return OLE_ENUM;
-    for (int64_t j = 0; j < n; j++)
-        for (int64_t p = K->colptr[j]; p < K->colptr[j + 1]; p++) r->rK[p] = pos(&r->R, K->rowind[p], j);
-    for (int p = 0; p < s->np; p++)
-        for (int i = 0; i < n; i++) {
-            int on = s->pos_vz[(size_t)p * n + i] >= 0;
-            r->rz[(size_t)p * n + i] = on ? pos(&r->R, i, n + s->zoff[p]) : -1;
-            r->rzu[(size_t)p * n + i] = on ? pos(&r->R, n + s->zoff[p], i) : -1;
+    for (int k = 0; k < n; k++) {
+        int p = k;
+        for (int i = k + 1; i < n; i++) if (fabs(A[i * n + k]) > fabs(A[p * n + k])) p = i;
+        piv[k] = p;
+        if (!(A[p * n + k] != 0.0) || !isfinite(A[p * n + k])) return -1;
+        if (p != k)
+            for (int j = 0; j < n; j++) { double t = A[k * n + j]; A[k * n + j] = A[p * n + j]; A[p * n + j] = t; }
+        for (int i = k + 1; i < n; i++) {
+            double f = A[i * n + k] /= A[k * n + k];
+            for (int j = k + 1; j < n; j++) A[i * n + j] -= f * A[k * n + j];
         }
-    for (int a = 0; a < P; a++)
-        for (int b = 0; b < P; b++) r->rpp[a * P + b] = pos(&r->R, n + a, n + b);
-    return OLE_OK;
-}
-
-/* R = A + cj B from the full Jacobian's values */
-static void fill_reduced(reduced_t *r)
-{
-    const ole_system *s = r->s;
-    const ole_csc *K = &s->m->K;
-    const double *J = r->Jval;
-    int n = s->n, P = s->P, w = 2 * P;
-    double *R = r->R.val;
-    memset(R, 0, sizeof *R * (size_t)r->R.nnz);
-    for (int64_t p = 0; p < K->nnz; p++) {
-        r->Bv[p] = J[s->pos_Kvv[p]];
-        R[r->rK[p]] = J[s->pos_Kvu[p]] + r->cj * r->Bv[p];
     }
-    for (int p = 0; p < s->np; p++)
-        for (int i = 0; i < n; i++) {
-            size_t k = (size_t)p * n + i;
-            if (r->rz[k] < 0) continue;
-            R[r->rz[k]] = J[s->pos_vz[k]];
-            R[r->rzu[k]] = J[s->pos_zu[k]];
-        }
-    for (int a = 0; a < P; a++)
-        for (int b = 0; b < P; b++)
-            R[r->rpp[a * P + b]] = J[s->pos_pp[(P + a) * w + b]] + r->cj * J[s->pos_pp[(P + a) * w + P + b]];
+    return 0;
 }
 
-/* IDA's Jacobian callback: the full Jacobian's values, then the reduced matrix */
+static void lu_solve(int n, const double *A, const int *piv, double *b)
+{
+    for (int k = 0; k < n; k++) {
+        if (piv[k] != k) { double t = b[k]; b[k] = b[piv[k]]; b[piv[k]] = t; }
+        for (int i = k + 1; i < n; i++) b[i] -= A[i * n + k] * b[k];
+    }
+    for (int k = n - 1; k >= 0; k--) {
+        for (int j = k + 1; j < n; j++) b[k] -= A[k * n + j] * b[j];
+        b[k] /= A[k * n + k];
+    }
+}
+
+/* IDA's Jacobian callback: the full Jacobian's values, then the catenary block by
+ * diagonals, the head couplings at the contact elements and the pantograph block */
 int ole_ida_reduced_jac(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector res, SUNMatrix J,
                         void *ud, N_Vector t1, N_Vector t2, N_Vector t3)
 {
     reduced_t *r = J->content;
+    const ole_system *s = r->s;
+    const ole_csc *K = &s->m->K;
+    const double *yv = N_VGetArrayPointer(y);
+    int n = s->n, P = s->P, w = 2 * P;
     (void)yp; (void)res; (void)ud; (void)t1; (void)t2; (void)t3;
     r->cj = cj;
-    ole_system_jacobian(r->s, t, cj, N_VGetArrayPointer(y), r->Jval);
-    fill_reduced(r);
+    ole_system_jacobian(s, t, cj, yv, r->Jval);
+    const double *Jv = r->Jval;
+    memset(r->D, 0, sizeof *r->D * ole_band_dsize(&s->band));
+    for (int64_t p = 0; p < K->nnz; p++)
+        if (s->band_map[p] >= 0) r->D[s->band_map[p]] = Jv[s->pos_Kvu[p]] + cj * Jv[s->pos_Kvv[p]];
+    for (int p = 0; p < s->np; p++) {
+        ole_contact c;
+        ole_system_contact(s, p, t, yv, &c);
+        for (int a = 0; a < 4; a++) {
+            int dof = c.dof[a];
+            r->cdof[p][a] = dof;
+            r->acz[p][a] = dof >= 0 ? Jv[s->pos_vz[(size_t)p * n + dof]] : 0.0;
+            r->azc[p][a] = dof >= 0 ? Jv[s->pos_zu[(size_t)p * n + dof]] : 0.0;
+        }
+    }
+    for (int a = 0; a < P; a++)
+        for (int b = 0; b < P; b++)
+            r->S[a * P + b] = Jv[s->pos_pp[(P + a) * w + b]] + cj * Jv[s->pos_pp[(P + a) * w + P + b]];
     return 0;
 }
 
 static int ls_setup(SUNLinearSolver S, SUNMatrix A)
 {
     reduced_t *r = RD(S);
+    const ole_system *s = r->s;
+    int n = s->n, P = s->P;
     (void)A;
-    if (!r->sym) r->sym = klu_l_analyze(r->nr, r->R.colptr, r->R.rowind, &r->common);
-    if (!r->sym) return -1;
-    /* numeric refactorization with the old pivots, unless it fails or the pivots degrade
-     * (reciprocal condition estimate below eps^(2/3), as SUNDIALS' own KLU module decides) */
-    if (r->num && (!klu_l_refactor(r->R.colptr, r->R.rowind, r->R.val, r->sym, r->num, &r->common)
-                   || !klu_l_rcond(r->sym, r->num, &r->common) || r->common.rcond < 3.7e-11))
-        klu_l_free_numeric(&r->num, &r->common);
-    if (!r->num) r->num = klu_l_factor(r->R.colptr, r->R.rowind, r->R.val, r->sym, &r->common);
-    return r->num ? 0 : 1;   /* 1: recoverable, IDA retries with a smaller step */
+    r->ok = 0;
+    if (ole_band_factor(&s->band, r->D, r->L, 0)) return 1;   /* recoverable: IDA retries, smaller step */
+    memcpy(r->Sf, r->S, sizeof *r->Sf * (size_t)(P * P));
+    for (int p = 0; p < s->np; p++) {                        /* X_p, then S -= A_zc X */
+        double *x = r->X + (size_t)p * n;
+        int any = 0;
+        memset(x, 0, sizeof *x * (size_t)n);
+        for (int a = 0; a < 4; a++) if (r->cdof[p][a] >= 0) x[r->cdof[p][a]] += r->acz[p][a], any |= r->acz[p][a] != 0;
+        if (!any) continue;                                  /* not in contact: no coupling */
+        ole_band_solve(&s->band, r->L, x);
+        for (int q = 0; q < s->np; q++) {
+            double g = 0;
+            for (int a = 0; a < 4; a++) if (r->cdof[q][a] >= 0) g += r->azc[q][a] * x[r->cdof[q][a]];
+            r->Sf[s->zoff[q] * P + s->zoff[p]] -= g;
+        }
+    }
+    if (P && lu_factor(P, r->Sf, r->piv)) return 1;
+    r->ok = 1;
+    return 0;
 }
 
 /* x = J^-1 b with J at the last set-up (IDA itself rescales x when cj has moved since) */
@@ -131,21 +129,31 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector xv, N_Vector bv, re
 {
     reduced_t *r = RD(S);
     const ole_system *s = r->s;
-    const ole_csc *K = &s->m->K;
     const double *J = r->Jval, *b = N_VGetArrayPointer(bv);
     double *x = N_VGetArrayPointer(xv), *rr = r->rhs, cj = r->cj;
     int n = s->n, P = s->P, w = 2 * P;
     (void)A; (void)tol;
-    memcpy(rr, b + n, sizeof *rr * (size_t)n);                 /* b_v + B_uv b_u */
-    for (int64_t j = 0; j < n; j++)
-        for (int64_t p = K->colptr[j]; p < K->colptr[j + 1]; p++) rr[K->rowind[p]] += r->Bv[p] * b[j];
+    if (!r->ok) return -1;
+    /* b_v + B_uv b_u, B_uv = cj M + C = beta K + (cj + alpha) M */
+    ole_band_symv2s(&s->band, s->Kd, s->ray_b, s->Md, cj + s->ray_a, b, rr);
+    for (int i = 0; i < n; i++) rr[i] += b[n + i];
     for (int a = 0; a < P; a++) {                              /* b_zd + B_zz b_z */
         rr[n + a] = b[2 * n + P + a];
         for (int c = 0; c < P; c++) rr[n + a] += J[s->pos_pp[(P + a) * w + P + c]] * b[2 * n + c];
     }
-    if (!klu_l_solve(r->sym, r->num, r->nr, 1, rr, &r->common)) return -1;
+    ole_band_solve(&s->band, r->L, rr);                        /* A_cc^-1 r_c */
+    double *rz = rr + n;
+    for (int p = 0; p < s->np; p++)                            /* r_z - A_zc A_cc^-1 r_c */
+        for (int a = 0; a < 4; a++)
+            if (r->cdof[p][a] >= 0) rz[s->zoff[p]] -= r->azc[p][a] * rr[r->cdof[p][a]];
+    if (P) lu_solve(P, r->Sf, r->piv, rz);
+    for (int p = 0; p < s->np; p++) {
+        const double *xp = r->X + (size_t)p * n;
+        double zh = rz[s->zoff[p]];
+        if (zh != 0.0) for (int i = 0; i < n; i++) rr[i] -= xp[i] * zh;
+    }
     for (int i = 0; i < n; i++) { x[i] = rr[i]; x[n + i] = cj * rr[i] - b[i]; }
-    for (int a = 0; a < P; a++) { x[2 * n + a] = rr[n + a]; x[2 * n + P + a] = cj * rr[n + a] - b[2 * n + a]; }
+    for (int a = 0; a < P; a++) { x[2 * n + a] = rz[a]; x[2 * n + P + a] = cj * rz[a] - b[2 * n + a]; }
     return 0;
 }
 
@@ -161,10 +169,7 @@ static int ls_free(SUNLinearSolver S)
     if (!S) return 0;
     reduced_t *r = RD(S);
     if (r) {
-        if (r->num) klu_l_free_numeric(&r->num, &r->common);
-        if (r->sym) klu_l_free_symbolic(&r->sym, &r->common);
-        ole_csc_free(&r->R);
-        free(r->rK); free(r->rz); free(r->rzu); free(r->rpp); free(r->Jval); free(r->rhs); free(r->Bv);
+        free(r->Jval); free(r->D); free(r->L); free(r->X); free(r->rhs); free(r->S); free(r->Sf); free(r->piv);
         free(r);
     }
     S->content = NULL;
@@ -179,7 +184,7 @@ int ole_ida_reduced_create(const ole_system *s, SUNContext ctx, SUNLinearSolver 
     reduced_t *r = calloc(1, sizeof *r);
     *LS = NULL;
     *A = NULL;
-    if (!S || !r || !M) { free(r); SUNLinSolFreeEmpty(S); SUNMatFreeEmpty(M); return -1; }
+    if (!S || !r || !M || s->band.w > 64) { free(r); SUNLinSolFreeEmpty(S); SUNMatFreeEmpty(M); return -1; }
     M->content = r;
     M->ops->zero = mat_zero;
     M->ops->getid = mat_id;
@@ -190,14 +195,21 @@ int ole_ida_reduced_create(const ole_system *s, SUNContext ctx, SUNLinearSolver 
     S->ops->solve = ls_solve;
     S->ops->free = ls_free;
     r->s = s;
-    r->nr = s->n + s->P;
-    klu_l_defaults(&r->common);
+    size_t n = (size_t)s->n, P = (size_t)s->P;
     r->Jval = malloc(sizeof *r->Jval * (size_t)s->J.nnz);
-    r->rhs = malloc(sizeof *r->rhs * (size_t)r->nr);
-    r->Bv = malloc(sizeof *r->Bv * (size_t)(s->m->K.nnz ? s->m->K.nnz : 1));
-    if (!r->Jval || !r->rhs || !r->Bv || build_pattern(r)) { ls_free(S); mat_destroy(M); return -1; }
+    r->D = calloc(ole_band_dsize(&s->band), sizeof *r->D);
+    r->L = calloc(ole_band_lsize(&s->band), sizeof *r->L);
+    r->X = malloc(sizeof *r->X * (n * (size_t)s->np + 1));
+    r->rhs = malloc(sizeof *r->rhs * (n + P));
+    r->S = calloc(P * P + 1, sizeof *r->S);
+    r->Sf = calloc(P * P + 1, sizeof *r->Sf);
+    r->piv = calloc(P + 1, sizeof *r->piv);
+    if (!r->Jval || !r->D || !r->L || !r->X || !r->rhs || !r->S || !r->Sf || !r->piv) {
+        ls_free(S);
+        mat_destroy(M);
+        return -1;
+    }
     *LS = S;
     *A = M;
     return 0;
 }
-

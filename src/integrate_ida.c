@@ -1,7 +1,8 @@
 /* integrate_ida.c: the DAE of system.c integrated by SUNDIALS IDA (variable-
- * order BDF) with the sparse Jacobian factorized by KLU (analysed once: the
- * pattern is fixed), root finding on dropper tension and contact penetration,
- * and output at a fixed rate by IDA's interpolation (IDA_NORMAL to each tout). */
+ * order BDF, at most 3) with the velocity-eliminating band solver of
+ * ida_reduced.c (or, with ida_full_jacobian, SUNDIALS' KLU module on the whole
+ * Jacobian), root finding on dropper tension and contact penetration, and output
+ * at a fixed rate by IDA's interpolation (IDA_NORMAL to each tout). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,16 +14,31 @@
 #include "nvector_ops.h"
 #include "ida_reduced.h"
 
+/* IDA's user data: the system, and the tolerances for the error weights */
+typedef struct {
+    const ole_system *s;
+    double rtol;
+    const double *atol;
+} ida_ud;
+
 static int res_fn(realtype t, N_Vector y, N_Vector yp, N_Vector r, void *ud)
 {
-    ole_system_residual(ud, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), N_VGetArrayPointer(r));
+    ole_system_residual(((ida_ud *)ud)->s, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), N_VGetArrayPointer(r));
     return 0;
+}
+
+/* the error weights 1 / (rtol |y_i| + atol_i) of IDASVtolerances, in one pass instead of
+ * IDA's four (abs, linear sum, min, inverse: N_VInv and N_VAbs alone took 10 % of a run) */
+static int ewt_fn(N_Vector y, N_Vector ewt, void *ud)
+{
+    const ida_ud *u = ud;
+    return ole_nvector_ewt(y, ewt, u->rtol, u->atol);
 }
 
 static int jac_fn(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector r, SUNMatrix J, void *ud,
                   N_Vector t1, N_Vector t2, N_Vector t3)
 {
-    const ole_system *s = ud;
+    const ole_system *s = ((ida_ud *)ud)->s;
     (void)yp; (void)r; (void)t1; (void)t2; (void)t3;
     /* IDA zeroes the matrix, index arrays included, before each call: restore the pattern */
     memcpy(SM_INDEXPTRS_S(J), s->J.colptr, sizeof(sunindextype) * (size_t)(s->J.n + 1));
@@ -34,7 +50,7 @@ static int jac_fn(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector r, 
 static int root_fn(realtype t, N_Vector y, N_Vector yp, realtype *g, void *ud)
 {
     (void)yp;
-    ole_system_roots(ud, t, N_VGetArrayPointer(y), g);
+    ole_system_roots(((ida_ud *)ud)->s, t, N_VGetArrayPointer(y), g);
     return 0;
 }
 
@@ -61,6 +77,7 @@ typedef struct {
     SUNMatrix J;
     SUNLinearSolver LS;
     void *ida;
+    ida_ud ud;
 } ida_t;
 
 static void ida_free(ida_t *w)
@@ -101,8 +118,9 @@ static int ida_setup(ida_t *w, const ole_system *s, const ole_run_opts *o, doubl
     }
     if (!w->LS) return -1;
     int f = IDAInit(w->ida, res_fn, 0.0, w->y, w->yp);
-    f |= IDASVtolerances(w->ida, o->rtol, w->atol);
-    f |= IDASetUserData(w->ida, (void *)s);
+    w->ud = (ida_ud){ s, o->rtol, N_VGetArrayPointer(w->atol) };
+    f |= IDAWFtolerances(w->ida, ewt_fn);
+    f |= IDASetUserData(w->ida, &w->ud);
     f |= IDASetLinearSolver(w->ida, w->LS, w->J);
     f |= IDASetJacFn(w->ida, o->ida_full_jacobian ? jac_fn : ole_ida_reduced_jac);
     f |= IDARootInit(w->ida, ole_system_nroots(s), root_fn);

@@ -3,4 +3,6 @@
 #define OLE_NVECTOR_OPS_H
 #include <sundials/sundials_nvector.h>
 void ole_nvector_fast(N_Vector v);
+/* IDA's error weights 1 / (rtol |y_i| + atol_i) in one pass; -1 if one is not positive */
+int ole_nvector_ewt(N_Vector y, N_Vector ewt, double rtol, const double *atol);
 #endif
