@@ -1,6 +1,6 @@
 /* accuracy.c: accuracy against wall time of both integrators on the EN 50318
  * reference at 300 km/h.  The reference answer is IDA at rtol 1e-6, atol 1e-8 m
- * (it moves no statistic by more than 0.03 N from rtol 1e-5); every other
+ * (the setting rtol 1e-7 says how far it is from converged); every
  * setting reports its wall time and its largest statistic error (N; mm for
  * uplift).  usage: bench_accuracy OUT.csv */
 #define _DEFAULT_SOURCE 1
@@ -13,10 +13,12 @@
 typedef struct { int integrator; double rtol, atol_m, dt_s; } setting;
 
 static const setting settings[] = {
-    { OLE_INT_IDA, 1e-4, 1e-6, 0 }, { OLE_INT_IDA, 3e-5, 3e-7, 0 }, { OLE_INT_IDA, 1e-5, 1e-7, 0 },
-    { OLE_INT_IDA, 3e-6, 3e-8, 0 },
-    { OLE_INT_NEWMARK, 0, 0, 2e-3 }, { OLE_INT_NEWMARK, 0, 0, 1e-3 }, { OLE_INT_NEWMARK, 0, 0, 5e-4 },
-    { OLE_INT_NEWMARK, 0, 0, 2.5e-4 },
+    { OLE_INT_IDA, 1e-4, 1e-6, 0 }, { OLE_INT_IDA, 5e-5, 5e-7, 0 }, { OLE_INT_IDA, 3e-5, 3e-7, 0 },
+    { OLE_INT_IDA, 2e-5, 2e-7, 0 }, { OLE_INT_IDA, 1e-5, 1e-7, 0 }, { OLE_INT_IDA, 3e-6, 3e-8, 0 },
+    { OLE_INT_IDA, 1e-7, 1e-9, 0 },    /* the reference tightened 10x: is it converged? */
+    { OLE_INT_NEWMARK, 0, 0, 2e-3 }, { OLE_INT_NEWMARK, 0, 0, 1e-3 }, { OLE_INT_NEWMARK, 0, 0, 7e-4 },
+    { OLE_INT_NEWMARK, 0, 0, 5e-4 }, { OLE_INT_NEWMARK, 0, 0, 3.5e-4 }, { OLE_INT_NEWMARK, 0, 0, 2.5e-4 },
+    { OLE_INT_NEWMARK, 0, 0, 1.25e-4 },
 };
 
 static double now_s(void)

@@ -37,7 +37,9 @@ static const bench_case cases[] = {
     { "spans1000-300", OLE_INT_NEWMARK, 300, 1000, 120, 1e-3, 0, 0, 0 },
     { "spans10-300", OLE_INT_IDA, 300, 10, 60, 0, 0, 0, 0 },
     { "spans100-300", OLE_INT_IDA, 300, 100, 60, 0, 0, 0, 0 },
+    { "spans1000-300", OLE_INT_IDA, 300, 1000, 30, 0, 0, 0, 0 },
     { "two-pantographs-300", OLE_INT_NEWMARK, 300, 20, 0, 1e-3, 0, 0, 1 },
+    { "two-pantographs-300", OLE_INT_IDA, 300, 20, 0, 0, 0, 0, 1 },
 };
 
 typedef struct {

@@ -18,6 +18,10 @@ set key top right
 set xlabel 'wall time of the run (s), EN 50318 reference at 300 km/h, one core'
 set ylabel 'largest error of the 7 statistics (N, mm) against IDA rtol 1e-6'
 set title 'Accuracy against cost: IDA (tolerance) and Newmark (time step)'
+set arrow from graph 0, first 0.2 to graph 1, first 0.2 nohead dt 2 lc rgb 'gray40'
+set arrow from graph 0, first 0.05 to graph 1, first 0.05 nohead dt 3 lc rgb 'gray40'
+set label '0.2 N' at graph 0.01, first 0.23 tc rgb 'gray40'
+set label '0.05 N' at graph 0.01, first 0.058 tc rgb 'gray40'
 ida(c) = strcol(1) eq 'ida' ? column(c) : NaN
 nm(c) = strcol(1) eq 'newmark' ? column(c) : NaN
 plot '$csv' using (ida(4)):(ida(5)) with linespoints pt 7 lw 2 title 'IDA', \

@@ -235,19 +235,25 @@ static void symv2_rows(const ole_band *b, const double *A, const double *q, cons
     }
 }
 
-#define SYMV_CHUNK 512   /* rows of y kept in L1 while the diagonals stream past */
+/* interior rows [w, n - w), four at a time, summed in registers */
 #define BAND_SYMV(W)                                                                           \
-OLE_SIMD static void symv2_##W(int64_t n, const double *restrict A, const double *restrict q,           \
-                      const double *restrict B, const double *restrict p, double *restrict y) \
+OLE_SIMD static void symv2_##W(int64_t n, const double *restrict A, const double *restrict q,  \
+                               const double *restrict B, const double *restrict p,             \
+                               double *restrict y)                                             \
 {                                                                                              \
-    for (int64_t i0 = W; i0 < n - W; i0 += SYMV_CHUNK) {                                       \
-        int64_t i1 = i0 + SYMV_CHUNK < n - W ? i0 + SYMV_CHUNK : n - W;                        \
-        for (int64_t i = i0; i < i1; i++) y[i] = A[i] * q[i] + B[i] * p[i];                    \
-        for (int d = 1; d < W; d++) {                                                          \
-            const double *restrict Ad = A + d * n, *restrict Bd = B + d * n;                   \
-            for (int64_t i = i0; i < i1; i++)                                                  \
-                y[i] += Ad[i] * q[i - d] + Ad[i + d] * q[i + d] + Bd[i] * p[i - d] + Bd[i + d] * p[i + d]; \
-        }                                                                                      \
+    int64_t i = W;                                                                             \
+    for (; i + 4 <= n - W; i += 4) {                                                           \
+        ole_v4 acc = OLE_LD(A + i) * OLE_LD(q + i) + OLE_LD(B + i) * OLE_LD(p + i);            \
+        for (int d = 1; d < W; d++)                                                            \
+            acc += OLE_LD(A + d * n + i) * OLE_LD(q + i - d) + OLE_LD(A + d * n + i + d) * OLE_LD(q + i + d) + \
+                   OLE_LD(B + d * n + i) * OLE_LD(p + i - d) + OLE_LD(B + d * n + i + d) * OLE_LD(p + i + d); \
+        OLE_ST(y + i, acc);                                                                    \
+    }                                                                                          \
+    for (; i < n - W; i++) {                                                                   \
+        double s = A[i] * q[i] + B[i] * p[i];                                                  \
+        for (int d = 1; d < W; d++)                                                            \
+            s += A[d * n + i] * q[i - d] + A[d * n + i + d] * q[i + d] + B[d * n + i] * p[i - d] + B[d * n + i + d] * p[i + d]; \
+        y[i] = s;                                                                              \
     }                                                                                          \
 }
 BAND_SYMV(2)
@@ -275,19 +281,34 @@ void ole_band_symv2(const ole_band *b, const double *A, const double *q, const d
     symv2_rows(b, A, q, B, p, y, n - W, n);
 }
 
-/* y = sa A x + sb B x, A and B by diagonals */
+/* y = sa A x + sb B x, A and B by diagonals: interior rows four at a time */
 OLE_SIMD void ole_band_symv2s(const ole_band *b, const double *A, double sa, const double *B, double sb,
                               const double *x, double *y)
 {
-    int64_t n = b->n, w = b->wd;
-    for (int64_t i0 = 0; i0 < n; i0 += SYMV_CHUNK) {
-        int64_t i1 = i0 + SYMV_CHUNK < n ? i0 + SYMV_CHUNK : n;
-        for (int64_t i = i0; i < i1; i++) y[i] = (sa * A[i] + sb * B[i]) * x[i];
+    int64_t n = b->n, w = b->wd, i = 0;
+    for (; i < n && i < w; i++) {                             /* edge rows, one at a time */
+        double sA = A[i] * x[i], sB = B[i] * x[i];
         for (int64_t d = 1; d < w; d++) {
-            const double *Ad = A + d * n, *Bd = B + d * n;
-            int64_t lo = i0 > d ? i0 : d, hi = i1 < n - d ? i1 : n - d;
-            for (int64_t i = lo; i < i1; i++) y[i] += (sa * Ad[i] + sb * Bd[i]) * x[i - d];
-            for (int64_t i = i0; i < hi; i++) y[i] += (sa * Ad[i + d] + sb * Bd[i + d]) * x[i + d];
+            if (i >= d) sA += A[d * n + i] * x[i - d], sB += B[d * n + i] * x[i - d];
+            if (i + d < n) sA += A[d * n + i + d] * x[i + d], sB += B[d * n + i + d] * x[i + d];
         }
+        y[i] = sa * sA + sb * sB;
+    }
+    for (; i + 4 <= n - w; i += 4) {
+        ole_v4 xa = OLE_LD(x + i), aA = OLE_LD(A + i) * xa, aB = OLE_LD(B + i) * xa;
+        for (int64_t d = 1; d < w; d++) {
+            ole_v4 xl = OLE_LD(x + i - d), xh = OLE_LD(x + i + d);
+            aA += OLE_LD(A + d * n + i) * xl + OLE_LD(A + d * n + i + d) * xh;
+            aB += OLE_LD(B + d * n + i) * xl + OLE_LD(B + d * n + i + d) * xh;
+        }
+        OLE_ST(y + i, sa * aA + sb * aB);
+    }
+    for (; i < n; i++) {
+        double sA = A[i] * x[i], sB = B[i] * x[i];
+        for (int64_t d = 1; d < w; d++) {
+            if (i >= d) sA += A[d * n + i] * x[i - d], sB += B[d * n + i] * x[i - d];
+            if (i + d < n) sA += A[d * n + i + d] * x[i + d], sB += B[d * n + i + d] * x[i + d];
+        }
+        y[i] = sa * sA + sb * sB;
     }
 }

@@ -256,10 +256,6 @@ static inline __attribute__((always_inline)) void nm_prep(const nm_pass *k, int6
 }
 
 #define NM_CHUNK 32   /* rows whose residual is formed (vectorized) before their substitution */
-/* four rows at a time (GCC / Clang vectors; two SSE2 halves on a baseline build); the
- * element alignment makes NM_LD an unaligned load */
-typedef double nm_v4 __attribute__((vector_size(32), aligned(8)));
-#define NM_LD(p) (*(const nm_v4 *)(const void *)(p))
 /* the passes for band width w: inlined into one copy per width, so that w is a constant there */
 static inline __attribute__((always_inline)) void pass1_body(const nm_pass *k, const int64_t w)
 {
@@ -282,11 +278,11 @@ static inline __attribute__((always_inline)) void pass1_body(const nm_pass *k, c
         int64_t i = i0;
         for (; i + 4 <= i1; i += 4) {     /* four rows at a time, summed in registers */
             int64_t j = i - i0;
-            nm_v4 acc = NM_LD(Kd + i) * NM_LD(qc + j) + NM_LD(Md + i) * NM_LD(pc + j) + sc * NM_LD(ex + i);
+            ole_v4 acc = OLE_LD(Kd + i) * OLE_LD(qc + j) + OLE_LD(Md + i) * OLE_LD(pc + j) + sc * OLE_LD(ex + i);
             for (int64_t d = 1; d < w; d++)
-                acc += NM_LD(Kd + d * n + i) * NM_LD(qc + j - d) + NM_LD(Kd + d * n + i + d) * NM_LD(qc + j + d) +
-                       NM_LD(Md + d * n + i) * NM_LD(pc + j - d) + NM_LD(Md + d * n + i + d) * NM_LD(pc + j + d);
-            *(nm_v4 *)(void *)(y + i) = -acc;
+                acc += OLE_LD(Kd + d * n + i) * OLE_LD(qc + j - d) + OLE_LD(Kd + d * n + i + d) * OLE_LD(qc + j + d) +
+                       OLE_LD(Md + d * n + i) * OLE_LD(pc + j - d) + OLE_LD(Md + d * n + i + d) * OLE_LD(pc + j + d);
+            OLE_ST(y + i, -acc);
         }
         for (; i < i1; i++) {
             int64_t j = i - i0;

@@ -48,6 +48,12 @@ void ole_klu_free(ole_klu *f);
 #define OLE_SIMD
 #endif
 
+/* four rows at a time (GCC / Clang vector extension; two SSE2 halves on a baseline build);
+ * the element alignment makes OLE_LD an unaligned load, OLE_ST an unaligned store */
+typedef double ole_v4 __attribute__((vector_size(32), aligned(8)));
+#define OLE_LD(p) (*(const ole_v4 *)(const void *)(p))
+#define OLE_ST(p, v) (*(ole_v4 *)(void *)(p) = (v))
+
 /* ---- band.c: symmetric banded matrices (DOFs numbered along the line), A = U D U^T */
 typedef struct {
     int64_t n, w;      /* w - 1: the largest |i - j| of a nonzero */

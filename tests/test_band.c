@@ -97,7 +97,7 @@ TEST(band_ldlt_on_the_catenary)
 }
 
 /* every band width through the kernels that know it and the general one: a random
- * diagonally dominant band matrix of 40 rows, against a dense solve */
+ * diagonally dominant band matrix of 40 rows, against a dense solve and dense products */
 TEST(band_every_width)
 {
     enum { N = 40 };
@@ -140,6 +140,12 @@ TEST(band_every_width)
             double s = 0;
             for (int j = 0; j < N; j++) s += Ad[i][j] * (x[j] + q[j]);
             worst_mv = fmax(worst_mv, fabs(s - y[i]));
+        }
+        ole_band_symv2s(&b, D, 0.7, D, -2.5, x, y);         /* 0.7 A x - 2.5 A x */
+        for (int i = 0; i < N; i++) {
+            double s = 0;
+            for (int j = 0; j < N; j++) s += Ad[i][j] * x[j];
+            worst_mv = fmax(worst_mv, fabs(-1.8 * s - y[i]));
         }
         ole_csc_free(&A);
     }
