@@ -7,6 +7,9 @@
 #include <string.h>
 #include "model_internal.h"
 #include "run_internal.h"
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
 
 /* beyond these a run has diverged: no catenary sees a contact force of 100 MN or moves 100 m */
 #define OLE_DIVERGED_N 1e8
@@ -161,6 +164,13 @@ int ole_simulate(const ole_model *m, const ole_run_opts *o, ole_results *r, char
         }
     if ((rc = ole_results_alloc(m, o, r, err, errlen))) return rc;
     if ((rc = ole_system_init(&s, m, o, err, errlen))) { ole_system_free(&s); return rc; }
+#if defined(__SSE2__)
+    /* Ahead of the wave front the wire's motion decays to subnormal numbers (1e-308 m), which
+     * cost a hundred cycles each in every product; they are flushed to zero during the time
+     * loop and the caller's floating-point mode is restored after it. */
+    unsigned int csr = _mm_getcsr();
+    _mm_setcsr(csr | 0x8040u);   /* flush-to-zero (bit 15) and denormals-are-zero (bit 6) */
+#endif
     if (o->reduction == OLE_RED_MODAL) rc = ole_integrate_modal(&s, o, r, err, errlen);
     else switch (o->integrator) {
     case OLE_INT_IDA: rc = ole_integrate_ida(&s, o, r, err, errlen); break;
@@ -169,6 +179,9 @@ int ole_simulate(const ole_model *m, const ole_run_opts *o, ole_results *r, char
         snprintf(err, errlen, "integrator not available in this build: use --integrator ida");
         rc = OLE_EINPUT;
     }
+#if defined(__SSE2__)
+    _mm_setcsr(csr);
+#endif
     ole_system_free(&s);
     return rc;
 }
