@@ -24,7 +24,7 @@ deps:
 	@bash scripts/install-deps.sh
 
 # the vector kernels and the band solver are streaming loops: let the compiler vectorize them
-$(BUILD)/obj/nvector_ops.o $(BUILD)/obj/band.o $(BUILD)/obj/integrate_newmark.o: CFLAGS += -O3
+$(BUILD)/obj/nvector_ops.o $(BUILD)/obj/band.o $(BUILD)/obj/integrate_newmark.o: CFLAGS += -O3 -ffp-contract=fast
 $(BUILD)/obj/%.o: src/%.c $(wildcard include/*.h src/*.h) | $(BUILD)/obj
 	$(CC) $(CFLAGS) -c $< -o $@
 $(BUILD)/tobj/%.o: tests/%.c $(wildcard include/*.h src/*.h tests/*.h tests/fuzz/*.c) $(BUILD)/test_list.h | $(BUILD)/tobj

@@ -305,27 +305,52 @@ static inline __attribute__((always_inline)) void pass1_body(const nm_pass *k, c
     }
 }
 
-static inline __attribute__((always_inline)) double pass2_body(const nm_pass *k, const int64_t w)
+/* the Newmark relations for rows [lo, hi) given du (dub[j] is row lo + j); returns a sum that is
+ * NaN if any new value is not finite */
+static inline __attribute__((always_inline)) double nm_correct(const nm_pass *k, int64_t lo, int64_t hi,
+                                                               const double *restrict dub)
 {
-    const int64_t n = k->n;
-    const double *restrict L = k->L, *restrict y = k->y, *restrict u0 = k->u0, *restrict v0 = k->v0;
-    const double *restrict a0 = k->a0;
+    const double *restrict u0 = k->u0, *restrict v0 = k->v0, *restrict a0 = k->a0;
     double *restrict u1 = k->u1, *restrict v1 = k->v1, *restrict a1 = k->a1;
     double h = k->h, hh = k->hh, ca = k->ca, bh = k->bh, ka = k->ka, g0 = k->g0, g1 = k->g1;
-    double win[NM_WMAX] = { 0 };          /* win[d] = du[i + d], 1 <= d < w */
-    double chk = 0;
-    int predict = k->predict;
-    for (int64_t i = n - 1; i >= 0; i--) {
-        double s = y[i] * L[i * w + w - 1];
-        for (int64_t d = w - 1; d >= 2; d--) s -= L[(i + d) * w + w - 1 - d] * win[d];
-        double du = s - L[(i + 1) * w + w - 2] * win[1];
-        for (int64_t d = w - 1; d >= 2; d--) win[d] = win[d - 1];
-        win[1] = du;
-        double u = (predict ? u0[i] + h * v0[i] + hh * a0[i] : u1[i]) + du;
+    ole_v4 c4 = { 0, 0, 0, 0 };
+    int64_t i = lo;
+    for (; i + 4 <= hi; i += 4) {
+        ole_v4 U0 = OLE_LD(u0 + i), V0 = OLE_LD(v0 + i), A0 = OLE_LD(a0 + i);
+        ole_v4 u = (k->predict ? U0 + h * V0 + hh * A0 : OLE_LD(u1 + i)) + OLE_LD(dub + i - lo);
+        ole_v4 a = ca * (u - U0) - bh * V0 - ka * A0;
+        ole_v4 v = V0 + g0 * A0 + g1 * a;
+        OLE_ST(u1 + i, u); OLE_ST(a1 + i, a); OLE_ST(v1 + i, v);
+        c4 += (u - u) + (v - v);
+    }
+    double chk = (c4[0] + c4[1]) + (c4[2] + c4[3]);
+    for (; i < hi; i++) {
+        double u = (k->predict ? u0[i] + h * v0[i] + hh * a0[i] : u1[i]) + dub[i - lo];
         double a = ca * (u - u0[i]) - bh * v0[i] - ka * a0[i];
         double v = v0[i] + g0 * a0[i] + g1 * a;
         u1[i] = u; a1[i] = a; v1[i] = v;
         chk += (u - u) + (v - v);
+    }
+    return chk;
+}
+
+static inline __attribute__((always_inline)) double pass2_body(const nm_pass *k, const int64_t w)
+{
+    const int64_t n = k->n;
+    const double *restrict L = k->L, *restrict y = k->y;
+    double win[NM_WMAX] = { 0 };          /* win[d] = du[i + d], 1 <= d < w */
+    double dub[NM_CHUNK], chk = 0;
+    for (int64_t i1 = n; i1 > 0; i1 -= NM_CHUNK) {   /* chunks downwards: substitution, then the relations */
+        int64_t i0 = i1 > NM_CHUNK ? i1 - NM_CHUNK : 0;
+        for (int64_t i = i1 - 1; i >= i0; i--) {
+            double s = y[i] * L[i * w + w - 1];
+            for (int64_t d = w - 1; d >= 2; d--) s -= L[(i + d) * w + w - 1 - d] * win[d];
+            double du = s - L[(i + 1) * w + w - 2] * win[1];
+            for (int64_t d = w - 1; d >= 2; d--) win[d] = win[d - 1];
+            win[1] = du;
+            dub[i - i0] = du;
+        }
+        chk += nm_correct(k, i0, i1, dub);
     }
     return chk;
 }
