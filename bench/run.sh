@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# run.sh: `make bench`: runs the benchmark cases (bench/bench.c) and the
-# allocation check, writes bench/results/<date>-<host>.csv and .md with the
-# machine described.  Quote ratios from one run: the machine is shared.
+# run.sh: `make bench`: runs the benchmark cases (bench/bench.c), the one-core
+# streaming rate (bench/membw.c) and the accuracy-against-cost curve
+# (bench/accuracy.c); writes bench/results/<date>.csv, -membw.csv, -accuracy.csv
+# and .png, and a .md with the machine described.  Quote ratios from one run:
+# the machine is shared.  (The no-allocation-in-the-loop check is tests/valgrind.sh.)
 set -eu
 cd "$(dirname "$0")/.."
 stamp=$(date -u +%Y%m%dT%H%MZ)
@@ -15,10 +17,14 @@ out=bench/results/$stamp
     awk -F, 'NR == 1 { print "| case | integrator | spans | unknowns | simulated s | wall s | wall / simulated | steps | factorizations | events | peak MB |"; print "|---|---|---|---|---|---|---|---|---|---|---|"; next }
              { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $4, $5, $6, $7, $8, $9, $12, $13, $14 }' "$out.csv"
 } > "$out.md"
+./build/bench_membw "$out-membw.csv"
+{ echo; echo "one-core streaming rate (STREAM triad) at each catenary's working set, and the step it allows (288 bytes per unknown): $(basename "$out")-membw.csv"; echo;
+  awk -F, 'NR == 1 { print "| unknowns | working set MB | GB/s | floor us / step |"; print "|---|---|---|---|"; next }
+           { printf "| %s | %s | %s | %s |\n", $1, $2, $3, $4 }' "$out-membw.csv"; } >> "$out.md"
 ./build/bench_accuracy "$out-accuracy.csv"
 bash bench/plot-accuracy.sh "$out-accuracy.csv" "$out-accuracy"
 { echo; echo "accuracy against wall time (EN 50318, 300 km/h): $(basename "$out")-accuracy.csv, .png"; echo;
   awk -F, 'NR == 1 { print "| integrator | rtol | step s | wall s | largest error |"; print "|---|---|---|---|---|"; next }
            { printf "| %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5 }' "$out-accuracy.csv"; } >> "$out.md"
 cat "$out.md"
-echo "bench: wrote $out.csv, $out-accuracy.csv and $out.md"
+echo "bench: wrote $out.csv, $out-membw.csv, $out-accuracy.csv and $out.md"
