@@ -58,7 +58,19 @@ static int root_fn(realtype t, N_Vector y, N_Vector yp, realtype *g, void *ud)
  * the displacement tolerance (m, rad, m/s, rad/s).  Measured on the reference
  * at 300 km/h, rtol 1e-4, atol 1e-6 m: velocities at 100x -> 1000x cut the
  * steps from 24858 to 16109 and move no statistic by more than 0.14 N from the
- * converged answer (rtol 1e-6); rotations also at 100x: 11325 steps but 0.42 N. */
+ * converged answer (rtol 1e-6); rotations also at 100x: 11325 steps but 0.42 N.
+ * Rotational velocities at 1e6x (0.1 rad/s at the default atol, as large as the
+ * quantity itself): in effect out of the error and Newton tests.  Measured at 300 km/h,
+ * rtol 1e-5, atol 1e-7 m, every 1 ms output: with them at 1e4x the largest weighted
+ * local error was a rotational velocity within 1 m of the contact point in 7034 of
+ * 7200 samples (the kink of the wire under the moving load crossing the elements,
+ * which the contact force does not read: it reads displacements and rotations, both
+ * still tested; each rotational velocity follows its rotation through the BDF
+ * relation).  1e4x -> 1e6x cut the steps from 36495 to 24774 (12.97 -> 7.76 s) and
+ * moved the largest error against the converged reference from 0.043 to 0.078 N;
+ * 1e9x gave the same steps.  Marking them algebraic for IDASetSuppressAlg instead
+ * (error test only) took 17128 steps at rtol 1e-4 against 12304: the Newton test
+ * then still iterates on them. */
 static void set_atol(const ole_system *s, const ole_run_opts *o, double *a)
 {
     const ole_model *m = s->m;
@@ -66,7 +78,7 @@ static void set_atol(const ole_system *s, const ole_run_opts *o, double *a)
     for (int i = 0; i < m->n_nodes; i++) {
         if (m->nodes[i].dof_u >= 0) { a[m->nodes[i].dof_u] = o->atol_m; a[n + m->nodes[i].dof_u] = 1000 * o->atol_m; }
         a[m->nodes[i].dof_r] = 10 * o->atol_m;
-        a[n + m->nodes[i].dof_r] = 10000 * o->atol_m;
+        a[n + m->nodes[i].dof_r] = 1e6 * o->atol_m;
     }
     for (int i = 0; i < P; i++) { a[2 * n + i] = o->atol_m; a[2 * n + P + i] = 1000 * o->atol_m; }
 }
