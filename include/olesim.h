@@ -126,6 +126,8 @@ typedef struct {
     double element_max_m;
     double rtol, atol_m;              /* IDA tolerances; atol for displacements */
     ole_integrator_kind integrator;
+    double newmark_dt_s;              /* Newmark: fixed step (s) */
+    double hht_alpha;                 /* Newmark: HHT alpha in [-1/3, 0] (0: average acceleration) */
 } ole_desc;
 
 /* Fill d from a parsed tree; every key is checked (unknown, missing, type, range).

@@ -83,3 +83,7 @@ simulation:
                               #      measured: statistics within 0.1 N of the rtol 1e-6 answer (README, convergence)
   atol_m: 1.0e-7              # m    [assumed] numerical choice of olesim (integrator absolute tolerance), not in the spec
   integrator: ida             #      [assumed] numerical choice of olesim, not in the spec
+  newmark_dt_s: 1.0e-3        # s    [assumed] numerical choice of olesim (--integrator newmark step), not in the spec;
+                              #      measured: within 0.6 N of the converged answer at 300 km/h, 0.5 ms within 0.2 N
+                              #      (README, Performance)
+  hht_alpha: 0                # -    [assumed] numerical choice of olesim: average acceleration (no numerical damping)

@@ -559,7 +559,7 @@ static int window_order(const ctx *c, const ole_ynode *sim, const ole_desc *d, i
 static int simulation(const ctx *c, const ole_ynode *root, ole_desc *d)
 {
     static const char *const keys[] = { "speed_kmh", "start_x_m", "end_x_m", "sample_hz", "window_m", "filter",
-        "cutoff_hz", "element_max_m", "rtol", "atol_m", "integrator", NULL },
+        "cutoff_hz", "element_max_m", "rtol", "atol_m", "integrator", "newmark_dt_s", "hht_alpha", NULL },
                              *const filters[] = { "fft", "butterworth", NULL },
                              *const integrators[] = { "ida", "newmark", "cvode", NULL };
     const char *f = "simulation";
@@ -582,7 +582,9 @@ static int simulation(const ctx *c, const ole_ynode *root, ole_desc *d)
         || num(c, m, f, "element_max_m", 0, 0.25, UPTO(10), &d->element_max_m)
         || num(c, m, f, "rtol", 0, 1e-5, BELOW(0.1), &d->rtol)
         || num(c, m, f, "atol_m", 0, 1e-7, BELOW(1), &d->atol_m)
-        || choice(c, m, f, "integrator", 0, integrators, OLE_INT_IDA, &integ))
+        || choice(c, m, f, "integrator", 0, integrators, OLE_INT_IDA, &integ)
+        || num(c, m, f, "newmark_dt_s", 0, 1e-3, UPTO(0.1), &d->newmark_dt_s)
+        || num(c, m, f, "hht_alpha", 0, 0.0, (rng){ -1.0 / 3.0, 0, 0, 0, "(HHT: -1/3 to 0)" }, &d->hht_alpha))
         return 1;
     d->filter = (ole_filter_kind)filter;
     d->integrator = (ole_integrator_kind)integ;

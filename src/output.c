@@ -43,7 +43,8 @@ int ole_write_summary_json(const ole_model *m, const ole_run_opts *o, const ole_
         fprintf(f, "%d, \"modes_fmax_hz\": %.6g, \"static_vectors\": %d", r->n_modes, r->modes_fmax_hz, r->n_static);
     else fputs("null", f);
     fprintf(f, ", \"unknowns\": %d,\n", o->reduction == OLE_RED_MODAL ? r->n_modes + r->n_static : m->n_dof);
-    fprintf(f, "  \"rtol\": %.3g, \"atol_m\": %.3g, \"element_max_m\": %.4g,\n", o->rtol, o->atol_m, d->element_max_m);
+    fprintf(f, "  \"rtol\": %.3g, \"atol_m\": %.3g, \"newmark_dt_s\": %.4g, \"hht_alpha\": %.4g, \"element_max_m\": %.4g,\n",
+            o->rtol, o->atol_m, o->newmark_dt_s, o->hht_alpha, d->element_max_m);
     fprintf(f, "  \"simulated_s\": %.6g, \"wall_s\": %.4f,\n", r->simulated_s, wall);
     fprintf(f, "  \"timing_s\": { \"setup\": %.4f, \"static\": %.4f, \"eigen\": %.4f, \"integration\": %.4f, \"post\": %.4f },\n",
             r->t_setup_s, r->t_static_s, r->t_eigen_s, r->t_integration_s, r->t_post_s);

@@ -22,8 +22,8 @@ void ole_run_opts_default(const ole_desc *d, ole_run_opts *o)
     o->integrator = d->integrator;
     o->rtol = d->rtol;
     o->atol_m = d->atol_m;
-    o->newmark_dt_s = 1e-3;
-    o->hht_alpha = 0.0;
+    o->newmark_dt_s = d->newmark_dt_s > 0 ? d->newmark_dt_s : 1e-3;
+    o->hht_alpha = d->hht_alpha;
     o->modal_static = 1;            /* modal: droppers' static correction vectors, contact residual flexibility */
     o->modal_contact_step_m = 0.0;
 }

@@ -112,6 +112,8 @@ TEST(model_reference_en50318)
     CHECK_CLOSE(d.element_max_m, 0.25, 0);
     CHECK_CLOSE(d.rtol, 1e-5, 0);
     CHECK_CLOSE(d.atol_m, 1e-7, 0);
+    CHECK_CLOSE(d.newmark_dt_s, 1e-3, 0);
+    CHECK(d.hht_alpha == 0);
     ole_desc_free(&d);
     CHECK(d.spans == NULL && d.n_spans == 0);
     ole_desc_free(&d);   /* a second free is harmless */
@@ -162,6 +164,7 @@ TEST(model_defaults_and_features)
     CHECK(d.n_spans == 1 && d.spans[0].mast_height_m == 6.5 && d.last_mast_height_m == 6.5);
     CHECK(d.gravity_m_s2 == 9.81 && d.sample_hz == 1000 && d.cutoff_hz == 20 && d.element_max_m == 0.25);
     CHECK(d.rtol == 1e-5 && d.atol_m == 1e-7 && d.filter == OLE_FILTER_FFT && d.integrator == OLE_INT_IDA);
+    CHECK(d.newmark_dt_s == 1e-3 && d.hht_alpha == 0);   /* the defaults */
     CHECK(d.window_m[0] == 0 && d.window_m[1] == 60 && isnan(d.end_x_m) && d.start_x_m == 0);
     CHECK(d.panto[0].static_force_mass == 1 && d.panto[0].aero_mass == 0 && d.panto[0].static_force_N == 0);
     CHECK(d.steady_arm_mass_kg == 0 && d.rayleigh_alpha_1_s == 0 && d.rayleigh_beta_s == 0);
@@ -305,6 +308,8 @@ static const bad_row bad_rows[] = {
     { SIMU("speed_kmh: 0"), NULL, 8, "simulation.speed_kmh", "duplicate key (first at line 8)" },
     { CATB PAN "simulation: {speed_kmh: 0}\n", NULL, 8, "simulation.speed_kmh", "must be > 0 and <= 1000, got 0" },
     { SIMU("rtol: 0.5"), NULL, 8, "simulation.rtol", "must be > 0 and < 0.1, got 0.5" },
+    { SIMU("newmark_dt_s: 0"), NULL, 8, "simulation.newmark_dt_s", "must be > 0 and <= 0.1, got 0" },
+    { SIMU("hht_alpha: 0.1"), NULL, 8, "simulation.hht_alpha", "(HHT: -1/3 to 0), got 0.1" },
     { SIMU("filter: kalman"), NULL, 8, "simulation.filter", "must be one of fft, butterworth, got 'kalman'" },
     /* inconsistent geometry */
     { SPANS("{length_m: 60, droppers_m: [10, 30, 70]}"), NULL, 3, "catenary.spans[0].droppers_m[2]",
