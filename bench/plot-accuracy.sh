@@ -25,7 +25,7 @@ set label '0.05 N' at graph 0.01, first 0.058 tc rgb 'gray40'
 ida(c) = strcol(1) eq 'ida' ? column(c) : NaN
 nm(c) = strcol(1) eq 'newmark' ? column(c) : NaN
 plot '$csv' using (ida(4)):(ida(5)) with linespoints pt 7 lw 2 title 'IDA', \
-     '$csv' using (ida(4)):(ida(5)):(sprintf('rtol %s', strcol(2))) with labels offset 0,1 notitle, \
+     '$csv' using (ida(4)):(ida(5)):(sprintf('rtol %.0e', column(2))) with labels left offset 1,0 font ',9' notitle, \
      '$csv' using (nm(4)):(nm(5)) with linespoints pt 5 lw 2 title 'Newmark', \
      '$csv' using (nm(4)):(nm(5)):(sprintf('%g ms', 1000 * column(3))) with labels offset 0,-1 notitle
 GP
