@@ -245,3 +245,31 @@ TEST(newmark_reference_vs_ida)
     ole_model_free(m);
     ole_desc_free(&d);
 }
+
+/* ---------------------------------------------------------------- (4) the caller's floating-point mode */
+/* ole_simulate flushes subnormal numbers to zero inside its time loop (src/run.c) and must
+ * give the caller back the mode it had: subnormals still exist after a run. */
+TEST(simulate_restores_floating_point_mode)
+{
+    ole_desc d;
+    fx_reference_spans(&d, 1);
+    d.start_x_m = 0;
+    d.end_x_m = 10;
+    d.integrator = OLE_INT_NEWMARK;
+    ole_model *m = fx_compile(&d);
+    if (!m) { CHECK(0); ole_desc_free(&d); return; }
+    ole_run_opts o;
+    ole_results r;
+    ole_run_opts_default(&d, &o);
+    volatile double tiny = 1e-300;
+    double before = tiny * 1e-10;               /* 1e-310: subnormal */
+    CHECK(before > 0 && before < 2.3e-308);
+    int rc = nm_run(m, &o, &r, NULL);
+    CHECK(rc == 0);
+    if (!rc) ole_results_free(&r);
+    double after = tiny * 1e-10;
+    CHECK(memcmp(&after, &before, sizeof after) == 0);   /* bits: a comparison would itself see the mode */
+    NOTE("1e-300 * 1e-10 = %g before and %g after a run", before, after);
+    ole_model_free(m);
+    ole_desc_free(&d);
+}
