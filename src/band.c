@@ -219,6 +219,96 @@ void ole_band_solve(const ole_band *b, const double *L, double *x)
     ole_band_backward(b, L, x);
 }
 
+/* the same substitutions on rows [lo, hi) of a vector whose rows before lo (forward: the
+ * solution) or from hi on (backward: the solution) are already final: the window starts
+ * from them, so a long vector can be solved chunk by chunk as its right-hand side is made */
+#define BAND_ROW_KERNELS(W)                                                                    \
+static void forward_rows_##W(const double *L, double *x, int64_t lo, int64_t hi)             \
+{                                                                                              \
+    double win[W] = { 0 };               /* win[k] = x[i - W + 1 + k], k < W - 1 */            \
+    for (int k = 0; k < W - 1; k++) win[k] = lo - W + 1 + k >= 0 ? x[lo - W + 1 + k] : 0.0;    \
+    for (int64_t i = lo; i < hi; i++) {                                                        \
+        const double *Li = L + i * W;                                                          \
+        double s = x[i];                                                                       \
+        for (int k = 0; k < W - 2; k++) s -= Li[k] * win[k];                                   \
+        double xi = s - Li[W - 2] * win[W - 2];                                                \
+        x[i] = xi;                                                                             \
+        for (int k = 0; k < W - 2; k++) win[k] = win[k + 1];                                   \
+        win[W - 2] = xi;                                                                       \
+    }                                                                                          \
+}                                                                                              \
+static void backward_rows_##W(const double *L, double *x, int64_t n, int64_t lo, int64_t hi)  \
+{                                                                                              \
+    double win[W] = { 0 };               /* win[d] = x[i + d], 1 <= d < W */                   \
+    for (int d = 1; d < W; d++) win[d] = hi - 1 + d < n ? x[hi - 1 + d] : 0.0;                 \
+    for (int64_t i = hi - 1; i >= lo; i--) {                                                   \
+        double s = x[i] * L[i * W + W - 1];                                                    \
+        for (int d = W - 1; d >= 2; d--) s -= L[(i + d) * W + W - 1 - d] * win[d];              \
+        double xi = s - L[(i + 1) * W + W - 2] * win[1];                                       \
+        x[i] = xi;                                                                             \
+        for (int d = W - 1; d >= 2; d--) win[d] = win[d - 1];                                  \
+        win[1] = xi;                                                                           \
+    }                                                                                          \
+}
+BAND_ROW_KERNELS(2)
+BAND_ROW_KERNELS(3)
+BAND_ROW_KERNELS(4)
+BAND_ROW_KERNELS(5)
+BAND_ROW_KERNELS(6)
+BAND_ROW_KERNELS(7)
+BAND_ROW_KERNELS(8)
+
+static void forward_rows_any(const ole_band *b, const double *L, double *x, int64_t lo, int64_t hi)
+{
+    int64_t w = b->w;
+    for (int64_t i = lo; i < hi; i++) {
+        const double *Li = L + i * w - (i - w + 1);
+        double s = x[i];
+        for (int64_t k = i - w + 1 > 0 ? i - w + 1 : 0; k < i; k++) s -= Li[k] * x[k];
+        x[i] = s;
+    }
+}
+
+static void backward_rows_any(const ole_band *b, const double *L, double *x, int64_t lo, int64_t hi)
+{
+    int64_t n = b->n, w = b->w;
+    for (int64_t i = hi - 1; i >= lo; i--) {   /* row i of U^T: x_i = x_i / D_i - sum_k U(k, i) x_k */
+        double s = x[i] * L[i * w + w - 1];
+        for (int64_t k = i + 1; k < n && k < i + w; k++) s -= L[k * w + w - 1 - (k - i)] * x[k];
+        x[i] = s;
+    }
+}
+
+void ole_band_forward_rows(const ole_band *b, const double *L, double *x, int64_t lo, int64_t hi)
+{
+    switch (b->w) {
+    case 1: break;
+    case 2: forward_rows_2(L, x, lo, hi); break;
+    case 3: forward_rows_3(L, x, lo, hi); break;
+    case 4: forward_rows_4(L, x, lo, hi); break;
+    case 5: forward_rows_5(L, x, lo, hi); break;
+    case 6: forward_rows_6(L, x, lo, hi); break;
+    case 7: forward_rows_7(L, x, lo, hi); break;
+    case 8: forward_rows_8(L, x, lo, hi); break;
+    default: forward_rows_any(b, L, x, lo, hi);
+    }
+}
+
+void ole_band_backward_rows(const ole_band *b, const double *L, double *x, int64_t lo, int64_t hi)
+{
+    switch (b->w) {
+    case 1: for (int64_t i = lo; i < hi; i++) x[i] *= L[i]; break;
+    case 2: backward_rows_2(L, x, b->n, lo, hi); break;
+    case 3: backward_rows_3(L, x, b->n, lo, hi); break;
+    case 4: backward_rows_4(L, x, b->n, lo, hi); break;
+    case 5: backward_rows_5(L, x, b->n, lo, hi); break;
+    case 6: backward_rows_6(L, x, b->n, lo, hi); break;
+    case 7: backward_rows_7(L, x, b->n, lo, hi); break;
+    case 8: backward_rows_8(L, x, b->n, lo, hi); break;
+    default: backward_rows_any(b, L, x, lo, hi);
+    }
+}
+
 /* y = A q + B p, A and B symmetric by diagonals: y_i = sum_d A(i, i-d) q_{i-d} + A(i+d, i) q_{i+d} */
 static void symv2_rows(const ole_band *b, const double *A, const double *q, const double *B, const double *p,
                        double *y, int64_t lo, int64_t hi)
@@ -281,34 +371,36 @@ void ole_band_symv2(const ole_band *b, const double *A, const double *q, const d
     symv2_rows(b, A, q, B, p, y, n - W, n);
 }
 
-/* y = sa A x + sb B x, A and B by diagonals: interior rows four at a time */
-OLE_SIMD void ole_band_symv2s(const ole_band *b, const double *A, double sa, const double *B, double sb,
-                              const double *x, double *y)
+/* y = sa A x + sb B x on rows [lo, hi), A and B by diagonals: interior rows four at a time */
+OLE_SIMD void ole_band_symv2s_rows(const ole_band *b, const double *A, double sa, const double *B, double sb,
+                                   const double *x, double *y, int64_t lo, int64_t hi)
 {
-    int64_t n = b->n, w = b->wd, i = 0;
-    for (; i < n && i < w; i++) {                             /* edge rows, one at a time */
-        double sA = A[i] * x[i], sB = B[i] * x[i];
-        for (int64_t d = 1; d < w; d++) {
-            if (i >= d) sA += A[d * n + i] * x[i - d], sB += B[d * n + i] * x[i - d];
-            if (i + d < n) sA += A[d * n + i + d] * x[i + d], sB += B[d * n + i + d] * x[i + d];
+    int64_t n = b->n, w = b->wd, i = lo;
+    int64_t ilo = w > lo ? (w < hi ? w : hi) : lo, ihi = n - w < hi ? (n - w > ilo ? n - w : ilo) : hi;
+    for (int pass = 0; pass < 2; pass++) {
+        for (; i < (pass ? hi : ilo); i++) {                  /* edge rows, one at a time */
+            double sA = A[i] * x[i], sB = B[i] * x[i];
+            for (int64_t d = 1; d < w; d++) {
+                if (i >= d) sA += A[d * n + i] * x[i - d], sB += B[d * n + i] * x[i - d];
+                if (i + d < n) sA += A[d * n + i + d] * x[i + d], sB += B[d * n + i + d] * x[i + d];
+            }
+            y[i] = sa * sA + sb * sB;
         }
-        y[i] = sa * sA + sb * sB;
-    }
-    for (; i + 4 <= n - w; i += 4) {
-        ole_v4 xa = OLE_LD(x + i), aA = OLE_LD(A + i) * xa, aB = OLE_LD(B + i) * xa;
-        for (int64_t d = 1; d < w; d++) {
-            ole_v4 xl = OLE_LD(x + i - d), xh = OLE_LD(x + i + d);
-            aA += OLE_LD(A + d * n + i) * xl + OLE_LD(A + d * n + i + d) * xh;
-            aB += OLE_LD(B + d * n + i) * xl + OLE_LD(B + d * n + i + d) * xh;
+        if (pass) break;
+        for (; i + 4 <= ihi; i += 4) {
+            ole_v4 xa = OLE_LD(x + i), aA = OLE_LD(A + i) * xa, aB = OLE_LD(B + i) * xa;
+            for (int64_t d = 1; d < w; d++) {
+                ole_v4 xl = OLE_LD(x + i - d), xh = OLE_LD(x + i + d);
+                aA += OLE_LD(A + d * n + i) * xl + OLE_LD(A + d * n + i + d) * xh;
+                aB += OLE_LD(B + d * n + i) * xl + OLE_LD(B + d * n + i + d) * xh;
+            }
+            OLE_ST(y + i, sa * aA + sb * aB);
         }
-        OLE_ST(y + i, sa * aA + sb * aB);
     }
-    for (; i < n; i++) {
-        double sA = A[i] * x[i], sB = B[i] * x[i];
-        for (int64_t d = 1; d < w; d++) {
-            if (i >= d) sA += A[d * n + i] * x[i - d], sB += B[d * n + i] * x[i - d];
-            if (i + d < n) sA += A[d * n + i + d] * x[i + d], sB += B[d * n + i + d] * x[i + d];
-        }
-        y[i] = sa * sA + sb * sB;
-    }
+}
+
+void ole_band_symv2s(const ole_band *b, const double *A, double sa, const double *B, double sb,
+                     const double *x, double *y)
+{
+    ole_band_symv2s_rows(b, A, sa, B, sb, x, y, 0, b->n);
 }

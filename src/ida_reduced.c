@@ -8,8 +8,12 @@
  * included) is symmetric positive definite and banded (DOFs along the line): it
  * is factorized U D U^T (band.c); the pantograph rows, coupled to it at the
  * contact elements alone, are condensed onto a P x P Schur complement
- *   S = A_zz - A_zc A_cc^-1 A_cz,
- * with X_p = A_cc^-1 A_cz,p computed at the set-up. */
+ *   S = A_zz - A_zc A_cc^-1 A_cz = A_zz - W^T D^-1 Z,
+ * with Z_p = U^-1 A_cz,p and W_p = U^-1 A_zc,p^T computed at the set-up: forward
+ * substitutions that start at the contact element and end where they underflow.  A solve
+ * is then two passes over the band: y = U^-1 r while r is formed (upwards), the head
+ * corrections z = S^-1 (r_z - W^T D^-1 y) and y -= Z z on the short ranges, and
+ * du = U^-T D^-1 y with dv = cj du - b_u (downwards). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,7 +26,8 @@ typedef struct {
     const ole_system *s;
     double *Jval;               /* the full Jacobian's values at the last set-up */
     double *D, *L;              /* catenary block by diagonals; its factor */
-    double *X;                  /* np x n: A_cc^-1 A_cz,p */
+    double *Z, *W;              /* np x n each: U^-1 A_cz,p and U^-1 A_zc,p^T */
+    int64_t zr[OLE_MAX_PANTO][2], wr[OLE_MAX_PANTO][2];   /* their nonzero rows [lo, hi) */
     double *rhs;                /* n + P */
     double *S, *Sf;             /* P x P Schur complement; its LU factors */
     int *piv;
@@ -106,19 +111,33 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
     r->ok = 0;
     if (ole_band_factor(&s->band, r->D, r->L, 0)) return 1;   /* recoverable: IDA retries, smaller step */
     memcpy(r->Sf, r->S, sizeof *r->Sf * (size_t)(P * P));
-    for (int p = 0; p < s->np; p++) {                        /* X_p, then S -= A_zc X */
-        double *x = r->X + (size_t)p * n;
-        int any = 0;
-        memset(x, 0, sizeof *x * (size_t)n);
-        for (int a = 0; a < 4; a++) if (r->cdof[p][a] >= 0) x[r->cdof[p][a]] += r->acz[p][a], any |= r->acz[p][a] != 0;
-        if (!any) continue;                                  /* not in contact: no coupling */
-        ole_band_solve(&s->band, r->L, x);
+    int64_t w = s->band.w;
+    const double *dinv = r->L + w - 1;                       /* 1 / D_i at dinv[i w] */
+    for (int p = 0; p < s->np; p++)                          /* Z_p, W_p */
+        for (int k = 0; k < 2; k++) {
+            double *x = (k ? r->W : r->Z) + (size_t)p * n;
+            const double *c = k ? r->azc[p] : r->acz[p];
+            int64_t *rg = k ? r->wr[p] : r->zr[p], lo = n, hi = -1;
+            memset(x, 0, sizeof *x * (size_t)n);
+            for (int a = 0; a < 4; a++) {
+                int dof = r->cdof[p][a];
+                if (dof < 0 || c[a] == 0.0) continue;
+                x[dof] += c[a];
+                if (dof < lo) lo = dof;
+                if (dof > hi) hi = dof;
+            }
+            rg[0] = rg[1] = 0;                               /* not in contact: no coupling */
+            if (hi >= 0) { rg[0] = lo; rg[1] = ole_band_forward(&s->band, r->L, x, lo, hi); }
+        }
+    for (int p = 0; p < s->np; p++)                          /* S -= W^T D^-1 Z */
         for (int q = 0; q < s->np; q++) {
+            const double *zp = r->Z + (size_t)p * n, *wq = r->W + (size_t)q * n;
+            int64_t lo = r->zr[p][0] > r->wr[q][0] ? r->zr[p][0] : r->wr[q][0];
+            int64_t hi = r->zr[p][1] < r->wr[q][1] ? r->zr[p][1] : r->wr[q][1];
             double g = 0;
-            for (int a = 0; a < 4; a++) if (r->cdof[q][a] >= 0) g += r->azc[q][a] * x[r->cdof[q][a]];
+            for (int64_t i = lo; i < hi; i++) g += wq[i] * dinv[i * w] * zp[i];
             r->Sf[s->zoff[q] * P + s->zoff[p]] -= g;
         }
-    }
     if (P && lu_factor(P, r->Sf, r->piv)) return 1;
     r->ok = 1;
     return 0;
@@ -134,25 +153,38 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector xv, N_Vector bv, re
     int n = s->n, P = s->P, w = 2 * P;
     (void)A; (void)tol;
     if (!r->ok) return -1;
-    /* b_v + B_uv b_u, B_uv = cj M + C = beta K + (cj + alpha) M */
-    ole_band_symv2s(&s->band, s->Kd, s->ray_b, s->Md, cj + s->ray_a, b, rr);
-    for (int i = 0; i < n; i++) rr[i] += b[n + i];
-    for (int a = 0; a < P; a++) {                              /* b_zd + B_zz b_z */
-        rr[n + a] = b[2 * n + P + a];
-        for (int c = 0; c < P; c++) rr[n + a] += J[s->pos_pp[(P + a) * w + P + c]] * b[2 * n + c];
+    int64_t bw = s->band.w, ch = 64;
+    const double *dinv = r->L + bw - 1;
+    /* upwards: r_c = b_v + B_uv b_u, B_uv = cj M + C = beta K + (cj + alpha) M, and y = U^-1 r_c */
+    for (int64_t lo = 0; lo < n; lo += ch) {
+        int64_t hi = lo + ch < n ? lo + ch : n;
+        ole_band_symv2s_rows(&s->band, s->Kd, s->ray_b, s->Md, cj + s->ray_a, b, rr, lo, hi);
+        for (int64_t i = lo; i < hi; i++) rr[i] += b[n + i];
+        ole_band_forward_rows(&s->band, r->L, rr, lo, hi);
     }
-    ole_band_solve(&s->band, r->L, rr);                        /* A_cc^-1 r_c */
     double *rz = rr + n;
-    for (int p = 0; p < s->np; p++)                            /* r_z - A_zc A_cc^-1 r_c */
-        for (int a = 0; a < 4; a++)
-            if (r->cdof[p][a] >= 0) rz[s->zoff[p]] -= r->azc[p][a] * rr[r->cdof[p][a]];
-    if (P) lu_solve(P, r->Sf, r->piv, rz);
-    for (int p = 0; p < s->np; p++) {
-        const double *xp = r->X + (size_t)p * n;
-        double zh = rz[s->zoff[p]];
-        if (zh != 0.0) for (int i = 0; i < n; i++) rr[i] -= xp[i] * zh;
+    for (int a = 0; a < P; a++) {                              /* b_zd + B_zz b_z */
+        rz[a] = b[2 * n + P + a];
+        for (int c = 0; c < P; c++) rz[a] += J[s->pos_pp[(P + a) * w + P + c]] * b[2 * n + c];
     }
-    for (int i = 0; i < n; i++) { x[i] = rr[i]; x[n + i] = cj * rr[i] - b[i]; }
+    for (int p = 0; p < s->np; p++) {                          /* r_z - A_zc A_cc^-1 r_c = r_z - W^T D^-1 y */
+        const double *wp = r->W + (size_t)p * n;
+        double g = 0;
+        for (int64_t i = r->wr[p][0]; i < r->wr[p][1]; i++) g += wp[i] * dinv[i * bw] * rr[i];
+        rz[s->zoff[p]] -= g;
+    }
+    if (P) lu_solve(P, r->Sf, r->piv, rz);
+    for (int p = 0; p < s->np; p++) {                          /* y -= Z z_head */
+        const double *zp = r->Z + (size_t)p * n;
+        double zh = rz[s->zoff[p]];
+        for (int64_t i = r->zr[p][0]; i < r->zr[p][1]; i++) rr[i] -= zp[i] * zh;
+    }
+    /* downwards: du = U^-T D^-1 y, dv = cj du - b_u */
+    for (int64_t hi = n; hi > 0; hi -= ch) {
+        int64_t lo = hi - ch > 0 ? hi - ch : 0;
+        ole_band_backward_rows(&s->band, r->L, rr, lo, hi);
+        for (int64_t i = lo; i < hi; i++) { x[i] = rr[i]; x[n + i] = cj * rr[i] - b[i]; }
+    }
     for (int a = 0; a < P; a++) { x[2 * n + a] = rz[a]; x[2 * n + P + a] = cj * rz[a] - b[2 * n + a]; }
     return 0;
 }
@@ -169,7 +201,7 @@ static int ls_free(SUNLinearSolver S)
     if (!S) return 0;
     reduced_t *r = RD(S);
     if (r) {
-        free(r->Jval); free(r->D); free(r->L); free(r->X); free(r->rhs); free(r->S); free(r->Sf); free(r->piv);
+        free(r->Jval); free(r->D); free(r->L); free(r->Z); free(r->W); free(r->rhs); free(r->S); free(r->Sf); free(r->piv);
         free(r);
     }
     S->content = NULL;
@@ -199,12 +231,13 @@ int ole_ida_reduced_create(const ole_system *s, SUNContext ctx, SUNLinearSolver 
     r->Jval = malloc(sizeof *r->Jval * (size_t)s->J.nnz);
     r->D = calloc(ole_band_dsize(&s->band), sizeof *r->D);
     r->L = calloc(ole_band_lsize(&s->band), sizeof *r->L);
-    r->X = malloc(sizeof *r->X * (n * (size_t)s->np + 1));
+    r->Z = malloc(sizeof *r->Z * (n * (size_t)s->np + 1));
+    r->W = malloc(sizeof *r->W * (n * (size_t)s->np + 1));
     r->rhs = malloc(sizeof *r->rhs * (n + P));
     r->S = calloc(P * P + 1, sizeof *r->S);
     r->Sf = calloc(P * P + 1, sizeof *r->Sf);
     r->piv = calloc(P + 1, sizeof *r->piv);
-    if (!r->Jval || !r->D || !r->L || !r->X || !r->rhs || !r->S || !r->Sf || !r->piv) {
+    if (!r->Jval || !r->D || !r->L || !r->Z || !r->W || !r->rhs || !r->S || !r->Sf || !r->piv) {
         ls_free(S);
         mat_destroy(M);
         return -1;

@@ -75,12 +75,18 @@ int64_t ole_band_factor(const ole_band *b, const double *D, double *L, int64_t r
  * the solution, exactly zero from `end` on (those entries are left unwritten) */
 int64_t ole_band_forward(const ole_band *b, const double *L, double *x, int64_t from, int64_t last);
 void ole_band_backward(const ole_band *b, const double *L, double *x);     /* x = U^-T D^-1 x */
+/* the same on rows [lo, hi) only: forward with x's rows before lo final (U^-1 applied),
+ * backward with its rows from hi on final; the others as the whole-vector calls */
+void ole_band_forward_rows(const ole_band *b, const double *L, double *x, int64_t lo, int64_t hi);
+void ole_band_backward_rows(const ole_band *b, const double *L, double *x, int64_t lo, int64_t hi);
 void ole_band_solve(const ole_band *b, const double *L, double *x);        /* x = A^-1 x */
 /* y = A q + B p, A and B by diagonals */
 void ole_band_symv2(const ole_band *b, const double *A, const double *q, const double *B, const double *p, double *y);
-/* y = sa A x + sb B x */
+/* y = sa A x + sb B x (on rows [lo, hi) only: _rows) */
 void ole_band_symv2s(const ole_band *b, const double *A, double sa, const double *B, double sb,
                      const double *x, double *y);
+void ole_band_symv2s_rows(const ole_band *b, const double *A, double sa, const double *B, double sb,
+                          const double *x, double *y, int64_t lo, int64_t hi);
 
 /* ---- static.c */
 int ole_static_solve(ole_model *m, char *err, size_t errlen);

@@ -101,7 +101,7 @@ TEST(band_ldlt_on_the_catenary)
 TEST(band_every_width)
 {
     enum { N = 40 };
-    double worst = 0, worst_mv = 0;
+    double worst = 0, worst_mv = 0, worst_rows = 0;
     unsigned seed = 12345;
     for (int w = 1; w <= 11; w++) {
         ole_triplets t = { .n = N };
@@ -147,9 +147,32 @@ TEST(band_every_width)
             for (int j = 0; j < N; j++) s += Ad[i][j] * x[j];
             worst_mv = fmax(worst_mv, fabs(-1.8 * s - y[i]));
         }
+        /* the row-range kernels, chunk by chunk (chunks of 1 to 7 rows), against the whole-vector
+         * calls: the product, then U^-1 upwards, then U^-T D^-1 downwards */
+        for (int ch = 1; ch <= 7; ch++) {
+            double yr[N], fw[N], fc[N], bw[N], bc[N];
+            for (int i = 0; i < N; i++) q[i] = cos(0.3 * i) + 0.1 * i;
+            ole_band_symv2s(&b, D, 0.7, D, -2.5, q, y);
+            for (int lo = 0; lo < N; lo += ch) ole_band_symv2s_rows(&b, D, 0.7, D, -2.5, q, yr, lo, lo + ch < N ? lo + ch : N);
+            memcpy(fw, q, sizeof fw);
+            memcpy(fc, q, sizeof fc);
+            ole_band_forward(&b, L, fw, 0, N);
+            for (int lo = 0; lo < N; lo += ch) ole_band_forward_rows(&b, L, fc, lo, lo + ch < N ? lo + ch : N);
+            memcpy(bw, fw, sizeof bw);
+            memcpy(bc, fw, sizeof bc);
+            ole_band_backward(&b, L, bw);
+            for (int hi = N; hi > 0; hi -= ch) ole_band_backward_rows(&b, L, bc, hi - ch > 0 ? hi - ch : 0, hi);
+            for (int i = 0; i < N; i++) {
+                worst_rows = fmax(worst_rows, fabs(yr[i] - y[i]) / (1 + fabs(y[i])));
+                worst_rows = fmax(worst_rows, fabs(fc[i] - fw[i]) / (1 + fabs(fw[i])));
+                worst_rows = fmax(worst_rows, fabs(bc[i] - bw[i]) / (1 + fabs(bw[i])));
+            }
+        }
         ole_csc_free(&A);
     }
-    NOTE("widths 1..11: worst residual %.2e, worst product error %.2e", worst, worst_mv);
+    NOTE("widths 1..11: worst residual %.2e, worst product error %.2e; row-range kernels in chunks of 1..7 "
+         "rows against the whole-vector calls: %.2e", worst, worst_mv, worst_rows);
     CHECK(worst < 1e-13);
     CHECK(worst_mv < 1e-12);
+    CHECK(worst_rows < 1e-14);
 }
