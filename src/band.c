@@ -116,6 +116,17 @@ int64_t ole_band_factor(const ole_band *b, const double *D, double *L, int64_t r
     }
 }
 
+/* one row of x = U^-1 x: win[k] = x[i - W + 1 + k] (k < W - 1) moves on by one row */
+static inline __attribute__((always_inline)) double forward_row(const double *Li, double xi, double *win, const int W)
+{
+    double s = xi;
+    for (int k = 0; k < W - 2; k++) s -= Li[k] * win[k];
+    double r = s - Li[W - 2] * win[W - 2];
+    for (int k = 0; k < W - 2; k++) win[k] = win[k + 1];
+    win[W - 2] = r;
+    return r;
+}
+
 /* sliding-window substitutions for a band width known at compile time: each row waits on a
  * single multiply-add of the row before it */
 #define BAND_KERNELS(W)                                                                        \
@@ -124,29 +135,11 @@ static int64_t forward_##W(const double *L, double *x, int64_t n, int64_t from, 
     double win[W] = { 0 };               /* win[k] = x[i - W + 1 + k], k < W - 1 */            \
     int64_t zeros = 0, i;                                                                      \
     for (i = from; i < n; i++) {                                                               \
-        const double *Li = L + i * W;                                                          \
-        double s = x[i];                                                                       \
-        for (int k = 0; k < W - 2; k++) s -= Li[k] * win[k];                                   \
-        double xi = s - Li[W - 2] * win[W - 2];                                                \
-        x[i] = xi;                                                                             \
-        for (int k = 0; k < W - 2; k++) win[k] = win[k + 1];                                   \
-        win[W - 2] = xi;                                                                       \
+        double xi = x[i] = forward_row(L + i * W, x[i], win, W);                               \
         zeros = xi == 0.0 ? zeros + 1 : 0;                                                     \
         if (i > last && zeros >= W) return i + 1;                                              \
     }                                                                                          \
     return i;                                                                                  \
-}                                                                                              \
-static void backward_##W(const double *L, double *x, int64_t n)                                \
-{                                                                                              \
-    double win[W] = { 0 };               /* win[d] = x[i + d], 1 <= d < W */                   \
-    for (int64_t i = n - 1; i >= 0; i--) {                                                     \
-        double s = x[i] * L[i * W + W - 1];                                                    \
-        for (int d = W - 1; d >= 2; d--) s -= L[(i + d) * W + W - 1 - d] * win[d];              \
-        double xi = s - L[(i + 1) * W + W - 2] * win[1];                                       \
-        x[i] = xi;                                                                             \
-        for (int d = W - 1; d >= 2; d--) win[d] = win[d - 1];                                  \
-        win[1] = xi;                                                                           \
-    }                                                                                          \
 }
 BAND_KERNELS(2)
 BAND_KERNELS(3)
@@ -171,17 +164,6 @@ static int64_t forward_any(const ole_band *b, const double *L, double *x, int64_
     return i;
 }
 
-static void backward_any(const ole_band *b, const double *L, double *x)
-{
-    int64_t w = b->w;
-    for (int64_t i = 0; i < b->n; i++) x[i] *= L[i * w + w - 1];
-    for (int64_t i = b->n - 1; i >= 0; i--) {
-        const double *Li = L + i * w - (i - w + 1);
-        double xi = x[i];
-        for (int64_t k = i - w + 1 > 0 ? i - w + 1 : 0; k < i; k++) x[k] -= Li[k] * xi;
-    }
-}
-
 int64_t ole_band_forward(const ole_band *b, const double *L, double *x, int64_t from, int64_t last)
 {
     if (from >= b->n) return b->n;   /* the window starts at zero: x is zero before `from` */
@@ -200,17 +182,7 @@ int64_t ole_band_forward(const ole_band *b, const double *L, double *x, int64_t 
 
 void ole_band_backward(const ole_band *b, const double *L, double *x)
 {
-    switch (b->w) {
-    case 1: for (int64_t i = 0; i < b->n; i++) x[i] *= L[i]; break;
-    case 2: backward_2(L, x, b->n); break;
-    case 3: backward_3(L, x, b->n); break;
-    case 4: backward_4(L, x, b->n); break;
-    case 5: backward_5(L, x, b->n); break;
-    case 6: backward_6(L, x, b->n); break;
-    case 7: backward_7(L, x, b->n); break;
-    case 8: backward_8(L, x, b->n); break;
-    default: backward_any(b, L, x);
-    }
+    ole_band_backward_rows(b, L, x, 0, b->n);
 }
 
 void ole_band_solve(const ole_band *b, const double *L, double *x)
@@ -227,15 +199,7 @@ static void forward_rows_##W(const double *L, double *x, int64_t lo, int64_t hi)
 {                                                                                              \
     double win[W] = { 0 };               /* win[k] = x[i - W + 1 + k], k < W - 1 */            \
     for (int k = 0; k < W - 1; k++) win[k] = lo - W + 1 + k >= 0 ? x[lo - W + 1 + k] : 0.0;    \
-    for (int64_t i = lo; i < hi; i++) {                                                        \
-        const double *Li = L + i * W;                                                          \
-        double s = x[i];                                                                       \
-        for (int k = 0; k < W - 2; k++) s -= Li[k] * win[k];                                   \
-        double xi = s - Li[W - 2] * win[W - 2];                                                \
-        x[i] = xi;                                                                             \
-        for (int k = 0; k < W - 2; k++) win[k] = win[k + 1];                                   \
-        win[W - 2] = xi;                                                                       \
-    }                                                                                          \
+    for (int64_t i = lo; i < hi; i++) x[i] = forward_row(L + i * W, x[i], win, W);             \
 }                                                                                              \
 static void backward_rows_##W(const double *L, double *x, int64_t n, int64_t lo, int64_t hi)  \
 {                                                                                              \
