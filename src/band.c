@@ -185,6 +185,14 @@ void ole_band_backward(const ole_band *b, const double *L, double *x)
     ole_band_backward_rows(b, L, x, 0, b->n);
 }
 
+double ole_band_dot_dinv(const ole_band *b, const double *L, const double *a, const double *c, int64_t lo, int64_t hi)
+{
+    const double *dinv = L + b->w - 1;      /* 1 / D_i at dinv[i w] */
+    double s = 0;
+    for (int64_t i = lo; i < hi; i++) s += a[i] * c[i] * dinv[i * b->w];
+    return s;
+}
+
 void ole_band_solve(const ole_band *b, const double *L, double *x)
 {
     ole_band_forward(b, L, x, 0, b->n);
@@ -335,32 +343,37 @@ void ole_band_symv2(const ole_band *b, const double *A, const double *q, const d
     symv2_rows(b, A, q, B, p, y, n - W, n);
 }
 
-/* y = sa A x + sb B x on rows [lo, hi), A and B by diagonals: interior rows four at a time */
+/* row i of sa A x + sb B x, A and B by diagonals, minding the ends of the band */
+static inline double symv2s_row(const ole_band *b, const double *A, double sa, const double *B, double sb,
+                                const double *x, int64_t i)
+{
+    int64_t n = b->n, w = b->wd;
+    double sA = A[i] * x[i], sB = B[i] * x[i];
+    for (int64_t d = 1; d < w; d++) {
+        if (i >= d) sA += A[d * n + i] * x[i - d], sB += B[d * n + i] * x[i - d];
+        if (i + d < n) sA += A[d * n + i + d] * x[i + d], sB += B[d * n + i + d] * x[i + d];
+    }
+    return sa * sA + sb * sB;
+}
+
+/* y = sa A x + sb B x on rows [lo, hi): the rows within w of an end one at a time, the
+ * interior four at a time */
 OLE_SIMD void ole_band_symv2s_rows(const ole_band *b, const double *A, double sa, const double *B, double sb,
                                    const double *x, double *y, int64_t lo, int64_t hi)
 {
     int64_t n = b->n, w = b->wd, i = lo;
-    int64_t ilo = w > lo ? (w < hi ? w : hi) : lo, ihi = n - w < hi ? (n - w > ilo ? n - w : ilo) : hi;
-    for (int pass = 0; pass < 2; pass++) {
-        for (; i < (pass ? hi : ilo); i++) {                  /* edge rows, one at a time */
-            double sA = A[i] * x[i], sB = B[i] * x[i];
-            for (int64_t d = 1; d < w; d++) {
-                if (i >= d) sA += A[d * n + i] * x[i - d], sB += B[d * n + i] * x[i - d];
-                if (i + d < n) sA += A[d * n + i + d] * x[i + d], sB += B[d * n + i + d] * x[i + d];
-            }
-            y[i] = sa * sA + sb * sB;
+    int64_t ilo = lo > w ? lo : w, ihi = hi < n - w ? hi : n - w;   /* the interior rows of [lo, hi) */
+    for (; i < hi && i < ilo; i++) y[i] = symv2s_row(b, A, sa, B, sb, x, i);
+    for (; i + 4 <= ihi; i += 4) {
+        ole_v4 xa = OLE_LD(x + i), aA = OLE_LD(A + i) * xa, aB = OLE_LD(B + i) * xa;
+        for (int64_t d = 1; d < w; d++) {
+            ole_v4 xl = OLE_LD(x + i - d), xh = OLE_LD(x + i + d);
+            aA += OLE_LD(A + d * n + i) * xl + OLE_LD(A + d * n + i + d) * xh;
+            aB += OLE_LD(B + d * n + i) * xl + OLE_LD(B + d * n + i + d) * xh;
         }
-        if (pass) break;
-        for (; i + 4 <= ihi; i += 4) {
-            ole_v4 xa = OLE_LD(x + i), aA = OLE_LD(A + i) * xa, aB = OLE_LD(B + i) * xa;
-            for (int64_t d = 1; d < w; d++) {
-                ole_v4 xl = OLE_LD(x + i - d), xh = OLE_LD(x + i + d);
-                aA += OLE_LD(A + d * n + i) * xl + OLE_LD(A + d * n + i + d) * xh;
-                aB += OLE_LD(B + d * n + i) * xl + OLE_LD(B + d * n + i + d) * xh;
-            }
-            OLE_ST(y + i, sa * aA + sb * aB);
-        }
+        OLE_ST(y + i, sa * aA + sb * aB);
     }
+    for (; i < hi; i++) y[i] = symv2s_row(b, A, sa, B, sb, x, i);
 }
 
 void ole_band_symv2s(const ole_band *b, const double *A, double sa, const double *B, double sb,

@@ -111,8 +111,6 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
     r->ok = 0;
     if (ole_band_factor(&s->band, r->D, r->L, 0)) return 1;   /* recoverable: IDA retries, smaller step */
     memcpy(r->Sf, r->S, sizeof *r->Sf * (size_t)(P * P));
-    int64_t w = s->band.w;
-    const double *dinv = r->L + w - 1;                       /* 1 / D_i at dinv[i w] */
     for (int p = 0; p < s->np; p++)                          /* Z_p, W_p */
         for (int k = 0; k < 2; k++) {
             double *x = (k ? r->W : r->Z) + (size_t)p * n;
@@ -134,9 +132,7 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
             const double *zp = r->Z + (size_t)p * n, *wq = r->W + (size_t)q * n;
             int64_t lo = r->zr[p][0] > r->wr[q][0] ? r->zr[p][0] : r->wr[q][0];
             int64_t hi = r->zr[p][1] < r->wr[q][1] ? r->zr[p][1] : r->wr[q][1];
-            double g = 0;
-            for (int64_t i = lo; i < hi; i++) g += wq[i] * dinv[i * w] * zp[i];
-            r->Sf[s->zoff[q] * P + s->zoff[p]] -= g;
+            r->Sf[s->zoff[q] * P + s->zoff[p]] -= ole_band_dot_dinv(&s->band, r->L, wq, zp, lo, hi);
         }
     if (P && lu_factor(P, r->Sf, r->piv)) return 1;
     r->ok = 1;
@@ -153,8 +149,7 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector xv, N_Vector bv, re
     int n = s->n, P = s->P, w = 2 * P;
     (void)A; (void)tol;
     if (!r->ok) return -1;
-    int64_t bw = s->band.w, ch = 64;
-    const double *dinv = r->L + bw - 1;
+    int64_t ch = 64;
     /* upwards: r_c = b_v + B_uv b_u, B_uv = cj M + C = beta K + (cj + alpha) M, and y = U^-1 r_c */
     for (int64_t lo = 0; lo < n; lo += ch) {
         int64_t hi = lo + ch < n ? lo + ch : n;
@@ -168,10 +163,7 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector xv, N_Vector bv, re
         for (int c = 0; c < P; c++) rz[a] += J[s->pos_pp[(P + a) * w + P + c]] * b[2 * n + c];
     }
     for (int p = 0; p < s->np; p++) {                          /* r_z - A_zc A_cc^-1 r_c = r_z - W^T D^-1 y */
-        const double *wp = r->W + (size_t)p * n;
-        double g = 0;
-        for (int64_t i = r->wr[p][0]; i < r->wr[p][1]; i++) g += wp[i] * dinv[i * bw] * rr[i];
-        rz[s->zoff[p]] -= g;
+        rz[s->zoff[p]] -= ole_band_dot_dinv(&s->band, r->L, r->W + (size_t)p * n, rr, r->wr[p][0], r->wr[p][1]);
     }
     if (P) lu_solve(P, r->Sf, r->piv, rz);
     for (int p = 0; p < s->np; p++) {                          /* y -= Z z_head */

@@ -224,6 +224,7 @@ static int nm_setup(nm_t *w, const ole_system *s, const ole_run_opts *o, double 
  * Newmark relations for the corrected row.  Each touches every array once per step. */
 typedef struct {
     int64_t n;
+    const ole_band *band;
     const double *Kd, *Md, *L, *u0, *v0, *a0, *ex, *F0;
     double *u1, *v1, *a1, *y;
     int predict;
@@ -261,9 +262,8 @@ static inline __attribute__((always_inline)) void pass1_body(const nm_pass *k, c
 {
     const int64_t n = k->n, o = w - 1;
     const double *restrict Kd = k->Kd, *restrict Md = k->Md;
-    const double *restrict L = k->L, *restrict ex = k->ex, *F0 = k->F0;
+    const double *restrict ex = k->ex, *F0 = k->F0;
     double *restrict y = k->y, sc = k->sc, al = k->al;
-    double win[NM_WMAX] = { 0 };          /* win[j] = y[i - w + 1 + j], j < w - 1 */
     /* q, p of rows i0 - o .. i1 + o - 1 of the chunk: qb[j] is row i0 - o + j */
     double qb[NM_CHUNK + 2 * NM_WMAX] = { 0 }, pb[NM_CHUNK + 2 * NM_WMAX] = { 0 };
     nm_prep(k, 0, o < n ? o : n, qb + o, pb + o);
@@ -293,15 +293,7 @@ static inline __attribute__((always_inline)) void pass1_body(const nm_pass *k, c
             y[i] = -a;
         }
         if (F0) for (i = i0; i < i1; i++) y[i] += al * F0[i];
-        for (int64_t i = i0; i < i1; i++) {
-            const double *Li = L + i * w;
-            double t = y[i];
-            for (int64_t j = 0; j < w - 2; j++) t -= Li[j] * win[j];
-            double yi = t - Li[w - 2] * win[w - 2];
-            y[i] = yi;
-            for (int64_t j = 0; j < w - 2; j++) win[j] = win[j + 1];
-            win[w - 2] = yi;
-        }
+        ole_band_forward_rows(k->band, k->L, y, i0, i1);
     }
 }
 
@@ -334,30 +326,8 @@ static inline __attribute__((always_inline)) double nm_correct(const nm_pass *k,
     return chk;
 }
 
-static inline __attribute__((always_inline)) double pass2_body(const nm_pass *k, const int64_t w)
-{
-    const int64_t n = k->n;
-    const double *restrict L = k->L, *restrict y = k->y;
-    double win[NM_WMAX] = { 0 };          /* win[d] = du[i + d], 1 <= d < w */
-    double dub[NM_CHUNK], chk = 0;
-    for (int64_t i1 = n; i1 > 0; i1 -= NM_CHUNK) {   /* chunks downwards: substitution, then the relations */
-        int64_t i0 = i1 > NM_CHUNK ? i1 - NM_CHUNK : 0;
-        for (int64_t i = i1 - 1; i >= i0; i--) {
-            double s = y[i] * L[i * w + w - 1];
-            for (int64_t d = w - 1; d >= 2; d--) s -= L[(i + d) * w + w - 1 - d] * win[d];
-            double du = s - L[(i + 1) * w + w - 2] * win[1];
-            for (int64_t d = w - 1; d >= 2; d--) win[d] = win[d - 1];
-            win[1] = du;
-            dub[i - i0] = du;
-        }
-        chk += nm_correct(k, i0, i1, dub);
-    }
-    return chk;
-}
-
 #define NM_PASSES(W)                                                                           \
-OLE_SIMD static void pass1_##W(const nm_pass *k) { pass1_body(k, W); }                         \
-OLE_SIMD static double pass2_##W(const nm_pass *k) { return pass2_body(k, W); }
+OLE_SIMD static void pass1_##W(const nm_pass *k) { pass1_body(k, W); }
 NM_PASSES(2)
 NM_PASSES(3)
 NM_PASSES(4)
@@ -367,15 +337,13 @@ NM_PASSES(7)
 NM_PASSES(8)
 
 typedef void (*nm_pass1_fn)(const nm_pass *);
-typedef double (*nm_pass2_fn)(const nm_pass *);
 static const nm_pass1_fn nm_p1[9] = { NULL, NULL, pass1_2, pass1_3, pass1_4, pass1_5, pass1_6, pass1_7, pass1_8 };
-static const nm_pass2_fn nm_p2[9] = { NULL, NULL, pass2_2, pass2_3, pass2_4, pass2_5, pass2_6, pass2_7, pass2_8 };
 
 static void nm_pass_init(const nm_t *w, nm_pass *k, int predict, const double *F0)
 {
     const ole_system *s = w->s;
     int64_t n = w->n;
-    *k = (nm_pass){ .n = n, .Kd = s->Kd, .Md = s->Md, .L = w->L, .u0 = w->y0, .v0 = w->y0 + n, .a0 = w->A0,
+    *k = (nm_pass){ .n = n, .band = &s->band, .Kd = s->Kd, .Md = s->Md, .L = w->L, .u0 = w->y0, .v0 = w->y0 + n, .a0 = w->A0,
                     .ex = w->ex, .F0 = F0, .u1 = w->y1, .v1 = w->y1 + n, .a1 = w->A1,
                     .y = w->B, .predict = predict,
                     .h = w->h, .hh = 0.5 * w->h * w->h, .ca = w->ca, .bh = w->bh, .ka = w->ka,
@@ -389,10 +357,17 @@ static void pass1(const nm_t *w, const nm_pass *k)
     if (bw <= 8 && nm_p1[bw]) nm_p1[bw](k); else pass1_body(k, bw);
 }
 
-static double pass2(const nm_t *w, const nm_pass *k)
+/* pass 2, chunks downwards: du = U^-T D^-1 y in place (y is not needed after it), then the
+ * Newmark relations of the chunk; the result is NaN if any new value is not finite */
+OLE_SIMD static double pass2(const nm_pass *k)
 {
-    int64_t bw = w->s->band.w;
-    return bw <= 8 && nm_p2[bw] ? nm_p2[bw](k) : pass2_body(k, bw);
+    double chk = 0;
+    for (int64_t i1 = k->n; i1 > 0; i1 -= NM_CHUNK) {
+        int64_t i0 = i1 > NM_CHUNK ? i1 - NM_CHUNK : 0;
+        ole_band_backward_rows(k->band, k->L, k->y, i0, i1);
+        chk += nm_correct(k, i0, i1, k->y + i0);
+    }
+    return chk;
 }
 
 /* the predictor of catenary DOF i alone (the forces of droppers and contacts need it first) */
@@ -416,16 +391,6 @@ static void panto_update(nm_t *w, const double *dz)
         w->A1[a] = acc;
         w->y1[v] = w->y0[v] + g0 * w->A0[a] + g1 * acc;
     }
-}
-
-/* sum over [lo, hi) of a_i b_i / D_i (D_i from the factor) */
-static double dot_range(const nm_t *w, const double *a, const double *b, int64_t lo, int64_t hi)
-{
-    int64_t bw = w->s->band.w;
-    const double *dinv = w->L + bw - 1;
-    double s = 0;
-    for (int64_t i = lo; i < hi; i++) s += a[i] * b[i] * dinv[i * bw];
-    return s;
 }
 
 /* one step t0 -> t1: constant-acceleration predictor, then solve / check / switch of the
@@ -501,7 +466,7 @@ static int step(nm_t *w, double t1, ole_results *r, char *err, size_t errlen)
             for (int q = 0; q < np; q++) {
                 int64_t lo = w->zr[2 * p] > w->zr[2 * q] ? w->zr[2 * p] : w->zr[2 * q];
                 int64_t hi = w->zr[2 * p + 1] < w->zr[2 * q + 1] ? w->zr[2 * p + 1] : w->zr[2 * q + 1];
-                w->G[p * np + q] = dot_range(w, w->B + (size_t)(1 + p) * n, w->B + (size_t)(1 + q) * n, lo, hi);
+                w->G[p * np + q] = ole_band_dot_dinv(&s->band, w->L, w->B + (size_t)(1 + p) * n, w->B + (size_t)(1 + q) * n, lo, hi);
             }
         xdirty = 0;
         /* unknowns: contact force increments lambda (np), pantograph displacement increments (P) */
@@ -513,7 +478,7 @@ static int step(nm_t *w, double t1, ole_results *r, char *err, size_t errlen)
             for (int q = 0; q < np; q++) row[q] = w->G[p * np + q];
             row[p] += 1 / (w->sc * s->m->desc.panto[p].contact_stiffness_N_m);
             row[np + s->zoff[p]] = 1;
-            w->db[p] = dot_range(w, w->B + (size_t)(1 + p) * n, y, w->zr[2 * p], w->zr[2 * p + 1]);
+            w->db[p] = ole_band_dot_dinv(&s->band, w->L, w->B + (size_t)(1 + p) * n, y, w->zr[2 * p], w->zr[2 * p + 1]);
         }
         for (int i = 0; i < P; i++) {
             memcpy(w->D + (size_t)(np + i) * nq + np, w->App + (size_t)i * P, sizeof(double) * (size_t)P);
@@ -528,7 +493,7 @@ static int step(nm_t *w, double t1, ole_results *r, char *err, size_t errlen)
             const double *x = w->B + (size_t)(1 + p) * n;
             for (int64_t i = w->zr[2 * p]; i < w->zr[2 * p + 1]; i++) y[i] -= w->db[p] * x[i];
         }
-        w->nonfinite = pass2(w, &k);
+        w->nonfinite = pass2(&k);
         panto_update(w, w->db + np);
     }
 }

@@ -80,6 +80,8 @@ void ole_band_backward(const ole_band *b, const double *L, double *x);     /* x 
 void ole_band_forward_rows(const ole_band *b, const double *L, double *x, int64_t lo, int64_t hi);
 void ole_band_backward_rows(const ole_band *b, const double *L, double *x, int64_t lo, int64_t hi);
 void ole_band_solve(const ole_band *b, const double *L, double *x);        /* x = A^-1 x */
+/* sum over [lo, hi) of a_i c_i / D_i (D_i from the factor L): a^T D^-1 c on a range */
+double ole_band_dot_dinv(const ole_band *b, const double *L, const double *a, const double *c, int64_t lo, int64_t hi);
 /* y = A q + B p, A and B by diagonals */
 void ole_band_symv2(const ole_band *b, const double *A, const double *q, const double *B, const double *p, double *y);
 /* y = sa A x + sb B x (on rows [lo, hi) only: _rows) */
