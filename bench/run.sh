@@ -17,7 +17,8 @@ out=bench/results/$stamp
     awk -F, 'NR == 1 { print "| case | integrator | spans | unknowns | simulated s | wall s | wall / simulated | steps | factorizations | events | peak MB |"; print "|---|---|---|---|---|---|---|---|---|---|---|"; next }
              { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $4, $5, $6, $7, $8, $9, $12, $13, $14 }' "$out.csv"
 } > "$out.md"
-./build/bench_membw "$out-membw.csv"
+# the streaming rate at the working sets of the span cases just run (their unknowns)
+./build/bench_membw "$out-membw.csv" $(awk -F, '$1 ~ /^spans/ && $2 == "newmark" && $5 != "" { print $5 }' "$out.csv")
 { echo; echo "one-core streaming rate (STREAM triad) at each catenary's working set, and the step it allows (288 bytes per unknown): $(basename "$out")-membw.csv"; echo;
   awk -F, 'NR == 1 { print "| unknowns | working set MB | GB/s | floor us / step |"; print "|---|---|---|---|"; next }
            { printf "| %s | %s | %s | %s |\n", $1, $2, $3, $4 }' "$out-membw.csv"; } >> "$out.md"
