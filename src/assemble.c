@@ -7,7 +7,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "model_internal.h"
+#include "mesh.h"
+#include "assemble.h"
 
 int ole_trip_add(ole_triplets *t, int64_t i, int64_t j, double v)
 {

@@ -14,7 +14,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "model_internal.h"
+#include "simd.h"
+#include "band.h"
 
 int ole_band_init(ole_band *b, const ole_csc *A)
 {

@@ -19,7 +19,7 @@
 #include <string.h>
 #include <sundials/sundials_matrix.h>
 #include <nvector/nvector_serial.h>
-#include "model_internal.h"
+#include "band.h"
 #include "ida_reduced.h"
 
 typedef struct {

@@ -10,7 +10,8 @@
 #include <nvector/nvector_serial.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 #include <sunlinsol/sunlinsol_klu.h>
-#include "run_internal.h"
+#include "record.h"
+#include "integrate.h"
 #include "nvector_ops.h"
 #include "ida_reduced.h"
 

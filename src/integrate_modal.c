@@ -14,7 +14,8 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <cblas.h>
-#include "run_internal.h"
+#include "record.h"
+#include "integrate.h"
 #include "modal_system.h"
 #include "nvector_ops.h"
 /* ---------------------------------------------------------------- SUNDIALS glue */

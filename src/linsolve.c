@@ -2,7 +2,8 @@
  * the symbolic analysis and numeric factorization are kept for repeated solves. */
 #include <stdlib.h>
 #include <klu.h>
-#include "model_internal.h"
+#include "error.h"
+#include "linsolve.h"
 
 struct ole_klu {
     int64_t n;

@@ -11,7 +11,7 @@
 #include <time.h>
 #include <cblas.h>
 #include <lapacke.h>
-#include "model_internal.h"
+#include "linsolve.h"
 
 #define DENSE_N 1500            /* models up to this many DOFs: LAPACK */
 

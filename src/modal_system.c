@@ -21,7 +21,7 @@
 #include <string.h>
 #include <cblas.h>
 #include "modal_system.h"
-#include "model_internal.h"
+#include "linsolve.h"
 
 static double clampx(double x, double L) { return x < 0 ? 0 : (x > L ? L : x); }
 

@@ -5,7 +5,10 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "model_internal.h"
+#include "error.h"
+#include "mesh.h"
+#include "assemble.h"
+#include "static.h"
 
 static int copy_desc(ole_desc *dst, const ole_desc *src)
 {

@@ -9,7 +9,7 @@
 #include <math.h>
 #include <nvector/nvector_serial.h>
 #include "nvector_ops.h"
-#include "model_internal.h"
+#include "simd.h"
 
 #define LEN(v) NV_LENGTH_S(v)
 #define DAT(v) NV_DATA_S(v)

@@ -8,7 +8,11 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "model_internal.h"
+#include "error.h"
+#include "mesh.h"
+#include "assemble.h"
+#include "linsolve.h"
+#include "static.h"
 
 typedef struct {
     int64_t n;            /* full DOFs: 2 per node */

@@ -8,7 +8,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "model_internal.h"
+#include "assemble.h"
+#include "band.h"
 #include "system.h"
 
 static int64_t find_pos(const ole_csc *A, int64_t row, int64_t col)

@@ -6,7 +6,8 @@
  * from their static positions and velocities. */
 #ifndef OLE_SYSTEM_H
 #define OLE_SYSTEM_H
-#include "model_internal.h"
+#include "olesim.h"
+#include "band.h"
 
 typedef struct {
     const ole_model *m;

@@ -7,7 +7,10 @@
 #include <string.h>
 #include "test.h"
 #include "fixtures.h"
-#include "model_internal.h"
+#include "error.h"
+#include "assemble.h"
+#include "linsolve.h"
+#include "band.h"
 
 /* y = A x on the CSC pattern */
 static void csc_mv(const ole_csc *A, const double *val, const double *x, double *y)

@@ -1,0 +1,23 @@
+/* assemble.h: sparse matrices of the catenary (assemble.c): triplets, compressed columns, full-DOF M and K, submatrices. */
+#ifndef OLE_ASSEMBLE_H
+#define OLE_ASSEMBLE_H
+#include "olesim.h"
+
+typedef struct {
+    int64_t n, nt, cap;
+    int64_t *i, *j;
+    double *v;
+} ole_triplets;
+int ole_trip_add(ole_triplets *t, int64_t i, int64_t j, double v);
+void ole_trip_free(ole_triplets *t);
+/* CSC with duplicates summed; explicit zeros kept (they reserve the pattern) */
+int ole_csc_from_triplets(const ole_triplets *t, ole_csc *A);
+/* for every entry of A, its position in B (B's pattern must contain A's); map[A->nnz] */
+int ole_csc_map(const ole_csc *A, const ole_csc *B, int64_t *map);
+/* full-DOF (2 per node, no constraint) mass and stiffness.  dropper_on[i]: dropper
+ * spring i included (NULL: none); support and steady-arm springs always */
+int ole_assemble_full(const ole_model *m, const unsigned char *dropper_on, ole_csc *K, ole_csc *M, double *f_grav);
+/* submatrix on the rows/cols with keep[i] >= 0 (keep = new index) */
+int ole_csc_sub(const ole_csc *A, const int *keep, int64_t n_keep, ole_csc *S);
+
+#endif

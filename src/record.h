@@ -1,0 +1,17 @@
+/* record.h: what the integrators report to (record.c): the duration of a run,
+ * result storage, the fixed-rate samples and the event log. */
+#ifndef OLE_RECORD_H
+#define OLE_RECORD_H
+#include "system.h"
+
+double ole_run_duration_s(const ole_model *m, const ole_run_opts *o);
+int ole_results_alloc(const ole_model *m, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
+/* sample k at time t from the full-layout state y (system.h); OLE_ENUM with a message when the
+ * state is not finite, has diverged or has left the line */
+int ole_record_sample(const ole_system *s, ole_results *r, size_t k, double t, const double *y,
+                      char *err, size_t errlen);
+void ole_record_event(ole_results *r, double t, double x, int kind, int index);
+/* root i of ole_system_roots crossed in direction dir (+1 rising, -1 falling) */
+void ole_record_root(const ole_system *s, ole_results *r, double t, const double *y, int i, int dir);
+
+#endif
