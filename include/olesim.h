@@ -2,7 +2,7 @@
  * dynamic-interaction simulator.  Pipeline: model file (YAML) -> description
  * (ole_desc, validated) -> compiled model (ole_model, immutable: FE mesh,
  * static equilibrium, sparse M/K/C) -> run (ole_run, mutable) -> statistics
- * (EN 50318:2002 clause definitions, see ../shared/spec) -> output folder.
+ * (EN 50318:2002 clause definitions, see docs/en50318-2002.md) -> output folder.
  * SI units throughout; names carry units where it helps.  Library functions
  * return 0 on success and a nonzero OLE_E* code with a message in a caller
  * buffer; only src/main.c prints to the terminal or exits. */
@@ -15,7 +15,7 @@
 
 #define OLESIM_VERSION "0.1.0"
 
-/* status / exit codes (interface.md) */
+/* status / exit codes (docs/commands.md) */
 enum { OLE_OK = 0, OLE_EVALID = 1, OLE_EINPUT = 2, OLE_ENUM = 3, OLE_EIO = 4 };
 
 #define OLE_ERRLEN 512
@@ -133,6 +133,11 @@ typedef struct {
 /* Fill d from a parsed tree; every key is checked (unknown, missing, type, range).
  * The message names the file, the line and the dotted field. */
 int ole_desc_from_yaml(const ole_ynode *root, const char *path, ole_desc *d, char *err, size_t errlen);
+/* the keys a file accepts, one group per mapping: keys[0..n-1] are accepted in the
+ * mapping at dotted path `parent` ("" the top level, "[]" marks the items of a
+ * sequence, e.g. "catenary.spans[]"); static storage, never freed */
+typedef struct { const char *parent; const char *const *keys; int n; } ole_key_group;
+const ole_key_group *ole_model_file_keys(int *n_groups);
 /* load + overrides (array of "KEY=VALUE") + validate */
 int ole_desc_load(const char *path, const char *const *sets, int n_sets, ole_desc *d, char *err, size_t errlen);
 void ole_desc_free(ole_desc *d);
@@ -348,6 +353,8 @@ typedef struct {
 } ole_case;
 int ole_case_load(const char *path, ole_case *c, char *err, size_t errlen);
 void ole_case_free(ole_case *c);
+/* the keys a validation case file accepts (ole_key_group: see ole_model_file_keys) */
+const ole_key_group *ole_case_file_keys(int *n_groups);
 /* the 8 row values of pantograph 0 in the order of ole_quantity_names */
 void ole_case_values(const ole_results *r, double v[OLE_NQ]);
 

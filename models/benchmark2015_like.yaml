@@ -4,12 +4,12 @@
 # 2015): uniform 55 m spans with 9 droppers, a designed contact-wire pre-sag,
 # messenger supports and steady arms on springs, droppers given by EA, and a
 # three-mass pantograph.  The inputs are those reproduced in public material
-# (../shared/spec/real-lines.md, "The 2015 international benchmark catenary",
+# (docs/real-lines.md, "The 2015 international benchmark catenary",
 # marked there as unconfirmed); everything else is [assumed] and said why.
 # "-like": not a reproduction of the benchmark's results.
 #
 # Where the numbers come from:
-#   [spec]    stated in ../shared/spec/real-lines.md, quoted.
+#   [spec]    stated in docs/real-lines.md, quoted.
 #   [assumed] picked for this file, said why.
 # SI units throughout.  2-D model: stagger ignored.
 #
@@ -50,7 +50,7 @@ catenary:
     type: spring              #       [spec] "messenger support spring 500 kN/m"
     stiffness_N_m: 500000     # N/m   [spec] "500 kN/m"
   damping:                    #       [assumed] Rayleigh C = 0.0125 s^-1 M + 1e-4 s K: the values quoted for the
-    alpha_1_s: 0.0125         # 1/s   2015 benchmark in ../shared/spec/en50318-2002.md (see models/en50318_2002.yaml)
+    alpha_1_s: 0.0125         # 1/s   2015 benchmark in docs/en50318-2002.md (see models/en50318_2002.yaml)
     beta_s: 1.0e-4            # s
   gravity_m_s2: 9.81          # m/s^2 [assumed] standard gravity
   # wire ends: both wires vertically fixed at the first and last mast [assumed] (built into the model)

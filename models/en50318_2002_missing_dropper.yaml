@@ -13,7 +13,7 @@
 #
 # Where the numbers come from: as in models/en50318_2002.yaml:
 #   [spec]    stated in Beagles et al., Proc. ICE Transport 169(5), 2016, quoting
-#             EN 50318:2002 (../shared/spec/en50318-2002.md).
+#             EN 50318:2002 (docs/en50318-2002.md).
 #   [assumed] reproduced from the secondary literature, or a modelling choice.
 # SI units throughout.
 

@@ -2,7 +2,7 @@
 # pantograph (models/en50318_2002.yaml, whose comments give every number's
 # source) with a second, identical pantograph 200 m behind the first, at
 # 300 km/h: the trailing pantograph runs on a line already set moving by the
-# leading one (real-lines.md: "several pantographs on one train at given
+# leading one (docs/real-lines.md: "several pantographs on one train at given
 # spacings (... typical spacings 8-200 m)").  Both get their statistics over
 # the same window, 240-360 m, each by its own contact point.
 #
@@ -19,7 +19,7 @@
 #
 # Where the numbers come from: as in models/en50318_2002.yaml:
 #   [spec]    stated in Beagles et al., Proc. ICE Transport 169(5), 2016, quoting
-#             EN 50318:2002 (../shared/spec/en50318-2002.md).
+#             EN 50318:2002 (docs/en50318-2002.md).
 #   [assumed] reproduced from the secondary literature, or a modelling choice.
 # SI units throughout.
 
@@ -75,7 +75,7 @@ pantographs:
     static_force_mass: 1            # -     [spec] "applied to the frame" (mass index 1)
     aero_coeff_Ns2_m2: 0            # N s^2/m^2 [spec] "aerodynamic force | none"
     contact_stiffness_N_m: 50000    # N/m   [spec] "penalty spring 50 kN/m acting in compression only"
-    offset_m: 200                   # m     [assumed] trailing pantograph 200 m behind (real-lines.md "typical spacings 8-200 m")
+    offset_m: 200                   # m     [assumed] trailing pantograph 200 m behind (docs/real-lines.md "typical spacings 8-200 m")
 
 simulation:
   speed_kmh: 300              # km/h [spec] "250 and 300 km/h": 300 here

@@ -4,11 +4,11 @@
 # 12 spans of 46-65 m, 4 or 5 droppers per span, a Class 395 train at 185 km/h,
 # a three-mass pantograph with an aerodynamic force, statistics over spans 5-8.
 # It is NOT the published section: only its inputs are known (list in
-# ../shared/spec/real-lines.md, "A known real section to imitate"), so this file
+# docs/real-lines.md, "A known real section to imitate"), so this file
 # picks plausible span lengths and dropper positions and says so.
 #
 # Where the numbers come from:
-#   [spec]    stated in ../shared/spec/real-lines.md (the paper's inputs), quoted.
+#   [spec]    stated in docs/real-lines.md (the paper's inputs), quoted.
 #   [assumed] picked for this file (the paper did not publish it), said why.
 # SI units throughout.  2-D model: stagger ignored.
 #

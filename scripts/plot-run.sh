@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# plot-run.sh OUTDIR: plots an `olesim run` output folder (interface.md "Output folder of run";
+# plot-run.sh OUTDIR: plots an `olesim run` output folder (docs/commands.md "Output folder of run";
 # quantities of EN 50318:2002 "Processing of results") with gnuplot: force_position, force_window,
 # uplift_240 and histogram, each as OUTDIR/NAME.png and OUTDIR/NAME.svg, written to a temporary
 # name and renamed.  Silent on success; a message and exit 1 when gnuplot or an input is missing.

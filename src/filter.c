@@ -1,5 +1,5 @@
 /* filter.c: zero-phase low-pass filters of the contact force, EN 50318:2002
- * "Processing of results" (../shared/spec/en50318-2002.md, row "filter"):
+ * "Processing of results" (docs/en50318-2002.md, row "filter"):
  * the default FFT filter of the whole record (components above fc removed),
  * and the optional forward-backward Butterworth (cascaded biquads, bilinear
  * transform with prewarping).  FFTW planning is not thread safe: one thread. */

@@ -1,4 +1,4 @@
-/* main.c: the olesim command-line front end (../shared/spec/interface.md):
+/* main.c: the olesim command-line front end (docs/commands.md):
  * run, validate, static, modes, elasticity, info.  The only file that prints
  * to the terminal or exits; exit codes 0 ok, 1 validation failed, 2 bad input,
  * 3 numerical failure, 4 I/O error. */

@@ -242,22 +242,21 @@ static int seq(const ctx *c, const ole_ynode *map, const char *pf, const char *k
     return 0;
 }
 
-/* a mapping of numbers only, described by a table */
-typedef struct { const char *key; int req; double def; rng r; double *out; } numfield;
+/* a mapping of numbers only, described by a table: fl[i] is the field known[i]
+ * (known[] NULL-terminated, one entry per field) */
+typedef struct { int req; double def; rng r; double *out; } numfield;
 
 static int num_map(const ctx *c, const ole_ynode *parent, const char *pf, const char *key, int req,
-                   const numfield *fl, int nf)
+                   const char *const *known, const numfield *fl)
 {
     const ole_ynode *m;
-    const char *known[9];
     fpath f = key_path(pf, key);
-    for (int i = 0; i < nf; i++) { known[i] = fl[i].key; *fl[i].out = fl[i].def; }
-    known[nf] = NULL;
+    for (int i = 0; known[i]; i++) *fl[i].out = fl[i].def;
     if (child(c, parent, pf, key, req, OLE_YMAP, "a mapping", &m)) return 1;
     if (!m) return 0;
     if (check_keys(c, m, f.s, known)) return 1;
-    for (int i = 0; i < nf; i++)
-        if (num(c, m, f.s, fl[i].key, fl[i].req, fl[i].def, fl[i].r, fl[i].out)) return 1;
+    for (int i = 0; known[i]; i++)
+        if (num(c, m, f.s, known[i], fl[i].req, fl[i].def, fl[i].r, fl[i].out)) return 1;
     return 0;
 }
 
@@ -286,10 +285,33 @@ static int presag(const ctx *c, const ole_ynode *it, const char *f, ole_span_def
     return 0;
 }
 
+/* ---------------------------------------------------------------- the accepted keys
+ * One list per mapping of the schema; the parser checks against these lists and
+ * ole_model_file_keys() (end of file) enumerates them, so docs/model-file.md can be
+ * checked against the parser (tests/test_docs.c). */
+static const char *const root_keys[] = { "name", "catenary", "faults", "pantographs", "simulation", NULL };
+static const char *const catenary_keys[] = { "encumbrance_m", "mast_height_m", "last_mast_height_m", "spans",
+    "contact_wire", "messenger_wire", "droppers", "steady_arm", "messenger_support", "masses", "damping",
+    "gravity_m_s2", "irregularities", NULL };
+static const char *const span_keys[] = { "repeat", "length_m", "mast_height_m", "droppers_m", "presag_mm",
+                                         "presag_ratio", NULL };
+static const char *const wire_keys[] = { "tension_N", "mass_kg_m", "EI_Nm2", "youngs_modulus_Pa", "area_m2", NULL };
+static const char *const dropper_keys[] = { "stiffness_N_m", "axial_stiffness_N", "mass_kg_m", "clamp_contact_kg",
+                                            "clamp_messenger_kg", NULL };
+static const char *const steady_arm_keys[] = { "mass_kg", "stiffness_N_m", NULL };
+static const char *const damping_keys[] = { "alpha_1_s", "beta_s", NULL };
+static const char *const support_keys[] = { "type", "stiffness_N_m", NULL };
+static const char *const mass_keys[] = { "wire", "x_m", "mass_kg", NULL };
+static const char *const irregularity_keys[] = { "x_m", "height_mm", NULL };
+static const char *const fault_keys[] = { "type", "span", "dropper", "length_m", NULL };
+static const char *const panto_keys[] = { "masses_kg", "stiffness_N_m", "damping_Ns_m", "static_force_N",
+    "static_force_mass", "aero_coeff_Ns2_m2", "aero_mass", "contact_stiffness_N_m", "offset_m", NULL };
+static const char *const simulation_keys[] = { "speed_kmh", "start_x_m", "end_x_m", "sample_hz", "window_m",
+    "filter", "cutoff_hz", "element_max_m", "rtol", "atol_m", "integrator", "newmark_dt_s", "hht_alpha", NULL };
+
 static int span_item(const ctx *c, const ole_ynode *it, const char *f, double mast_h, ole_span_def *s)
 {
-    static const char *const keys[] = { "repeat", "length_m", "mast_height_m", "droppers_m", "presag_mm",
-                                        "presag_ratio", NULL };
+    const char *const *keys = span_keys;
     memset(s, 0, sizeof *s);
     if (check_keys(c, it, f, keys)
         || num(c, it, f, "length_m", 1, 0.0, UPTO(1000), &s->length_m)
@@ -340,7 +362,7 @@ static int spans(const ctx *c, const ole_ynode *cat, const char *pf, double mast
 /* EI_Nm2, or youngs_modulus_Pa and area_m2 of a solid round section: I = A^2 / (4 pi) */
 static int wire(const ctx *c, const ole_ynode *cat, const char *pf, const char *key, ole_wire_def *w)
 {
-    static const char *const keys[] = { "tension_N", "mass_kg_m", "EI_Nm2", "youngs_modulus_Pa", "area_m2", NULL };
+    const char *const *keys = wire_keys;
     const ole_ynode *m;
     fpath f = key_path(pf, key);
     double E = 0.0, A = 0.0;
@@ -362,7 +384,8 @@ static int wire(const ctx *c, const ole_ynode *cat, const char *pf, const char *
 
 static int messenger_support(const ctx *c, const ole_ynode *cat, const char *pf, ole_desc *d)
 {
-    static const char *const keys[] = { "type", "stiffness_N_m", NULL }, *const types[] = { "fixed", "spring", NULL };
+    static const char *const types[] = { "fixed", "spring", NULL };
+    const char *const *keys = support_keys;
     const ole_ynode *m;
     fpath f = key_path(pf, "messenger_support");
     int type = 0;
@@ -378,7 +401,8 @@ static int messenger_support(const ctx *c, const ole_ynode *cat, const char *pf,
 
 static int masses(const ctx *c, const ole_ynode *cat, const char *pf, ole_desc *d)
 {
-    static const char *const keys[] = { "wire", "x_m", "mass_kg", NULL }, *const wires[] = { "contact", "messenger", NULL };
+    static const char *const wires[] = { "contact", "messenger", NULL };
+    const char *const *keys = mass_keys;
     const ole_ynode *l;
     fpath f = key_path(pf, "masses");
     rng on_line = { 0, ole_desc_line_length(d), 0, 0, "(on the line, 0 to its length)" };
@@ -405,7 +429,7 @@ static int masses(const ctx *c, const ole_ynode *cat, const char *pf, ole_desc *
  * at least two points, x strictly increasing and on the line, heights up + */
 static int irregularities(const ctx *c, const ole_ynode *cat, const char *pf, ole_desc *d)
 {
-    static const char *const keys[] = { "x_m", "height_mm", NULL };
+    const char *const *keys = irregularity_keys;
     const ole_ynode *m, *lx, *lh;
     fpath f = key_path(pf, "irregularities"), fx = key_path(f.s, "x_m");
     rng on_line = { 0, ole_desc_line_length(d), 0, 0, "(on the line, 0 to its length)" };
@@ -448,32 +472,37 @@ static int dropper_stiffness(const ctx *c, const ole_ynode *cat, const char *pf,
     return 0;
 }
 
+/* a num_map table has one field per key of its list */
+#define ONE_FIELD_PER_KEY(fl, keys) _Static_assert(sizeof fl / sizeof fl[0] == sizeof keys / sizeof keys[0] - 1, \
+                                                   #keys ": one numfield per key")
+
 static int catenary(const ctx *c, const ole_ynode *root, ole_desc *d)
 {
-    static const char *const keys[] = { "encumbrance_m", "mast_height_m", "last_mast_height_m", "spans",
-        "contact_wire", "messenger_wire", "droppers", "steady_arm", "messenger_support", "masses", "damping",
-        "gravity_m_s2", "irregularities", NULL };
+    const char *const *keys = catenary_keys;
     const char *f = "catenary";
     const ole_ynode *cat;
     double mast_h = 6.5;
-    numfield drop[] = { { "stiffness_N_m", 0, 0.0, POS, &d->dropper_stiffness_N_m },
-                        { "axial_stiffness_N", 0, 0.0, POS, &d->dropper_axial_stiffness_N },
-                        { "mass_kg_m", 0, 0.0, NONNEG, &d->dropper_mass_kg_m },
-                        { "clamp_contact_kg", 0, 0.0, NONNEG, &d->clamp_contact_kg },
-                        { "clamp_messenger_kg", 0, 0.0, NONNEG, &d->clamp_messenger_kg } };
-    numfield arm[] = { { "mass_kg", 0, 0.0, NONNEG, &d->steady_arm_mass_kg },
-                       { "stiffness_N_m", 0, 0.0, NONNEG, &d->steady_arm_stiffness_N_m } };
-    numfield damp[] = { { "alpha_1_s", 0, 0.0, NONNEG, &d->rayleigh_alpha_1_s },
-                        { "beta_s", 0, 0.0, NONNEG, &d->rayleigh_beta_s } };
+    numfield drop[] = { { 0, 0.0, POS, &d->dropper_stiffness_N_m },        /* in the order of dropper_keys */
+                        { 0, 0.0, POS, &d->dropper_axial_stiffness_N },
+                        { 0, 0.0, NONNEG, &d->dropper_mass_kg_m },
+                        { 0, 0.0, NONNEG, &d->clamp_contact_kg },
+                        { 0, 0.0, NONNEG, &d->clamp_messenger_kg } };
+    numfield arm[] = { { 0, 0.0, NONNEG, &d->steady_arm_mass_kg },          /* steady_arm_keys */
+                       { 0, 0.0, NONNEG, &d->steady_arm_stiffness_N_m } };
+    numfield damp[] = { { 0, 0.0, NONNEG, &d->rayleigh_alpha_1_s },         /* damping_keys */
+                        { 0, 0.0, NONNEG, &d->rayleigh_beta_s } };
+    ONE_FIELD_PER_KEY(drop, dropper_keys);
+    ONE_FIELD_PER_KEY(arm, steady_arm_keys);
+    ONE_FIELD_PER_KEY(damp, damping_keys);
     return child(c, root, "", f, 1, OLE_YMAP, "a mapping", &cat) || check_keys(c, cat, f, keys)
         || num(c, cat, f, "encumbrance_m", 1, 0.0, POS, &d->encumbrance_m)
         || num(c, cat, f, "mast_height_m", 0, 6.5, ANY, &mast_h)
         || num(c, cat, f, "last_mast_height_m", 0, mast_h, ANY, &d->last_mast_height_m)
         || spans(c, cat, f, mast_h, d)
         || wire(c, cat, f, "contact_wire", &d->contact) || wire(c, cat, f, "messenger_wire", &d->messenger)
-        || num_map(c, cat, f, "droppers", 1, drop, 5) || dropper_stiffness(c, cat, f, d)
-        || num_map(c, cat, f, "steady_arm", 0, arm, 2)
-        || messenger_support(c, cat, f, d) || masses(c, cat, f, d) || num_map(c, cat, f, "damping", 0, damp, 2)
+        || num_map(c, cat, f, "droppers", 1, dropper_keys, drop) || dropper_stiffness(c, cat, f, d)
+        || num_map(c, cat, f, "steady_arm", 0, steady_arm_keys, arm)
+        || messenger_support(c, cat, f, d) || masses(c, cat, f, d) || num_map(c, cat, f, "damping", 0, damping_keys, damp)
         || num(c, cat, f, "gravity_m_s2", 0, 9.81, POS, &d->gravity_m_s2) || irregularities(c, cat, f, d);
 }
 
@@ -481,8 +510,8 @@ static int catenary(const ctx *c, const ole_ynode *root, ole_desc *d)
 
 static int fault_item(const ctx *c, const ole_ynode *it, const char *f, ole_desc *d)
 {
-    static const char *const keys[] = { "type", "span", "dropper", "length_m", NULL },
-                             *const types[] = { "missing_dropper", "dropper_length", NULL };
+    static const char *const types[] = { "missing_dropper", "dropper_length", NULL };
+    const char *const *keys = fault_keys;
     int type = 0, span = 1, k = 1;
     char why[64];
     if (want(c, it, f, OLE_YMAP, "a mapping") || check_keys(c, it, f, keys)
@@ -517,8 +546,7 @@ static int same_count(const ctx *c, const ole_ynode *it, const char *f, const ch
 
 static int panto_item(const ctx *c, const ole_ynode *it, const char *f, double L, ole_panto_def *p)
 {
-    static const char *const keys[] = { "masses_kg", "stiffness_N_m", "damping_Ns_m", "static_force_N",
-        "static_force_mass", "aero_coeff_Ns2_m2", "aero_mass", "contact_stiffness_N_m", "offset_m", NULL };
+    const char *const *keys = panto_keys;
     int nk = 0, nc = 0;
     if (want(c, it, f, OLE_YMAP, "a mapping") || check_keys(c, it, f, keys)
         || num_list(c, it, f, "masses_kg", 1, 1, OLE_MAX_PMASS, POS, p->mass_kg, &p->n_masses)
@@ -558,10 +586,9 @@ static int window_order(const ctx *c, const ole_ynode *sim, const ole_desc *d, i
 
 static int simulation(const ctx *c, const ole_ynode *root, ole_desc *d)
 {
-    static const char *const keys[] = { "speed_kmh", "start_x_m", "end_x_m", "sample_hz", "window_m", "filter",
-        "cutoff_hz", "element_max_m", "rtol", "atol_m", "integrator", "newmark_dt_s", "hht_alpha", NULL },
-                             *const filters[] = { "fft", "butterworth", NULL },
+    static const char *const filters[] = { "fft", "butterworth", NULL },
                              *const integrators[] = { "ida", "newmark", "cvode", NULL };
+    const char *const *keys = simulation_keys;
     const char *f = "simulation";
     const ole_ynode *m;
     double L = ole_desc_line_length(d);
@@ -611,7 +638,7 @@ static int model_name(const ctx *c, const ole_ynode *root, const char *path, ole
 
 int ole_desc_from_yaml(const ole_ynode *root, const char *path, ole_desc *d, char *err, size_t errlen)
 {
-    static const char *const keys[] = { "name", "catenary", "faults", "pantographs", "simulation", NULL };
+    const char *const *keys = root_keys;
     ctx c = { path && *path ? path : "(model)", err, errlen };
     memset(d, 0, sizeof *d);
     snprintf(d->path, sizeof d->path, "%s", path ? path : "");
@@ -673,4 +700,30 @@ double ole_desc_irregularity_m(const ole_desc *d, double x_m)
     }
     double a = (x_m - d->irreg_x_m[lo]) / (d->irreg_x_m[hi] - d->irreg_x_m[lo]);
     return (1 - a) * d->irreg_h_m[lo] + a * d->irreg_h_m[hi];
+}
+
+/* every mapping of the schema: its dotted path ("[]" for the items of a sequence) and the
+ * keys the parser accepts in it */
+#define GROUP(parent, list) { (parent), (list), (int)(sizeof (list) / sizeof (list)[0]) - 1 }
+static const ole_key_group key_groups[] = {
+    GROUP("", root_keys),
+    GROUP("catenary", catenary_keys),
+    GROUP("catenary.spans[]", span_keys),
+    GROUP("catenary.contact_wire", wire_keys),
+    GROUP("catenary.messenger_wire", wire_keys),
+    GROUP("catenary.droppers", dropper_keys),
+    GROUP("catenary.steady_arm", steady_arm_keys),
+    GROUP("catenary.messenger_support", support_keys),
+    GROUP("catenary.masses[]", mass_keys),
+    GROUP("catenary.damping", damping_keys),
+    GROUP("catenary.irregularities", irregularity_keys),
+    GROUP("faults[]", fault_keys),
+    GROUP("pantographs[]", panto_keys),
+    GROUP("simulation", simulation_keys),
+};
+
+const ole_key_group *ole_model_file_keys(int *n_groups)
+{
+    *n_groups = (int)(sizeof key_groups / sizeof key_groups[0]);
+    return key_groups;
 }

@@ -1,4 +1,4 @@
-/* output.c: the output folder of a run (interface.md): summary.json,
+/* output.c: the output folder of a run (docs/commands.md): summary.json,
  * contact.csv, supports.csv, geometry.csv, events.csv.  Every file is written
  * under a temporary name and renamed when complete, so a file is whole or absent. */
 #include <errno.h>

@@ -1,5 +1,5 @@
 /* stats.c: contact-force statistics of EN 50318:2002 "Processing of results"
- * (../shared/spec/en50318-2002.md): over the samples whose contact point x is
+ * (docs/en50318-2002.md): over the samples whose contact point x is
  * in the analysis window [x0, x1], the mean Fm and population sigma of the
  * filtered force (corrected two-pass), Fm +- 3 sigma, the actual extremes of
  * the filtered force, and the loss of contact (raw force <= 0) in percent. */

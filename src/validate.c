@@ -53,9 +53,11 @@ static int sets(const char *path, const ole_ynode *s, ole_case *c, char *err, si
     return OLE_OK;
 }
 
+static const char *const case_keys[] = { "name", "model", "speed_kmh", "set", "bands", NULL };
+
 static int fill(const char *path, const ole_ynode *root, ole_case *c, char *err, size_t errlen)
 {
-    static const char *keys[] = { "name", "model", "speed_kmh", "set", "bands", NULL };
+    const char *const *keys = case_keys;
     for (int i = 0; i < root->n; i++) {
         int k;
         for (k = 0; keys[k] && strcmp(keys[k], root->keys[i]); k++) {}
@@ -102,4 +104,14 @@ void ole_case_values(const ole_results *r, double v[OLE_NQ])
     double vals[OLE_NQ] = { s->mean_N, s->std_N, s->stat_max_N, s->stat_min_N, s->max_N, s->min_N,
                             r->uplift_max_m * 1e3, s->loss_pct };
     memcpy(v, vals, sizeof vals);
+}
+
+const ole_key_group *ole_case_file_keys(int *n_groups)
+{
+    static const ole_key_group groups[] = {
+        { "", case_keys, (int)(sizeof case_keys / sizeof case_keys[0]) - 1 },
+        { "bands", ole_quantity_names, OLE_NQ },
+    };
+    *n_groups = (int)(sizeof groups / sizeof groups[0]);
+    return groups;
 }

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# cli.sh: command-line tests of olesim against ../shared/spec/interface.md:
+# cli.sh: command-line tests of olesim against docs/commands.md:
 # usage and exit codes, messages for bad model files and bad --set overrides,
 # the outputs of info / static / modes / elasticity, the output folder of a
 # short run, determinism, and validate on small case files.
@@ -128,7 +128,7 @@ fcmp() { awk -v a="$1" -v b="$3" -v op="$2" 'BEGIN { r = op == "<" ? a < b : op 
 # The two short runs of the reference model take ~2 s each: start them first
 # and check their folders at the end.  60 m ... 70 m of line at 250 km/h (1.008 s
 # simulated), analysis window [20, 65] m, which holds the mast at 60 m.
-# 0.5 m elements: the 4791 unknowns of interface.md (the model file's default is 0.25 m)
+# 0.5 m elements: the 4791 unknowns of docs/commands.md (the model file's default is 0.25 m)
 SHORT=(--set simulation.end_x_m=70 --set "simulation.window_m=[20, 65]" --set simulation.element_max_m=0.5)
 SHORT_END=70; SHORT_SPEED=250
 ( exec "$OLESIM" run "$REF" "${SHORT[@]}" --out "$TMP/runA" --no-plots --quiet >"$TMP/runA.stdout" 2>"$TMP/runA.stderr"; ) &
@@ -467,7 +467,7 @@ bad_model "validate, case with an unknown band quantity: exit 2, names file:7" v
 bad_model "validate, missing case file: exit 2, names it" validate "$TMP/no_case.yaml" - "No such file" --no-plots
 bad_model "validate, case whose set: names an unknown key: exit 2, names the case file and key" validate "$ROOT/$FIX/case_bad_set.yaml" - catenary.bogus_m --no-plots
 
-# validate_json NAME FILE: FILE is well-formed JSON with the keys of interface.md
+# validate_json NAME FILE: FILE is well-formed JSON with the keys of docs/commands.md
 validate_json() {
     local p="" flat="$TMP/vflat" q i
     if ! json_flat <"$2" >"$flat" 2>"$TMP/jerr"; then
@@ -488,7 +488,7 @@ grep -q 'validation: every row passes' "$TMP/out" || p+="no 'every row passes' l
 [ "$(grep -cE '^ +(mean_N|std_N|stat_max_N|stat_min_N|max_N|min_N|uplift_max_mm|loss_pct) .* pass$' "$TMP/out")" -eq 8 ] || p+="the table has not 8 passing rows; "
 check "validate, passing case: exit 0, table of 8 passing rows" "$p"
 if [ -f "$TMP/v_ok.json" ]; then
-    validate_json "validate --json FILE (passing case): well-formed, keys of interface.md" "$TMP/v_ok.json"
+    validate_json "validate --json FILE (passing case): well-formed, keys of docs/commands.md" "$TMP/v_ok.json"
     json_flat <"$TMP/v_ok.json" >"$TMP/vflat" 2>/dev/null
     [ "$(jget "$TMP/vflat" pass)" = true ] && [ "$(jget "$TMP/vflat" 'cases[0].pass')" = true ]
     check "validate --json FILE (passing case): pass true" "$([ $? -eq 0 ] || echo "pass is not true")"
@@ -543,7 +543,7 @@ for k in olesim_version model speed_kmh integrator reduction modes unknowns simu
          solver.steps solver.residual_evals solver.jacobian_evals solver.factorizations; do
     [ -n "$(jget "$FLAT" "$k")" ] || p+="$k; "
 done
-check "summary.json has every key of interface.md" "$([ -z "$p" ] || echo "missing: $p")"
+check "summary.json has every key of docs/commands.md" "$([ -z "$p" ] || echo "missing: $p")"
 p=""
 [ "$(jget "$FLAT" model)" = "$REF" ] || p+="model '$(jget "$FLAT" model)'; "
 fcmp "$(jget "$FLAT" speed_kmh)" == 250 || p+="speed_kmh '$(jget "$FLAT" speed_kmh)'; "

@@ -3,7 +3,7 @@
 #define OLE_FIXTURES_H
 #include "olesim.h"
 /* the EN 50318:2002 reference case as models/en50318_2002.yaml describes it, but with
- * 0.5 m elements (4791 unknowns, as in interface.md) and tolerances rtol 1e-5, atol 1e-7 m */
+ * 0.5 m elements (4791 unknowns, as in docs/commands.md) and tolerances rtol 1e-5, atol 1e-7 m */
 void fx_reference(ole_desc *d);
 /* one span of length L, no droppers: contact wire (T, rho, EI) between fixed ends;
  * the messenger is made very stiff and light so its modes lie far above */

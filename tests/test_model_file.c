@@ -1,6 +1,6 @@
 /* test_model_file.c: the YAML tree (src/yaml_tree.c) and the model file reader
  * (src/model_file.c): the EN 50318:2002 reference model gives the numbers of
- * ../shared/spec/en50318-2002.md, --set overrides work, and a table of bad inputs
+ * docs/en50318-2002.md, --set overrides work, and a table of bad inputs
  * each fails with OLE_EINPUT and a message naming the file, the line and the field. */
 #include <stdlib.h>
 #include <string.h>

@@ -1,4 +1,4 @@
-/* test_real_lines.c: real lines (../shared/spec/real-lines.md) against closed
+/* test_real_lines.c: real lines (docs/real-lines.md) against closed
  * forms and stated figures: the messenger of a span with unequal masts hangs
  * on the catenary curve y = c0 + (T/w) cosh(w (x - x0) / T) through its two
  * supports (within the small-slope error of the FE); the static equilibrium

@@ -1,4 +1,4 @@
-# common.gp: settings shared by the plot-run.sh plots (interface.md output folder).
+# common.gp: settings shared by the plot-run.sh plots (docs/commands.md output folder).
 # plot-run.sh loads a parameter file first (paths, column numbers, window, tag) and sets
 # the terminal and output; every plot script starts with `load plotdir.'/common.gp'`.
 set datafile separator comma

@@ -1,4 +1,4 @@
-# EN 50318:2002 reference case at 300 km/h: bands from ../../../shared/spec/en50318-2002.md
+# EN 50318:2002 reference case at 300 km/h: bands from docs/en50318-2002.md
 # ("Acceptance bands").  The model file is the same for both speeds; nothing is tuned per speed.
 name: en50318-2002-300
 model: ../../models/en50318_2002.yaml

@@ -2,7 +2,7 @@
 # first regression benchmark of olesim (validation cases run it at 250 and
 # 300 km/h with the same parameters).
 #
-# Where the numbers come from: ../shared/spec/en50318-2002.md.  The standard's
+# Where the numbers come from: docs/en50318-2002.md.  The standard's
 # own text was not at hand when this file was written.
 #   [spec]    stated in Beagles et al., "Validation of a new model for railway
 #             overhead line dynamics", Proc. ICE Transport 169(5), 2016, which
