@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # docs.sh: the repository documents itself.  No file of the project names a path
 # outside the repository (the spec folder next to a checkout is not part of a clone
-# or a tarball).  The last line is "docs: N passed, M failed".
-# The man page docs/olesim.1 carries every synopsis line and option of
-# `olesim --help` and `olesim CMD --help`, and groff finds nothing to warn about.
+# or a tarball).
+# The documents of docs/ exist and every repository path they name exists.  The
+# man page docs/olesim.1 carries every synopsis line and option of `olesim --help`
+# and `olesim CMD --help` (and docs/commands.md every option), its header the
+# program's version, and groff finds nothing to warn about.  Every key of a real
+# summary.json and validate --json output is documented in docs/commands.md.
 # Needs bash, grep, sed, awk and git (or find, outside a git checkout: a source
-# tarball); groff when installed.
+# tarball); groff when installed.  The last line is "docs: N passed, M failed".
 set -u
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 cd "$ROOT" || exit 1
@@ -79,9 +82,34 @@ else
         [ -s "$TMP/sec.txt" ] || p+="no section .SS \"olesim $c ...\"; "
         for o in $(sed -n '/^options:/,/^exit codes:/p' "$TMP/h.txt" | grep -oE '(^|[ ,])--?[a-z][a-z-]*' | tr -d ' ,' | sort -u); do
             grep -qE -- "(^|[^a-z-])$o([^a-z-]|\$)" "$TMP/sec.txt" || p+="option $o not in the man page's section; "
+            grep -qF -- "\`$o" docs/commands.md || p+="option $o not in docs/commands.md; "
         done
-        check "olesim $c --help: synopsis and options in $MAN" "$p"
+        check "olesim $c --help: synopsis and options in $MAN, options in docs/commands.md" "$p"
     done
+fi
+if [ -x "$OLESIM" ]; then
+    v=$("$OLESIM" --version)
+    check "the man page's header names $v" "$(grep -q "^\.TH OLESIM 1 .*\"$v\"" "$MAN" || echo "want \"$v\" in: $(grep '^\.TH' "$MAN")")"
+fi
+# ------------------------------------------------------------ JSON keys of real outputs are documented
+# every key name in a real summary.json and validate --json output appears in docs/commands.md
+# as `key`, as a part of a dotted `parent.key` or as `key[]` (add a row to its table there)
+json_keys_documented() {  # NAME FILE
+    local k p=""
+    for k in $(grep -oE '"[A-Za-z_][A-Za-z0-9_]*"[[:space:]]*:' "$2" | sed -E 's/^"([^"]*)".*/\1/' | sort -u); do
+        grep -qE "[\`.]$k[\`.[]" docs/commands.md || p+="$k; "
+    done
+    check "$1: every key is documented in docs/commands.md" "${p:+undocumented: }$p"
+}
+if [ -x "$OLESIM" ]; then
+    mkdir -p "$TMP/cwd"
+    ( cd "$TMP/cwd" && "$OLESIM" validate "$ROOT/tests/cli/case_ok.yaml" --json "$TMP/v.json" --no-plots --quiet >/dev/null 2>&1 )
+    if [ -s "$TMP/cwd/out/cli-case-ok/summary.json" ] && [ -s "$TMP/v.json" ]; then
+        json_keys_documented "summary.json of a run" "$TMP/cwd/out/cli-case-ok/summary.json"
+        json_keys_documented "validate --json" "$TMP/v.json"
+    else
+        fail "JSON keys documented" "validate tests/cli/case_ok.yaml wrote no summary.json or --json file"
+    fi
 fi
 if command -v groff >/dev/null 2>&1; then
     groff -man -Tutf8 -ww "$MAN" >/dev/null 2>"$TMP/groff.err"
