@@ -2,7 +2,10 @@
  * has one table row per key (first cell the dotted key in backticks), after a marker
  * <!-- keys: model --> or <!-- keys: case -->; the keys are compared both ways with
  * the lists the parsers check against (ole_model_file_keys, ole_case_file_keys), and
- * every documented model key is offered to the parser through --set. */
+ * every documented model key is offered to the parser through --set; every key used
+ * in a shipped model or validation case is documented (a mapping whose key list was
+ * not registered with ole_model_file_keys would show up there). */
+#include <dirent.h>
 #include <stdlib.h>
 #include <string.h>
 #include "olesim.h"
@@ -147,4 +150,55 @@ TEST(docs_model_keys_reach_the_parser)
         }
     CHECK(n == 0);
     CHECK(doc.n > 0);
+}
+
+/* the dotted keys of every mapping in tree n (items of a sequence as "[]") not in doc;
+ * prints each, returns their number */
+static int undocumented(const ole_ynode *n, const char *path, const key_set *doc, const char *file)
+{
+    char p[256];
+    int bad = 0;
+    for (int i = 0; n && i < n->n; i++) {
+        if (n->kind == OLE_YMAP) {
+            snprintf(p, sizeof p, "%s%s%s", path, *path ? "." : "", n->keys[i]);
+            if (find(doc, p) < 0) {
+                bad++;
+                printf("    %s:%d: key `%s` is used but has no row in %s\n", file, n->key_lines[i], p, DOC);
+            }
+        } else snprintf(p, sizeof p, "%s[]", path);
+        bad += undocumented(n->items[i], p, doc, file);
+    }
+    return bad;
+}
+
+/* every .yaml file of dir: its keys are documented in the WHICH section */
+static int folder_documented(const char *dir, const char *which)
+{
+    static key_set doc;
+    DIR *dp = opendir(dir);
+    struct dirent *e;
+    int bad = 0, files = 0;
+    CHECK(doc_keys(which, &doc) == 0);
+    CHECK(dp != NULL);
+    while (dp && (e = readdir(dp))) {
+        size_t l = strlen(e->d_name);
+        char path[512], err[OLE_ERRLEN];
+        if (l < 6 || strcmp(e->d_name + l - 5, ".yaml")) continue;
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        ole_ynode *root = ole_yaml_load(path, err, sizeof err);
+        CHECK(root != NULL);
+        bad += undocumented(root, "", &doc, path);
+        ole_yaml_free(root);
+        files++;
+    }
+    if (dp) closedir(dp);
+    NOTE("%s: %d files, %d undocumented keys", dir, files, bad);
+    CHECK(files > 0);
+    return bad;
+}
+
+TEST(docs_shipped_files_use_documented_keys)
+{
+    CHECK(folder_documented("models", "model") == 0);
+    CHECK(folder_documented("validation/en50318", "case") == 0);
 }
