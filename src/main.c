@@ -1,5 +1,6 @@
-/* main.c: the olesim command-line front end (docs/commands.md):
- * run, validate, static, modes, elasticity, info.  The only file that prints
+/* main.c: the olesim command-line front end (docs/commands.md, docs/olesim.1):
+ * run, validate, static, modes, elasticity, info, and each command's --help
+ * (sweep and compare live in sweep.c, compare.c).  The only file that prints
  * to the terminal or exits; exit codes 0 ok, 1 validation failed, 2 bad input,
  * 3 numerical failure, 4 I/O error. */
 #include <errno.h>

@@ -2,7 +2,9 @@
  * Every key is checked: unknown (with the nearest known key as a hint), missing,
  * wrong type, not a finite number, out of physical range, inconsistent geometry.
  * Messages read "FILE:LINE: FIELD: what is wrong" ("--set: FIELD: ..." for values
- * given by --set).  The schema is shown, commented, in models/en50318_2002.yaml. */
+ * given by --set).  The schema is shown, commented, in models/en50318_2002.yaml;
+ * the accepted keys, one list per mapping, are enumerated by ole_model_file_keys
+ * (docs/model-file.md is checked against them, tests/test_docs.c). */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
