@@ -68,7 +68,9 @@ else
         grep -qxF -- "$l" "$TMP/man.txt" || p+="'$l'; "
     done <"$TMP/all.txt"
     check "every synopsis line of olesim --help is in $MAN" "${p:+not in the man page: }$p"
-    for c in run validate static modes elasticity info sweep compare; do
+    cmds=$(sed -n "s/^[[:space:]]*olesim \([a-z][a-z]*\) .*/\1/p" "$TMP/all.txt" | sort -u)   # the commands --help lists
+    [ -n "$cmds" ] || fail "commands in olesim --help" "none found"
+    for c in $cmds; do
         "$OLESIM" "$c" --help >"$TMP/h.txt" 2>&1
         p=""
         sed -n '/^usage:/,/^options:/p' "$TMP/h.txt" | sed '1d;$d' >"$TMP/syn.txt"
