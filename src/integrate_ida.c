@@ -3,6 +3,7 @@
  * ida_reduced.c (or, with ida_full_jacobian, SUNDIALS' KLU module on the whole
  * Jacobian), root finding on dropper tension and contact penetration, and output
  * at a fixed rate by IDA's interpolation (IDA_NORMAL to each tout). */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,12 +16,22 @@
 #include "nvector_ops.h"
 #include "ida_reduced.h"
 
-/* IDA's user data: the system, and the tolerances for the error weights */
+/* IDA's user data: the system, the tolerances for the error weights, and the side of each
+ * event function's hysteresis band (+1 taut / in contact, -1 slack / lost) */
 typedef struct {
     const ole_system *s;
     double rtol;
     const double *atol;
+    signed char *side;         /* nroots */
+    double *band;              /* nroots: half-width of the band, in the event function's unit */
 } ida_ud;
+
+/* An event is logged when a dropper's tension or a contact's force passes the band
+ * OLE_EVENT_BAND_N beyond zero.  Without it a dropper that hovers at zero tension (slack,
+ * re-tensioned by its own wire's weight, slack again) has an event function touching zero
+ * with zero rate, and IDA stops ("root found at and very near t": melton_like at 185 km/h,
+ * t = 2.10 s) or crawls from one root to the next.  The laws themselves have no band. */
+#define OLE_EVENT_BAND_N 1e-3
 
 static int res_fn(realtype t, N_Vector y, N_Vector yp, N_Vector r, void *ud)
 {
@@ -50,8 +61,29 @@ static int jac_fn(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector r, 
 
 static int root_fn(realtype t, N_Vector y, N_Vector yp, realtype *g, void *ud)
 {
+    const ida_ud *u = ud;
     (void)yp;
-    ole_system_roots(((ida_ud *)ud)->s, t, N_VGetArrayPointer(y), g);
+    ole_system_roots(u->s, t, N_VGetArrayPointer(y), g);
+    for (int i = 0; i < ole_system_nroots(u->s); i++) {
+        g[i] += u->side[i] > 0 ? u->band[i] : -u->band[i];
+        if (g[i] == 0.0) g[i] = u->side[i] > 0 ? DBL_MIN : -DBL_MIN;   /* never exactly zero: no crossing */
+    }
+    return 0;
+}
+
+/* the bands (a force, as a penetration for the contacts) and the sides at the initial state y */
+static int root_bands(ida_ud *u, const ole_system *s, const double *y)
+{
+    int nr = ole_system_nroots(s);
+    u->side = malloc((size_t)(nr > 0 ? nr : 1) * sizeof *u->side);
+    u->band = malloc((size_t)(nr > 0 ? nr : 1) * sizeof *u->band);
+    if (!u->side || !u->band) return -1;
+    ole_system_roots(s, 0.0, y, u->band);
+    for (int i = 0; i < nr; i++) {
+        u->side[i] = u->band[i] >= 0 ? 1 : -1;
+        u->band[i] = i < s->nd ? OLE_EVENT_BAND_N
+                               : OLE_EVENT_BAND_N / s->m->desc.panto[i - s->nd].contact_stiffness_N_m;
+    }
     return 0;
 }
 
@@ -102,6 +134,8 @@ static void ida_free(ida_t *w)
     if (w->yp) N_VDestroy(w->yp);
     if (w->atol) N_VDestroy(w->atol);
     if (w->ctx) SUNContext_Free(&w->ctx);
+    free(w->ud.side);
+    free(w->ud.band);
 }
 
 static int ida_setup(ida_t *w, const ole_system *s, const ole_run_opts *o, double t_end)
@@ -131,7 +165,8 @@ static int ida_setup(ida_t *w, const ole_system *s, const ole_run_opts *o, doubl
     }
     if (!w->LS) return -1;
     int f = IDAInit(w->ida, res_fn, 0.0, w->y, w->yp);
-    w->ud = (ida_ud){ s, o->rtol, N_VGetArrayPointer(w->atol) };
+    w->ud = (ida_ud){ s, o->rtol, N_VGetArrayPointer(w->atol), NULL, NULL };
+    if (root_bands(&w->ud, s, N_VGetArrayPointer(w->y))) return -1;
     f |= IDAWFtolerances(w->ida, ewt_fn);
     f |= IDASetUserData(w->ida, &w->ud);
     f |= IDASetLinearSolver(w->ida, w->LS, w->J);
@@ -179,7 +214,10 @@ int ole_integrate_ida(const ole_system *s, const ole_run_opts *o, ole_results *r
         if (f == IDA_ROOT_RETURN) {
             IDAGetRootInfo(w.ida, roots);
             for (int i = 0; i < nr; i++)
-                if (roots[i]) ole_record_root(s, r, t, N_VGetArrayPointer(w.y), i, roots[i]);
+                if (roots[i]) {
+                    ole_record_root(s, r, t, N_VGetArrayPointer(w.y), i, roots[i]);
+                    w.ud.side[i] = roots[i] > 0 ? 1 : -1;
+                }
             continue;
         }
         if (f < 0) {

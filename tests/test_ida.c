@@ -44,3 +44,35 @@ done:
     ole_model_free(m);
     ole_desc_free(&d);
 }
+
+/* A dropper hovering at zero tension (melton_like at 185 km/h: span 2, dropper 5, x = 110.5 m,
+ * from t = 2.10 s) once stopped IDA ("root found at and very near t"): the events' hysteresis
+ * band lets the run go on and logs one slack and one taut event for the episode. */
+TEST(ida_dropper_hovering_at_zero_tension)
+{
+    const char *sets[] = { "simulation.end_x_m=115", "simulation.window_m=[60,110]", "simulation.integrator=ida" };
+    ole_desc d;
+    ole_model *m = NULL;
+    ole_results r = { 0 };
+    ole_run_opts o;
+    char err[OLE_ERRLEN];
+    if (ole_desc_load("models/melton_like.yaml", sets, 3, &d, err, sizeof err)) { printf("    %s\n", err); CHECK(0); return; }
+    if (ole_model_compile(&d, &m, err, sizeof err)) { printf("    %s\n", err); CHECK(0); goto done; }
+    ole_run_opts_default(&m->desc, &o);
+    int rc = ole_simulate(m, &o, &r, err, sizeof err);
+    if (rc) printf("    %s\n", err);
+    CHECK(rc == 0);
+    int slack9 = 0, taut9 = 0;
+    for (size_t e = 0; e < r.n_events; e++) {
+        if (fabs(r.events[e].x_m - 110.5) > 1e-6) continue;
+        slack9 += r.events[e].kind == OLE_EV_DROPPER_SLACK;
+        taut9 += r.events[e].kind == OLE_EV_DROPPER_TAUT;
+    }
+    NOTE("dropper at 110.5 m: %d slack, %d taut events; %ld steps", slack9, taut9, r.steps);
+    CHECK(slack9 >= 1 && taut9 >= 1 && abs(slack9 - taut9) <= 1);
+    CHECK(slack9 <= 3);      /* an episode, not a chatter of roots */
+done:
+    ole_results_free(&r);
+    ole_model_free(m);
+    ole_desc_free(&d);
+}
