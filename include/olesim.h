@@ -252,6 +252,12 @@ typedef struct {
 /* statistics of EN 50318 over samples with x in [x0, x1]; raw force for loss of contact */
 int ole_force_stats_compute(const double *x_m, const double *f_raw, const double *f_filt,
                             size_t n, double x0, double x1, ole_force_stats *s);
+/* mean, extremes and range (max - min) of a signal over samples with x in [x0, x1]
+ * (EN 50318's third criterion: the range of the contact point's height) */
+typedef struct { double mean, min, max, range; size_t n; } ole_range_stats;
+int ole_range_stats_compute(const double *x_m, const double *v, size_t n, double x0, double x1, ole_range_stats *s);
+/* the model's low-pass (d->filter, d->cutoff_hz) on a signal sampled at fs_hz */
+int ole_lowpass_desc(const ole_desc *d, const double *x, size_t n, double fs_hz, double *out);
 
 /* ---------------------------------------------------------------- dynamic run */
 typedef struct {
@@ -303,6 +309,9 @@ typedef struct {
     ole_force_stats stats[OLE_MAX_PANTO];
     double *support_uplift_max_m; /* n_masts: largest upward displacement over the run */
     double uplift_max_m;        /* over the masts inside the window */
+    double *head_filt_m;        /* n_panto x n_samples: head height filtered as the force (post-processing) */
+    ole_range_stats head[OLE_MAX_PANTO];  /* filtered head height over the window: range = contact_range */
+    double wire_uplift_max_m[OLE_MAX_PANTO]; /* largest contact-wire uplift at the contact point in the window */
     /* solver counters and timing */
     long steps, res_evals, jac_evals, factorizations;
     double simulated_s;
@@ -345,6 +354,7 @@ typedef struct {
     int n_sets;
     char **sets;                /* extra --set overrides of the case */
     double band[OLE_NQ][2];     /* NAN where the case gives no band */
+    struct ole_measured *measured; /* EN 50318 second stage (src/measured.h): a measured record; NULL: bands */
 } ole_case;
 int ole_case_load(const char *path, ole_case *c, char *err, size_t errlen);
 void ole_case_free(ole_case *c);

@@ -177,3 +177,9 @@ int ole_lowpass_butter(const double *x, size_t n, double fs_hz, double fc_hz, in
     free(e);
     return OLE_OK;
 }
+
+int ole_lowpass_desc(const ole_desc *d, const double *x, size_t n, double fs_hz, double *out)
+{
+    return d->filter == OLE_FILTER_BUTTER ? ole_lowpass_butter(x, n, fs_hz, d->cutoff_hz, 4, out)
+                                          : ole_lowpass_fft(x, n, fs_hz, d->cutoff_hz, out);
+}

@@ -14,6 +14,7 @@
 #include "olesim.h"
 #include "cli_files.h"
 #include "sweep.h"
+#include "measured.h"
 
 #define MAX_SETS 256
 int ole_cmd_compare(int argc, char **argv);   /* compare.c */
@@ -345,12 +346,12 @@ static int cmd_run(int argc, char **argv)
         const ole_force_stats *s = &r.stats[0];
         if (!rc && !a.quiet)
             fprintf(stderr, "%s at %g km/h: mean %.2f N, sigma %.2f N, max %.2f N, min %.2f N, uplift %s, "
-                    "loss %.2f %%; %.2f s wall; output in %s\n", d.name, speed, s->mean_N, s->std_N, s->max_N,
-                    s->min_N, uplift_text(&r), s->loss_pct, wall_s(&r), dir);
+                    "contact range %.2f mm, loss %.2f %%; %.2f s wall; output in %s\n", d.name, speed, s->mean_N,
+                    s->std_N, s->max_N, s->min_N, uplift_text(&r), r.head[0].range * 1e3, s->loss_pct, wall_s(&r), dir);
         for (int p = 1; !rc && !a.quiet && p < r.n_panto; p++)     /* the trailing pantographs */
             fprintf(stderr, "  pantograph %d (%g m behind): mean %.2f N, sigma %.2f N, max %.2f N, min %.2f N, "
-                    "loss %.2f %%\n", p, d.panto[p].offset_m, r.stats[p].mean_N, r.stats[p].std_N, r.stats[p].max_N,
-                    r.stats[p].min_N, r.stats[p].loss_pct);
+                    "contact range %.2f mm, loss %.2f %%\n", p, d.panto[p].offset_m, r.stats[p].mean_N, r.stats[p].std_N,
+                    r.stats[p].max_N, r.stats[p].min_N, r.head[p].range * 1e3, r.stats[p].loss_pct);
         if (!rc && a.json) ole_write_summary_json(m, &o, &r, stdout);
     }
     ole_results_free(&r);
@@ -389,6 +390,78 @@ static int row_pass(const double band[2], double v)
     return isfinite(v) && v >= band[0] - 1e-9 && v <= band[1] + 1e-9;
 }
 
+/* plots of a comparison: scripts/plot-comparison.sh DIR */
+static void plot_comparison(const char *dir, int quiet)
+{
+    char exe[4096], cmd[9000];
+    const char *env = getenv("OLESIM_SCRIPTS");
+    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (env) snprintf(exe, sizeof exe, "%s", env);
+    else if (n > 0) {
+        exe[n] = 0;
+        char *s = strrchr(exe, '/');
+        if (s) *s = 0;
+        strncat(exe, "/../scripts", sizeof exe - strlen(exe) - 1);
+    } else return;
+    snprintf(cmd, sizeof cmd, "bash '%s/plot-comparison.sh' '%s'", exe, dir);
+    if (system(cmd) != 0 && !quiet) fprintf(stderr, "olesim: warning: comparison plots not made for %s\n", dir);
+}
+
+static void print_alignment(const char *what, const char *unit, double scale, const ole_alignment *al, double search_m)
+{
+    if (!al->done) { printf("  %-6s not compared (no measured column)\n", what); return; }
+    printf("  %-6s correlation %.4f, RMS difference %.3f %s after the best shift of %+.3f m (search +- %g m)\n",
+           what, al->corr, al->rms * scale, unit, al->shift_m, search_m);
+}
+
+static void json_alignment(FILE *js, const char *key, const ole_alignment *al, double scale)
+{
+    fprintf(js, "\"%s\": { \"corr\": ", key); json_num(js, al->corr);
+    fputs(", \"rms\": ", js); json_num(js, al->rms * scale);
+    fputs(", \"shift_m\": ", js); json_num(js, al->shift_m);
+    fputs(" }", js);
+}
+
+/* EN 50318 second stage: table of measured, model, difference, band, verdict */
+static int report_measured(const ole_case *c, const ole_comparison *cm, FILE *js, int first)
+{
+    int pass = 1, assessed = 0;
+    printf("  against the measured record %s (tolerance +- %g %%)\n", c->measured->file, c->measured->tolerance_pct);
+    printf("  %-17s %10s %10s %8s   %-20s %s\n", "criterion", "measured", "model", "diff %", "band", "verdict");
+    if (js) fprintf(js, "%s\n    { \"name\": \"%s\", \"speed_kmh\": %g, \"rows\": [", first ? "" : ",", c->name, c->speed_kmh);
+    for (int q = 0; q < OLE_NCR; q++) {
+        const ole_criterion *r = &cm->cr[q];
+        if (r->assessed) {
+            assessed++;
+            pass &= r->pass;
+            printf("  %-17s %10.2f %10.2f %+8.2f   [%7.2f, %7.2f]   %s\n", ole_criterion_names[q], r->measured, r->model,
+                   r->diff_pct, r->min, r->max, r->pass ? "pass" : "FAIL");
+        } else
+            printf("  %-17s %10s %10.2f %8s   %-20s %s\n", ole_criterion_names[q], "-", r->model, "-", "-", "not assessed");
+        if (js) {
+            fprintf(js, "%s\n      { \"quantity\": \"%s\", \"value\": ", q ? "," : "", ole_criterion_names[q]);
+            json_num(js, r->model);
+            fputs(", \"measured\": ", js); json_num(js, r->measured);
+            fputs(", \"diff_pct\": ", js); json_num(js, r->diff_pct);
+            fputs(", \"min\": ", js); json_num(js, r->min);
+            fputs(", \"max\": ", js); json_num(js, r->max);
+            fprintf(js, ", \"assessed\": %s, \"pass\": %s }", r->assessed ? "true" : "false",
+                    r->assessed ? (r->pass ? "true" : "false") : "null");
+        }
+    }
+    print_alignment("force", "N", 1.0, &cm->force, cm->search_m);
+    print_alignment("height", "mm", 1e3, &cm->height, cm->search_m);
+    if (js) {
+        fputs(" ],\n      ", js);
+        json_alignment(js, "force_alignment", &cm->force, 1.0);
+        fputs(", ", js);
+        json_alignment(js, "height_alignment", &cm->height, 1e3);
+        fprintf(js, ", \"search_m\": %g, \"pass\": %s }", cm->search_m, pass ? "true" : "false");
+    }
+    printf("  => %s (%d of %d criteria assessed)\n\n", pass ? "PASS" : "FAIL", assessed, OLE_NCR);
+    return pass;
+}
+
 static int run_case(const char *file, args_t *a, FILE *js, int first, int *all_pass)
 {
     ole_case c;
@@ -411,6 +484,13 @@ static int run_case(const char *file, args_t *a, FILE *js, int first, int *all_p
     if (rc) { ole_case_free(&c); return rc; }
     snprintf(dir, sizeof dir, "out/%s", c.name);
     memset(&r, 0, sizeof r);
+    ole_record_data rec = { 0 };
+    if (c.measured && (rc = ole_record_load(c.measured, m, c.speed_kmh, &rec, err, sizeof err))) {
+        fprintf(stderr, "olesim: validation case %s: %s\n", file, err);   /* before anything is written */
+        close_model(&d, m);
+        ole_case_free(&c);
+        return rc;
+    }
     rc = ole_output_prepare(dir, err, sizeof err);
     if (rc) fprintf(stderr, "olesim: %s\n", err);
     else rc = simulate(m, a, c.speed_kmh, c.name, &o, &r);
@@ -419,7 +499,19 @@ static int run_case(const char *file, args_t *a, FILE *js, int first, int *all_p
         r.t_static_s = tst;
         rc = finish_run(m, a, &o, &r, dir);
     }
-    if (!rc) {
+    if (!rc && c.measured) {
+        ole_comparison cm;
+        rc = ole_compare_record(m, &r, c.measured, &rec, &cm, err, sizeof err);
+        if (!rc) rc = ole_write_comparison(m, c.speed_kmh, &cm, dir, err, sizeof err);
+        if (rc) fprintf(stderr, "olesim: validation case %s: %s\n", file, err);
+        else {
+            if (a->plots) plot_comparison(dir, a->quiet);
+            printf("%s (%g km/h, %s %g Hz, %.1f s wall; output in %s)\n", c.name, c.speed_kmh,
+                   d.filter == OLE_FILTER_BUTTER ? "butterworth" : "fft", d.cutoff_hz, wall_s(&r), dir);
+            *all_pass &= report_measured(&c, &cm, js, first);
+        }
+        ole_comparison_free(&cm);
+    } else if (!rc) {
         int pass = 1;
         ole_case_values(&r, v);
         printf("%s (%g km/h, %s, %.1f s wall, events: %ld slack, %ld contact loss)\n", c.name, c.speed_kmh,
@@ -442,11 +534,17 @@ static int run_case(const char *file, args_t *a, FILE *js, int first, int *all_p
                 fprintf(js, ", \"pass\": %s }", ok ? "true" : "false");
             }
         }
-        if (js) fprintf(js, " ], \"pass\": %s }", pass ? "true" : "false");
+        printf("  (no band: contact range %.2f mm, head mean height %.4f m, wire uplift at the contact point %.2f mm)\n",
+               r.head[0].range * 1e3, r.head[0].mean, r.wire_uplift_max_m[0] * 1e3);
+        if (js) {
+            fputs(" ], \"contact_range_mm\": ", js); json_num(js, r.head[0].range * 1e3);
+            fprintf(js, ", \"pass\": %s }", pass ? "true" : "false");
+        }
         printf("  => %s\n\n", pass ? "PASS" : "FAIL");
         *all_pass &= pass;
     }
     ole_results_free(&r);
+    ole_record_free(&rec);
     close_model(&d, m);
     ole_case_free(&c);
     return rc;

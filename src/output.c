@@ -58,6 +58,9 @@ int ole_write_summary_json(const ole_model *m, const ole_run_opts *o, const ole_
         fputs(", \"stat_max_N\": ", f); jnum(f, s->stat_max_N); fputs(", \"stat_min_N\": ", f); jnum(f, s->stat_min_N);
         fputs(", \"max_N\": ", f); jnum(f, s->max_N); fputs(", \"min_N\": ", f); jnum(f, s->min_N);
         fputs(", \"loss_pct\": ", f); jnum(f, s->loss_pct);
+        fputs(", \"contact_range_mm\": ", f); jnum(f, r->head[p].range * 1e3);   /* filtered head height, max - min */
+        fputs(", \"head_mean_m\": ", f); jnum(f, r->head[p].mean);
+        fputs(", \"wire_uplift_max_mm\": ", f); jnum(f, r->wire_uplift_max_m[p] * 1e3);
         fprintf(f, ", \"samples\": %zu }", s->n);
     }
     fputs(" ],\n  \"uplift_max_mm\": ", f);

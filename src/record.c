@@ -58,6 +58,7 @@ void ole_results_free(ole_results *r)
     if (!r) return;
     free(r->t_s); free(r->x_m); free(r->force_N); free(r->force_filt_N);
     free(r->head_m); free(r->wire_m); free(r->uplift_m); free(r->support_uplift_max_m);
+    free(r->head_filt_m);
     free(r->events);
     memset(r, 0, sizeof *r);
 }

@@ -2,7 +2,9 @@
  * (../shared/spec/en50318-2002.md): over the samples whose contact point x is
  * in the analysis window [x0, x1], the mean Fm and population sigma of the
  * filtered force (corrected two-pass), Fm +- 3 sigma, the actual extremes of
- * the filtered force, and the loss of contact (raw force <= 0) in percent. */
+ * the filtered force, and the loss of contact (raw force <= 0) in percent;
+ * and the range (max - min) and mean of any signal over the window (EN 50318
+ * second stage: range of the contact point's height). */
 #include <math.h>
 #include "olesim.h"
 
@@ -69,5 +71,29 @@ int ole_force_stats_compute(const double *x_m, const double *f_raw, const double
     s->stat_max_N = s->mean_N + 3.0 * s->std_N;
     s->stat_min_N = s->mean_N - 3.0 * s->std_N;
     s->loss_pct = 100.0 * (double)lost / (double)m;
+    return OLE_OK;
+}
+
+int ole_range_stats_compute(const double *x_m, const double *v, size_t n, double x0, double x1, ole_range_stats *s)
+{
+    if (!s) return OLE_EINPUT;
+    s->mean = s->min = s->max = s->range = NAN;
+    s->n = 0;
+    if (!x_m || !v || n == 0 || isnan(x0) || isnan(x1) || x0 > x1) return OLE_EINPUT;
+    double sum = 0.0, hi = -INFINITY, lo = INFINITY;
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (!in_window(x_m[i], x0, x1)) continue;
+        sum += v[i];
+        hi = fmax(hi, v[i]);
+        lo = fmin(lo, v[i]);
+        m++;
+    }
+    if (m == 0) return OLE_EINPUT;
+    s->n = m;
+    s->mean = sum / (double)m;
+    s->min = lo;
+    s->max = hi;
+    s->range = hi - lo;
     return OLE_OK;
 }

@@ -42,7 +42,8 @@
 #define MAX_JOBS 256
 #define ERR_MAX 400
 
-static const char *const STATS[] = { "mean_N", "std_N", "stat_max_N", "stat_min_N", "max_N", "min_N", "loss_pct", NULL };
+static const char *const STATS[] = { "mean_N", "std_N", "stat_max_N", "stat_min_N", "max_N", "min_N", "loss_pct",
+                                     "contact_range_mm", "head_mean_m", "wire_uplift_max_mm", NULL };
 
 /* ---------------------------------------------------------------- utilities */
 

@@ -1,10 +1,12 @@
 /* validate.c: validation cases (validation/SUITE/CASE.yaml): a model, a speed,
- * optional overrides and the acceptance band of each EN 50318 quantity.
- * The case file names its model relative to itself. */
+ * optional overrides and the acceptance band of each EN 50318 quantity, or (second
+ * stage) a measured record with a tolerance (src/measured.c) and the filter both are
+ * analysed with.  The case file names its model relative to itself. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "olesim.h"
+#include "measured.h"
 
 const char *const ole_quantity_names[OLE_NQ] = { "mean_N", "std_N", "stat_max_N", "stat_min_N",
                                                  "max_N", "min_N", "uplift_max_mm", "loss_pct" };
@@ -53,26 +55,65 @@ static int sets(const char *path, const ole_ynode *s, ole_case *c, char *err, si
     return OLE_OK;
 }
 
+static int add_set(ole_case *c, const char *key, const char *value)
+{
+    char **s = realloc(c->sets, ((size_t)c->n_sets + 2) * sizeof *s);
+    if (!s) return -1;
+    c->sets = s;
+    size_t n = strlen(key) + strlen(value) + 2;
+    if (!(s[c->n_sets] = malloc(n))) return -1;
+    snprintf(s[c->n_sets++], n, "%s=%s", key, value);
+    return 0;
+}
+
+/* filter: {kind: fft|butterworth, cutoff_hz: HZ}: the model's (and so the record's) filter */
+static int filter(const char *path, const ole_ynode *f, ole_case *c, char *err, size_t errlen)
+{
+    const char *what = "must be a mapping {kind: fft|butterworth, cutoff_hz: HZ}";
+    if (f->kind != OLE_YMAP) return bad(err, errlen, path, f, "filter", what);
+    for (int i = 0; i < f->n; i++) {
+        const ole_ynode *v = f->items[i];
+        double hz;
+        if (!strcmp(f->keys[i], "kind")) {
+            if (v->kind != OLE_YSCALAR || (strcmp(v->scalar, "fft") && strcmp(v->scalar, "butterworth")))
+                return bad(err, errlen, path, v, "filter.kind", "fft or butterworth");
+            if (add_set(c, "simulation.filter", v->scalar)) return bad(err, errlen, path, v, "filter", "out of memory");
+        } else if (!strcmp(f->keys[i], "cutoff_hz")) {
+            if (number(v, &hz) || !(hz > 0)) return bad(err, errlen, path, v, "filter.cutoff_hz", "a number > 0 (Hz)");
+            if (add_set(c, "simulation.cutoff_hz", v->scalar)) return bad(err, errlen, path, v, "filter", "out of memory");
+        } else return bad(err, errlen, path, v, "filter", what);
+    }
+    return OLE_OK;
+}
+
 static int fill(const char *path, const ole_ynode *root, ole_case *c, char *err, size_t errlen)
 {
-    static const char *keys[] = { "name", "model", "speed_kmh", "set", "bands", NULL };
+    static const char *keys[] = { "name", "model", "speed_kmh", "set", "bands", "measured", "tolerance_pct", "filter", NULL };
+    if (root->kind != OLE_YMAP) return bad(err, errlen, path, root, "case", "must be a mapping");
     for (int i = 0; i < root->n; i++) {
         int k;
         for (k = 0; keys[k] && strcmp(keys[k], root->keys[i]); k++) {}
-        if (!keys[k]) return bad(err, errlen, path, root->items[i], root->keys[i], "unknown key (name, model, speed_kmh, set, bands)");
+        if (!keys[k]) return bad(err, errlen, path, root->items[i], root->keys[i],
+                                 "unknown key (name, model, speed_kmh, set, bands, measured, tolerance_pct, filter)");
     }
+    const ole_ynode *meas = ole_ymap_get(root, "measured"), *tol = ole_ymap_get(root, "tolerance_pct"),
+                    *flt = ole_ymap_get(root, "filter");
     const ole_ynode *n = ole_ymap_get(root, "name"), *m = ole_ymap_get(root, "model"),
                     *v = ole_ymap_get(root, "speed_kmh"), *s = ole_ymap_get(root, "set"), *b = ole_ymap_get(root, "bands");
     if (!n || n->kind != OLE_YSCALAR) return bad(err, errlen, path, n ? n : root, "name", "required: a string");
     if (!m || m->kind != OLE_YSCALAR) return bad(err, errlen, path, m ? m : root, "model", "required: the model file, relative to this file");
     if (number(v, &c->speed_kmh) || !(c->speed_kmh > 0)) return bad(err, errlen, path, v ? v : root, "speed_kmh", "required: a number > 0");
-    if (!b) return bad(err, errlen, path, root, "bands", "required");
+    if (!b && !meas) return bad(err, errlen, path, root, "bands", "required (or measured: a measured record)");
+    if (b && meas) return bad(err, errlen, path, b, "bands", "not with measured: (the band is the measured value +- tolerance_pct)");
+    if (tol && !meas) return bad(err, errlen, path, tol, "tolerance_pct", "only with measured:");
     snprintf(c->name, sizeof c->name, "%s", n->scalar);
     const char *slash = strrchr(path, '/');
     if (m->scalar[0] == '/' || !slash) snprintf(c->model, sizeof c->model, "%s", m->scalar);
     else snprintf(c->model, sizeof c->model, "%.*s/%s", (int)(slash - path), path, m->scalar);
-    int rc = bands(path, b, c, err, errlen);
+    int rc = b ? bands(path, b, c, err, errlen) : OLE_OK;
     if (!rc && s) rc = sets(path, s, c, err, errlen);
+    if (!rc && flt) rc = filter(path, flt, c, err, errlen);
+    if (!rc && meas && !(c->measured = ole_measured_parse(path, meas, tol, err, errlen))) rc = OLE_EINPUT;
     return rc;
 }
 
@@ -92,6 +133,8 @@ void ole_case_free(ole_case *c)
 {
     for (int i = 0; i < c->n_sets; i++) free(c->sets[i]);
     free(c->sets);
+    free(c->measured);
+    c->measured = NULL;
     c->sets = NULL;
     c->n_sets = 0;
 }

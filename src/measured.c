@@ -1,0 +1,567 @@
+/* measured.c: EN 50318:2002's second stage, validation against a measured line
+ * (../shared/spec/en50318-2002.md): a measured record (CSV: position, contact force,
+ * optionally contact-point height) is resampled on the model's sample positions
+ * (t = x / v), filtered by the model's filter, and compared over the same window:
+ * sigma of the force, maximum uplift at supports, range of the contact point's
+ * height, each within +- tolerance of the measured value; correlation and RMS
+ * difference after the best alignment; one-sided periodogram PSDs (Hann window). */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <fftw3.h>
+#include "measured.h"
+
+const char *const ole_criterion_names[OLE_NCR] = { "std_N", "uplift_max_mm", "contact_range_mm" };
+static const char *const COLS[OLE_NCOL] = { "x_m", "force_N", "height_m", "t_s" };
+#define MAST_MATCH_M 0.5   /* a measured support must name a mast within this distance (m) */
+#define SEARCH_DEFAULT_M 5.0
+
+/* ---------------------------------------------------------------- case section */
+
+static int bad(char *err, size_t errlen, const char *path, const ole_ynode *n, const char *field, const char *what)
+{
+    snprintf(err, errlen, "%s:%d: %s: %s", path, n ? n->line : 1, field, what);
+    return OLE_EINPUT;
+}
+
+static int number(const ole_ynode *n, double *v)
+{
+    char *end;
+    if (!n || n->kind != OLE_YSCALAR) return -1;
+    errno = 0;
+    *v = strtod(n->scalar, &end);
+    return (*n->scalar && !*end && !errno && isfinite(*v)) ? 0 : -1;
+}
+
+static int col_index(const char *name)
+{
+    for (int c = 0; c < OLE_NCOL; c++) if (!strcmp(name, COLS[c])) return c;
+    return -1;
+}
+
+/* columns: {x_m: NAME, ...} or scale: {x_m: FACTOR, ...} */
+static int col_map(const char *path, const ole_ynode *n, const char *what, ole_measured *md, char *err, size_t errlen)
+{
+    char f[200];
+    snprintf(f, sizeof f, "measured.%s", what);
+    if (n->kind != OLE_YMAP) return bad(err, errlen, path, n, f, "must be a mapping (x_m, force_N, height_m, t_s)");
+    for (int i = 0; i < n->n; i++) {
+        int c = col_index(n->keys[i]);
+        snprintf(f, sizeof f, "measured.%s.%s", what, n->keys[i]);
+        if (c < 0) return bad(err, errlen, path, n->items[i], f, "unknown column (x_m, force_N, height_m, t_s)");
+        const ole_ynode *v = n->items[i];
+        if (!strcmp(what, "columns")) {
+            if (v->kind != OLE_YSCALAR || !*v->scalar || strlen(v->scalar) >= sizeof md->col[c])
+                return bad(err, errlen, path, v, f, "must be the column's header name");
+            snprintf(md->col[c], sizeof md->col[c], "%s", v->scalar);
+            md->col_given[c] = 1;
+        } else if (number(v, &md->scale[c]) || !(md->scale[c] > 0))
+            return bad(err, errlen, path, v, f, "must be a number > 0 (the factor to SI units)");
+    }
+    return OLE_OK;
+}
+
+static int uplifts(const char *path, const ole_ynode *n, ole_measured *md, char *err, size_t errlen)
+{
+    if (n->kind != OLE_YMAP || n->n > OLE_MAX_UPLIFT)
+        return bad(err, errlen, path, n, "measured.uplift_max_mm", "must be a mapping support position (m): uplift (mm), at most 64");
+    for (int i = 0; i < n->n; i++) {
+        char f[200], *end;
+        snprintf(f, sizeof f, "measured.uplift_max_mm.%s", n->keys[i]);
+        double x = strtod(n->keys[i], &end);
+        if (!*n->keys[i] || *end || !isfinite(x)) return bad(err, errlen, path, n->items[i], f, "the key must be a support position (m)");
+        if (number(n->items[i], &md->uplift_mm[i])) return bad(err, errlen, path, n->items[i], f, "must be a number (mm)");
+        md->uplift_x_m[i] = x;
+        md->uplift_line[i] = n->key_lines ? n->key_lines[i] : n->items[i]->line;
+    }
+    md->n_uplift = n->n;
+    return OLE_OK;
+}
+
+static int section(const char *path, const ole_ynode *n, ole_measured *md, char *err, size_t errlen)
+{
+    static const char *keys[] = { "file", "columns", "scale", "offset_m", "search_m", "uplift_max_mm", NULL };
+    if (n->kind != OLE_YMAP) return bad(err, errlen, path, n, "measured", "must be a mapping (file, columns, scale, offset_m, search_m, uplift_max_mm)");
+    for (int i = 0; i < n->n; i++) {
+        int k;
+        for (k = 0; keys[k] && strcmp(keys[k], n->keys[i]); k++) {}
+        char f[200];
+        snprintf(f, sizeof f, "measured.%s", n->keys[i]);
+        if (!keys[k]) return bad(err, errlen, path, n->items[i], f, "unknown key (file, columns, scale, offset_m, search_m, uplift_max_mm)");
+    }
+    const ole_ynode *file = ole_ymap_get(n, "file"), *v;
+    if (!file || file->kind != OLE_YSCALAR || !*file->scalar)
+        return bad(err, errlen, path, file ? file : n, "measured.file", "required: the record (CSV), relative to this file");
+    const char *slash = strrchr(path, '/');
+    if (file->scalar[0] == '/' || !slash) snprintf(md->file, sizeof md->file, "%s", file->scalar);
+    else snprintf(md->file, sizeof md->file, "%.*s/%s", (int)(slash - path), path, file->scalar);
+    int rc = OLE_OK;
+    if (!rc && (v = ole_ymap_get(n, "columns"))) rc = col_map(path, v, "columns", md, err, errlen);
+    if (!rc && (v = ole_ymap_get(n, "scale"))) rc = col_map(path, v, "scale", md, err, errlen);
+    if (!rc && (v = ole_ymap_get(n, "offset_m")) && number(v, &md->offset_m))
+        rc = bad(err, errlen, path, v, "measured.offset_m", "must be a number (m)");
+    if (!rc && (v = ole_ymap_get(n, "search_m")) && (number(v, &md->search_m) || md->search_m < 0 || md->search_m > 1000))
+        rc = bad(err, errlen, path, v, "measured.search_m", "must be a number in [0, 1000] (m)");
+    if (!rc && (v = ole_ymap_get(n, "uplift_max_mm"))) rc = uplifts(path, v, md, err, errlen);
+    return rc;
+}
+
+ole_measured *ole_measured_parse(const char *case_path, const ole_ynode *meas, const ole_ynode *tol,
+                                 char *err, size_t errlen)
+{
+    ole_measured *md = calloc(1, sizeof *md);
+    if (!md) { snprintf(err, errlen, "%s: out of memory", case_path); return NULL; }
+    for (int c = 0; c < OLE_NCOL; c++) { snprintf(md->col[c], sizeof md->col[c], "%s", COLS[c]); md->scale[c] = 1.0; }
+    md->search_m = SEARCH_DEFAULT_M;
+    md->tolerance_pct = 20.0;   /* EN 50318:2002, second stage: +- 20 % of the measured value */
+    snprintf(md->case_path, sizeof md->case_path, "%s", case_path);
+    int rc = section(case_path, meas, md, err, errlen);
+    if (!rc && tol && (number(tol, &md->tolerance_pct) || !(md->tolerance_pct > 0) || md->tolerance_pct > 100))
+        rc = bad(err, errlen, case_path, tol, "tolerance_pct", "must be a number in (0, 100] (%)");
+    if (rc) { free(md); return NULL; }
+    return md;
+}
+
+/* ---------------------------------------------------------------- record */
+
+static char *trim(char *s)
+{
+    while (*s == ' ' || *s == '\t' || *s == '"') s++;
+    char *e = s + strlen(s);
+    while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r' || e[-1] == '\n' || e[-1] == '"')) *--e = 0;
+    return s;
+}
+
+/* split a line at commas in place; returns the number of fields (at most max) */
+static int split(char *line, char **f, int max)
+{
+    int n = 0;
+    for (char *p = line;;) {
+        char *c = strchr(p, ',');
+        if (c) *c = 0;
+        if (n < max) f[n++] = trim(p);
+        if (!c) break;
+        p = c + 1;
+    }
+    return n;
+}
+
+static int skip_line(const char *s)
+{
+    while (*s == ' ' || *s == '\t' || *s == '\r' || *s == '\n') s++;
+    return !*s || *s == '#';
+}
+
+#define MAX_FIELDS 1024
+typedef struct { FILE *f; char *buf; size_t cap; long line; int idx[OLE_NCOL]; char *fld[MAX_FIELDS]; } reader_t;
+
+static int header(const ole_measured *md, reader_t *rd, char *err, size_t errlen)
+{
+    while (getline(&rd->buf, &rd->cap, rd->f) >= 0) {
+        rd->line++;
+        if (skip_line(rd->buf)) continue;
+        int n = split(rd->buf, rd->fld, MAX_FIELDS);
+        for (int c = 0; c < OLE_NCOL; c++) {
+            rd->idx[c] = -1;
+            for (int i = 0; i < n; i++) if (!strcmp(rd->fld[i], md->col[c])) { rd->idx[c] = i; break; }
+            if (rd->idx[c] < 0 && (c <= OLE_COL_F || md->col_given[c])) {
+                snprintf(err, errlen, "%s:%ld: column %s: missing from the header (measured.columns.%s of %s)",
+                         md->file, rd->line, md->col[c], COLS[c], md->case_path);
+                return OLE_EINPUT;
+            }
+        }
+        return OLE_OK;
+    }
+    snprintf(err, errlen, "%s:%ld: no header row (the record is empty)", md->file, rd->line);
+    return OLE_EINPUT;
+}
+
+static int grow(ole_record_data *rec, size_t *cap)
+{
+    if (rec->n < *cap) return 0;
+    size_t nc = *cap ? 2 * *cap : 4096;
+    double *x = realloc(rec->x_m, nc * sizeof *x);
+    if (x) rec->x_m = x;
+    double *f = realloc(rec->force_N, nc * sizeof *f);
+    if (f) rec->force_N = f;
+    double *h = realloc(rec->height_m, nc * sizeof *h);
+    if (h) rec->height_m = h;
+    if (!x || !f || !h) return -1;
+    *cap = nc;
+    return 0;
+}
+
+/* one data row: every column it needs, finite numbers */
+static int row(const ole_measured *md, reader_t *rd, ole_record_data *rec, double *val, char *err, size_t errlen)
+{
+    int n = split(rd->buf, rd->fld, MAX_FIELDS);
+    for (int c = 0; c < OLE_NCOL; c++) {
+        if (rd->idx[c] < 0) { val[c] = NAN; continue; }
+        if (rd->idx[c] >= n) {
+            snprintf(err, errlen, "%s:%ld: column %s: missing (the row has %d fields)", md->file, rd->line, md->col[c], n);
+            return OLE_EINPUT;
+        }
+        char *end;
+        const char *s = rd->fld[rd->idx[c]];
+        errno = 0;
+        val[c] = strtod(s, &end);
+        if (!*s || *end || errno || !isfinite(val[c])) {
+            snprintf(err, errlen, "%s:%ld: column %s: not a finite number: '%.40s'", md->file, rd->line, md->col[c], s);
+            return OLE_EINPUT;
+        }
+        val[c] = c == OLE_COL_X ? val[c] * md->scale[c] + md->offset_m : val[c] * md->scale[c];
+    }
+    if (rec->n > 0 && !(val[OLE_COL_X] > rec->x_m[rec->n - 1])) {
+        snprintf(err, errlen, "%s:%ld: column %s: position %s (%.6f m after the previous %.6f m): positions must increase",
+                 md->file, rd->line, md->col[OLE_COL_X], val[OLE_COL_X] == rec->x_m[rec->n - 1] ? "repeated" : "decreasing",
+                 val[OLE_COL_X], rec->x_m[rec->n - 1]);
+        return OLE_EINPUT;
+    }
+    return OLE_OK;
+}
+
+/* the record against the run: covers the window; sampled finely enough for the filter */
+static int coverage(const ole_measured *md, const ole_desc *d, double speed_kmh, const ole_record_data *rec,
+                    const long *lines, char *err, size_t errlen)
+{
+    if (rec->n < 2 || rec->x_m[0] > d->window_m[0] || rec->x_m[rec->n - 1] < d->window_m[1]) {
+        snprintf(err, errlen, "%s:%ld: column %s: the record (%.3f to %.3f m with measured.offset_m %g) does not cover "
+                 "the analysis window [%g, %g] m", md->file, rec->n ? lines[rec->n - 1] : 1L, md->col[OLE_COL_X],
+                 rec->n ? rec->x_m[0] : NAN, rec->n ? rec->x_m[rec->n - 1] : NAN, md->offset_m, d->window_m[0], d->window_m[1]);
+        return OLE_EINPUT;
+    }
+    double v = speed_kmh / 3.6, gap = v / (2.0 * d->cutoff_hz);   /* Nyquist of the filter's cut-off at speed v */
+    for (size_t i = 1; i < rec->n; i++)
+        if (rec->x_m[i] - rec->x_m[i - 1] > gap) {
+            snprintf(err, errlen, "%s:%ld: column %s: sampling too coarse for the %g Hz filter at %g km/h: a gap of %.4f m "
+                     "(at most v / (2 fc) = %.4f m)", md->file, lines[i], md->col[OLE_COL_X], d->cutoff_hz, speed_kmh,
+                     rec->x_m[i] - rec->x_m[i - 1], gap);
+            return OLE_EINPUT;
+        }
+    return OLE_OK;
+}
+
+static int masts(const ole_measured *md, const ole_model *m, char *err, size_t errlen)
+{
+    for (int u = 0; u < md->n_uplift; u++) {
+        int found = 0;
+        for (int i = 0; i < m->n_masts; i++) found |= fabs(m->mast_x_m[i] - md->uplift_x_m[u]) <= MAST_MATCH_M;
+        if (!found) {
+            snprintf(err, errlen, "%s:%d: measured.uplift_max_mm.%g: no mast of the model within %g m of %g m",
+                     md->case_path, md->uplift_line[u], md->uplift_x_m[u], MAST_MATCH_M, md->uplift_x_m[u]);
+            return OLE_EINPUT;
+        }
+    }
+    return OLE_OK;
+}
+
+int ole_record_load(const ole_measured *md, const ole_model *m, double speed_kmh,
+                    ole_record_data *rec, char *err, size_t errlen)
+{
+    memset(rec, 0, sizeof *rec);
+    int rc = masts(md, m, err, errlen);
+    if (rc) return rc;
+    reader_t rd = { 0 };
+    if (!(rd.f = fopen(md->file, "r"))) {
+        snprintf(err, errlen, "%s: cannot read the measured record: %s (measured.file of %s)", md->file, strerror(errno), md->case_path);
+        return OLE_EINPUT;
+    }
+    size_t cap = 0, lcap = 0;
+    long *lines = NULL;
+    rc = header(md, &rd, err, errlen);
+    while (!rc && getline(&rd.buf, &rd.cap, rd.f) >= 0) {
+        rd.line++;
+        if (skip_line(rd.buf)) continue;
+        double val[OLE_NCOL];
+        if ((rc = row(md, &rd, rec, val, err, errlen))) break;
+        if (grow(rec, &cap)) { rc = OLE_EINPUT; snprintf(err, errlen, "%s: out of memory", md->file); break; }
+        if (rec->n >= lcap) {
+            long *l = realloc(lines, (lcap = cap) * sizeof *l);
+            if (!l) { rc = OLE_EINPUT; snprintf(err, errlen, "%s: out of memory", md->file); break; }
+            lines = l;
+        }
+        rec->x_m[rec->n] = val[OLE_COL_X];
+        rec->force_N[rec->n] = val[OLE_COL_F];
+        rec->height_m[rec->n] = val[OLE_COL_H];
+        lines[rec->n++] = rd.line;
+    }
+    if (!rc) rc = coverage(md, &m->desc, speed_kmh, rec, lines, err, errlen);
+    if (!rc && rd.idx[OLE_COL_H] < 0) { free(rec->height_m); rec->height_m = NULL; }
+    fclose(rd.f);
+    free(rd.buf);
+    free(lines);
+    if (rc) ole_record_free(rec);
+    return rc;
+}
+
+void ole_record_free(ole_record_data *rec)
+{
+    free(rec->x_m); free(rec->force_N); free(rec->height_m);
+    memset(rec, 0, sizeof *rec);
+}
+
+/* ---------------------------------------------------------------- comparison */
+
+/* linear interpolation of (x, y) at xi (x increasing; clamped at the ends) */
+static double interp(const double *x, const double *y, size_t n, double xi, size_t *pos)
+{
+    size_t i = *pos;
+    while (i + 2 < n && x[i + 1] < xi) i++;
+    *pos = i;
+    if (xi <= x[0]) return y[0];
+    if (xi >= x[n - 1]) return y[n - 1];
+    double t = (xi - x[i]) / (x[i + 1] - x[i]);
+    return y[i] + t * (y[i + 1] - y[i]);
+}
+
+static void criterion(ole_criterion *c, double measured, double model, double tol_pct)
+{
+    c->assessed = isfinite(measured);
+    c->measured = measured;
+    c->model = model;
+    if (!c->assessed) { c->diff_pct = c->min = c->max = NAN; c->pass = 0; return; }
+    double a = measured * (1 - tol_pct / 100), b = measured * (1 + tol_pct / 100);
+    c->min = fmin(a, b);
+    c->max = fmax(a, b);
+    c->diff_pct = measured != 0 ? 100 * (model - measured) / fabs(measured) : (model == 0 ? 0 : INFINITY);
+    c->pass = isfinite(model) && model >= c->min - 1e-12 * fabs(measured) && model <= c->max + 1e-12 * fabs(measured);
+}
+
+/* Pearson correlation and RMS difference of a[k] and b[k + s] over the window samples
+ * k in [k0, k1] whose partner exists (b on grid indices [0, nb) after the offset jlo) */
+static void pair_stats(const double *a, const double *b, long k0, long k1, long s, long jlo, long nb,
+                       double *corr, double *rms, size_t *n)
+{
+    double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0, sd = 0;
+    size_t m = 0;
+    for (long k = k0; k <= k1; k++) {
+        long j = k + s - jlo;
+        if (j < 0 || j >= nb) continue;
+        double x = a[k], y = b[j];
+        sa += x; sb += y; saa += x * x; sbb += y * y; sab += x * y; sd += (x - y) * (x - y);
+        m++;
+    }
+    *n = m;
+    if (m < 2) { *corr = *rms = NAN; return; }
+    double cov = sab - sa * sb / m, va = saa - sa * sa / m, vb = sbb - sb * sb / m;
+    *corr = va > 0 && vb > 0 ? cov / sqrt(va * vb) : NAN;
+    *rms = sqrt(sd / m);
+}
+
+/* best shift (largest correlation) within +- S samples */
+static void align(const double *a, const double *b, long k0, long k1, long jlo, long nb, long S, double dx, ole_alignment *al)
+{
+    al->done = 0;
+    al->corr = -INFINITY;
+    for (long s = -S; s <= S; s++) {
+        double c, r;
+        size_t n;
+        pair_stats(a, b, k0, k1, s, jlo, nb, &c, &r, &n);
+        if (isfinite(c) && (c > al->corr || (c == al->corr && labs(s) < labs((long)lround(-al->shift_m / dx))))) {
+            al->corr = c; al->rms = r; al->n = n; al->shift_m = -(double)s * dx + 0.0; al->done = 1;
+        }
+    }
+    if (!al->done) al->corr = al->rms = al->shift_m = NAN;
+}
+
+/* one-sided PSD (N^2/Hz) of v (mean removed, Hann window), n samples at fs */
+static int psd(const double *v, size_t n, double fs, double *out)
+{
+    double *in = fftw_malloc(sizeof *in * n);
+    fftw_complex *X = fftw_malloc(sizeof *X * (n / 2 + 1));
+    if (!in || !X) { fftw_free(in); fftw_free(X); return -1; }
+    double mean = 0, w2 = 0;
+    for (size_t i = 0; i < n; i++) mean += v[i] / (double)n;
+    for (size_t i = 0; i < n; i++) {
+        double w = 0.5 - 0.5 * cos(2 * OLE_PI * (double)i / (double)(n - 1));
+        in[i] = (v[i] - mean) * w;
+        w2 += w * w;
+    }
+    fftw_plan p = fftw_plan_dft_r2c_1d((int)n, in, X, FFTW_ESTIMATE);
+    if (!p) { fftw_free(in); fftw_free(X); return -1; }
+    fftw_execute(p);
+    for (size_t k = 0; k <= n / 2; k++) {
+        double s = (X[k][0] * X[k][0] + X[k][1] * X[k][1]) / (fs * w2);
+        out[k] = (k == 0 || (n % 2 == 0 && k == n / 2)) ? s : 2 * s;
+    }
+    fftw_destroy_plan(p);
+    fftw_free(in);
+    fftw_free(X);
+    return 0;
+}
+
+typedef struct { long jlo, ng; double *gx, *gf, *gff, *gh, *ghf; } grid_t;
+
+static void grid_free(grid_t *g) { free(g->gx); free(g->gf); free(g->gff); free(g->gh); free(g->ghf); }
+
+/* the record on the model's sample positions x0 + j dx over its whole extent, filtered by the model's filter */
+static int resample(const ole_desc *d, const ole_record_data *rec, const ole_results *r, double dx, grid_t *g)
+{
+    double x0 = r->x_m[0], fs = r->sample_hz;
+    long ns = (long)r->n_samples;
+    g->jlo = (long)ceil((rec->x_m[0] - x0) / dx - 1e-9);
+    long jhi = (long)floor((rec->x_m[rec->n - 1] - x0) / dx + 1e-9);
+    g->ng = jhi - g->jlo + 1;
+    size_t n = (size_t)(g->ng > 0 ? g->ng : 1);
+    g->gx = malloc(n * sizeof *g->gx); g->gf = malloc(n * sizeof *g->gf); g->gff = malloc(n * sizeof *g->gff);
+    if (rec->height_m) { g->gh = malloc(n * sizeof *g->gh); g->ghf = malloc(n * sizeof *g->ghf); }
+    if (!g->gx || !g->gf || !g->gff || (rec->height_m && (!g->gh || !g->ghf)) || g->ng < 2) return -1;
+    size_t pf = 0, ph = 0;
+    for (long j = 0; j < g->ng; j++) {
+        long k = j + g->jlo;   /* the model's own positions where it has them: the same samples in the window */
+        g->gx[j] = k >= 0 && k < ns ? r->x_m[k] : x0 + (double)k * dx;
+        g->gf[j] = interp(rec->x_m, rec->force_N, rec->n, g->gx[j], &pf);
+        if (g->gh) g->gh[j] = interp(rec->x_m, rec->height_m, rec->n, g->gx[j], &ph);
+    }
+    if (ole_lowpass_desc(d, g->gf, n, fs, g->gff)) return -1;
+    if (g->gh && ole_lowpass_desc(d, g->gh, n, fs, g->ghf)) return -1;
+    return 0;
+}
+
+static int window_arrays(const ole_results *r, const grid_t *g, long k0, long k1, ole_comparison *c)
+{
+    size_t n = (size_t)(k1 - k0 + 1);
+    c->n = n;
+    c->x_m = malloc(n * sizeof *c->x_m); c->f_model = malloc(n * sizeof *c->f_model); c->f_meas = malloc(n * sizeof *c->f_meas);
+    if (g->ghf) { c->h_model = malloc(n * sizeof *c->h_model); c->h_meas = malloc(n * sizeof *c->h_meas); }
+    c->n_freq = n / 2 + 1;
+    c->freq_hz = malloc(c->n_freq * sizeof *c->freq_hz);
+    c->psd_model = malloc(c->n_freq * sizeof *c->psd_model);
+    c->psd_meas = malloc(c->n_freq * sizeof *c->psd_meas);
+    double *raw_m = malloc(n * sizeof *raw_m), *raw_r = malloc(n * sizeof *raw_r);
+    int rc = !c->x_m || !c->f_model || !c->f_meas || (g->ghf && (!c->h_model || !c->h_meas)) || !c->freq_hz
+             || !c->psd_model || !c->psd_meas || !raw_m || !raw_r;
+    for (size_t i = 0; !rc && i < n; i++) {
+        long k = k0 + (long)i, j = k - g->jlo;
+        c->x_m[i] = r->x_m[k];
+        c->f_model[i] = r->force_filt_N[k];
+        c->f_meas[i] = g->gff[j];
+        raw_m[i] = r->force_N[k];
+        raw_r[i] = g->gf[j];
+        if (g->ghf) { c->h_model[i] = r->head_filt_m[k]; c->h_meas[i] = g->ghf[j]; }
+    }
+    for (size_t k = 0; !rc && k < c->n_freq; k++) c->freq_hz[k] = (double)k * r->sample_hz / (double)n;
+    if (!rc) rc = psd(raw_m, n, r->sample_hz, c->psd_model) || psd(raw_r, n, r->sample_hz, c->psd_meas);
+    free(raw_m);
+    free(raw_r);
+    return rc;
+}
+
+int ole_compare_record(const ole_model *m, const ole_results *r, const ole_measured *md,
+                       const ole_record_data *rec, ole_comparison *c, char *err, size_t errlen)
+{
+    const ole_desc *d = &m->desc;
+    memset(c, 0, sizeof *c);
+    size_t ns = r->n_samples;
+    if (ns < 2 || !r->head_filt_m) { snprintf(err, errlen, "the run has too few samples to compare"); return OLE_EINPUT; }
+    double dx = (r->x_m[ns - 1] - r->x_m[0]) / (double)(ns - 1);
+    long k0 = -1, k1 = -1;
+    for (size_t k = 0; k < ns; k++)
+        if (r->x_m[k] >= d->window_m[0] && r->x_m[k] <= d->window_m[1]) { if (k0 < 0) k0 = (long)k; k1 = (long)k; }
+    grid_t g = { 0 };
+    if (k0 < 0 || resample(d, rec, r, dx, &g)) {
+        grid_free(&g);
+        snprintf(err, errlen, "%s: cannot resample the record on the run's samples (out of memory or no overlap)", md->file);
+        return OLE_EINPUT;
+    }
+    c->dx_m = dx;
+    c->search_m = md->search_m;
+    ole_force_stats_compute(g.gx, g.gf, g.gff, (size_t)g.ng, d->window_m[0], d->window_m[1], &c->meas_stats);
+    double h_range = NAN;
+    c->meas_height.range = NAN;
+    if (g.ghf && !ole_range_stats_compute(g.gx, g.ghf, (size_t)g.ng, d->window_m[0], d->window_m[1], &c->meas_height))
+        h_range = c->meas_height.range * 1e3;
+    double up_meas = NAN, up_model = NAN;
+    for (int u = 0; u < md->n_uplift; u++) {
+        up_meas = isnan(up_meas) ? md->uplift_mm[u] : fmax(up_meas, md->uplift_mm[u]);
+        for (int i = 0; i < m->n_masts; i++)
+            if (fabs(m->mast_x_m[i] - md->uplift_x_m[u]) <= MAST_MATCH_M)
+                up_model = isnan(up_model) ? r->support_uplift_max_m[i] * 1e3 : fmax(up_model, r->support_uplift_max_m[i] * 1e3);
+    }
+    criterion(&c->cr[OLE_CR_STD], c->meas_stats.std_N, r->stats[0].std_N, md->tolerance_pct);
+    if (isnan(up_model)) up_model = r->uplift_max_m * 1e3;   /* not assessed: the model's value over the window */
+    criterion(&c->cr[OLE_CR_UPLIFT], up_meas, up_model, md->tolerance_pct);
+    criterion(&c->cr[OLE_CR_RANGE], h_range, r->head[0].range * 1e3, md->tolerance_pct);
+    long S = (long)floor(md->search_m / dx + 1e-9);
+    align(r->force_filt_N, g.gff, k0, k1, g.jlo, g.ng, S, dx, &c->force);
+    if (g.ghf) align(r->head_filt_m, g.ghf, k0, k1, g.jlo, g.ng, S, dx, &c->height);
+    else c->height.corr = c->height.rms = c->height.shift_m = NAN;
+    int rc = window_arrays(r, &g, k0, k1, c);
+    grid_free(&g);
+    if (rc) { snprintf(err, errlen, "%s: out of memory comparing the record", md->file); return OLE_EINPUT; }
+    return OLE_OK;
+}
+
+void ole_comparison_free(ole_comparison *c)
+{
+    free(c->x_m); free(c->f_model); free(c->f_meas); free(c->h_model); free(c->h_meas);
+    free(c->freq_hz); free(c->psd_model); free(c->psd_meas);
+    memset(c, 0, sizeof *c);
+}
+
+/* ---------------------------------------------------------------- output */
+
+static int commit(FILE *f, const char *tmp, const char *path, char *err, size_t errlen)
+{
+    int bad = ferror(f);
+    if (fclose(f) != 0 || bad || rename(tmp, path) != 0) {
+        snprintf(err, errlen, "%s: write failed: %s", path, strerror(errno));
+        remove(tmp);
+        return OLE_EIO;
+    }
+    return OLE_OK;
+}
+
+static FILE *open_tmp(const char *dir, const char *name, char *path, char *tmp, size_t n, char *err, size_t errlen)
+{
+    snprintf(path, n, "%s/%s", dir, name);
+    snprintf(tmp, n, "%s/.%s.tmp", dir, name);
+    FILE *f = fopen(tmp, "w");
+    if (!f) snprintf(err, errlen, "%s: cannot write: %s", path, strerror(errno));
+    return f;
+}
+
+static void passing(FILE *f, const ole_model *m, double v)
+{
+    const ole_desc *d = &m->desc;
+    double gaps = 0;
+    int ng = 0;
+    fputs("kind,f_hz,length_m\n", f);
+    for (int i = 0; i + 1 < m->n_masts; i++) {
+        double a = m->mast_x_m[i], b = m->mast_x_m[i + 1];
+        if (b <= d->window_m[0] || a >= d->window_m[1]) continue;
+        fprintf(f, "span,%.6f,%.4f\n", v / (b - a), b - a);
+    }
+    for (int i = 0; i + 1 < m->n_droppers; i++) {   /* consecutive droppers in one span, inside the window */
+        const ole_dropper *p = &m->droppers[i], *q = &m->droppers[i + 1];
+        if (p->span != q->span || p->x_m < d->window_m[0] || q->x_m > d->window_m[1]) continue;
+        gaps += q->x_m - p->x_m;
+        ng++;
+    }
+    if (ng) fprintf(f, "dropper,%.6f,%.4f\n", v / (gaps / ng), gaps / ng);
+}
+
+int ole_write_comparison(const ole_model *m, double speed_kmh, const ole_comparison *c, const char *dir,
+                         char *err, size_t errlen)
+{
+    char path[4200], tmp[4200];
+    FILE *f = open_tmp(dir, "comparison.csv", path, tmp, sizeof path, err, errlen);
+    if (!f) return OLE_EIO;
+    fputs(c->h_model ? "x_m,force_model_N,force_measured_N,height_model_m,height_measured_m\n"
+                     : "x_m,force_model_N,force_measured_N\n", f);
+    for (size_t i = 0; i < c->n; i++) {
+        fprintf(f, "%.6f,%.6f,%.6f", c->x_m[i], c->f_model[i], c->f_meas[i]);
+        if (c->h_model) fprintf(f, ",%.9f,%.9f", c->h_model[i], c->h_meas[i]);
+        fputc('\n', f);
+    }
+    int rc = commit(f, tmp, path, err, errlen);
+    if (rc || !(f = open_tmp(dir, "spectrum.csv", path, tmp, sizeof path, err, errlen))) return rc ? rc : OLE_EIO;
+    fputs("f_hz,psd_model_N2_Hz,psd_measured_N2_Hz\n", f);
+    for (size_t k = 0; k < c->n_freq; k++) fprintf(f, "%.6f,%.6e,%.6e\n", c->freq_hz[k], c->psd_model[k], c->psd_meas[k]);
+    rc = commit(f, tmp, path, err, errlen);
+    if (rc || !(f = open_tmp(dir, "passing.csv", path, tmp, sizeof path, err, errlen))) return rc ? rc : OLE_EIO;
+    passing(f, m, speed_kmh / 3.6);
+    return commit(f, tmp, path, err, errlen);
+}

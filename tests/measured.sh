@@ -1,0 +1,151 @@
+#!/usr/bin/env bash
+# measured.sh: EN 50318 second stage (issue 12), `olesim validate` with a measured
+# record: the model's own output as the record validates with 0 % differences and
+# correlation 1; a record shifted by a known distance is re-aligned within one
+# sample; a force scaled by 1.3 fails sigma at 20 % and passes at 35 %; the units
+# of the new summary fields; every kind of bad record exits 2 naming the file,
+# the line and the column, and writes nothing.  Model: tests/cli/small.yaml with
+# Newmark (two spans, 0.3 s a run).  Ends with "measured: N passed, M failed".
+set -u
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+OLESIM="$ROOT/${OLESIM_BUILD:-build}/olesim"
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/olesim-measured.XXXXXX") || exit 1
+trap 'rm -rf "$TMP"' EXIT
+cd "$TMP" || exit 1
+passed=0; failed=0
+ok()   { passed=$((passed + 1)); echo "ok - $1"; }
+fail() { failed=$((failed + 1)); echo "FAIL - $1: $2"; }
+check() { if [ -z "$2" ]; then ok "$1"; else fail "$1" "${2%; }"; fi; }
+MODEL="$ROOT/tests/cli/small.yaml"
+SETS="simulation.integrator=newmark"
+DX=$(awk 'BEGIN { printf "%.6f", 250 / 3.6 / 1000 }')   # the model's sample spacing (m): v / sample_hz
+
+"$OLESIM" run "$MODEL" --set "$SETS" --out model --no-plots --quiet || { echo "measured: 0 passed, 1 failed"; exit 1; }
+cp model/contact.csv rec.csv
+
+# case NAME RECORD TOLERANCE [EXTRA YAML LINE]: a case file NAME.yaml
+case_file() {
+    cat > "$1.yaml" <<EOF
+name: $1
+model: $MODEL
+speed_kmh: 250
+set: ["$SETS"]
+measured:
+  file: $2
+  columns: {force_N: force_N_0, height_m: head_m_0}
+  uplift_max_mm: {60: 60.0}
+${4:-}
+tolerance_pct: $3
+EOF
+}
+# value CASE_JSON QUANTITY KEY: a row's field from validate --json
+value() { awk -v q="\"$2\"" -v k="\"$3\": " 'index($0, q) { i = index($0, k); s = substr($0, i + length(k)); sub(/[,} ].*/, "", s); print s }' "$1"; }
+align() { awk -v k="\"$2\": {" 'i = index($0, k) { s = substr($0, i); sub(/}.*/, "", s); print s }' "$1"; }
+
+# the model's own output: 0 % differences, correlation 1, no shift
+case_file self rec.csv 20
+"$OLESIM" validate self.yaml --json self.json --no-plots > self.txt 2>&1; rc=$?
+p=""
+[ $rc -eq 0 ] || p+="exit $rc: $(head -c 300 self.txt); "
+for q in std_N contact_range_mm; do
+    d=$(value self.json $q diff_pct)
+    awk -v d="$d" 'BEGIN { exit !(d != "" && d < 1e-4 && d > -1e-4) }' || p+="$q diff_pct $d; "
+done
+fa=$(align self.json force_alignment); ha=$(align self.json height_alignment)
+echo "$fa" | grep -q '"corr": 1,' || p+="force alignment $fa; "
+echo "$fa" | grep -q '"shift_m": 0 ' || p+="force shift $fa; "
+echo "$ha" | grep -q '"corr": 1,' || p+="height alignment $ha; "
+for f in comparison.csv spectrum.csv passing.csv summary.json; do [ -s "out/self/$f" ] || p+="no out/self/$f; "; done
+head -1 out/self/comparison.csv | grep -q '^x_m,force_model_N,force_measured_N,height_model_m,height_measured_m$' || p+="comparison.csv header; "
+grep -q '^span,' out/self/passing.csv && grep -q '^dropper,' out/self/passing.csv || p+="passing.csv rows; "
+check "own output as the record: 0 % differences, correlation 1, shift 0" "$p"
+
+# shifted by 3 m: re-aligned within one sample
+awk -F, -v OFS=, 'NR > 1 { $2 = sprintf("%.6f", $2 + 3.0) } { print }' rec.csv > shifted.csv
+case_file shifted shifted.csv 20
+"$OLESIM" validate shifted.yaml --json shifted.json --no-plots > shifted.txt 2>&1
+p=""
+for k in force_alignment height_alignment; do
+    a=$(align shifted.json $k)
+    s=$(echo "$a" | sed -E 's/.*"shift_m": ([-0-9.e+]+).*/\1/'); c=$(echo "$a" | sed -E 's/.*"corr": ([-0-9.e+]+).*/\1/')
+    awk -v s="$s" -v dx="$DX" 'BEGIN { d = s + 3.0; if (d < 0) d = -d; exit !(d <= dx) }' || p+="$k shift $s (want -3 +- $DX); "
+    awk -v c="$c" 'BEGIN { exit !(c > 0.9999) }' || p+="$k corr $c; "
+done
+check "record shifted by +3 m: best shift -3 m within one sample ($DX m), correlation 1" "$p"
+
+# force scaled by 1.3: sigma fails at 20 %, passes at 35 %
+awk -F, -v OFS=, 'NR > 1 { $3 = sprintf("%.6f", $3 * 1.3) } { print }' rec.csv > scaled.csv
+case_file scaled20 scaled.csv 20
+case_file scaled35 scaled.csv 35
+"$OLESIM" validate scaled20.yaml --json s20.json --no-plots > s20.txt 2>&1; rc20=$?
+"$OLESIM" validate scaled35.yaml --json s35.json --no-plots > s35.txt 2>&1; rc35=$?
+p=""
+[ $rc20 -eq 1 ] || p+="20 %: exit $rc20; "
+[ "$(value s20.json std_N pass)" = "false" ] || p+="20 %: std_N not failed; "
+d=$(value s20.json std_N diff_pct)
+awk -v d="$d" 'BEGIN { w = 100 * (1 / 1.3 - 1); exit !(d - w < 1e-3 && w - d < 1e-3) }' || p+="diff_pct $d, want 100 (1/1.3 - 1); "
+[ $rc35 -eq 0 ] || p+="35 %: exit $rc35; "
+[ "$(value s35.json std_N pass)" = "true" ] || p+="35 %: std_N not passed; "
+grep -q "std_N .*FAIL" s20.txt || p+="table has no FAIL row; "
+check "force x 1.3: sigma -23.08 % fails at 20 % (exit 1), passes at 35 %" "$p"
+
+# no height column, no uplift: not assessed (not passed)
+cut -d, -f1-4 rec.csv > noheight.csv
+cat > noh.yaml <<EOF
+name: noh
+model: $MODEL
+speed_kmh: 250
+set: ["$SETS"]
+measured: {file: noheight.csv, columns: {force_N: force_N_0}}
+EOF
+"$OLESIM" validate noh.yaml --json noh.json --no-plots > noh.txt 2>&1; rc=$?
+p=""
+[ $rc -eq 0 ] || p+="exit $rc; "
+for q in uplift_max_mm contact_range_mm; do
+    [ "$(value noh.json $q assessed)" = "false" ] && [ "$(value noh.json $q pass)" = "null" ] || p+="$q not 'not assessed'; "
+    grep -q "^  $q .*not assessed" noh.txt || p+="$q row text; "
+done
+check "criteria without a measured value: not assessed, pass null" "$p"
+
+# units of the new summary fields: head_mean_m in m, contact_range_mm and wire_uplift_max_mm in mm
+p=""
+js=model/summary.json
+get() { grep -o "\"$1\": [-0-9.e+]*" "$js" | head -1 | sed 's/.*: //'; }
+hm=$(get head_mean_m); cr=$(get contact_range_mm); wu=$(get wire_uplift_max_mm)
+read -r rmean rrange <<< "$(awk -F, 'NR > 1 && $2 >= 20 && $2 <= 100 { s += $5; n++; if (n == 1 || $5 > hi) hi = $5; if (n == 1 || $5 < lo) lo = $5 }
+    END { printf "%.9f %.6f\n", s / n, 1000 * (hi - lo) }' rec.csv)"
+awk -v a="$hm" -v b="$rmean" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 1e-3) }' || p+="head_mean_m $hm, raw mean $rmean m; "
+awk -v a="$cr" -v b="$rrange" 'BEGIN { exit !(a > 0.8 * b && a <= b * 1.05) }' || p+="contact_range_mm $cr, raw range $rrange mm; "
+awk -v a="$wu" -v r="$cr" 'BEGIN { exit !(a > 1 && a < 1000) }' || p+="wire_uplift_max_mm $wu; "
+check "units: head_mean_m (m) = raw mean, contact_range_mm (mm) ~ raw range, wire_uplift_max_mm in mm" "$p"
+
+# bad records: exit 2, FILE:LINE: column NAME, nothing written
+bad_record() {  # NAME LINE COLUMN WHAT: record NAME.csv made by the caller
+    case_file "bad-$1" "$1.csv" 20
+    "$OLESIM" validate "bad-$1.yaml" --no-plots > "bad-$1.txt" 2>&1; local rc=$? p=""
+    [ $rc -eq 2 ] || p+="exit $rc; "
+    grep -q "$1.csv:$2: column $3: .*$4" "bad-$1.txt" || p+="message: $(head -c 300 "bad-$1.txt"); "
+    [ ! -e "out/bad-$1" ] || p+="out/bad-$1 written; "
+    check "bad record ($1): exit 2, $1.csv:$2: column $3" "$p"
+}
+sed '1s/force_N_0/force/' rec.csv > missing.csv;                       bad_record missing 1 force_N_0 "missing from the header"
+awk 'NR == 11 { h = $0; next } NR == 12 { print; print h; next } { print }' rec.csv > decreasing.csv
+bad_record decreasing 12 x_m "decreasing"
+awk 'NR == 12 { print; print; next } { print }' rec.csv > repeated.csv;  bad_record repeated 13 x_m "repeated"
+awk -F, -v OFS=, 'NR == 50 { $3 = "nan" } { print }' rec.csv > nan.csv; bad_record nan 50 force_N_0 "not a finite number"
+awk -F, -v OFS=, 'NR == 60 { $5 = "5.3x" } { print }' rec.csv > text.csv; bad_record text 60 head_m_0 "not a finite number"
+awk -F, 'NR == 1 || $2 < 90' rec.csv > short.csv
+bad_record short "$(wc -l < short.csv | tr -d ' ')" x_m "does not cover"
+awk 'NR == 1 || NR % 100 == 2' rec.csv > coarse.csv;                   bad_record coarse 3 x_m "too coarse"
+awk -F, 'NR >= 2 && NR <= 5 { print $1 "," $2 "," $3; next } { print }' rec.csv > short_row.csv
+bad_record short_row 2 head_m_0 "missing (the row has 3 fields)"
+
+# a measured uplift at a position without a mast: names the case line
+case_file nomast rec.csv 20
+sed -i 's/{60: 60.0}/{61: 60.0}/' nomast.yaml
+"$OLESIM" validate nomast.yaml --no-plots > nomast.txt 2>&1; rc=$?
+p=""; [ $rc -eq 2 ] || p+="exit $rc; "
+grep -q "nomast.yaml:8: measured.uplift_max_mm.61: no mast" nomast.txt || p+="message: $(head -c 300 nomast.txt); "
+check "measured uplift away from every mast: exit 2 naming the case line" "$p"
+echo "measured: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
