@@ -260,6 +260,7 @@ int ole_range_stats_compute(const double *x_m, const double *v, size_t n, double
 int ole_lowpass_desc(const ole_desc *d, const double *x, size_t n, double fs_hz, double *out);
 
 /* ---------------------------------------------------------------- dynamic run */
+#define OLE_MAX_SNAP 16
 typedef struct {
     double speed_kmh;           /* > 0 */
     ole_integrator_kind integrator;
@@ -282,6 +283,8 @@ typedef struct {
     double modal_contact_step_m;/* modal_static: also a contact-wire correction vector every this many metres (0 = none, default) */
     void (*progress)(double fraction, void *ctx);
     void *progress_ctx;
+    int n_snapshots;            /* wire shapes at these positions of the leading contact point (src/snapshot.c) */
+    double snapshot_x_m[OLE_MAX_SNAP];
 } ole_run_opts;
 
 enum { OLE_EV_DROPPER_SLACK, OLE_EV_DROPPER_TAUT, OLE_EV_CONTACT_LOSS, OLE_EV_CONTACT_RESTORE, OLE_EV_KINDS };
@@ -312,6 +315,9 @@ typedef struct {
     double *head_filt_m;        /* n_panto x n_samples: head height filtered as the force (post-processing) */
     ole_range_stats head[OLE_MAX_PANTO];  /* filtered head height over the window: range = contact_range */
     double wire_uplift_max_m[OLE_MAX_PANTO]; /* largest contact-wire uplift at the contact point in the window */
+    int n_snap;                 /* snapshots (src/snapshot.c): asked position, position and time taken (NAN: not reached) */
+    double snap_x_m[OLE_MAX_SNAP], snap_at_m[OLE_MAX_SNAP], snap_t_s[OLE_MAX_SNAP];
+    double *snap_u;             /* n_snap x n_nodes: every node's displacement from the static equilibrium */
     /* solver counters and timing */
     long steps, res_evals, jac_evals, factorizations;
     double simulated_s;

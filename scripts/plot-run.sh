@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # plot-run.sh OUTDIR: plots an `olesim run` output folder (interface.md "Output folder of run";
 # quantities of EN 50318:2002 "Processing of results") with gnuplot: force_position, force_window,
-# uplift_240 and histogram, each as OUTDIR/NAME.png and OUTDIR/NAME.svg, written to a temporary
-# name and renamed.  Silent on success; a message and exit 1 when gnuplot or an input is missing.
-# Pantograph 0 only; contact.csv's x_m is taken as its contact point.  Needs bash, awk, gnuplot.
+# uplift_240, histogram and head_position (head height of every pantograph), each as
+# OUTDIR/NAME.png and OUTDIR/NAME.svg, written to a temporary name and renamed; snapshots
+# (wire shapes at the --snapshot positions) when OUTDIR/snapshots.csv exists.
+# force_position's axis is scaled to the raw force between the second and the
+# second-to-last mast (away from the anchored ends, where the end spike would set it);
+# anything beyond is clipped and a note says so.  Silent on success; a message and exit 1 when gnuplot or an input is missing.
+# Pantograph 0 (head_position: all); contact.csv's x_m is the leading pantograph's contact point.  Needs bash, awk, gnuplot.
 set -eu
 
 die() { echo "plot-run: $*" >&2; exit 1; }
@@ -110,6 +114,29 @@ spans=$(awk -F, 'NR > 1 { k = $1; gsub(/[ \t\r"]/, "", k); if (k == "mast") prin
     sort -g | awk -v a="$x0" -v b="$x1" '{ if (n && $1 > a && p < b) { if (!f) f = n; l = n } p = $1; n++ }
     END { if (f) printf(f == l ? "span %d" : "spans %d-%d", f, l) }')
 
+# force_position's y axis: the raw force between the second and the second-to-last mast
+read -r ylo yhi fpeak xpeak < <(awk -F, -v cx="$c_x" -v cf="$c_f" -v cff="$c_ff" '
+    FNR == 1 { next }
+    FILENAME == ARGV[1] { k = $1; gsub(/[ \t\r"]/, "", k); if (k == "mast") m[nm++] = $2 + 0; next }
+    { x = $cx + 0; f = $cf + 0; g = $cff + 0
+      if (!n++ || f > pk) { pk = f; px = x }
+      if (nm >= 3 && (x < m[1] || x > m[nm - 2])) next
+      if (!q++) { lo = f; hi = f }
+      if (f < lo) lo = f; if (f > hi) hi = f; if (g < lo) lo = g; if (g > hi) hi = g }
+    END { d = hi - lo; if (d <= 0) d = 1; printf "%.6g %.6g %.6g %.6g\n", lo - 0.06 * d, hi + 0.06 * d, pk, px }' \
+    <(sort -t, -k2 -g "$out/geometry.csv" | awk -F, '$1 == "mast" || NR == 1') "$out/contact.csv")
+clip_note=""
+awk -v p="$fpeak" -v h="$yhi" 'BEGIN { exit !(p > h) }' &&
+    clip_note=$(printf 'clipped: %.0f N at x = %.1f m (axis from the force between the second and the second-to-last mast)' "$fpeak" "$xpeak")
+# head heights: head_m_P columns, each at x - offset_m of pantograph P
+head_plot=$(awk -v file="$out/contact.csv" -v cols="$(head -1 "$out/contact.csv")" 'BEGIN {
+    n = split(cols, h, ","); first = 1
+    while ((getline line < ARGV[1]) > 0) s = s line
+    while (match(s, /"offset_m": [-0-9.e+]+/)) { off[np++] = substr(s, RSTART + 12, RLENGTH - 12); s = substr(s, RSTART + RLENGTH) }
+    for (i = 1; i <= n; i++) if (h[i] ~ /^head_m_[0-9]+$/) { p = substr(h[i], 8) + 0
+        printf "%scontact skip 1 using (column(c_x) - %s):(column(%d)) with lines lw 1.6 title \"pantograph %d\"", first ? "" : ", ", off[p] + 0, i, p
+        first = 0 }
+    print "" }' "$out/summary.json")
 cat > "$tmp/params.gp" <<EOF
 plotdir = $(gp_quote "$plotdir")
 contact = $(gp_quote "$out/contact.csv")
@@ -122,6 +149,9 @@ spans = $(gp_quote "$spans")
 c_t = $c_t; c_x = $c_x; c_f = $c_f; c_ff = $c_ff; c_up = $c_up
 x0 = $x0; x1 = $x1; xmin = $xmin; xmax = $xmax
 mast_x = $mast_x; t_pass = $t_pass
+ylo = $ylo; yhi = $yhi
+clip_note = $(gp_quote "$clip_note")
+head_plot = $(gp_quote "$head_plot")
 EOF
 
 # ---------------------------------------------------------------- render
@@ -148,3 +178,9 @@ render force_position 1500 620
 render force_window 1200 600
 render uplift_240 1100 600
 render histogram 1000 650
+render head_position 1500 600
+if [ -s "$out/snapshots.csv" ] && [ -r "$plotdir/snapshots.gp" ]; then
+    nsnap=$(awk -F, 'NR > 1 { if (!($1 in s)) { s[$1] = 1; n++ } } END { print n + 0 }' "$out/snapshots.csv")
+    echo "snapshots = $(gp_quote "$out/snapshots.csv"); nsnap = $nsnap" >> "$tmp/params.gp"
+    [ "$nsnap" -gt 0 ] && render snapshots 1500 $((220 + 260 * nsnap))
+fi

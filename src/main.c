@@ -15,6 +15,7 @@
 #include "cli_files.h"
 #include "sweep.h"
 #include "measured.h"
+#include "snapshot.h"
 
 #define MAX_SETS 256
 int ole_cmd_compare(int argc, char **argv);   /* compare.c */
@@ -33,6 +34,8 @@ typedef struct {
     double fmax_hz, force_N, rtol, atol_m;
     const char *cases[64];
     int n_cases;
+    int n_snapshots;            /* --snapshot X[,X...] */
+    double snapshot_x_m[OLE_MAX_SNAP];
 } args_t;
 
 static double now_s(void)
@@ -54,7 +57,7 @@ static const char *HELP =
     "olesim " OLESIM_VERSION ": pantograph - overhead contact line dynamic interaction\n"
     "usage:\n"
     "  olesim run MODEL [--speed KMH] [--set KEY=VALUE]... [--integrator ida] [--out DIR]\n"
-    "                   [--rtol R] [--atol M] [--quiet] [--json] [--no-plots]\n"
+    "                   [--rtol R] [--atol M] [--snapshot X[,X...]] [--quiet] [--json] [--no-plots]\n"
     "  olesim validate [CASE ...] [--json FILE] [--set KEY=VALUE]... [--quiet] [--no-plots]\n"
     "  olesim static MODEL [--csv FILE] [--set KEY=VALUE]...\n"
     "  olesim modes MODEL [--count N | --fmax HZ] [--csv FILE] [--set KEY=VALUE]...\n"
@@ -135,6 +138,16 @@ static int parse_args(int argc, char **argv, int first, args_t *a, int want_mode
         } else if (!strcmp(o, "--json")) {
             if (want_model) a->json = 1;
             else { if (!need(i, argc, argv)) return 0; a->json_file = argv[++i]; }
+        } else if (!strcmp(o, "--snapshot")) {
+            if (!need(i, argc, argv)) return 0;
+            char list[4096], *save = NULL;
+            snprintf(list, sizeof list, "%s", argv[++i]);
+            for (char *tok = strtok_r(list, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+                if (a->n_snapshots == OLE_MAX_SNAP) return usage_error("--snapshot: at most %s positions", "16"), 0;
+                if (!parse_num(o, tok, &a->snapshot_x_m[a->n_snapshots])) return 0;
+                a->n_snapshots++;
+            }
+            if (!a->n_snapshots) return usage_error("%s needs positions X[,X...] (m)", o), 0;
         } else if (!strcmp(o, "--quiet")) a->quiet = 1;
         else if (!strcmp(o, "--no-plots")) a->plots = 0;
         else if (!strcmp(o, "--count") || !strcmp(o, "--span")) {
@@ -258,6 +271,8 @@ static int simulate(const ole_model *m, const args_t *a, double speed, const cha
     o->fmax_hz = a->fmax_hz;
     if (a->no_static) o->modal_static = 0;
     if (!isnan(a->static_step_m)) o->modal_contact_step_m = a->static_step_m;
+    o->n_snapshots = a->n_snapshots;
+    memcpy(o->snapshot_x_m, a->snapshot_x_m, sizeof o->snapshot_x_m);
     if (o->reduction == OLE_RED_MODAL && !o->n_modes && !(o->fmax_hz > 0)) {
         fprintf(stderr, "olesim: --reduction modal needs --modes N or --fmax HZ\n");
         memset(r, 0, sizeof *r);
@@ -296,7 +311,12 @@ static void default_out(char *buf, size_t n, const ole_desc *d, double speed)
 static int finish_run(const ole_model *m, const args_t *a, const ole_run_opts *o, ole_results *r, const char *dir)
 {
     char err[OLE_ERRLEN];
-    int rc = ole_write_outputs(m, o, r, dir, err, sizeof err);
+    int rc = OLE_OK;
+    if (r->n_snap) {   /* before the summary, whose presence marks a complete folder */
+        if (ole_mkdir_p(dir)) { fprintf(stderr, "olesim: %s: cannot create the output folder: %s\n", dir, strerror(errno)); return OLE_EIO; }
+        rc = ole_write_snapshots(m, r, dir, err, sizeof err);
+    }
+    if (!rc) rc = ole_write_outputs(m, o, r, dir, err, sizeof err);
     if (rc) { fprintf(stderr, "olesim: %s\n", err); return rc; }
     if (a->plots) plot(dir, a->quiet);
     return OLE_OK;

@@ -1,9 +1,9 @@
-/* measured.c: EN 50318:2002's second stage, validation against a measured line
- * (../shared/spec/en50318-2002.md): a measured record (CSV: position, contact force,
+/* measured.c: EN 50318:2002's second stage, validation against measurements on a
+ * line (sigma, uplift at supports, range of the contact point's height, each within
+ * +- 20 % of the measured value by default): a measured record (CSV: position, contact force,
  * optionally contact-point height) is resampled on the model's sample positions
  * (t = x / v), filtered by the model's filter, and compared over the same window:
- * sigma of the force, maximum uplift at supports, range of the contact point's
- * height, each within +- tolerance of the measured value; correlation and RMS
+ * the three criteria within +- tolerance of the measured value; correlation and RMS
  * difference after the best alignment; one-sided periodogram PSDs (Hann window). */
 #include <errno.h>
 #include <math.h>

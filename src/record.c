@@ -7,6 +7,7 @@
 #include <string.h>
 #include "error.h"
 #include "record.h"
+#include "snapshot.h"
 
 /* beyond these a run has diverged: no catenary sees a contact force of 100 MN or moves 100 m */
 #define OLE_DIVERGED_N 1e8
@@ -17,6 +18,11 @@ double ole_run_duration_s(const ole_model *m, const ole_run_opts *o)
     const ole_desc *d = &m->desc;
     double end = isnan(d->end_x_m) ? m->mast_x_m[m->n_masts - 1] : d->end_x_m;
     return (end - d->start_x_m) / (o->speed_kmh / 3.6);
+}
+
+static double d_end(const ole_model *m)
+{
+    return isnan(m->desc.end_x_m) ? m->mast_x_m[m->n_masts - 1] : m->desc.end_x_m;
 }
 
 int ole_results_alloc(const ole_model *m, const ole_run_opts *o, ole_results *r, char *err, size_t errlen)
@@ -50,7 +56,10 @@ int ole_results_alloc(const ole_model *m, const ole_run_opts *o, ole_results *r,
         ole_results_free(r);
         return OLE_ENUM;
     }
-    return OLE_OK;
+    double end = d_end(m);
+    int rc = ole_snapshot_alloc(m, o, end, r, err, errlen);
+    if (rc) ole_results_free(r);
+    return rc;
 }
 
 void ole_results_free(ole_results *r)
@@ -58,7 +67,7 @@ void ole_results_free(ole_results *r)
     if (!r) return;
     free(r->t_s); free(r->x_m); free(r->force_N); free(r->force_filt_N);
     free(r->head_m); free(r->wire_m); free(r->uplift_m); free(r->support_uplift_max_m);
-    free(r->head_filt_m);
+    free(r->head_filt_m); free(r->snap_u);
     free(r->events);
     memset(r, 0, sizeof *r);
 }
@@ -100,6 +109,7 @@ int ole_record_sample(const ole_system *s, ole_results *r, size_t k, double t, c
         int dof = m->nodes[m->mast_node_c[i]].dof_u;
         r->uplift_m[(size_t)i * ns + k] = dof >= 0 ? y[dof] : 0.0;
     }
+    ole_snapshot_take(s, r, k, y);
     return OLE_OK;
 }
 

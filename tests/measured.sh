@@ -147,5 +147,41 @@ sed -i 's/{60: 60.0}/{61: 60.0}/' nomast.yaml
 p=""; [ $rc -eq 2 ] || p+="exit $rc; "
 grep -q "nomast.yaml:8: measured.uplift_max_mm.61: no mast" nomast.txt || p+="message: $(head -c 300 nomast.txt); "
 check "measured uplift away from every mast: exit 2 naming the case line" "$p"
+# --snapshot: one shape per position, taken at the first sample at or past it (t = x / v),
+# messenger fixed at the masts (displacement 0), wires over two spans either side
+"$OLESIM" run "$MODEL" --set "$SETS" --out snap --no-plots --quiet --snapshot 30,75.5; rc=$?
+p=""; f=snap/snapshots.csv
+[ $rc -eq 0 ] || p+="exit $rc; "
+head -1 "$f" 2>/dev/null | grep -q '^snapshot,pantograph_x_m,t_s,kind,x_m,z_m,disp_mm,z_top_m,disp_top_mm,slack$' || p+="header; "
+for i in 0 1; do
+    want=$([ $i -eq 0 ] && echo 30 || echo 75.5)
+    read -r px t < <(awk -F, -v i=$i 'NR > 1 && $1 == i { print $2, $3; exit }' "$f")
+    awk -v px="$px" -v t="$t" -v w="$want" -v dx="$DX" 'BEGIN { v = 250 / 3.6
+        exit !(px >= w - 1e-6 && px < w + dx + 1e-6 && (t * v - px < 1e-3 && px - t * v < 1e-3)) }' || p+="snapshot $i at x $px, t $t (want $want); "
+    n=$(awk -F, -v i=$i 'NR > 1 && $1 == i && $4 == "dropper"' "$f" | wc -l)
+    [ "$n" -eq 10 ] || p+="snapshot $i: $n droppers (want 10); "
+done
+m=$(awk -F, 'NR > 1 && $4 == "messenger" && ($5 == 0 || $5 == 60 || $5 == 120) && ($7 > 1e-9 || $7 < -1e-9)' "$f" | wc -l)
+[ "$m" -eq 0 ] || p+="$m messenger rows at masts not 0; "
+check "--snapshot 30,75.5: shapes at the first sample past each (t = x / v), messenger 0 at masts" "$p"
+"$OLESIM" run "$MODEL" --set "$SETS" --out snap2 --no-plots --quiet --snapshot 500 > snap2.txt 2>&1; rc=$?
+p=""; [ $rc -eq 2 ] || p+="exit $rc; "
+grep -q -- "--snapshot 500: outside the run" snap2.txt || p+="message: $(head -c 200 snap2.txt); "
+[ ! -e snap2/summary.json ] || p+="summary written; "
+check "--snapshot beyond the run: exit 2, named" "$p"
+
+# plots (when gnuplot is installed): comparison, head height, snapshots
+if command -v gnuplot > /dev/null 2>&1; then
+    "$OLESIM" validate shifted.yaml --quiet > /dev/null 2>&1
+    bash "$ROOT/scripts/plot-run.sh" snap 2> plot.err
+    p=""
+    for n in compare_force compare_height compare_histogram compare_spectrum; do
+        for e in png svg; do [ -s "out/shifted/$n.$e" ] || p+="no out/shifted/$n.$e; "; done
+    done
+    for n in head_position snapshots force_position; do
+        for e in png svg; do [ -s "snap/$n.$e" ] || p+="no snap/$n.$e; "; done
+    done
+    check "plots: comparison (4), head height and snapshots of a run, PNG and SVG" "$p"
+fi
 echo "measured: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -1,11 +1,14 @@
 # force_position.gp: contact force of pantograph 0 (raw thin, filtered thick) against position
 # over the whole run; masts dashed, droppers as ticks on the axis, the EN 50318 analysis window
-# shaded.  Parameters from plot-run.sh.
+# shaded.  The y axis [ylo, yhi] is the force away from the anchored ends (plot-run.sh); a
+# clipped end spike is named in a note.  Parameters from plot-run.sh.
 load plotdir.'/common.gp'
 set title sprintf('Contact force of pantograph 0 along the line - %s', tag)
 set xlabel 'position of the contact point x (m)'
 set ylabel 'contact force (N)'
 set xrange [xmin:xmax]
+set yrange [ylo:yhi]
+if (strlen(clip_note) > 0) set label 10 clip_note at graph 0.99, graph 0.96 right front font ',9' tc rgb '#7b241c'
 set object 1 rect from x0, graph 0 to x1, graph 1 behind fc rgb window_fc fs solid 0.35 noborder
 load arrows_all
 set key outside below center horizontal maxcols 5 width 2
