@@ -183,5 +183,23 @@ if command -v gnuplot > /dev/null 2>&1; then
     done
     check "plots: comparison (4), head height and snapshots of a run, PNG and SVG" "$p"
 fi
+# the shipped SYNTHETIC example: make-record.sh regenerates the committed record and case byte
+# for byte, and the case gives the table in the README (sigma and uplift pass, range fails: exit 1)
+MAKE_RECORD_OUT="$TMP/regen" OLESIM_BUILD="${OLESIM_BUILD:-build}" bash "$ROOT/validation/measured/make-record.sh" > regen.txt 2>&1; rc=$?
+p=""; [ $rc -eq 0 ] || p+="make-record.sh exit $rc: $(head -c 200 regen.txt); "
+for f in record.csv melton-synthetic.yaml; do cmp -s "regen/$f" "$ROOT/validation/measured/$f" || p+="$f differs; "; done
+check "validation/measured/make-record.sh regenerates the committed record and case" "$p"
+"$OLESIM" validate "$ROOT/validation/measured/melton-synthetic.yaml" --json ship.json --no-plots > ship.txt 2>&1; rc=$?
+p=""; [ $rc -eq 1 ] || p+="exit $rc; "
+[ "$(value ship.json std_N pass)" = true ] || p+="std_N; "
+[ "$(value ship.json uplift_max_mm pass)" = true ] || p+="uplift_max_mm; "
+[ "$(value ship.json contact_range_mm pass)" = false ] || p+="contact_range_mm; "
+for q in "std_N 23.87 20.03" "uplift_max_mm 36.90 31.82" "contact_range_mm 70.05 53.55"; do
+    set -- $q
+    m=$(value ship.json "$1" measured); v=$(value ship.json "$1" value)
+    awk -v m="$m" -v v="$v" -v M="$2" -v V="$3" 'BEGIN { exit !(m - M < 0.006 && M - m < 0.006 && v - V < 0.006 && V - v < 0.006) }' ||
+        p+="$1: measured $m model $v (README: $2, $3); "
+done
+check "shipped synthetic case: the README's table (sigma, uplift pass; contact range fails, exit 1)" "$p"
 echo "measured: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
