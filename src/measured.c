@@ -367,8 +367,9 @@ static void align(const double *a, const double *b, long k0, long k1, long jlo, 
 }
 
 /* one-sided PSD (N^2/Hz) of v (mean removed, Hann window), n samples at fs */
-static int psd(const double *v, size_t n, double fs, double *out)
+int ole_psd_hann(const double *v, size_t n, double fs, double *out)
 {
+    if (n < 2) return -1;
     double *in = fftw_malloc(sizeof *in * n);
     fftw_complex *X = fftw_malloc(sizeof *X * (n / 2 + 1));
     if (!in || !X) { fftw_free(in); fftw_free(X); return -1; }
@@ -443,7 +444,7 @@ static int window_arrays(const ole_results *r, const grid_t *g, long k0, long k1
         if (g->ghf) { c->h_model[i] = r->head_filt_m[k]; c->h_meas[i] = g->ghf[j]; }
     }
     for (size_t k = 0; !rc && k < c->n_freq; k++) c->freq_hz[k] = (double)k * r->sample_hz / (double)n;
-    if (!rc) rc = psd(raw_m, n, r->sample_hz, c->psd_model) || psd(raw_r, n, r->sample_hz, c->psd_meas);
+    if (!rc) rc = ole_psd_hann(raw_m, n, r->sample_hz, c->psd_model) || ole_psd_hann(raw_r, n, r->sample_hz, c->psd_meas);
     free(raw_m);
     free(raw_r);
     return rc;

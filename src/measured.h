@@ -67,6 +67,9 @@ typedef struct {
     double *freq_hz, *psd_model, *psd_meas;
 } ole_comparison;
 
+/* one-sided periodogram PSD (unit^2/Hz) of v, mean removed, Hann window, normalised so
+ * that sum(out) * fs / n is the windowed mean square (out: n / 2 + 1 bins, bin k at k fs / n) */
+int ole_psd_hann(const double *v, size_t n, double fs, double *out);
 /* compare pantograph 0 of a post-processed run with the record */
 int ole_compare_record(const ole_model *m, const ole_results *r, const ole_measured *md,
                        const ole_record_data *rec, ole_comparison *c, char *err, size_t errlen);

@@ -183,6 +183,18 @@ if command -v gnuplot > /dev/null 2>&1; then
     done
     check "plots: comparison (4), head height and snapshots of a run, PNG and SVG" "$p"
 fi
+# sweep: the new per-pantograph columns, equal to the case's summary.json
+"$OLESIM" sweep "$MODEL" --set "$SETS" --vary simulation.speed_kmh=250 --out sw -j 1 --quiet > sw.txt 2>&1; rc=$?
+p=""; [ $rc -eq 0 ] || p+="exit $rc: $(head -c 200 sw.txt); "
+for c in contact_range_mm head_mean_m wire_uplift_max_mm; do
+    i=$(head -1 sw/results.csv | tr ',' '\n' | grep -nx "$c" | cut -d: -f1)
+    [ -n "$i" ] || { p+="no column $c; "; continue; }
+    got=$(awk -F, -v i="$i" 'NR == 2 { print $i }' sw/results.csv)
+    want=$(grep -o "\"$c\": [-0-9.e+]*" model/summary.json | head -1 | sed 's/.*: //')
+    awk -v a="$got" -v b="$want" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a != "" && d <= 1e-6 * (b < 0 ? -b : b) + 1e-9) }' || p+="$c: $got, summary $want; "
+done
+check "sweep results.csv: contact_range_mm, head_mean_m, wire_uplift_max_mm as in summary.json" "$p"
+
 # the shipped SYNTHETIC example: make-record.sh regenerates the committed record and case byte
 # for byte, and the case gives the table in the README (sigma and uplift pass, range fails: exit 1)
 MAKE_RECORD_OUT="$TMP/regen" OLESIM_BUILD="${OLESIM_BUILD:-build}" bash "$ROOT/validation/measured/make-record.sh" > regen.txt 2>&1; rc=$?
