@@ -80,24 +80,35 @@ static int uplifts(const char *path, const ole_ynode *n, ole_measured *md, char 
     return OLE_OK;
 }
 
+/* name relative to the case file's folder */
+static void relative(const char *case_path, const char *name, char *out, size_t n)
+{
+    const char *slash = strrchr(case_path, '/');
+    if (name[0] == '/' || !slash) snprintf(out, n, "%s", name);
+    else snprintf(out, n, "%.*s/%s", (int)(slash - case_path), case_path, name);
+}
+
 static int section(const char *path, const ole_ynode *n, ole_measured *md, char *err, size_t errlen)
 {
-    static const char *keys[] = { "file", "columns", "scale", "offset_m", "search_m", "uplift_max_mm", NULL };
-    if (n->kind != OLE_YMAP) return bad(err, errlen, path, n, "measured", "must be a mapping (file, columns, scale, offset_m, search_m, uplift_max_mm)");
+    static const char *keys[] = { "file", "columns", "scale", "offset_m", "search_m", "uplift_max_mm", "uplift_file", NULL };
+    if (n->kind != OLE_YMAP) return bad(err, errlen, path, n, "measured", "must be a mapping (file, columns, scale, offset_m, search_m, uplift_max_mm, uplift_file)");
     for (int i = 0; i < n->n; i++) {
         int k;
         for (k = 0; keys[k] && strcmp(keys[k], n->keys[i]); k++) {}
         char f[200];
         snprintf(f, sizeof f, "measured.%s", n->keys[i]);
-        if (!keys[k]) return bad(err, errlen, path, n->items[i], f, "unknown key (file, columns, scale, offset_m, search_m, uplift_max_mm)");
+        if (!keys[k]) return bad(err, errlen, path, n->items[i], f, "unknown key (file, columns, scale, offset_m, search_m, uplift_max_mm, uplift_file)");
     }
     const ole_ynode *file = ole_ymap_get(n, "file"), *v;
     if (!file || file->kind != OLE_YSCALAR || !*file->scalar)
         return bad(err, errlen, path, file ? file : n, "measured.file", "required: the record (CSV), relative to this file");
-    const char *slash = strrchr(path, '/');
-    if (file->scalar[0] == '/' || !slash) snprintf(md->file, sizeof md->file, "%s", file->scalar);
-    else snprintf(md->file, sizeof md->file, "%.*s/%s", (int)(slash - path), path, file->scalar);
+    relative(path, file->scalar, md->file, sizeof md->file);
     int rc = OLE_OK;
+    if ((v = ole_ymap_get(n, "uplift_file"))) {
+        if (v->kind != OLE_YSCALAR || !*v->scalar)
+            return bad(err, errlen, path, v, "measured.uplift_file", "must be a CSV file, relative to this file");
+        relative(path, v->scalar, md->uplift_file, sizeof md->uplift_file);
+    }
     if (!rc && (v = ole_ymap_get(n, "columns"))) rc = col_map(path, v, "columns", md, err, errlen);
     if (!rc && (v = ole_ymap_get(n, "scale"))) rc = col_map(path, v, "scale", md, err, errlen);
     if (!rc && (v = ole_ymap_get(n, "offset_m")) && number(v, &md->offset_m))
@@ -257,11 +268,89 @@ static int masts(const ole_measured *md, const ole_model *m, char *err, size_t e
     return OLE_OK;
 }
 
-int ole_record_load(const ole_measured *md, const ole_model *m, double speed_kmh,
+/* header of the uplift file: t_s (ignored) and uplift_m_<x> (m) or uplift_mm_<x> (mm) per support */
+static int uplift_header(ole_measured *md, const ole_model *m, reader_t *rd, int n, int *col, double *scale,
+                         char (*names)[64], char *err, size_t errlen)
+{
+    for (int i = 0; i < n; i++) {
+        const char *h = rd->fld[i], *num = NULL;
+        char *end;
+        if (!strcmp(h, "t_s")) continue;
+        if (!strncmp(h, "uplift_mm_", 10)) { num = h + 10; scale[md->n_uplift] = 1.0; }
+        else if (!strncmp(h, "uplift_m_", 9)) { num = h + 9; scale[md->n_uplift] = 1e3; }
+        double x = num ? strtod(num, &end) : NAN;
+        if (!num || !*num || *end || !isfinite(x)) {
+            snprintf(err, errlen, "%s:%ld: column %s: not t_s, uplift_m_<x> or uplift_mm_<x> (x: the support's position, m)",
+                     md->uplift_file, rd->line, h);
+            return OLE_EINPUT;
+        }
+        int found = 0;
+        for (int k = 0; k < m->n_masts; k++) found |= fabs(m->mast_x_m[k] - x) <= MAST_MATCH_M;
+        if (!found || md->n_uplift == OLE_MAX_UPLIFT) {
+            snprintf(err, errlen, "%s:%ld: column %s: %s", md->uplift_file, rd->line, h,
+                     found ? "more than 64 supports" : "no mast of the model within 0.5 m of this position");
+            return OLE_EINPUT;
+        }
+        snprintf(names[md->n_uplift], 64, "%s", h);
+        col[md->n_uplift] = i;
+        md->uplift_x_m[md->n_uplift] = x;
+        md->uplift_mm[md->n_uplift] = -INFINITY;
+        md->uplift_line[md->n_uplift++] = 0;
+    }
+    return OLE_OK;
+}
+
+/* the uplift file: each support's largest value joins the measured uplifts */
+static int uplift_file(ole_measured *md, const ole_model *m, char *err, size_t errlen)
+{
+    reader_t rd = { 0 };
+    int col[OLE_MAX_UPLIFT], first = md->n_uplift, rc = OLE_EINPUT, rows = 0;
+    double scale[OLE_MAX_UPLIFT];
+    char names[OLE_MAX_UPLIFT][64];
+    if (!(rd.f = fopen(md->uplift_file, "r"))) {
+        snprintf(err, errlen, "%s: cannot read the uplift file: %s (measured.uplift_file of %s)", md->uplift_file,
+                 strerror(errno), md->case_path);
+        return OLE_EINPUT;
+    }
+    int header = 0;
+    while (getline(&rd.buf, &rd.cap, rd.f) >= 0) {
+        rd.line++;
+        if (skip_line(rd.buf)) continue;
+        int n = split(rd.buf, rd.fld, MAX_FIELDS);
+        if (!header) {
+            header = 1;
+            if ((rc = uplift_header(md, m, &rd, n, col, scale, names, err, errlen))) goto done;
+            rc = OLE_EINPUT;
+            continue;
+        }
+        for (int u = first; u < md->n_uplift; u++) {
+            int c = col[u];
+            char *end;
+            double v = c < n ? strtod(rd.fld[c], &end) : NAN;
+            if (c >= n || !*rd.fld[c] || *end || !isfinite(v)) {
+                snprintf(err, errlen, "%s:%ld: column %s: %s", md->uplift_file, rd.line, names[u],
+                         c < n ? "not a finite number" : "missing");
+                goto done;
+            }
+            md->uplift_mm[u] = fmax(md->uplift_mm[u], v * scale[u]);
+        }
+        rows++;
+    }
+    if (!header || !rows || md->n_uplift == first)
+        snprintf(err, errlen, "%s:%ld: %s", md->uplift_file, rd.line, !header ? "no header row" : !rows ? "no data rows" : "no support column");
+    else rc = OLE_OK;
+done:
+    fclose(rd.f);
+    free(rd.buf);
+    return rc;
+}
+
+int ole_record_load(ole_measured *md, const ole_model *m, double speed_kmh,
                     ole_record_data *rec, char *err, size_t errlen)
 {
     memset(rec, 0, sizeof *rec);
     int rc = masts(md, m, err, errlen);
+    if (!rc && md->uplift_file[0]) rc = uplift_file(md, m, err, errlen);
     if (rc) return rc;
     reader_t rd = { 0 };
     if (!(rd.f = fopen(md->file, "r"))) {

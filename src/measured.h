@@ -22,6 +22,7 @@ typedef struct ole_measured {
     int n_uplift;
     double uplift_x_m[OLE_MAX_UPLIFT], uplift_mm[OLE_MAX_UPLIFT];
     int uplift_line[OLE_MAX_UPLIFT];
+    char uplift_file[1024];        /* optional: uplift against time per support (CSV), "" = none */
     char case_path[1024];
 } ole_measured;
 
@@ -36,8 +37,9 @@ typedef struct {
 } ole_record_data;
 
 /* read and check the record against the model it is compared with (window, speed,
- * filter): every error names the file, the line and the column (OLE_EINPUT) */
-int ole_record_load(const ole_measured *md, const ole_model *m, double speed_kmh,
+ * filter), and the uplift file if any (its maxima join md's uplift list): every error
+ * names the file, the line and the column (OLE_EINPUT) */
+int ole_record_load(ole_measured *md, const ole_model *m, double speed_kmh,
                     ole_record_data *rec, char *err, size_t errlen);
 void ole_record_free(ole_record_data *rec);
 

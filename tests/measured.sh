@@ -183,6 +183,33 @@ if command -v gnuplot > /dev/null 2>&1; then
     done
     check "plots: comparison (4), head height and snapshots of a run, PNG and SVG" "$p"
 fi
+# uplift against time per support (measured.uplift_file, olesim's supports.csv layout): the model's own
+# file gives 0 % on uplift_max_mm; a column away from every mast and text in a value exit 2, named
+uplift_case() {  # NAME FILE
+    cat > "$1.yaml" <<EOF
+name: $1
+model: $MODEL
+speed_kmh: 250
+set: ["$SETS"]
+measured: {file: rec.csv, columns: {force_N: force_N_0}, uplift_file: $2}
+EOF
+}
+uplift_case upf model/supports.csv
+"$OLESIM" validate upf.yaml --json upf.json --no-plots > upf.txt 2>&1; rc=$?
+p=""; [ $rc -eq 0 ] || p+="exit $rc: $(head -c 300 upf.txt); "
+d=$(value upf.json uplift_max_mm diff_pct)
+awk -v d="$d" 'BEGIN { exit !(d != "" && d < 1e-4 && d > -1e-4) }' || p+="uplift diff_pct $d; "
+check "uplift_file: the model's own supports.csv gives 0 % on uplift_max_mm" "$p"
+sed '1s/uplift_m_60/uplift_m_61/' model/supports.csv > up61.csv; uplift_case upbad1 up61.csv
+awk -F, -v OFS=, 'NR == 40 { $3 = "abc" } { print }' model/supports.csv > uptext.csv; uplift_case upbad2 uptext.csv
+p=""
+"$OLESIM" validate upbad1.yaml --no-plots > upbad1.txt 2>&1; rc=$?
+[ $rc -eq 2 ] && grep -q "up61.csv:1: column uplift_m_61: no mast" upbad1.txt || p+="column away from masts: exit $rc, $(head -c 200 upbad1.txt); "
+"$OLESIM" validate upbad2.yaml --no-plots > upbad2.txt 2>&1; rc=$?
+[ $rc -eq 2 ] && grep -q "uptext.csv:40: column uplift_m_60: not a finite number" upbad2.txt || p+="text: exit $rc, $(head -c 200 upbad2.txt); "
+[ ! -e out/upbad1 ] && [ ! -e out/upbad2 ] || p+="output written; "
+check "bad uplift file: exit 2 naming file, line and column, nothing written" "$p"
+
 # sweep: the new per-pantograph columns, equal to the case's summary.json
 "$OLESIM" sweep "$MODEL" --set "$SETS" --vary simulation.speed_kmh=250 --out sw -j 1 --quiet > sw.txt 2>&1; rc=$?
 p=""; [ $rc -eq 0 ] || p+="exit $rc: $(head -c 200 sw.txt); "
