@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run-tests.sh: the whole suite: unit tests (closed-form checks), command-line
-# tests (exit codes, messages, outputs), the docs check (tests/docs.sh), regression of whole runs against the
-# committed answers.  Ends with the line "N passed, N failed".
+# tests (exit codes, messages, outputs), the docs check and every other tests/*.sh,
+# then the regression of whole runs against the committed answers.  Ends with the line "N passed, N failed".
 set -u
 cd "$(dirname "$0")/.."
 passed=0; failed=0
@@ -13,7 +13,13 @@ count() {  # add the "unit: N passed, M failed" line of a sub-suite
 }
 log=$(mktemp -d)
 trap 'rm -rf "$log"' EXIT
-for suite in "${OLESIM_BUILD:-build}/unit_tests" "bash tests/cli.sh" "bash tests/docs.sh" "bash tests/hardening.sh" "bash tests/sweep.sh" "bash tests/regression.sh"; do
+# every tests/*.sh suite, the whole-run regression last; valgrind.sh is CI's (.ci/run)
+suites=("${OLESIM_BUILD:-build}/unit_tests")
+for t in tests/*.sh; do
+    case "$t" in tests/regression.sh|tests/valgrind.sh) ;; *) suites+=("bash $t") ;; esac
+done
+suites+=("bash tests/regression.sh")
+for suite in "${suites[@]}"; do
     name=$(basename "${suite##* }")
     echo "== $suite"
     $suite 2>&1 | tee "$log/$name.out"
