@@ -8,16 +8,28 @@ CFLAGS  ?= -O2 -g
 override CFLAGS += -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Iinclude -Isrc -I/usr/include/suitesparse $(PKG_CFLAGS)
 LDLIBS  := -lsundials_ida -lsundials_cvode -lsundials_sunlinsolklu -lsundials_sunmatrixsparse \
            -lsundials_nvecserial -lsundials_generic -lklu -lamd -lcolamd -lbtf -lsuitesparseconfig \
-           $(PKG_LIBS) -lopenblas -lm
+           $(PKG_LIBS) -lopenblas -lm -pthread
 BUILD   := build
+VERSION := $(shell sed -n 's/^\#define OLESIM_VERSION "\(.*\)"/\1/p' include/olesim.h)
+SOMAJOR := $(firstword $(subst ., ,$(VERSION)))
+
+# install layout (make install PREFIX=... DESTDIR=...); the program finds its data in DATADIR
+PREFIX  ?= /usr/local
+BINDIR  ?= $(PREFIX)/bin
+LIBDIR  ?= $(PREFIX)/lib
+INCLUDEDIR ?= $(PREFIX)/include
+DATADIR ?= $(PREFIX)/share/olesim
+MANDIR  ?= $(PREFIX)/share/man/man1
+PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
 
 LIB_SRC := $(filter-out src/main.c,$(wildcard src/*.c))
 LIB_OBJ := $(LIB_SRC:src/%.c=$(BUILD)/obj/%.o)
+PIC_OBJ := $(LIB_SRC:src/%.c=$(BUILD)/pobj/%.o)
 TEST_SRC := $(wildcard tests/*.c)
 TEST_OBJ := $(TEST_SRC:tests/%.c=$(BUILD)/tobj/%.o)
 BENCH_SRC := $(wildcard bench/*.c)
 
-.PHONY: all test demo demo-all validate bench clean deps sanitize fuzz
+.PHONY: all test demo demo-all validate bench clean deps sanitize fuzz shared install uninstall dist FORCE
 all: $(BUILD)/olesim
 
 deps:
@@ -25,14 +37,30 @@ deps:
 
 # the vector kernels and the band solver are streaming loops: let the compiler vectorize them
 $(BUILD)/obj/nvector_ops.o $(BUILD)/obj/band.o $(BUILD)/obj/integrate_newmark.o: CFLAGS += -O3 -ffp-contract=fast
+$(BUILD)/pobj/nvector_ops.o $(BUILD)/pobj/band.o $(BUILD)/pobj/integrate_newmark.o: CFLAGS += -O3 -ffp-contract=fast
+# the build-time data folder (src/datadir.c); the stamp changes only when DATADIR does
+$(BUILD)/obj/datadir.o $(BUILD)/pobj/datadir.o: CFLAGS += -DOLESIM_DATADIR_DEFAULT='"$(DATADIR)"'
+$(BUILD)/obj/datadir.o $(BUILD)/pobj/datadir.o: $(BUILD)/datadir.stamp
+$(BUILD)/datadir.stamp: FORCE | $(BUILD)/obj
+	@echo '$(DATADIR)' | cmp -s - $@ || echo '$(DATADIR)' > $@
 $(BUILD)/obj/%.o: src/%.c $(wildcard include/*.h src/*.h) | $(BUILD)/obj
 	$(CC) $(CFLAGS) -c $< -o $@
+# the shared library's objects: position-independent (the program and libolesim.a use the others)
+$(BUILD)/pobj/%.o: src/%.c $(wildcard include/*.h src/*.h) | $(BUILD)/pobj
+	$(CC) $(CFLAGS) -fPIC -c $< -o $@
 $(BUILD)/tobj/%.o: tests/%.c $(wildcard include/*.h src/*.h tests/*.h tests/fuzz/*.c) $(BUILD)/test_list.h | $(BUILD)/tobj
 	$(CC) $(CFLAGS) -I$(BUILD) -c $< -o $@
-$(BUILD)/obj $(BUILD)/tobj:
+$(BUILD)/obj $(BUILD)/tobj $(BUILD)/pobj:
 	mkdir -p $@
 $(BUILD)/libolesim.a: $(LIB_OBJ)
 	ar rcs $@ $^
+$(BUILD)/libolesim.so.$(VERSION): $(PIC_OBJ)
+	$(CC) $(CFLAGS) -shared -Wl,-soname,libolesim.so.$(SOMAJOR) -o $@ $^ $(LDLIBS)
+shared: $(BUILD)/libolesim.so.$(VERSION)
+$(BUILD)/olesim.pc: olesim.pc.in Makefile FORCE | $(BUILD)/obj
+	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|g' \
+	    -e 's|@DATADIR@|$(DATADIR)|g' -e 's|@VERSION@|$(VERSION)|g' -e 's|@PKGS@|$(PKGS)|g' \
+	    -e 's|@LIBS_PRIVATE@|$(filter-out $(PKG_LIBS),$(LDLIBS))|g' $< > $@.tmp && mv $@.tmp $@
 $(BUILD)/olesim: $(BUILD)/obj/main.o $(BUILD)/libolesim.a
 	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
 # test registry: every TEST(name) in tests/*.c
@@ -78,6 +106,37 @@ build-fuzz/fuzz_model: tests/fuzz/fuzz_model.c $(LIB_SRC) $(wildcard include/*.h
 	    build-fuzz/libolesim.a $(LDLIBS)
 fuzz: build-fuzz/fuzz_model
 	@bash tests/fuzz/run.sh $(FUZZ_SECONDS)
+
+# ---------------------------------------------------------------- install, dist
+# what goes under DATADIR: the plot scripts, the shipped models, the validation cases
+DATA_FILES := scripts/plot-run.sh scripts/plot-sweep.sh $(wildcard scripts/plots/*.gp) $(wildcard models/*.yaml) \
+              $(wildcard validation/en50318/*.yaml) validation/en50318/answers.csv
+MAN_PAGE := $(wildcard docs/olesim.1)
+D := $(DESTDIR)
+install: $(BUILD)/olesim $(BUILD)/libolesim.a $(BUILD)/libolesim.so.$(VERSION) $(BUILD)/olesim.pc
+	install -d $(D)$(BINDIR) $(D)$(LIBDIR) $(D)$(INCLUDEDIR) $(D)$(PKGCONFIGDIR)
+	install -m 755 $(BUILD)/olesim $(D)$(BINDIR)/olesim
+	install -m 644 $(BUILD)/libolesim.a $(D)$(LIBDIR)/libolesim.a
+	install -m 755 $(BUILD)/libolesim.so.$(VERSION) $(D)$(LIBDIR)/libolesim.so.$(VERSION)
+	ln -sf libolesim.so.$(VERSION) $(D)$(LIBDIR)/libolesim.so.$(SOMAJOR)
+	ln -sf libolesim.so.$(SOMAJOR) $(D)$(LIBDIR)/libolesim.so
+	install -m 644 include/olesim.h $(D)$(INCLUDEDIR)/olesim.h
+	install -m 644 $(BUILD)/olesim.pc $(D)$(PKGCONFIGDIR)/olesim.pc
+	for f in $(DATA_FILES); do install -D -m $$(test -x $$f && echo 755 || echo 644) $$f $(D)$(DATADIR)/$$f || exit 1; done
+	$(if $(MAN_PAGE),install -D -m 644 $(MAN_PAGE) $(D)$(MANDIR)/olesim.1)
+uninstall:
+	rm -f $(D)$(BINDIR)/olesim $(D)$(LIBDIR)/libolesim.a $(D)$(LIBDIR)/libolesim.so.$(VERSION) \
+	    $(D)$(LIBDIR)/libolesim.so.$(SOMAJOR) $(D)$(LIBDIR)/libolesim.so $(D)$(INCLUDEDIR)/olesim.h \
+	    $(D)$(PKGCONFIGDIR)/olesim.pc $(D)$(MANDIR)/olesim.1
+	rm -f $(addprefix $(D)$(DATADIR)/,$(DATA_FILES))
+	-rmdir $(D)$(DATADIR)/scripts/plots $(D)$(DATADIR)/scripts $(D)$(DATADIR)/models \
+	    $(D)$(DATADIR)/validation/en50318 $(D)$(DATADIR)/validation $(D)$(DATADIR) 2> /dev/null
+# the source tarball: every file git tracks, from the working tree
+dist:
+	@git rev-parse --is-inside-work-tree > /dev/null 2>&1 || { echo "make dist: needs the git checkout"; exit 1; }
+	mkdir -p $(BUILD)
+	git ls-files -z | tar --null -T - --transform 's,^,olesim-$(VERSION)/,' -czf $(BUILD)/olesim-$(VERSION).tar.gz
+	@echo "$(BUILD)/olesim-$(VERSION).tar.gz"
 
 clean:
 	rm -rf $(BUILD) build-san build-fuzz out

@@ -276,6 +276,8 @@ typedef struct {
     double modal_contact_step_m;/* modal_static: also a contact-wire correction vector every this many metres (0 = none, default) */
     void (*progress)(double fraction, void *ctx);
     void *progress_ctx;
+    int allow_short_window;     /* 0 (default): a window the run does not cover whole is refused (OLE_EINPUT) before
+                                   the run; 1: the statistics use the part covered (it must still overlap the run) */
 } ole_run_opts;
 
 enum { OLE_EV_DROPPER_SLACK, OLE_EV_DROPPER_TAUT, OLE_EV_CONTACT_LOSS, OLE_EV_CONTACT_RESTORE, OLE_EV_KINDS };
@@ -350,5 +352,13 @@ int ole_case_load(const char *path, ole_case *c, char *err, size_t errlen);
 void ole_case_free(ole_case *c);
 /* the 8 row values of pantograph 0 in the order of ole_quantity_names */
 void ole_case_values(const ole_results *r, double v[OLE_NQ]);
+
+/* ---------------------------------------------------------------- data folder */
+/* The folder of the shipped data (scripts/plot-run.sh, scripts/plots/, models/,
+ * validation/): $OLESIM_DATADIR, else the checkout of the running program, else
+ * <program dir>/../share/olesim, else the build-time datadir (src/datadir.c).
+ * Writes the folder into buf; 0 when it holds scripts/plot-run.sh, -1 otherwise
+ * (buf then names the last place looked at). */
+int ole_datadir(char *buf, size_t n);
 
 #endif

@@ -2,7 +2,10 @@
 # plot-run.sh OUTDIR: plots an `olesim run` output folder (interface.md "Output folder of run";
 # quantities of EN 50318:2002 "Processing of results") with gnuplot: force_position, force_window,
 # uplift_240 and histogram, each as OUTDIR/NAME.png and OUTDIR/NAME.svg, written to a temporary
-# name and renamed.  Silent on success; a message and exit 1 when gnuplot or an input is missing.
+# name, checked complete (PNG ends with its IEND chunk, SVG with </svg>) and renamed.  Silent on
+# success; a message and exit 1 when gnuplot or an input is missing or a plot cannot be written
+# (a full disk): then no partial file is left and no plot of an earlier run either (the plots
+# written completely by this call stay).  OLESIM_GNUPLOT names the gnuplot program (tests).
 # Pantograph 0 only; contact.csv's x_m is taken as its contact point.  Needs bash, awk, gnuplot.
 set -eu
 
@@ -12,7 +15,8 @@ die() { echo "plot-run: $*" >&2; exit 1; }
 out=${1%/}
 [ -d "$out" ] || die "no such folder: $out"
 plotdir=$(cd "$(dirname "$0")/plots" 2>/dev/null && pwd) || die "missing $(dirname "$0")/plots"
-command -v gnuplot >/dev/null 2>&1 || die "gnuplot not found (Debian: apt-get install gnuplot-nox)"
+GNUPLOT=${OLESIM_GNUPLOT:-gnuplot}
+command -v "$GNUPLOT" >/dev/null 2>&1 || die "gnuplot not found (Debian: apt-get install gnuplot-nox)"
 command -v awk >/dev/null 2>&1 || die "awk not found"
 for f in contact.csv supports.csv geometry.csv summary.json; do
     [ -r "$out/$f" ] || die "missing input: $out/$f"
@@ -22,7 +26,18 @@ for f in common.gp force_position.gp force_window.gp uplift_240.gp histogram.gp;
 done
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/plot-run.XXXXXX") || die "cannot create a temporary folder"
-cleanup() { rm -rf "$tmp"; rm -f "$out"/.plot-run.*.tmp."$$"; }
+PLOTS="force_position force_window uplift_240 histogram"
+done_plots=" "
+# on failure also the plots of an earlier run this call did not replace: none left stale
+cleanup() {
+    local rc=$? p ext
+    rm -rf "$tmp"; rm -f "$out"/.plot-run.*.tmp."$$"
+    if [ "$rc" -ne 0 ]; then
+        for p in $PLOTS; do for ext in png svg; do
+            case "$done_plots" in *" $p.$ext "*) ;; *) rm -f "$out/$p.$ext" ;; esac
+        done; done
+    fi
+}
 trap cleanup EXIT
 
 # ---------------------------------------------------------------- helpers
@@ -127,8 +142,14 @@ EOF
 # ---------------------------------------------------------------- render
 
 pngterm=png
-gnuplot -e "set terminal" </dev/null 2>&1 | grep -qw pngcairo && pngterm=pngcairo
-gnuplot -e "set terminal" </dev/null 2>&1 | grep -qw svg || die "gnuplot has no svg terminal"
+"$GNUPLOT" -e "set terminal" </dev/null 2>&1 | grep -qw pngcairo && pngterm=pngcairo
+"$GNUPLOT" -e "set terminal" </dev/null 2>&1 | grep -qw svg || die "gnuplot has no svg terminal"
+
+# FILE EXT: the file is whole: a PNG ends with its IEND chunk (type and CRC), an SVG with </svg>
+complete() {
+    if [ "$2" = png ]; then [ "$(tail -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = 49454e44ae426082 ]
+    else tail -c 64 "$1" | grep -q '</svg>'; fi
+}
 
 render() {   # NAME WIDTH HEIGHT
     local ext term part
@@ -136,11 +157,13 @@ render() {   # NAME WIDTH HEIGHT
         if [ "$ext" = png ]; then term="$pngterm size $2,$3 noenhanced"
         else term="svg size $2,$3 noenhanced background rgb 'white'"; fi
         part="$out/.plot-run.$1.$ext.tmp.$$"
-        gnuplot -e "set terminal $term; set output $(gp_quote "$part"); load $(gp_quote "$tmp/params.gp")" \
+        "$GNUPLOT" -e "set terminal $term; set output $(gp_quote "$part"); load $(gp_quote "$tmp/params.gp")" \
             "$plotdir/$1.gp" </dev/null >"$tmp/gnuplot.log" 2>&1 ||
             { cat "$tmp/gnuplot.log" >&2; die "gnuplot failed on $1.$ext"; }
         [ -s "$part" ] || die "gnuplot wrote nothing for $1.$ext"
-        mv -f "$part" "$out/$1.$ext"
+        complete "$part" "$ext" || die "gnuplot wrote an incomplete $1.$ext (file system full?)"
+        mv -f "$part" "$out/$1.$ext" || die "cannot rename $part to $out/$1.$ext"
+        done_plots="$done_plots$1.$ext "
     done
 }
 

@@ -2,10 +2,12 @@
  * lambda in (rad/s)^2).  Sparse: ARPACK Lanczos on OP = (K - sigma M)^-1 M in
  * the M inner product (shift-invert, mode 3), K - sigma M factorised once by
  * KLU.  Dense reference: LAPACK dsygvx / dsygvd.  Both return lambda ascending
- * and x with x^T M x = 1, its largest-magnitude component positive. */
+ * and x with x^T M x = 1, its largest-magnitude component positive.  ARPACK's
+ * Fortran code keeps SAVE'd state between calls: one solve at a time (a mutex). */
 #include <float.h>
 #include <limits.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -435,7 +437,9 @@ static int arpack_solve(shift_op *op, const ole_csc *M, int nev, double sigma,
 
 /* which = "LM" on OP gives the nev eigenvalues nearest sigma: the lowest when
  * sigma <= lambda_1 (sigma = 0, or slightly negative for a singular K).
- * ARPACK keeps internal state: not reentrant, call from one thread at a time. */
+ * ARPACK keeps internal (SAVE'd) state: solves from several threads take turns. */
+static pthread_mutex_t arpack_lock = PTHREAD_MUTEX_INITIALIZER;
+
 int ole_eig_arpack(const ole_csc *K, const ole_csc *M, int nev, double sigma,
                    double *lambda, double *modes, char *err, size_t errlen)
 {
@@ -444,7 +448,9 @@ int ole_eig_arpack(const ole_csc *K, const ole_csc *M, int nev, double sigma,
     if (rc != OLE_OK) return rc;
     shift_op op;
     rc = shift_op_init(&op, K, M, sigma, err, errlen);
+    pthread_mutex_lock(&arpack_lock);
     if (rc == OLE_OK) rc = arpack_solve(&op, M, nev, sigma, lambda, modes, err, errlen);
+    pthread_mutex_unlock(&arpack_lock);
     shift_op_free(&op);
     return rc;
 }

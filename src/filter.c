@@ -2,8 +2,11 @@
  * "Processing of results" (../shared/spec/en50318-2002.md, row "filter"):
  * the default FFT filter of the whole record (components above fc removed),
  * and the optional forward-backward Butterworth (cascaded biquads, bilinear
- * transform with prewarping).  FFTW planning is not thread safe: one thread. */
+ * transform with prewarping).  FFTW's planner is not thread safe: plans are made
+ * and destroyed under one mutex (fftw_execute itself is), so filters may run in
+ * several threads. */
 #include <limits.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <math.h>
 #include <stdlib.h>
@@ -39,6 +42,8 @@ static int fft_args_ok(const double *x, size_t n, double fs_hz, double fc_hz, co
     return n <= (size_t)INT_MAX;                      /* FFTW's 1-d size is an int */
 }
 
+static pthread_mutex_t planner_lock = PTHREAD_MUTEX_INITIALIZER;
+
 int ole_lowpass_fft(const double *x, size_t n, double fs_hz, double fc_hz, double *out)
 {
     if (!fft_args_ok(x, n, fs_hz, fc_hz, out)) return OLE_EINPUT;
@@ -52,8 +57,10 @@ int ole_lowpass_fft(const double *x, size_t n, double fs_hz, double fc_hz, doubl
     if (!buf || !X) goto done;
     /* plan first (FFTW_ESTIMATE does not touch the arrays, but be safe),
      * then copy: x is never written, so out may alias it */
+    pthread_mutex_lock(&planner_lock);
     fwd = fftw_plan_dft_r2c_1d((int)n, buf, X, FFTW_ESTIMATE);
     inv = fftw_plan_dft_c2r_1d((int)n, X, buf, FFTW_ESTIMATE);
+    pthread_mutex_unlock(&planner_lock);
     if (!fwd || !inv) goto done;
     memcpy(buf, x, sizeof *buf * n);
     fftw_execute(fwd);
@@ -62,8 +69,10 @@ int ole_lowpass_fft(const double *x, size_t n, double fs_hz, double fc_hz, doubl
     memcpy(out, buf, sizeof *out * n);
     rc = OLE_OK;
 done:
+    pthread_mutex_lock(&planner_lock);
     if (fwd) fftw_destroy_plan(fwd);
     if (inv) fftw_destroy_plan(inv);
+    pthread_mutex_unlock(&planner_lock);
     fftw_free(buf);
     fftw_free(X);
     return rc;

@@ -28,6 +28,7 @@ typedef struct {
     int quiet, json, plots, count, span;
     int reduction, n_modes;     /* --reduction modal, --modes N (with --fmax HZ: every mode up to HZ) */
     int no_static;              /* --no-static-correction: modes only */
+    int short_window;           /* --allow-short-window: statistics over the part of the window the run covers */
     double static_step_m;       /* --static-correction STEP (NAN: default) */
     double fmax_hz, force_N, rtol, atol_m;
     const char *cases[64];
@@ -65,6 +66,7 @@ static const char *HELP =
     "  olesim compare MODEL [--speed KMH] --modes N1,N2,... [--integrator ida|cvode|newmark] [--out DIR]\n"
     "  run / validate also take --reduction modal with --modes N or --fmax HZ\n"
     "                   [--static-correction STEP_M | --no-static-correction] (compare too)\n"
+    "  run / validate refuse a window the run does not cover whole unless --allow-short-window\n"
     "  olesim --help | --version\n"
     "exit codes: 0 ok, 1 validation failed, 2 bad input, 3 numerical failure, 4 I/O error\n";
 
@@ -124,6 +126,7 @@ static int parse_args(int argc, char **argv, int first, args_t *a, int want_mode
             if (v < 1 || v > 1000000 || v != floor(v)) return usage_error("%s must be a whole number >= 1", o), 0;
             a->n_modes = (int)v;
         } else if (!strcmp(o, "--no-static-correction")) a->no_static = 1;
+        else if (!strcmp(o, "--allow-short-window")) a->short_window = 1;
         else if (!strcmp(o, "--static-correction")) {
             if (!need(i, argc, argv) || !parse_num(o, argv[++i], &v)) return 0;
             if (v < 0) return usage_error("%s: a step in metres >= 0 (0: droppers only)", o), 0;
@@ -225,20 +228,23 @@ static void progress_end(progress_t *p)
 }
 
 /* ---------------------------------------------------------------- plots */
-static void plot(const char *dir, int quiet)
+/* the four plots of a run folder by DATADIR/scripts/plot-run.sh; a plot not written
+ * is an I/O error (the script leaves no partial or stale plot behind) */
+static int plot(const char *dir)
 {
-    char exe[4096], cmd[9000];
-    const char *env = getenv("OLESIM_SCRIPTS");
-    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (env) snprintf(exe, sizeof exe, "%s", env);
-    else if (n > 0) {
-        exe[n] = 0;
-        char *s = strrchr(exe, '/');
-        if (s) *s = 0;
-        strncat(exe, "/../scripts", sizeof exe - strlen(exe) - 1);
-    } else return;
-    snprintf(cmd, sizeof cmd, "bash '%s/plot-run.sh' '%s'", exe, dir);
-    if (system(cmd) != 0 && !quiet) fprintf(stderr, "olesim: warning: plots not made for %s\n", dir);
+    char data[4096], cmd[9000];
+    if (ole_datadir(data, sizeof data)) {
+        fprintf(stderr, "olesim: %s: plots not written: no plot script at %s/scripts/plot-run.sh "
+                "(set OLESIM_DATADIR, or --no-plots)\n", dir, data);
+        return OLE_EIO;
+    }
+    snprintf(cmd, sizeof cmd, "bash '%s/scripts/plot-run.sh' '%s'", data, dir);
+    if (system(cmd) != 0) {
+        fprintf(stderr, "olesim: %s: plots not written (I/O error; the CSV files and summary.json are complete; "
+                "--no-plots skips the plots)\n", dir);
+        return OLE_EIO;
+    }
+    return OLE_OK;
 }
 
 /* ---------------------------------------------------------------- run */
@@ -256,6 +262,7 @@ static int simulate(const ole_model *m, const args_t *a, double speed, const cha
     o->n_modes = a->n_modes;
     o->fmax_hz = a->fmax_hz;
     if (a->no_static) o->modal_static = 0;
+    o->allow_short_window = a->short_window;
     if (!isnan(a->static_step_m)) o->modal_contact_step_m = a->static_step_m;
     if (o->reduction == OLE_RED_MODAL && !o->n_modes && !(o->fmax_hz > 0)) {
         fprintf(stderr, "olesim: --reduction modal needs --modes N or --fmax HZ\n");
@@ -297,8 +304,7 @@ static int finish_run(const ole_model *m, const args_t *a, const ole_run_opts *o
     char err[OLE_ERRLEN];
     int rc = ole_write_outputs(m, o, r, dir, err, sizeof err);
     if (rc) { fprintf(stderr, "olesim: %s\n", err); return rc; }
-    if (a->plots) plot(dir, a->quiet);
-    return OLE_OK;
+    return a->plots ? plot(dir) : OLE_OK;
 }
 
 static double wall_s(const ole_results *r)
@@ -365,7 +371,9 @@ static int case_files(args_t *a, char names[][1024], int max)
         for (int i = 0; i < a->n_cases && i < max; i++) snprintf(names[i], 1024, "%s", a->cases[i]);
         return a->n_cases < max ? a->n_cases : max;
     }
-    const char *dir = "validation/en50318";
+    char dir[4200];
+    if (ole_datadir(dir, sizeof dir - 32)) return -1;
+    strcat(dir, "/validation/en50318");
     DIR *dp = opendir(dir);
     int n = 0;
     if (!dp) return -1;
@@ -459,12 +467,17 @@ static int cmd_validate(int argc, char **argv)
     char tmp[2048];
     if (!parse_args(argc, argv, 2, &a, 0)) return OLE_EINPUT;
     int n = case_files(&a, names, 64), all = 1, rc = OLE_OK;
-    if (n <= 0) { fprintf(stderr, "olesim: no validation cases found (validation/en50318/*.yaml)\n"); return OLE_EINPUT; }
+    if (n <= 0) {
+        char data[4096];
+        ole_datadir(data, sizeof data);
+        fprintf(stderr, "olesim: no validation cases found (%s/validation/en50318/*.yaml; OLESIM_DATADIR sets the folder)\n", data);
+        return OLE_EINPUT;
+    }
     FILE *js = NULL;
     if (a.json_file) {
         snprintf(tmp, sizeof tmp, "%s.tmp.%ld", a.json_file, (long)getpid());
         if (!(js = fopen(tmp, "w"))) { fprintf(stderr, "olesim: %s: cannot write: %s\n", a.json_file, strerror(errno)); return OLE_EIO; }
-        fprintf(js, "{ \"cases\": [");
+        fprintf(js, "{ \"schema_version\": \"1\", \"olesim_version\": \"%s\", \"cases\": [", OLESIM_VERSION);
     }
     for (int i = 0; i < n && !rc; i++) rc = run_case(names[i], &a, js, i == 0, &all);
     if (js) {

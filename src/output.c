@@ -32,7 +32,7 @@ int ole_write_summary_json(const ole_model *m, const ole_run_opts *o, const ole_
 {
     const ole_desc *d = &m->desc;
     double wall = r->t_setup_s + r->t_static_s + r->t_eigen_s + r->t_integration_s + r->t_post_s;
-    fprintf(f, "{ \"olesim_version\": \"%s\", \"model\": ", OLESIM_VERSION);
+    fprintf(f, "{ \"schema_version\": \"1\", \"olesim_version\": \"%s\", \"model\": ", OLESIM_VERSION);
     jstr(f, d->path);
     fprintf(f, ", \"name\": ");
     jstr(f, d->name);

@@ -25,6 +25,42 @@ void ole_run_opts_default(const ole_desc *d, ole_run_opts *o)
     o->modal_contact_step_m = 0.0;
 }
 
+/* every pantograph p runs over [start - offset_p, end - offset_p]: it must reach the window
+ * (always), and cover it whole unless the caller allows a shorter window (allow_short_window) */
+static int window_covered(const ole_model *m, const ole_run_opts *o, char *err, size_t errlen)
+{
+    const ole_desc *d = &m->desc;
+    double end = isnan(d->end_x_m) ? m->mast_x_m[m->n_masts - 1] : d->end_x_m;
+    const double tol = 1e-9;
+    for (int p = 0; p < d->n_panto; p++) {
+        double off = d->panto[p].offset_m, a = d->start_x_m - off, b = end - off;
+        if (d->window_m[0] > b) {
+            if (p == 0)
+                snprintf(err, errlen, "the analysis window starts at %g m, beyond the end of the run (%g m): "
+                         "simulation.window_m or simulation.end_x_m", d->window_m[0], end);
+            else
+                snprintf(err, errlen, "pantograph %d (%g m behind the first) ends the run at %g m, before the analysis "
+                         "window starts (%g m): simulation.window_m, simulation.end_x_m or pantographs[%d].offset_m",
+                         p, off, b, d->window_m[0], p);
+            return OLE_EINPUT;
+        }
+        if (o->allow_short_window) continue;
+        if (d->window_m[1] > b + tol) {
+            snprintf(err, errlen, "the end of the analysis window (%g m) lies beyond the end of pantograph %d's run (%g m): "
+                     "the run does not cover the window; set simulation.window_m, simulation.end_x_m%s, or allow a "
+                     "shorter window (--allow-short-window)", d->window_m[1], p, b, p ? " or its offset_m" : "");
+            return OLE_EINPUT;
+        }
+        if (d->window_m[0] < a - tol) {
+            snprintf(err, errlen, "the start of the analysis window (%g m) lies before the start of pantograph %d's run (%g m): "
+                     "the run does not cover the window; set simulation.window_m, simulation.start_x_m%s, or allow a "
+                     "shorter window (--allow-short-window)", d->window_m[0], p, a, p ? " or its offset_m" : "");
+            return OLE_EINPUT;
+        }
+    }
+    return OLE_OK;
+}
+
 int ole_simulate(const ole_model *m, const ole_run_opts *o, ole_results *r, char *err, size_t errlen)
 {
     ole_system s;
@@ -38,18 +74,7 @@ int ole_simulate(const ole_model *m, const ole_run_opts *o, ole_results *r, char
         snprintf(err, errlen, "speed must be > 0 km/h (got %g)", o->speed_kmh);
         return OLE_EINPUT;
     }
-    double end = isnan(m->desc.end_x_m) ? m->mast_x_m[m->n_masts - 1] : m->desc.end_x_m;
-    for (int p = 0; p < m->desc.n_panto; p++)   /* every pantograph must reach the window, checked before the run */
-        if (m->desc.window_m[0] > end - m->desc.panto[p].offset_m) {
-            if (p == 0)
-                snprintf(err, errlen, "the analysis window starts at %g m, beyond the end of the run (%g m): "
-                         "simulation.window_m or simulation.end_x_m", m->desc.window_m[0], end);
-            else
-                snprintf(err, errlen, "pantograph %d (%g m behind the first) ends the run at %g m, before the analysis "
-                         "window starts (%g m): simulation.window_m, simulation.end_x_m or pantographs[%d].offset_m",
-                         p, m->desc.panto[p].offset_m, end - m->desc.panto[p].offset_m, m->desc.window_m[0], p);
-            return OLE_EINPUT;
-        }
+    if ((rc = window_covered(m, o, err, errlen))) return rc;
     if ((rc = ole_results_alloc(m, o, r, err, errlen))) return rc;
     if ((rc = ole_system_init(&s, m, o, err, errlen))) { ole_system_free(&s); return rc; }
 #if defined(__SSE2__)

@@ -408,7 +408,7 @@ no_pantograph_run "run of a model file without pantographs: exit 2, clear messag
 no_pantograph_run "run with --set pantographs=[]: exit 2, clear message" "$SMALL" --set 'pantographs=[]'
 
 # the Newmark step and HHT alpha are model-file keys: --set reaches the integrator and summary.json says so
-x run "$SMALL" --speed 300 --integrator newmark --set simulation.end_x_m=30 --set simulation.newmark_dt_s=5e-4 \
+x run "$SMALL" --speed 300 --integrator newmark --set simulation.end_x_m=30 --set "simulation.window_m=[20, 30]" --set simulation.newmark_dt_s=5e-4 \
     --set simulation.hht_alpha=-0.05 --out "$TMP/nmdt" --no-plots --quiet
 p=""; [ "$RC" -eq 0 ] || p+="exit $RC: $(errtxt); "
 if [ -f "$TMP/nmdt/summary.json" ]; then
@@ -422,14 +422,14 @@ if [ -f "$TMP/nmdt/summary.json" ]; then
     awk -v st="$st" -v ss="$ss" 'BEGIN { exit !(st > 0 && (st * 5e-4 - ss) ^ 2 < 1e-6) }' || p+="$st steps for $ss s; "
 else p+="no summary.json; "; fi
 check "simulation.newmark_dt_s / hht_alpha by --set: the step count follows, summary.json records them" "$p"
-x run "$SMALL" --integrator newmark --set simulation.hht_alpha=-0.5 --set simulation.end_x_m=30 --out "$TMP/nmbad" --no-plots --quiet
+x run "$SMALL" --integrator newmark --set simulation.hht_alpha=-0.5 --set simulation.end_x_m=30 --set "simulation.window_m=[20, 30]" --out "$TMP/nmbad" --no-plots --quiet
 p=""; [ "$RC" -eq 2 ] || p+="exit $RC (want 2); "
 has "$(cat "$TMP/err")" "simulation.hht_alpha" || p+="the field is not named: $(errtxt); "
 [ -e "$TMP/nmbad" ] && p+="an output folder was written; "
 check "simulation.hht_alpha outside [-1/3, 0]: exit 2 naming the field, no output" "$p"
 
 touch "$TMP/a_file"
-x run "$SMALL" --set simulation.end_x_m=30 --out "$TMP/a_file" --no-plots --quiet
+x run "$SMALL" --set simulation.end_x_m=30 --set "simulation.window_m=[20, 30]" --out "$TMP/a_file" --no-plots --quiet
 p=""; [ "$RC" -eq 4 ] || p+="exit $RC (want 4): $(errtxt); "
 check "run --out onto an existing file: exit 4 (I/O error)" "$p"
 

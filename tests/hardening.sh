@@ -6,7 +6,11 @@
 # naming the time, the position along the line and the quantity; a run that ends
 # outside the line or before the analysis window, and one too large for the
 # machine's memory, exit 2 before starting; a failed run leaves no summary.json
-# (the mark of a complete output folder), not even an earlier run's.
+# (the mark of a complete output folder), not even an earlier run's.  A window
+# the run does not cover whole exits 2 before the run (naming which end) unless
+# --allow-short-window; a plot that cannot be written (gnuplot failing, or
+# leaving a file cut short as on a full disk: OLESIM_GNUPLOT) exits 4 with no
+# partial or stale plot and the CSV files and summary.json complete.
 # Runs ${OLESIM_BUILD:-build}/olesim from the repository root, writes only into
 # a temporary directory.  Last line: "hardening: N passed, M failed".
 set -u
@@ -90,6 +94,68 @@ want "sample_hz 1e6 over 100 spans (86 M samples): exit 2 before the run" 2 "the
 check "memory: nothing written" "$([ -e "$TMP/mem/summary.json" ] && echo present)"
 x run "$SMALL" "${FAST[@]}" --speed 1e-300 --out "$TMP/slow"
 want "a speed of 1e-300 km/h: exit 2, not a crash" 2 "memory"
+
+# ---- a window the run does not cover whole: refused before the run (exit 2, naming the end) unless asked
+x run "$SMALL" "${FAST[@]}" --integrator newmark --set simulation.end_x_m=60 --out "$TMP/wend"
+want "window [20, 100] m, run ending at 60 m: exit 2 naming the window's end" 2 \
+    "the end of the analysis window (100 m) lies beyond the end of pantograph 0's run (60 m)" "--allow-short-window"
+check "short window (end): nothing written" "$([ -e "$TMP/wend/summary.json" ] && echo present)"
+x run "$SMALL" "${FAST[@]}" --integrator newmark --set simulation.start_x_m=30 --out "$TMP/wstart"
+want "window [20, 100] m, run starting at 30 m: exit 2 naming the window's start" 2 \
+    "the start of the analysis window (20 m) lies before the start of pantograph 0's run (30 m)" "--allow-short-window"
+x run "$SMALL" "${FAST[@]}" --integrator newmark --set simulation.end_x_m=60 --allow-short-window --out "$TMP/wshort"
+check "--allow-short-window: the run over [0, 60] m with window [20, 100] m completes" \
+    "$([ $RC -eq 0 ] || echo "exit $RC: $(err1)"; [ -f "$TMP/wshort/summary.json" ] || echo "no summary.json")"
+x run "$SMALL" "${FAST[@]}" --integrator newmark --set simulation.end_x_m=10 --allow-short-window --out "$TMP/wnone"
+want "--allow-short-window, run ending (10 m) before the window starts (20 m): still exit 2" 2 "beyond the end of the run"
+
+# ---- plots that cannot be written: exit 4, no partial or stale plot, the rest of the folder complete
+REALGP=$(command -v gnuplot)
+PLOTRUN=(run "$SMALL" --set simulation.element_max_m=0.5 --integrator newmark --quiet)
+folder_ok() {   # DIR: summary.json parses, the CSV files are there, no temporary file
+    local d=$1 p="" f
+    for f in summary.json contact.csv supports.csv geometry.csv events.csv; do [ -s "$d/$f" ] || p+="$f missing; "; done
+    python3 -c 'import json,sys; json.load(open(sys.argv[1]))' "$d/summary.json" 2>/dev/null || p+="summary.json does not parse; "
+    [ -z "$(find "$d" -name '*.tmp*')" ] || p+="temporary files left: $(find "$d" -name '*.tmp*' | tr '\n' ' '); "
+    echo "$p"
+}
+if [ -n "$REALGP" ]; then
+    # a gnuplot that leaves force_window.svg cut short and exits 0, as on a full file system
+    {
+        echo '#!/bin/sh'
+        echo "\"$REALGP\" \"\$@\"; rc=\$?"
+        echo "for f in \"$TMP/ptrunc\"/.plot-run.force_window.svg.tmp.*; do [ -f \"\$f\" ] && truncate -s 200 \"\$f\"; done"
+        echo 'exit $rc'
+    } > "$TMP/gp-trunc"
+    # a gnuplot that answers the terminal query and fails every plot
+    {
+        echo '#!/bin/sh'
+        echo "[ \"\$*\" = \"-e set terminal\" ] && exec \"$REALGP\" \"\$@\""
+        echo 'echo "gnuplot: cannot write" >&2; exit 1'
+    } > "$TMP/gp-fail"
+    chmod +x "$TMP/gp-trunc" "$TMP/gp-fail"
+    mkdir -p "$TMP/ptrunc" && echo stale > "$TMP/ptrunc/histogram.png"     # a plot of an earlier run
+    OLESIM_GNUPLOT="$TMP/gp-trunc" x "${PLOTRUN[@]}" --out "$TMP/ptrunc"
+    want "gnuplot leaves force_window.svg cut short (full disk): exit 4" 4 "incomplete force_window.svg" "plots not written"
+    p=$(folder_ok "$TMP/ptrunc")
+    [ -e "$TMP/ptrunc/force_window.svg" ] && p+="the truncated force_window.svg is there; "
+    [ -e "$TMP/ptrunc/histogram.png" ] && p+="the earlier run's histogram.png is still there; "
+    for f in force_position.png force_position.svg force_window.png; do
+        [ -s "$TMP/ptrunc/$f" ] || p+="$f (written before the failure) missing; "; done
+    check "cut-short plot: no partial or stale plot; CSV files, summary.json and the plots before it complete" "$p"
+    OLESIM_GNUPLOT="$TMP/gp-fail" x "${PLOTRUN[@]}" --out "$TMP/pfail"
+    want "gnuplot failing on every plot: exit 4" 4 "gnuplot failed on force_position.png" "plots not written"
+    p=$(folder_ok "$TMP/pfail")
+    [ -z "$(ls "$TMP/pfail" | grep -E '\.(png|svg)$')" ] || p+="plot files present: $(ls "$TMP/pfail" | tr '\n' ' ')"
+    check "failing gnuplot: no plot file; CSV files and summary.json complete" "$p"
+    OLESIM_DATADIR="$TMP/nowhere" x "${PLOTRUN[@]}" --out "$TMP/pnone"
+    want "OLESIM_DATADIR without the plot script: exit 4 naming it" 4 "no plot script at $TMP/nowhere/scripts/plot-run.sh"
+    OLESIM_DATADIR="$ROOT" x "${PLOTRUN[@]}" --out "$TMP/pdata"
+    check "OLESIM_DATADIR=the checkout: the four plots written" \
+        "$([ $RC -eq 0 ] || echo "exit $RC: $(err1)"; [ "$(ls "$TMP/pdata" | grep -cE '\.(png|svg)$')" = 8 ] || echo "not 8 plot files")"
+else
+    fail "plot failure tests" "gnuplot not installed"
+fi
 
 echo "hardening: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -45,6 +45,7 @@ static int rigid_wire_run(const ole_desc *d, double z0, double rtol, double atol
     if (!m) return -1;
     ole_run_opts o;
     ole_run_opts_default(d, &o);
+    o.allow_short_window = 1;   /* a short run from rest: the window is not its subject */
     o.panto_z0_m = z0;
     o.rtol = rtol;
     o.atol_m = atol;

@@ -83,6 +83,7 @@ TEST(newmark_two_mass_frequencies)
     ole_results r;
     if (!m) { CHECK(0); ole_desc_free(&d); return; }
     ole_run_opts_default(&d, &o);
+    o.allow_short_window = 1;   /* a short run from rest: the window is not its subject */
     o.panto_z0_m = 1e-3;
     o.newmark_dt_s = 1e-3;
     if (nm_run(m, &o, &r, NULL)) { CHECK(0); ole_model_free(m); ole_desc_free(&d); return; }
@@ -162,6 +163,7 @@ static int energy_run(double alpha, energy_ctx *c, double *e_end)
     if (!m) { ole_desc_free(&d); return -1; }
     ole_run_opts o;
     ole_run_opts_default(&d, &o);
+    o.allow_short_window = 1;   /* a short run from rest: the window is not its subject */
     o.panto_z0_m = 1e-3;
     o.hht_alpha = alpha;
     o.newmark_step_fn = on_step;
@@ -261,6 +263,7 @@ TEST(simulate_restores_floating_point_mode)
     ole_run_opts o;
     ole_results r;
     ole_run_opts_default(&d, &o);
+    o.allow_short_window = 1;   /* a short run from rest: the window is not its subject */
     volatile double tiny = 1e-300;
     double before = tiny * 1e-10;               /* 1e-310: subnormal */
     CHECK(before > 0 && before < 2.3e-308);

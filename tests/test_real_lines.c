@@ -313,6 +313,7 @@ TEST(real_three_mass_pantograph_frequencies)
     if (!m) { CHECK(0); ole_desc_free(&d); return; }
     ole_run_opts o;
     ole_run_opts_default(&d, &o);
+    o.allow_short_window = 1;   /* a short run from rest: the window is not its subject */
     o.panto_z0_m = 1e-3;                          /* every mass 1 mm up: 50 N more contact force, kept */
     o.rtol = 1e-8;
     o.atol_m = 1e-10;
