@@ -6,6 +6,32 @@
  * SI units throughout; names carry units where it helps.  Library functions
  * return 0 on success and a nonzero OLE_E* code with a message in a caller
  * buffer; only src/main.c prints to the terminal or exits. */
+/* Ownership: who allocates, who frees.
+ *  - ole_yaml_load / ole_yaml_parse_string return a tree the caller frees with ole_yaml_free.
+ *  - ole_desc_load / ole_desc_from_yaml fill a caller's ole_desc (its arrays: spans, masses,
+ *    irregularities, allocated by the library); the caller frees them with ole_desc_free
+ *    (after a failure the library has freed them already; freeing again is harmless).  Edit fields of an ole_desc freely before compiling; arrays you replace
+ *    must come from malloc (ole_desc_free frees them).
+ *  - ole_model_compile allocates *out (it copies the description: free the caller's ole_desc
+ *    whenever you like); free it with ole_model_free.  A compiled model is never modified.
+ *  - ole_simulate fills a caller's ole_results (arrays allocated by the library, also on
+ *    failure); free them with ole_results_free.  ole_modes_compute: ole_modes_free.
+ *    ole_case_load: ole_case_free.  Every *_free accepts what a failed call left (or zeros).
+ *  - Pointers in ole_run_opts (modes, callbacks) stay the caller's and must outlive the run.
+ * Thread safety: every function works on the objects it is given and on no global state, so
+ * runs may proceed in several threads at once, each with its own ole_desc / ole_model /
+ * ole_results (tests/test_threads.c; ole_simulate takes the model const, but sharing one
+ * ole_model between threads is not tested).  Inside the library FFTW's planner and ARPACK (whose
+ * Fortran code keeps SAVE'd state) are each behind a mutex, so eigen-solves take turns; the
+ * SUNDIALS context is per run; the floating-point mode changed during a run (flush to zero)
+ * is the calling thread's and is restored.  Results are the same in threads as in one
+ * thread, to rounding where a modal run's dense products use OpenBLAS's own threads (bit
+ * for bit with OPENBLAS_NUM_THREADS=1).  Callbacks (progress, newmark_step_fn) run in the
+ * thread that called ole_simulate.  Not thread safe: two threads on one ole_desc or
+ * ole_results at once.
+ * Messages: the library never prints or exits (SUNDIALS' error printing is switched off);
+ * failures come back as OLE_E* with a message in err.  ole_write_summary_json writes only to
+ * the FILE it is given. */
 #ifndef OLESIM_H
 #define OLESIM_H
 

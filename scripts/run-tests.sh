@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # run-tests.sh: the whole suite: unit tests (closed-form checks), command-line
 # tests (exit codes, messages, outputs), regression of whole runs against the
-# committed answers.  Ends with the line "N passed, N failed".
+# committed answers; the JSON outputs against their schemas (tests/schema.sh).
+# Ends with the line "N passed, N failed".
 set -u
 cd "$(dirname "$0")/.."
 passed=0; failed=0
@@ -13,7 +14,7 @@ count() {  # add the "unit: N passed, M failed" line of a sub-suite
 }
 log=$(mktemp -d)
 trap 'rm -rf "$log"' EXIT
-for suite in "${OLESIM_BUILD:-build}/unit_tests" "bash tests/cli.sh" "bash tests/hardening.sh" "bash tests/sweep.sh" "bash tests/regression.sh"; do
+for suite in "${OLESIM_BUILD:-build}/unit_tests" "bash tests/cli.sh" "bash tests/hardening.sh" "bash tests/sweep.sh" "bash tests/schema.sh" "bash tests/regression.sh"; do
     name=$(basename "${suite##* }")
     echo "== $suite"
     $suite 2>&1 | tee "$log/$name.out"

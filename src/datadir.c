@@ -3,6 +3,7 @@
  * checkout the running program was built in (<exe dir>/../scripts/plot-run.sh,
  * so a build never picks up an older install); <exe dir>/../share/olesim (an
  * install, also a relocated one); the build-time OLESIM_DATADIR_DEFAULT. */
+#define _XOPEN_SOURCE 700   /* realpath */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -33,6 +34,15 @@ static void exe_dir(char *buf, size_t n)
     if (s) { *s = 0; snprintf(buf, n, "%s", exe); }
 }
 
+/* buf <- dir without its "..": the messages and summary.json name plain paths */
+static int canonical(const char *dir, char *buf, size_t n)
+{
+    char *r = realpath(dir, NULL);
+    snprintf(buf, n, "%s", r ? r : dir);
+    free(r);
+    return 0;
+}
+
 int ole_datadir(char *buf, size_t n)
 {
     const char *env = getenv("OLESIM_DATADIR");
@@ -44,9 +54,9 @@ int ole_datadir(char *buf, size_t n)
     exe_dir(dir, sizeof dir);
     if (dir[0]) {
         snprintf(cand, sizeof cand, "%s/..", dir);
-        if (has_data(cand)) { snprintf(buf, n, "%s", cand); return 0; }
+        if (has_data(cand)) return canonical(cand, buf, n);
         snprintf(cand, sizeof cand, "%s/../share/olesim", dir);
-        if (has_data(cand)) { snprintf(buf, n, "%s", cand); return 0; }
+        if (has_data(cand)) return canonical(cand, buf, n);
     }
     snprintf(buf, n, "%s", OLESIM_DATADIR_DEFAULT);
     return has_data(buf) ? 0 : -1;

@@ -9,6 +9,7 @@
 #include <math.h>
 #include <pthread.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -352,11 +353,25 @@ static int arpack_apply(arpack_ws *w, shift_op *op, const ole_csc *M)
     return -1;
 }
 
+/* ARPACK's own random start (info = 0) draws from a seed SAVE'd across calls, so a
+ * solve's result would depend on how many came before it in the process: the start
+ * is instead a fixed pseudo-random vector (xorshift64, components in [-1, 1)), the
+ * same for every solve of the same size */
+static void start_vector(double *r, a_int n)
+{
+    uint64_t x = 0x9E3779B97F4A7C15ull;
+    for (a_int i = 0; i < n; i++) {
+        x ^= x << 13; x ^= x >> 7; x ^= x << 17;
+        r[i] = (double)(x >> 11) * 0x1p-52 - 1.0;
+    }
+}
+
 /* the Lanczos iteration to convergence */
 static int arpack_iterate(arpack_ws *w, shift_op *op, const ole_csc *M, char *err, size_t errlen)
 {
     w->ido = 0;
-    w->info = 0;
+    start_vector(w->resid, w->n);
+    w->info = 1;                    /* resid holds the start vector */
     for (;;) {
         dsaupd_c(&w->ido, "G", w->n, "LM", w->nev, 0.0, w->resid, w->ncv, w->v, w->n,
                  w->iparam, w->ipntr, w->workd, w->workl, w->lworkl, &w->info);

@@ -9,4 +9,7 @@ int ole_integrate_newmark(const ole_system *s, const ole_run_opts *o, ole_result
 /* modal reduction (integrate_modal.c): basis from o->modes or computed here (r->t_eigen_s) */
 int ole_integrate_modal(const ole_system *s, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
 
+/* an error handler for IDA / CVODE that prints nothing (integrate_ida.c) */
+void ole_sundials_quiet(int code, const char *module, const char *function, char *msg, void *data);
+
 #endif

@@ -15,6 +15,12 @@
 #include "nvector_ops.h"
 #include "ida_reduced.h"
 
+/* SUNDIALS' default error handler prints to stderr; the library reports through err instead */
+void ole_sundials_quiet(int code, const char *module, const char *function, char *msg, void *data)
+{
+    (void)code; (void)module; (void)function; (void)msg; (void)data;
+}
+
 /* IDA's user data: the system, and the tolerances for the error weights */
 typedef struct {
     const ole_system *s;
@@ -120,6 +126,7 @@ static int ida_setup(ida_t *w, const ole_system *s, const ole_run_opts *o, doubl
     set_atol(s, o, N_VGetArrayPointer(w->atol));
     w->ida = IDACreate(w->ctx);
     if (!w->ida) return -1;
+    IDASetErrHandlerFn(w->ida, ole_sundials_quiet, NULL);   /* the library never prints: failures come back as err */
     if (o->ida_full_jacobian) {     /* SUNDIALS' KLU module on the whole Jacobian */
         w->J = SUNSparseMatrix(s->N, s->N, s->J.nnz, CSC_MAT, w->ctx);
         if (!w->J) return -1;

@@ -169,6 +169,7 @@ static int drv_setup(drv_t *w, ole_msys *ms, const ole_run_opts *o, double t_end
     if (w->cvode) {
         w->mem = CVodeCreate(CV_BDF, w->ctx);
         if (!w->mem) return -1;
+        CVodeSetErrHandlerFn(w->mem, ole_sundials_quiet, NULL);   /* no printing: failures come back as err */
         f = CVodeInit(w->mem, cv_rhs, 0.0, w->y);
         f |= CVodeSVtolerances(w->mem, o->rtol, w->atol);
         f |= CVodeSetUserData(w->mem, ms);
@@ -182,6 +183,7 @@ static int drv_setup(drv_t *w, ole_msys *ms, const ole_run_opts *o, double t_end
     } else {
         w->mem = IDACreate(w->ctx);
         if (!w->mem) return -1;
+        IDASetErrHandlerFn(w->mem, ole_sundials_quiet, NULL);
         f = IDAInit(w->mem, ida_res, 0.0, w->y, w->yp);
         f |= IDASVtolerances(w->mem, o->rtol, w->atol);
         f |= IDASetUserData(w->mem, ms);
