@@ -214,12 +214,13 @@ static void print_table(const char *title, const row_t *full, const row_t *rows,
            "   eigen_s includes the static correction vectors; int_s is the integration alone)\n");
 }
 
-static void plot(const char *dir, const char *title, int quiet)
+/* compare.png and compare.svg, each whole or not at all: a plot not written is an I/O error */
+static int plot(const char *dir, const char *title)
 {
     char gp[4200], cmd[20000];
     snprintf(gp, sizeof gp, "%s/.compare.gp", dir);
     FILE *f = fopen(gp, "w");
-    if (!f) return;
+    if (!f) { fprintf(stderr, "olesim: compare: %s: cannot write: %s\n", gp, strerror(errno)); return OLE_EIO; }
     for (int k = 0; k < 2; k++) {
         const char *ext = k ? "svg" : "png";
         fprintf(f, "set terminal %s size 900,600%s\n", k ? "svg" : "pngcairo", k ? " dynamic" : "");
@@ -236,11 +237,22 @@ static void plot(const char *dir, const char *title, int quiet)
                    "'' skip 2 using 1:(f($16)) w lp t 'uplift (mm)'\n", dir);
         fprintf(f, "unset output\n");
     }
-    fclose(f);
-    snprintf(cmd, sizeof cmd, "gnuplot '%.3000s' 2>/dev/null && mv -f '%.3000s/.compare.png.tmp' '%.3000s/compare.png' && "
-             "mv -f '%.3000s/.compare.svg.tmp' '%.3000s/compare.svg'", gp, dir, dir, dir, dir);
-    if (system(cmd) != 0 && !quiet) fprintf(stderr, "olesim: compare: warning: plot not made (gnuplot missing?)\n");
+    int bad = fclose(f) != 0;
+    const char *gnuplot = getenv("OLESIM_GNUPLOT");
+    snprintf(cmd, sizeof cmd, "'%.500s' '%.3000s' 2>/dev/null && mv -f '%.3000s/.compare.png.tmp' '%.3000s/compare.png' && "
+             "mv -f '%.3000s/.compare.svg.tmp' '%.3000s/compare.svg'", gnuplot && *gnuplot ? gnuplot : "gnuplot",
+             gp, dir, dir, dir, dir);
+    int rc = bad || system(cmd) != 0 ? OLE_EIO : OLE_OK;
     remove(gp);
+    if (rc) {
+        char part[4200];
+        for (int k = 0; k < 2; k++) {   /* no partial plot left behind */
+            snprintf(part, sizeof part, "%s/.compare.%s.tmp", dir, k ? "svg" : "png");
+            remove(part);
+        }
+        fprintf(stderr, "olesim: compare: %s: plot not written (gnuplot failed; --no-plots skips it)\n", dir);
+    }
+    return rc;
 }
 
 int ole_cmd_compare(int argc, char **argv)
@@ -339,7 +351,7 @@ int ole_cmd_compare(int argc, char **argv)
         snprintf(pt, sizeof pt, "%s", title);
         char *c = strstr(pt, ": ");
         if (c) { memmove(c + 3, c + 2, strlen(c + 2) + 1); c[1] = '\\'; c[2] = 'n'; }   /* two lines */
-        plot(dir, pt, a.quiet);
+        rc = plot(dir, pt);
     }
     if (!rc && !a.quiet) fprintf(stderr, "compare: table in %s/compare.csv, %s/compare.md\n", dir, dir);
     int failed = 0;

@@ -19,7 +19,7 @@ cd "$ROOT" || exit 1
 OLESIM="$ROOT/${OLESIM_BUILD:-build}/olesim"
 SMALL=tests/cli/small.yaml     # 2 spans of 60 m, window [20, 100] m
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/olesim-hard.XXXXXX") || exit 1
-trap 'rm -rf "$TMP"' EXIT
+trap 'mountpoint -q "$TMP/full" 2>/dev/null && umount "$TMP/full"; rm -rf "$TMP"' EXIT
 passed=0; failed=0
 ok()   { passed=$((passed + 1)); echo "ok - $1"; }
 fail() { failed=$((failed + 1)); echo "FAIL - $1: $2"; }
@@ -148,6 +148,31 @@ if [ -n "$REALGP" ]; then
     p=$(folder_ok "$TMP/pfail")
     [ -z "$(ls "$TMP/pfail" | grep -E '\.(png|svg)$')" ] || p+="plot files present: $(ls "$TMP/pfail" | tr '\n' ' ')"
     check "failing gnuplot: no plot file; CSV files and summary.json complete" "$p"
+    OLESIM_GNUPLOT="$TMP/gp-fail" x compare "$SMALL" --set simulation.element_max_m=0.5 --integrator newmark \
+        --modes 10 --quiet --out "$TMP/cmp"
+    want "compare, gnuplot failing: exit 4" 4 "compare: $TMP/cmp: plot not written"
+    check "compare, gnuplot failing: its tables written, no plot or partial plot" \
+        "$([ -s "$TMP/cmp/compare.csv" ] && [ -s "$TMP/cmp/compare.md" ] || echo "tables missing"; ls -A "$TMP/cmp" | grep -E 'png|svg|tmp|\.gp')"
+    # a real full file system: a tmpfs big enough for the CSV files and half the plots
+    MNT="$TMP/full"; mkdir -p "$MNT"
+    if mount -t tmpfs -o size=4m tmpfs "$MNT" 2>/dev/null; then
+        x "${PLOTRUN[@]}" --out "$TMP/pref"      # the same run on the ordinary disk: the sizes
+        csv_kb=$(du -sk --apparent-size "$TMP"/pref/*.csv "$TMP/pref/summary.json" | awk '{ s += $1 } END { print s }')
+        plot_kb=$(du -sk --apparent-size "$TMP"/pref/*.png "$TMP"/pref/*.svg | awk '{ s += $1 } END { print s }')
+        umount "$MNT"
+        mount -t tmpfs -o size=$(( csv_kb + 64 + plot_kb / 2 ))k tmpfs "$MNT"
+        x "${PLOTRUN[@]}" --out "$MNT/r"
+        want "plots on a file system with room for half of them: exit 4" 4 "(file system full?)" "plots not written"
+        p=$(folder_ok "$MNT/r")
+        for f in contact.csv supports.csv events.csv geometry.csv; do cmp -s "$MNT/r/$f" "$TMP/pref/$f" || p+="$f differs from the run on the ordinary disk; "; done
+        for f in "$MNT"/r/*.png; do [ -e "$f" ] || continue
+            [ "$(tail -c 8 "$f" | od -An -tx1 | tr -d ' \n')" = 49454e44ae426082 ] || p+="$(basename "$f") incomplete; "; done
+        for f in "$MNT"/r/*.svg; do [ -e "$f" ] || continue; tail -c 64 "$f" | grep -q '</svg>' || p+="$(basename "$f") incomplete; "; done
+        check "full file system: CSV files as on the ordinary disk, summary.json whole, every plot left complete" "$p"
+        umount "$MNT"
+    else
+        echo "skip - full file system test: mount -t tmpfs is not permitted here (the gnuplot fakes above cover it)"
+    fi
     OLESIM_DATADIR="$TMP/nowhere" x "${PLOTRUN[@]}" --out "$TMP/pnone"
     want "OLESIM_DATADIR without the plot script: exit 4 naming it" 4 "no plot script at $TMP/nowhere/scripts/plot-run.sh"
     OLESIM_DATADIR="$ROOT" x "${PLOTRUN[@]}" --out "$TMP/pdata"
