@@ -10,7 +10,8 @@ die() { echo "plot-comparison: $*" >&2; exit 1; }
 [ $# -eq 1 ] || die "usage: plot-comparison.sh OUTDIR"
 out=${1%/}
 plotdir=$(cd "$(dirname "$0")/plots" 2>/dev/null && pwd) || die "missing $(dirname "$0")/plots"
-command -v gnuplot >/dev/null 2>&1 || die "gnuplot not found (Debian: apt-get install gnuplot-nox)"
+GNUPLOT=${OLESIM_GNUPLOT:-gnuplot}
+command -v "$GNUPLOT" >/dev/null 2>&1 || die "gnuplot not found (Debian: apt-get install gnuplot-nox)"
 for f in comparison.csv spectrum.csv passing.csv geometry.csv summary.json; do
     [ -r "$out/$f" ] || die "missing input: $out/$f"
 done
@@ -43,17 +44,20 @@ x0 = $x0; x1 = $x1; speed = $speed
 fdrop = ${fdrop:-10}
 EOP
 pngterm=png
-gnuplot -e "set terminal" </dev/null 2>&1 | grep -qw pngcairo && pngterm=pngcairo
+"$GNUPLOT" -e "set terminal" </dev/null 2>&1 | grep -qw pngcairo && pngterm=pngcairo
 render() {   # NAME WIDTH HEIGHT
     local ext term part
     for ext in png svg; do
         if [ "$ext" = png ]; then term="$pngterm size $2,$3 noenhanced"
         else term="svg size $2,$3 noenhanced background rgb 'white'"; fi
         part="$out/.plot-comparison.$1.$ext.tmp.$$"
-        gnuplot -e "set terminal $term; set output $(gp_quote "$part"); load $(gp_quote "$tmp/params.gp")" \
+        "$GNUPLOT" -e "set terminal $term; set output $(gp_quote "$part"); load $(gp_quote "$tmp/params.gp")" \
             "$plotdir/$1.gp" </dev/null >"$tmp/gnuplot.log" 2>&1 ||
             { cat "$tmp/gnuplot.log" >&2; die "gnuplot failed on $1.$ext"; }
-        mv -f "$part" "$out/$1.$ext"
+        [ -s "$part" ] || die "gnuplot wrote nothing for $1.$ext"
+        if [ "$ext" = png ]; then [ "$(tail -c 8 "$part" | od -An -tx1 | tr -d ' \n')" = 49454e44ae426082 ]
+        else tail -c 64 "$part" | grep -q '</svg>'; fi || die "gnuplot wrote an incomplete $1.$ext (file system full?)"
+        mv -f "$part" "$out/$1.$ext" || die "cannot rename $part to $out/$1.$ext"
     done
 }
 render compare_force 1400 600

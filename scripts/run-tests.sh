@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # run-tests.sh: the whole suite: unit tests (closed-form checks), command-line
-# tests (exit codes, messages, outputs), the docs check and every other tests/*.sh,
-# then the regression of whole runs against the committed answers.  Ends with the line "N passed, N failed".
+# tests (exit codes, messages, outputs), the docs check, the JSON outputs against their schemas
+# (tests/schema.sh) and every other tests/*.sh, then the regression of whole runs against the
+# committed answers.  Ends with the line "N passed, N failed".
 set -u
 cd "$(dirname "$0")/.."
 passed=0; failed=0
@@ -13,10 +14,10 @@ count() {  # add the "unit: N passed, M failed" line of a sub-suite
 }
 log=$(mktemp -d)
 trap 'rm -rf "$log"' EXIT
-# every tests/*.sh suite, the whole-run regression last; valgrind.sh is CI's (.ci/run)
+# every tests/*.sh suite, the whole-run regression last; valgrind.sh, install.sh and dist.sh are CI's (.ci/run)
 suites=("${OLESIM_BUILD:-build}/unit_tests")
 for t in tests/*.sh; do
-    case "$t" in tests/regression.sh|tests/valgrind.sh) ;; *) suites+=("bash $t") ;; esac
+    case "$t" in tests/regression.sh|tests/valgrind.sh|tests/install.sh|tests/dist.sh) ;; *) suites+=("bash $t") ;; esac
 done
 suites+=("bash tests/regression.sh")
 for suite in "${suites[@]}"; do

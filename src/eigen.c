@@ -2,11 +2,14 @@
  * lambda in (rad/s)^2).  Sparse: ARPACK Lanczos on OP = (K - sigma M)^-1 M in
  * the M inner product (shift-invert, mode 3), K - sigma M factorised once by
  * KLU.  Dense reference: LAPACK dsygvx / dsygvd.  Both return lambda ascending
- * and x with x^T M x = 1, its largest-magnitude component positive. */
+ * and x with x^T M x = 1, its largest-magnitude component positive.  ARPACK's
+ * Fortran code keeps SAVE'd state between calls: one solve at a time (a mutex). */
 #include <float.h>
 #include <limits.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -350,11 +353,25 @@ static int arpack_apply(arpack_ws *w, shift_op *op, const ole_csc *M)
     return -1;
 }
 
+/* ARPACK's own random start (info = 0) draws from a seed SAVE'd across calls, so a
+ * solve's result would depend on how many came before it in the process: the start
+ * is instead a fixed pseudo-random vector (xorshift64, components in [-1, 1)), the
+ * same for every solve of the same size */
+static void start_vector(double *r, a_int n)
+{
+    uint64_t x = 0x9E3779B97F4A7C15ull;
+    for (a_int i = 0; i < n; i++) {
+        x ^= x << 13; x ^= x >> 7; x ^= x << 17;
+        r[i] = (double)(x >> 11) * 0x1p-52 - 1.0;
+    }
+}
+
 /* the Lanczos iteration to convergence */
 static int arpack_iterate(arpack_ws *w, shift_op *op, const ole_csc *M, char *err, size_t errlen)
 {
     w->ido = 0;
-    w->info = 0;
+    start_vector(w->resid, w->n);
+    w->info = 1;                    /* resid holds the start vector */
     for (;;) {
         dsaupd_c(&w->ido, "G", w->n, "LM", w->nev, 0.0, w->resid, w->ncv, w->v, w->n,
                  w->iparam, w->ipntr, w->workd, w->workl, w->lworkl, &w->info);
@@ -435,7 +452,9 @@ static int arpack_solve(shift_op *op, const ole_csc *M, int nev, double sigma,
 
 /* which = "LM" on OP gives the nev eigenvalues nearest sigma: the lowest when
  * sigma <= lambda_1 (sigma = 0, or slightly negative for a singular K).
- * ARPACK keeps internal state: not reentrant, call from one thread at a time. */
+ * ARPACK keeps internal (SAVE'd) state: solves from several threads take turns. */
+static pthread_mutex_t arpack_lock = PTHREAD_MUTEX_INITIALIZER;
+
 int ole_eig_arpack(const ole_csc *K, const ole_csc *M, int nev, double sigma,
                    double *lambda, double *modes, char *err, size_t errlen)
 {
@@ -444,7 +463,9 @@ int ole_eig_arpack(const ole_csc *K, const ole_csc *M, int nev, double sigma,
     if (rc != OLE_OK) return rc;
     shift_op op;
     rc = shift_op_init(&op, K, M, sigma, err, errlen);
+    pthread_mutex_lock(&arpack_lock);
     if (rc == OLE_OK) rc = arpack_solve(&op, M, nev, sigma, lambda, modes, err, errlen);
+    pthread_mutex_unlock(&arpack_lock);
     shift_op_free(&op);
     return rc;
 }

@@ -31,6 +31,7 @@ typedef struct {
     int quiet, json, plots, count, span;
     int reduction, n_modes;     /* --reduction modal, --modes N (with --fmax HZ: every mode up to HZ) */
     int no_static;              /* --no-static-correction: modes only */
+    int short_window;           /* --allow-short-window: statistics over the part of the window the run covers */
     double static_step_m;       /* --static-correction STEP (NAN: default) */
     double fmax_hz, force_N, rtol, atol_m;
     const char *cases[64];
@@ -69,11 +70,12 @@ typedef struct { const char *name, *synopsis, *options; } cmd_help;
                      "  --no-static-correction      the modes alone (no dropper correction vectors)\n"
 #define O_QUIET      "  --quiet               no summary line, no progress, no warnings on stderr\n"
 #define O_NOPLOTS    "  --no-plots            do not call scripts/plot-run.sh\n"
+#define O_SHORTWIN   "  --allow-short-window  accept a window the run does not cover whole (statistics over the part covered)\n"
 
 static const cmd_help COMMANDS[] = {
     { "run",
       "  olesim run MODEL [--speed KMH] [--set KEY=VALUE]... [--integrator ida|newmark|cvode] [--out DIR]\n"
-      "                   [--rtol R] [--atol M] [--snapshot X[,X...]] [--quiet] [--json] [--no-plots]\n"
+      "                   [--rtol R] [--atol M] [--snapshot X[,X...]] [--allow-short-window] [--quiet] [--json] [--no-plots]\n"
       "  olesim run MODEL --reduction modal (--modes N | --fmax HZ) [--static-correction STEP_M | --no-static-correction] ...\n",
       "  --speed KMH           train speed (default simulation.speed_kmh)\n"
       O_SET O_INTEGRATOR O_TOL O_MODAL
@@ -81,15 +83,15 @@ static const cmd_help COMMANDS[] = {
       "  --json                print summary.json on stdout as well\n"
       "  --snapshot X[,X...]   wire shapes around the leading pantograph when it reaches each X (m):\n"
       "                        snapshots.csv and its plot (at most 16 positions)\n"
-      O_QUIET O_NOPLOTS },
+      O_SHORTWIN O_QUIET O_NOPLOTS },
     { "validate",
       "  olesim validate [CASE ...] [--json FILE] [--set KEY=VALUE]... [--integrator ida|newmark|cvode]\n"
-      "                   [--rtol R] [--atol M] [--quiet] [--no-plots]\n"
+      "                   [--rtol R] [--atol M] [--allow-short-window] [--quiet] [--no-plots]\n"
       "  olesim validate [CASE ...] --reduction modal (--modes N | --fmax HZ) ...\n",
       "  CASE                  a validation case file (default every validation/en50318/*.yaml);\n"
       "                        each runs into out/NAME/, NAME the case's name\n"
       "  --json FILE           write the table as JSON to FILE\n"
-      O_SET O_INTEGRATOR O_TOL O_MODAL O_QUIET O_NOPLOTS },
+      O_SET O_INTEGRATOR O_TOL O_MODAL O_SHORTWIN O_QUIET O_NOPLOTS },
     { "static",
       "  olesim static MODEL [--csv FILE] [--set KEY=VALUE]...\n",
       "  --csv FILE            write the static wire heights (wire,x_m,height_m) to FILE\n"
@@ -218,6 +220,7 @@ static int parse_args(int argc, char **argv, int first, args_t *a, int want_mode
             if (v < 1 || v > 1000000 || v != floor(v)) return usage_error("%s must be a whole number >= 1", o), 0;
             a->n_modes = (int)v;
         } else if (!strcmp(o, "--no-static-correction")) a->no_static = 1;
+        else if (!strcmp(o, "--allow-short-window")) a->short_window = 1;
         else if (!strcmp(o, "--static-correction")) {
             if (!need(i, argc, argv) || !parse_num(o, argv[++i], &v)) return 0;
             if (v < 0) return usage_error("%s: a step in metres >= 0 (0: droppers only)", o), 0;
@@ -329,20 +332,24 @@ static void progress_end(progress_t *p)
 }
 
 /* ---------------------------------------------------------------- plots */
-static void plot(const char *dir, int quiet)
+/* the plots of a folder by DATADIR/scripts/SCRIPT (plot-run.sh: a run's; plot-comparison.sh:
+ * a measured-data case's); a plot not written is an I/O error (the script leaves no partial
+ * or stale plot behind) */
+static int plot_with(const char *dir, const char *script)
 {
-    char exe[4096], cmd[9000];
-    const char *env = getenv("OLESIM_SCRIPTS");
-    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (env) snprintf(exe, sizeof exe, "%s", env);
-    else if (n > 0) {
-        exe[n] = 0;
-        char *s = strrchr(exe, '/');
-        if (s) *s = 0;
-        strncat(exe, "/../scripts", sizeof exe - strlen(exe) - 1);
-    } else return;
-    snprintf(cmd, sizeof cmd, "bash '%s/plot-run.sh' '%s'", exe, dir);
-    if (system(cmd) != 0 && !quiet) fprintf(stderr, "olesim: warning: plots not made for %s\n", dir);
+    char data[4096], cmd[9000];
+    if (ole_datadir(data, sizeof data)) {
+        fprintf(stderr, "olesim: %s: plots not written: no plot script at %s/scripts/%s "
+                "(set OLESIM_DATADIR, or --no-plots)\n", dir, data, script);
+        return OLE_EIO;
+    }
+    snprintf(cmd, sizeof cmd, "bash '%s/scripts/%s' '%s'", data, script, dir);
+    if (system(cmd) != 0) {
+        fprintf(stderr, "olesim: %s: plots not written (I/O error; the CSV files and summary.json are complete; "
+                "--no-plots skips the plots)\n", dir);
+        return OLE_EIO;
+    }
+    return OLE_OK;
 }
 
 /* ---------------------------------------------------------------- run */
@@ -360,6 +367,7 @@ static int simulate(const ole_model *m, const args_t *a, double speed, const cha
     o->n_modes = a->n_modes;
     o->fmax_hz = a->fmax_hz;
     if (a->no_static) o->modal_static = 0;
+    o->allow_short_window = a->short_window;
     if (!isnan(a->static_step_m)) o->modal_contact_step_m = a->static_step_m;
     o->n_snapshots = a->n_snapshots;
     memcpy(o->snapshot_x_m, a->snapshot_x_m, sizeof o->snapshot_x_m);
@@ -408,8 +416,7 @@ static int finish_run(const ole_model *m, const args_t *a, const ole_run_opts *o
     }
     if (!rc) rc = ole_write_outputs(m, o, r, dir, err, sizeof err);
     if (rc) { fprintf(stderr, "olesim: %s\n", err); return rc; }
-    if (a->plots) plot(dir, a->quiet);
-    return OLE_OK;
+    return a->plots ? plot_with(dir, "plot-run.sh") : OLE_OK;
 }
 
 static double wall_s(const ole_results *r)
@@ -476,7 +483,9 @@ static int case_files(args_t *a, char names[][1024], int max)
         for (int i = 0; i < a->n_cases && i < max; i++) snprintf(names[i], 1024, "%s", a->cases[i]);
         return a->n_cases < max ? a->n_cases : max;
     }
-    const char *dir = "validation/en50318";
+    char dir[4200];
+    if (ole_datadir(dir, sizeof dir - 32)) return -1;
+    strcat(dir, "/validation/en50318");
     DIR *dp = opendir(dir);
     int n = 0;
     if (!dp) return -1;
@@ -500,22 +509,6 @@ static int row_pass(const double band[2], double v)
     return isfinite(v) && v >= band[0] - 1e-9 && v <= band[1] + 1e-9;
 }
 
-/* plots of a comparison: scripts/plot-comparison.sh DIR */
-static void plot_comparison(const char *dir, int quiet)
-{
-    char exe[4096], cmd[9000];
-    const char *env = getenv("OLESIM_SCRIPTS");
-    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (env) snprintf(exe, sizeof exe, "%s", env);
-    else if (n > 0) {
-        exe[n] = 0;
-        char *s = strrchr(exe, '/');
-        if (s) *s = 0;
-        strncat(exe, "/../scripts", sizeof exe - strlen(exe) - 1);
-    } else return;
-    snprintf(cmd, sizeof cmd, "bash '%s/plot-comparison.sh' '%s'", exe, dir);
-    if (system(cmd) != 0 && !quiet) fprintf(stderr, "olesim: warning: comparison plots not made for %s\n", dir);
-}
 
 static void print_alignment(const char *what, const char *unit, double scale, const ole_alignment *al, double search_m)
 {
@@ -615,10 +608,10 @@ static int run_case(const char *file, args_t *a, FILE *js, int first, int *all_p
         if (!rc) rc = ole_write_comparison(m, c.speed_kmh, &cm, dir, err, sizeof err);
         if (rc) fprintf(stderr, "olesim: validation case %s: %s\n", file, err);
         else {
-            if (a->plots) plot_comparison(dir, a->quiet);
             printf("%s (%g km/h, %s %g Hz, %.1f s wall; output in %s)\n", c.name, c.speed_kmh,
                    d.filter == OLE_FILTER_BUTTER ? "butterworth" : "fft", d.cutoff_hz, wall_s(&r), dir);
             *all_pass &= report_measured(&c, &cm, js, first);
+            if (a->plots) rc = plot_with(dir, "plot-comparison.sh");
         }
         ole_comparison_free(&cm);
     } else if (!rc) {
@@ -667,12 +660,17 @@ static int cmd_validate(int argc, char **argv)
     char tmp[2048];
     if (!parse_args(argc, argv, 2, &a, 0)) return OLE_EINPUT;
     int n = case_files(&a, names, 64), all = 1, rc = OLE_OK;
-    if (n <= 0) { fprintf(stderr, "olesim: no validation cases found (validation/en50318/*.yaml)\n"); return OLE_EINPUT; }
+    if (n <= 0) {
+        char data[4096];
+        ole_datadir(data, sizeof data);
+        fprintf(stderr, "olesim: no validation cases found (%s/validation/en50318/*.yaml; OLESIM_DATADIR sets the folder)\n", data);
+        return OLE_EINPUT;
+    }
     FILE *js = NULL;
     if (a.json_file) {
         snprintf(tmp, sizeof tmp, "%s.tmp.%ld", a.json_file, (long)getpid());
         if (!(js = fopen(tmp, "w"))) { fprintf(stderr, "olesim: %s: cannot write: %s\n", a.json_file, strerror(errno)); return OLE_EIO; }
-        fprintf(js, "{ \"cases\": [");
+        fprintf(js, "{ \"schema_version\": \"1\", \"olesim_version\": \"%s\", \"cases\": [", OLESIM_VERSION);
     }
     for (int i = 0; i < n && !rc; i++) rc = run_case(names[i], &a, js, i == 0, &all);
     if (js) {
