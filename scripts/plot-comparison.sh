@@ -4,14 +4,15 @@
 # passing.csv, geometry.csv and summary.json: compare_force (filtered force, model and
 # measured, masts and droppers behind, the window shaded), compare_height (head height),
 # compare_histogram (percent per bin, same bins, both normal curves) and compare_spectrum
-# (PSDs with the span- and dropper-passing frequencies), each PNG and SVG.  Needs gnuplot.
+# (PSDs with the span- and dropper-passing frequencies) and compare_alignment (correlation
+# against shift, alignment.csv), each PNG and SVG.  Needs gnuplot.
 set -eu
 die() { echo "plot-comparison: $*" >&2; exit 1; }
 [ $# -eq 1 ] || die "usage: plot-comparison.sh OUTDIR"
 out=${1%/}
 plotdir=$(cd "$(dirname "$0")/plots" 2>/dev/null && pwd) || die "missing $(dirname "$0")/plots"
 command -v gnuplot >/dev/null 2>&1 || die "gnuplot not found (Debian: apt-get install gnuplot-nox)"
-for f in comparison.csv spectrum.csv passing.csv geometry.csv summary.json; do
+for f in comparison.csv spectrum.csv passing.csv alignment.csv geometry.csv summary.json; do
     [ -r "$out/$f" ] || die "missing input: $out/$f"
 done
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/plot-comparison.XXXXXX") || die "cannot create a temporary folder"
@@ -36,6 +37,8 @@ cat > "$tmp/params.gp" <<EOP
 plotdir = $(gp_quote "$plotdir")
 comparison = $(gp_quote "$out/comparison.csv")
 spectrum = $(gp_quote "$out/spectrum.csv")
+alignment = $(gp_quote "$out/alignment.csv")
+has_h = $has_h
 arrows = $(gp_quote "$tmp/arrows.gp")
 passing = $(gp_quote "$tmp/passing.gp")
 tag = $(gp_quote "$name, $speed km/h")
@@ -60,3 +63,4 @@ render compare_force 1400 600
 [ $has_h -eq 0 ] || render compare_height 1400 600
 render compare_histogram 1000 650
 render compare_spectrum 1200 600
+render compare_alignment 1100 550

@@ -448,6 +448,7 @@ static void align(const double *a, const double *b, long k0, long k1, long jlo, 
         double c, r;
         size_t n;
         pair_stats(a, b, k0, k1, s, jlo, nb, &c, &r, &n);
+        if (al->curve) al->curve[S - s] = c;   /* index by the shift added to the record: -s dx */
         if (isfinite(c) && (c > al->corr || (c == al->corr && labs(s) < labs((long)lround(-al->shift_m / dx))))) {
             al->corr = c; al->rms = r; al->n = n; al->shift_m = -(double)s * dx + 0.0; al->done = 1;
         }
@@ -575,10 +576,13 @@ int ole_compare_record(const ole_model *m, const ole_results *r, const ole_measu
     criterion(&c->cr[OLE_CR_UPLIFT], up_meas, up_model, md->tolerance_pct);
     criterion(&c->cr[OLE_CR_RANGE], h_range, r->head[0].range * 1e3, md->tolerance_pct);
     long S = (long)floor(md->search_m / dx + 1e-9);
+    c->n_shift = 2 * S + 1;
+    c->force.curve = malloc((size_t)c->n_shift * sizeof *c->force.curve);
+    c->height.curve = g.ghf ? malloc((size_t)c->n_shift * sizeof *c->height.curve) : NULL;
     align(r->force_filt_N, g.gff, k0, k1, g.jlo, g.ng, S, dx, &c->force);
     if (g.ghf) align(r->head_filt_m, g.ghf, k0, k1, g.jlo, g.ng, S, dx, &c->height);
     else c->height.corr = c->height.rms = c->height.shift_m = NAN;
-    int rc = window_arrays(r, &g, k0, k1, c);
+    int rc = window_arrays(r, &g, k0, k1, c) || !c->force.curve || (g.ghf && !c->height.curve);
     grid_free(&g);
     if (rc) { snprintf(err, errlen, "%s: out of memory comparing the record", md->file); return OLE_EINPUT; }
     return OLE_OK;
@@ -588,6 +592,7 @@ void ole_comparison_free(ole_comparison *c)
 {
     free(c->x_m); free(c->f_model); free(c->f_meas); free(c->h_model); free(c->h_meas);
     free(c->freq_hz); free(c->psd_model); free(c->psd_meas);
+    free(c->force.curve); free(c->height.curve);
     memset(c, 0, sizeof *c);
 }
 
@@ -653,5 +658,16 @@ int ole_write_comparison(const ole_model *m, double speed_kmh, const ole_compari
     rc = commit(f, tmp, path, err, errlen);
     if (rc || !(f = open_tmp(dir, "passing.csv", path, tmp, sizeof path, err, errlen))) return rc ? rc : OLE_EIO;
     passing(f, m, speed_kmh / 3.6);
+    rc = commit(f, tmp, path, err, errlen);
+    if (rc || !(f = open_tmp(dir, "alignment.csv", path, tmp, sizeof path, err, errlen))) return rc ? rc : OLE_EIO;
+    fputs("shift_m,corr_force,corr_height\n", f);
+    for (long i = 0; i < c->n_shift; i++) {
+        long S = (c->n_shift - 1) / 2;
+        fprintf(f, "%.6f,", (double)(i - S) * c->dx_m + 0.0);
+        if (isfinite(c->force.curve[i])) fprintf(f, "%.8f", c->force.curve[i]);
+        fputc(',', f);
+        if (c->height.curve && isfinite(c->height.curve[i])) fprintf(f, "%.8f", c->height.curve[i]);
+        fputc('\n', f);
+    }
     return commit(f, tmp, path, err, errlen);
 }

@@ -53,6 +53,7 @@ typedef struct {
     double corr, rms, shift_m;     /* after the best alignment (shift added to the record's x) */
     size_t n;                      /* samples compared */
     int done;
+    double *curve;                 /* correlation at every shift tried: shift (-S + i) dx added, i = 0 .. 2S */
 } ole_alignment;
 
 typedef struct {
@@ -61,6 +62,7 @@ typedef struct {
     ole_range_stats meas_height;   /* the record's filtered height over the window */
     ole_alignment force, height;
     double search_m, dx_m;
+    long n_shift;                  /* shifts tried: 2 S + 1, S = floor(search_m / dx_m) */
     /* over the window on the model's samples: model and measured (filtered, at offset_m) */
     size_t n;
     double *x_m, *f_model, *f_meas, *h_model, *h_meas;   /* h_*: NULL without height */
@@ -76,7 +78,8 @@ int ole_psd_hann(const double *v, size_t n, double fs, double *out);
 int ole_compare_record(const ole_model *m, const ole_results *r, const ole_measured *md,
                        const ole_record_data *rec, ole_comparison *c, char *err, size_t errlen);
 void ole_comparison_free(ole_comparison *c);
-/* comparison.csv, spectrum.csv, passing.csv (span- and dropper-passing frequencies), atomic */
+/* comparison.csv, spectrum.csv, passing.csv (span- and dropper-passing frequencies),
+ * alignment.csv (correlation against shift), atomic */
 int ole_write_comparison(const ole_model *m, double speed_kmh, const ole_comparison *c, const char *dir,
                          char *err, size_t errlen);
 #endif

@@ -55,7 +55,7 @@ fa=$(align self.json force_alignment); ha=$(align self.json height_alignment)
 echo "$fa" | grep -q '"corr": 1,' || p+="force alignment $fa; "
 echo "$fa" | grep -q '"shift_m": 0 ' || p+="force shift $fa; "
 echo "$ha" | grep -q '"corr": 1,' || p+="height alignment $ha; "
-for f in comparison.csv spectrum.csv passing.csv summary.json; do [ -s "out/self/$f" ] || p+="no out/self/$f; "; done
+for f in comparison.csv spectrum.csv passing.csv alignment.csv summary.json; do [ -s "out/self/$f" ] || p+="no out/self/$f; "; done
 head -1 out/self/comparison.csv | grep -q '^x_m,force_model_N,force_measured_N,height_model_m,height_measured_m$' || p+="comparison.csv header; "
 grep -q '^span,' out/self/passing.csv && grep -q '^dropper,' out/self/passing.csv || p+="passing.csv rows; "
 check "own output as the record: 0 % differences, correlation 1, shift 0" "$p"
@@ -71,6 +71,9 @@ for k in force_alignment height_alignment; do
     awk -v s="$s" -v dx="$DX" 'BEGIN { d = s + 3.0; if (d < 0) d = -d; exit !(d <= dx) }' || p+="$k shift $s (want -3 +- $DX); "
     awk -v c="$c" 'BEGIN { exit !(c > 0.9999) }' || p+="$k corr $c; "
 done
+# alignment.csv: the force's correlation curve peaks at the reported shift
+best=$(awk -F, 'NR > 1 && $2 != "" && (!n++ || $2 > b) { b = $2; s = $1 } END { print s }' out/shifted/alignment.csv)
+awk -v s="$best" -v dx="$DX" 'BEGIN { d = s + 3.0; if (d < 0) d = -d; exit !(s != "" && d <= dx) }' || p+="alignment.csv peak at $best; "
 check "record shifted by +3 m: best shift -3 m within one sample ($DX m), correlation 1" "$p"
 
 # force scaled by 1.3: sigma fails at 20 %, passes at 35 %
@@ -175,7 +178,7 @@ if command -v gnuplot > /dev/null 2>&1; then
     "$OLESIM" validate shifted.yaml --quiet > /dev/null 2>&1
     bash "$ROOT/scripts/plot-run.sh" snap 2> plot.err
     p=""
-    for n in compare_force compare_height compare_histogram compare_spectrum; do
+    for n in compare_force compare_height compare_histogram compare_spectrum compare_alignment; do
         for e in png svg; do [ -s "out/shifted/$n.$e" ] || p+="no out/shifted/$n.$e; "; done
     done
     for n in head_position snapshots force_position; do
