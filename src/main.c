@@ -429,7 +429,7 @@ static void plot_comparison(const char *dir, int quiet)
 
 static void print_alignment(const char *what, const char *unit, double scale, const ole_alignment *al, double search_m)
 {
-    if (!al->done) { printf("  %-6s not compared (no measured column)\n", what); return; }
+    if (!al->done) { printf("  %-6s not compared (no measured column, or a constant trace)\n", what); return; }
     printf("  %-6s correlation %.4f, RMS difference %.3f %s after the best shift of %+.3f m (search +- %g m)\n",
            what, al->corr, al->rms * scale, unit, al->shift_m, search_m);
 }

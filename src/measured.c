@@ -185,7 +185,7 @@ static int header(const ole_measured *md, reader_t *rd, char *err, size_t errlen
         }
         return OLE_OK;
     }
-    snprintf(err, errlen, "%s:%ld: no header row (the record is empty)", md->file, rd->line);
+    snprintf(err, errlen, "%s:%ld: no header row (the record is empty or not a text file)", md->file, rd->line ? rd->line : 1L);
     return OLE_EINPUT;
 }
 
@@ -237,10 +237,16 @@ static int row(const ole_measured *md, reader_t *rd, ole_record_data *rec, doubl
 static int coverage(const ole_measured *md, const ole_desc *d, double speed_kmh, const ole_record_data *rec,
                     const long *lines, char *err, size_t errlen)
 {
-    if (rec->n < 2 || rec->x_m[0] > d->window_m[0] || rec->x_m[rec->n - 1] < d->window_m[1]) {
+    if (rec->n < 2) {
+        snprintf(err, errlen, "%s:%ld: column %s: %zu data row(s): a record needs at least 2, covering the analysis "
+                 "window [%g, %g] m", md->file, rec->n ? lines[rec->n - 1] : 1L, md->col[OLE_COL_X], rec->n,
+                 d->window_m[0], d->window_m[1]);
+        return OLE_EINPUT;
+    }
+    if (rec->x_m[0] > d->window_m[0] || rec->x_m[rec->n - 1] < d->window_m[1]) {
         snprintf(err, errlen, "%s:%ld: column %s: the record (%.3f to %.3f m with measured.offset_m %g) does not cover "
-                 "the analysis window [%g, %g] m", md->file, rec->n ? lines[rec->n - 1] : 1L, md->col[OLE_COL_X],
-                 rec->n ? rec->x_m[0] : NAN, rec->n ? rec->x_m[rec->n - 1] : NAN, md->offset_m, d->window_m[0], d->window_m[1]);
+                 "the analysis window [%g, %g] m", md->file, lines[rec->n - 1], md->col[OLE_COL_X],
+                 rec->x_m[0], rec->x_m[rec->n - 1], md->offset_m, d->window_m[0], d->window_m[1]);
         return OLE_EINPUT;
     }
     double v = speed_kmh / 3.6, gap = v / (2.0 * d->cutoff_hz);   /* Nyquist of the filter's cut-off at speed v */
