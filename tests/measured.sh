@@ -143,6 +143,14 @@ awk 'NR == 1 || NR % 100 == 2' rec.csv > coarse.csv;                   bad_recor
 awk -F, 'NR >= 2 && NR <= 5 { print $1 "," $2 "," $3; next } { print }' rec.csv > short_row.csv
 bad_record short_row 2 head_m_0 "missing (the row has 3 fields)"
 
+head -1 rec.csv > header_only.csv;                                      bad_record header_only 1 x_m "0 data row"
+: > empty.csv
+case_file bad-empty empty.csv 20
+"$OLESIM" validate bad-empty.yaml --no-plots > bad-empty.txt 2>&1; rc=$?
+p=""; [ $rc -eq 2 ] || p+="exit $rc; "
+grep -q "empty.csv:1: no header row" bad-empty.txt || p+="message: $(head -c 200 bad-empty.txt); "
+check "bad record (empty file): exit 2, empty.csv:1: no header row" "$p"
+
 # a measured uplift at a position without a mast: names the case line
 case_file nomast rec.csv 20
 sed -i 's/{60: 60.0}/{61: 60.0}/' nomast.yaml
