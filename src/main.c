@@ -17,6 +17,7 @@
 
 #define MAX_SETS 256
 int ole_cmd_compare(int argc, char **argv);   /* compare.c */
+int ole_cmd_rainflow(int argc, char **argv);  /* cli_rainflow.c */
 
 typedef struct {
     const char *model;
@@ -63,6 +64,7 @@ static const char *HELP =
     "                   [--out DIR] [--set KEY=VALUE]... [--integrator ida] [--list] [--quiet]\n"
     "  olesim sweep --collect DIR\n"
     "  olesim compare MODEL [--speed KMH] --modes N1,N2,... [--integrator ida|cvode|newmark] [--out DIR]\n"
+    "  olesim rainflow FILE.csv --column NAME   (ASTM E1049 cycles: range,mean,count)\n"
     "  run / validate also take --reduction modal with --modes N or --fmax HZ\n"
     "                   [--static-correction STEP_M | --no-static-correction] (compare too)\n"
     "  olesim --help | --version\n"
@@ -639,5 +641,6 @@ int main(int argc, char **argv)
     if (!strcmp(c, "info")) return cmd_info(argc, argv);
     if (!strcmp(c, "sweep")) return ole_cmd_sweep(argc, argv);
     if (!strcmp(c, "compare")) return ole_cmd_compare(argc, argv);
+    if (!strcmp(c, "rainflow")) return ole_cmd_rainflow(argc, argv);
     return usage_error("unknown command '%s'", c);
 }

@@ -1,0 +1,109 @@
+/* test_fatigue.c: rainflow counting (ASTM E1049-85), Palmgren-Miner damage with a
+ * Basquin curve, and the line forces of the static equilibrium. */
+#include <math.h>
+#include <stdlib.h>
+#include "test.h"
+#include "olesim.h"
+#include "rainflow.h"
+
+/* ASTM E1049-85 (reapproved 2017), Fig. 6(a) example history and Table 4 "Example of
+ * Rainflow Counting" (clause 5.4.4): range 3: 0.5, 4: 1.5, 6: 0.5, 8: 1.0, 9: 0.5 cycles
+ * (ranges 1, 2, 5, 7, 10: none).  Order of closing traced by hand through 5.4.4's steps:
+ * 3 (half, through S), 4 (half, through S), 4 (full: E-F), 8 (half, through S), residue 9, 8, 6. */
+TEST(rainflow_astm_e1049_example)
+{
+    const double h[] = { -2, 1, -3, 5, -1, 3, -4, 4, -2 };
+    double tp[9], st[9];
+    ole_cycle c[9];
+    size_t n = ole_turning_points(h, 9, tp);
+    CHECK(n == 9);
+    size_t nc = ole_rainflow(tp, n, st, c);
+    const double range[] = { 3, 4, 4, 8, 9, 8, 6 }, count[] = { 0.5, 0.5, 1, 0.5, 0.5, 0.5, 0.5 };
+    const double mean[] = { -0.5, -1, 1, 1, 0.5, 0, 1 };
+    CHECK(nc == 7);
+    for (size_t i = 0; i < nc && i < 7; i++) {
+        CHECK_CLOSE(c[i].range, range[i], 0);
+        CHECK_CLOSE(c[i].count, count[i], 0);
+        CHECK_CLOSE(c[i].mean, mean[i], 0);
+    }
+    double tot[11] = { 0 };
+    for (size_t i = 0; i < nc; i++) tot[(int)c[i].range] += c[i].count;
+    const double table4[11] = { 0, 0, 0, 0.5, 1.5, 0, 0.5, 0, 1.0, 0.5, 0 };
+    for (int r = 0; r <= 10; r++) CHECK_CLOSE(tot[r], table4[r], 0);
+}
+
+/* intermediate samples, plateaus and repeated points reduce to the same reversals */
+TEST(rainflow_turning_points)
+{
+    const double x[] = { 0, 1, 2, 2, 2, 1, 0, -1, -1, 3, 3 };
+    double tp[11];
+    size_t n = ole_turning_points(x, 11, tp);
+    CHECK(n == 4);
+    CHECK(tp[0] == 0 && tp[1] == 2 && tp[2] == -1 && tp[3] == 3);
+    CHECK(ole_turning_points(x, 0, tp) == 0);
+    double one = 5;
+    CHECK(ole_turning_points(&one, 1, tp) == 1);
+    ole_cycle c[2];
+    double st[2];
+    CHECK(ole_rainflow(tp, 1, st, c) == 0);   /* one point: no cycle */
+}
+
+/* a cosine sampled 40 times per period over P periods: exactly P cycles of range 2 A
+ * (2 P half cycles through the moving start point), mean 0, nothing else */
+TEST(rainflow_sine_one_cycle_per_period)
+{
+    enum { PER = 40, P = 25, N = PER * P + 1 };
+    double *x = malloc(sizeof *x * N), *st = malloc(sizeof *st * N);
+    ole_cycle *c = malloc(sizeof *c * N);
+    const double A = 3.5, off = 1.25;
+    for (int i = 0; i < N; i++) x[i] = off + A * cos(2 * OLE_PI * i / PER);
+    size_t n = ole_turning_points(x, N, x);
+    CHECK(n == 2 * P + 1);
+    size_t nc = ole_rainflow(x, n, st, c);
+    double cyc = 0;
+    int other = 0;
+    for (size_t i = 0; i < nc; i++) {
+        if (fabs(c[i].range - 2 * A) < 1e-12 && fabs(c[i].mean - off) < 1e-12) cyc += c[i].count;
+        else other++;
+    }
+    CHECK_CLOSE(cyc, P, 0);
+    CHECK(other == 0);
+    /* a sine (starting at its mean) adds a half cycle of range A at each end: P - 1/2 cycles of 2A */
+    for (int i = 0; i < N; i++) x[i] = A * sin(2 * OLE_PI * (i + 0.0) / PER);
+    n = ole_turning_points(x, N, x);
+    nc = ole_rainflow(x, n, st, c);
+    double full = 0, half = 0;
+    for (size_t i = 0; i < nc; i++) {
+        if (fabs(c[i].range - 2 * A) < 1e-9) full += c[i].count;
+        else if (fabs(c[i].range - A) < 1e-9) half += c[i].count;
+    }
+    CHECK_CLOSE(full, P - 0.5, 0);
+    CHECK_CLOSE(half, 1.0, 0);
+    free(x); free(st); free(c);
+}
+
+/* constant amplitude: D = cycles / N(S) with N(S) = n_ref (s_ref / S)^m */
+TEST(miner_constant_amplitude)
+{
+    ole_sn_curve sn = { .s_ref = 100, .n_ref = 2e6, .slope = 5, .knee = 0, .slope2 = 0 };
+    enum { PER = 10, P = 1000, N = PER * P + 1 };
+    double *x = malloc(sizeof *x * N), *st = malloc(sizeof *st * N);
+    ole_cycle *c = malloc(sizeof *c * N);
+    const double S = 60;   /* range */
+    for (int i = 0; i < N; i++) x[i] = 0.5 * S * cos(2 * OLE_PI * i / PER);
+    size_t nc = ole_rainflow(x, ole_turning_points(x, N, x), st, c);
+    double NS = 2e6 * pow(100.0 / 60.0, 5);
+    CHECK_REL(ole_sn_cycles(&sn, S), NS, 1e-14);
+    CHECK_REL(ole_miner_damage(&sn, c, nc), P / NS, 1e-12);
+    /* a knee at 80 with a cut-off: no damage below it; with slope2 9 the curve continues from N(80) */
+    sn.knee = 80;
+    CHECK(isinf(ole_sn_cycles(&sn, S)));
+    CHECK_CLOSE(ole_miner_damage(&sn, c, nc), 0, 0);
+    sn.slope2 = 9;
+    double Nk = 2e6 * pow(100.0 / 80.0, 5);
+    CHECK_REL(ole_sn_cycles(&sn, S), Nk * pow(80.0 / 60.0, 9), 1e-14);
+    CHECK_REL(ole_sn_cycles(&sn, 80), Nk, 1e-14);
+    CHECK_REL(ole_miner_damage(&sn, c, nc), P / (Nk * pow(80.0 / 60.0, 9)), 1e-12);
+    CHECK(isinf(ole_sn_cycles(&sn, 0)));
+    free(x); free(st); free(c);
+}
