@@ -274,6 +274,7 @@ typedef struct {
     int modal_static;           /* modal: 1 (default) = static correction: the droppers' correction vectors in the basis and
                                    the contact point's residual flexibility in series with kc; 0 = the modes alone */
     double modal_contact_step_m;/* modal_static: also a contact-wire correction vector every this many metres (0 = none, default) */
+    int forces_all;             /* line_forces.csv: every dropper and mast (1) or those in the window (0, default) */
     void (*progress)(double fraction, void *ctx);
     void *progress_ctx;
 } ole_run_opts;
@@ -310,7 +311,16 @@ typedef struct {
     int n_modes;                /* modal run: modes used (0: full model) */
     double modes_fmax_hz;       /* modal run: frequency of the highest mode used */
     int n_static;               /* modal run: static correction vectors added to the modes */
+    /* forces in the line at every output sample (line_forces.c; sized before the time loop) */
+    int n_live;                 /* droppers of the dynamic model (not missing) */
+    int *live_dropper;          /* n_live: index into ole_model.droppers */
+    double *dropper_N;          /* n_live x n_samples: dropper tension (>= 0, 0 while slack) */
+    double *support_N;          /* n_masts x n_samples: messenger support's vertical reaction (up +) */
+    double *arm_N;              /* n_masts x n_samples: steady arm's vertical force on the contact wire (up +; 0 at end masts) */
+    int *sup_dof;               /* n_masts x OLE_SUP_ROW: free DOFs of a fixed support's row of K (-1: unused) */
+    double *sup_k;              /* n_masts x OLE_SUP_ROW: their stiffness entries */
 } ole_results;
+#define OLE_SUP_ROW 8
 
 void ole_run_opts_default(const ole_desc *d, ole_run_opts *o);
 /* time integration from the static equilibrium; fills the samples and events */

@@ -27,6 +27,7 @@ typedef struct {
     int integrator;            /* -1: the model's */
     const char *out, *csv, *json_file;
     int quiet, json, plots, count, span;
+    int forces_all;             /* --all-forces: line_forces.csv for every dropper and mast */
     int reduction, n_modes;     /* --reduction modal, --modes N (with --fmax HZ: every mode up to HZ) */
     int no_static;              /* --no-static-correction: modes only */
     double static_step_m;       /* --static-correction STEP (NAN: default) */
@@ -54,7 +55,7 @@ static const char *HELP =
     "olesim " OLESIM_VERSION ": pantograph - overhead contact line dynamic interaction\n"
     "usage:\n"
     "  olesim run MODEL [--speed KMH] [--set KEY=VALUE]... [--integrator ida] [--out DIR]\n"
-    "                   [--rtol R] [--atol M] [--quiet] [--json] [--no-plots]\n"
+    "                   [--rtol R] [--atol M] [--quiet] [--json] [--no-plots] [--all-forces]\n"
     "  olesim validate [CASE ...] [--json FILE] [--set KEY=VALUE]... [--quiet] [--no-plots]\n"
     "  olesim static MODEL [--csv FILE] [--set KEY=VALUE]...\n"
     "  olesim modes MODEL [--count N | --fmax HZ] [--csv FILE] [--set KEY=VALUE]...\n"
@@ -138,6 +139,7 @@ static int parse_args(int argc, char **argv, int first, args_t *a, int want_mode
             else { if (!need(i, argc, argv)) return 0; a->json_file = argv[++i]; }
         } else if (!strcmp(o, "--quiet")) a->quiet = 1;
         else if (!strcmp(o, "--no-plots")) a->plots = 0;
+        else if (!strcmp(o, "--all-forces")) a->forces_all = 1;
         else if (!strcmp(o, "--count") || !strcmp(o, "--span")) {
             if (!need(i, argc, argv) || !parse_num(o, argv[++i], &v)) return 0;
             if (v < 1 || v > 100000 || v != floor(v)) return usage_error("%s must be a whole number >= 1", o), 0;
@@ -255,6 +257,7 @@ static int simulate(const ole_model *m, const args_t *a, double speed, const cha
     if (!isnan(a->rtol)) o->rtol = a->rtol;
     if (!isnan(a->atol_m)) o->atol_m = a->atol_m;
     o->reduction = a->reduction;
+    o->forces_all = a->forces_all;
     o->n_modes = a->n_modes;
     o->fmax_hz = a->fmax_hz;
     if (a->no_static) o->modal_static = 0;

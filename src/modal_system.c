@@ -21,6 +21,7 @@
 #include <string.h>
 #include <cblas.h>
 #include "modal_system.h"
+#include "record.h"
 #include "linsolve.h"
 
 static double clampx(double x, double L) { return x < 0 ? 0 : (x > L ? L : x); }
@@ -42,7 +43,7 @@ static void axpy(int n, double a, const double *x, double *y)
 
 void ole_msys_free(ole_msys *ms)
 {
-    free(ms->w2); free(ms->cd); free(ms->phic); free(ms->B); free(ms->phimast); free(ms->umax);
+    free(ms->w2); free(ms->cd); free(ms->phic); free(ms->B); free(ms->phimast); free(ms->rec_dof); free(ms->phirec); free(ms->umax);
     free(ms->yfull); free(ms->du); free(ms->a); free(ms->wkind); free(ms->W); free(ms->Y);
     free(ms->sig); free(ms->Dinv); free(ms->S); free(ms->piv); free(ms->rhs); free(ms->r);
     free(ms->Fel); free(ms->inv_w2); free(ms->act); free(ms->act_setup); free(ms->g_last);
@@ -71,6 +72,10 @@ int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_m
     ms->phic = calloc(2 * (size_t)nc * Nz, sizeof(double));
     ms->B = calloc((size_t)(s->nd + 1) * Nz, sizeof(double));
     ms->phimast = calloc((size_t)m->n_masts * Nz, sizeof(double));
+    ms->n_rec = ole_record_dofs(m, NULL);
+    ms->rec_dof = calloc((size_t)ms->n_rec + 1, sizeof(int));
+    ms->phirec = calloc(((size_t)ms->n_rec + 1) * Nz, sizeof(double));
+    if (ms->rec_dof) ole_record_dofs(m, ms->rec_dof);
     ms->umax = calloc(Nz, sizeof(double));
     ms->yfull = calloc(2 * (size_t)n + 2 * (size_t)s->P, sizeof(double));
     ms->du = calloc((size_t)s->nd + 1, sizeof(double));
@@ -87,7 +92,7 @@ int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_m
     ms->act = calloc(cw, 1);
     ms->act_setup = calloc(cw, 1);
     ms->g_last = calloc(cw, sizeof(double));
-    if (!ms->w2 || !ms->cd || !ms->phic || !ms->B || !ms->phimast || !ms->umax || !ms->yfull || !ms->du ||
+    if (!ms->w2 || !ms->cd || !ms->phic || !ms->B || !ms->phimast || !ms->rec_dof || !ms->phirec || !ms->umax || !ms->yfull || !ms->du ||
         !ms->a || !ms->wkind || !ms->W || !ms->Y || !ms->sig || !ms->Dinv || !ms->S || !ms->piv || !ms->rhs || !ms->r ||
         !ms->act || !ms->act_setup || !ms->g_last) {
         snprintf(err, errlen, "modal reduction: out of memory (%d modes)", N);
@@ -110,6 +115,7 @@ int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_m
             int dof = m->nodes[m->mast_node_c[i]].dof_u;
             ms->phimast[(size_t)i * Nz + k] = dof >= 0 ? ph[dof] : 0.0;
         }
+        for (int i = 0; i < ms->n_rec; i++) ms->phirec[(size_t)i * Nz + k] = ph[ms->rec_dof[i]];
         double mx = 0;
         for (int i = 0; i < m->n_nodes; i++)
             if (m->nodes[i].dof_u >= 0) mx = fmax(mx, fabs(ph[m->nodes[i].dof_u]));
@@ -251,12 +257,9 @@ void ole_msys_roots(ole_msys *ms, double t, const double *y, double *g)
 
 const double *ole_msys_full(ole_msys *ms, double t, const double *y)
 {
-    const ole_model *m = ms->m;
     int N = ms->N;
-    for (int i = 0; i < m->n_masts; i++) {   /* masts first: a contact on a mast's node then sees its own value */
-        int dof = m->nodes[m->mast_node_c[i]].dof_u;
-        if (dof >= 0) ms->yfull[dof] = dot(N, ms->phimast + (size_t)i * N, y);
-    }
+    for (int i = 0; i < ms->n_rec; i++)   /* the recorder's DOFs first: a contact element's then sees its own value */
+        ms->yfull[ms->rec_dof[i]] = dot(N, ms->phirec + (size_t)i * N, y);
     for (int p = 0; p < ms->np; p++) {
         mcontact c;
         contact(ms, p, t, y, &c, NULL);

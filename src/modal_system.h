@@ -30,6 +30,8 @@ typedef struct {
     double *phic;              /* (2 n_nodes_c) x N row-major: rows of Phi at contact-wire node i's u (2i) and r (2i+1); 0 if fixed */
     double *B;                 /* nd x N row-major: b_d */
     double *phimast;           /* n_masts x N row-major */
+    int n_rec, *rec_dof;       /* the DOFs the recorder reads (ole_record_dofs) */
+    double *phirec;            /* n_rec x N row-major: Phi's rows there */
     double *umax;              /* N: largest |Phi| over the translational DOFs (tolerance scaling) */
     double *yfull;             /* 2n + 2P: full-layout scratch state for system.c / run.c helpers */
     double *du;                /* nd */
@@ -71,7 +73,8 @@ void ole_msys_roots(ole_msys *ms, double t, const double *y, double *g);
 void ole_msys_roots_last(const ole_msys *ms, double *g);
 /* 1 if the active set of the last ole_msys_rhs differs from the last setup's */
 int ole_msys_active_changed(const ole_msys *ms);
-/* fill ms->yfull from y: u at the contact elements' and the masts' DOFs, the pantograph state;
+/* fill ms->yfull from y: u at the contact elements' DOFs and at those the recorder reads
+ * (ole_record_dofs: masts, droppers, supports), the pantograph state;
  * returns ms->yfull, the state ole_record_sample / ole_record_root read */
 const double *ole_msys_full(ole_msys *ms, double t, const double *y);
 /* cj I - df/dy at (t, y): factorize; solve in place (b -> x) */

@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include "olesim.h"
+#include "line_output.h"
 
 static const char *integrator_name(int k) { return k == OLE_INT_NEWMARK ? "newmark" : k == OLE_INT_CVODE ? "cvode" : "ida"; }
 
@@ -74,6 +75,7 @@ int ole_write_summary_json(const ole_model *m, const ole_run_opts *o, const ole_
     fprintf(f, " ],\n  \"events\": { \"dropper_slack\": %ld, \"dropper_taut\": %ld, \"contact_loss\": %ld, \"contact_restore\": %ld },\n",
             r->ev_count[OLE_EV_DROPPER_SLACK], r->ev_count[OLE_EV_DROPPER_TAUT],
             r->ev_count[OLE_EV_CONTACT_LOSS], r->ev_count[OLE_EV_CONTACT_RESTORE]);
+    ole_line_summary_json(m, r, f);
     fprintf(f, "  \"solver\": { \"steps\": %ld, \"residual_evals\": %ld, \"jacobian_evals\": %ld, \"factorizations\": %ld } }\n",
             r->steps, r->res_evals, r->jac_evals, r->factorizations);
     return ferror(f) ? OLE_EIO : OLE_OK;
@@ -175,6 +177,10 @@ int ole_write_outputs(const ole_model *m, const ole_run_opts *o, const ole_resul
     if (!rc) rc = write_atomic(dir, "supports.csv", write_supports, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "geometry.csv", write_geometry, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "events.csv", write_events, m, o, r, err, errlen);
+    if (!rc) rc = write_atomic(dir, "droppers.csv", ole_write_droppers_csv, m, o, r, err, errlen);
+    if (!rc) rc = write_atomic(dir, "support_forces.csv", ole_write_support_forces_csv, m, o, r, err, errlen);
+    if (!rc) rc = write_atomic(dir, "line_forces.csv", ole_write_line_forces_csv, m, o, r, err, errlen);
+    if (!rc) rc = write_atomic(dir, "contact_losses.csv", ole_write_contact_losses_csv, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "summary.json", ole_write_summary_json, m, o, r, err, errlen);
     return rc;
 }

@@ -7,6 +7,8 @@
 #include <string.h>
 #include "error.h"
 #include "record.h"
+#include "line_forces.h"
+#include "mesh.h"
 
 /* beyond these a run has diverged: no catenary sees a contact force of 100 MN or moves 100 m */
 #define OLE_DIVERGED_N 1e8
@@ -45,7 +47,7 @@ int ole_results_alloc(const ole_model *m, const ole_run_opts *o, ole_results *r,
     r->support_uplift_max_m = calloc((size_t)r->n_masts, sizeof *r->support_uplift_max_m);
     r->events = malloc(sizeof *r->events * r->cap_events);
     if (!r->t_s || !r->x_m || !r->force_N || !r->force_filt_N || !r->head_m || !r->wire_m ||
-        !r->uplift_m || !r->support_uplift_max_m || !r->events) {
+        !r->uplift_m || !r->support_uplift_max_m || !r->events || ole_line_forces_alloc(m, r)) {
         snprintf(err, errlen, "out of memory for %zu output samples", ns);
         ole_results_free(r);
         return OLE_ENUM;
@@ -59,6 +61,7 @@ void ole_results_free(ole_results *r)
     free(r->t_s); free(r->x_m); free(r->force_N); free(r->force_filt_N);
     free(r->head_m); free(r->wire_m); free(r->uplift_m); free(r->support_uplift_max_m);
     free(r->events);
+    ole_line_forces_free(r);
     memset(r, 0, sizeof *r);
 }
 
@@ -99,7 +102,32 @@ int ole_record_sample(const ole_system *s, ole_results *r, size_t k, double t, c
         int dof = m->nodes[m->mast_node_c[i]].dof_u;
         r->uplift_m[(size_t)i * ns + k] = dof >= 0 ? y[dof] : 0.0;
     }
+    ole_line_forces_sample(s, r, k, y);
     return OLE_OK;
+}
+
+int ole_record_dofs(const ole_model *m, int *dofs)
+{
+    int n = 0;
+#define PUT(d) do { int d_ = (d); if (d_ >= 0) { if (dofs) dofs[n] = d_; n++; } } while (0)
+    for (int i = 0; i < m->n_masts; i++) PUT(m->nodes[m->mast_node_c[i]].dof_u);
+    for (int i = 0; i < m->n_droppers; i++) {
+        if (m->droppers[i].missing) continue;
+        PUT(m->nodes[m->droppers[i].node_c].dof_u);
+        PUT(m->nodes[m->droppers[i].node_m].dof_u);
+    }
+    int first, end;
+    ole_mesh_wire_range(m, OLE_WIRE_MESSENGER, &first, &end);
+    for (int i = 0; i < m->n_masts; i++) {
+        int nm = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[i]);
+        if (nm < 0) continue;
+        PUT(m->nodes[nm].dof_u);   /* spring-supported: the spring's stretch */
+        PUT(m->nodes[nm].dof_r);
+        for (int j = nm - 1; j <= nm + 1; j += 2)
+            if (j >= first && j < end) { PUT(m->nodes[j].dof_u); PUT(m->nodes[j].dof_r); }
+    }
+#undef PUT
+    return n;
 }
 
 void ole_record_event(ole_results *r, double t, double x, int kind, int index)

@@ -2,9 +2,14 @@
  * Basquin curve, and the line forces of the static equilibrium. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 #include "test.h"
 #include "olesim.h"
 #include "rainflow.h"
+#include "fixtures.h"
+#include "line_forces.h"
+#include "modal_system.h"
+#include "record.h"
 
 /* ASTM E1049-85 (reapproved 2017), Fig. 6(a) example history and Table 4 "Example of
  * Rainflow Counting" (clause 5.4.4): range 3: 0.5, 4: 1.5, 6: 0.5, 8: 1.0, 9: 0.5 cycles
@@ -106,4 +111,90 @@ TEST(miner_constant_amplitude)
     CHECK_REL(ole_miner_damage(&sn, c, nc), P / (Nk * pow(80.0 / 60.0, 9)), 1e-12);
     CHECK(isinf(ole_sn_cycles(&sn, 0)));
     free(x); free(st); free(c);
+}
+
+/* static forces of the line against the weight they carry.  Whole line (exact): messenger
+ * support reactions + steady-arm forces + the contact wire's end reactions = total weight.
+ * Per span: in the middle of a line of identical spans each span repeats its neighbour,
+ * so a mast's support carries one span of messenger plus one span's droppers, and its
+ * steady arm plus the span's droppers one span of contact wire plus the arm's mass:
+ *   R_support = rho_m g L + sum F_d,   F_arm + sum F_d = rho_c g L + m_arm g */
+TEST(static_forces_carry_the_weight)
+{
+    ole_desc d;
+    fx_reference(&d);
+    ole_model *m = fx_compile(&d);
+    double g = d.gravity_m_s2, L = d.spans[0].length_m, sum = 0;
+    for (int s = 0; s < m->n_masts; s++) sum += ole_support_static_N(m, s) + ole_arm_static_N(m, s);
+    sum += m->contact_end_reaction_N[0] + m->contact_end_reaction_N[1];
+    CHECK_REL(sum, m->total_weight_N, 1e-10);
+    int s = d.n_spans / 2;   /* span s lies between masts s and s + 1 */
+    double fd = 0;
+    for (int i = 0; i < m->n_droppers; i++) if (m->droppers[i].span == s) fd += ole_dropper_static_N(m, i);
+    double rs = ole_support_static_N(m, s), ra = ole_arm_static_N(m, s);
+    NOTE("span %d: droppers %.6f N, support %.6f N, arm %.6f N", s + 1, fd, rs, ra);
+    CHECK_REL(rs, d.messenger.mass_kg_m * g * L + fd, 1e-10);
+    CHECK_REL(ra + fd, d.contact.mass_kg_m * g * L + d.steady_arm_mass_kg * g, 1e-10);
+    ole_model_free(m);
+    ole_desc_free(&d);
+}
+
+/* a modal run's recovery (ole_msys_full) fills every DOF the recorder reads with
+ * u = Phi q exactly, so dropper, steady-arm and support forces are the model's; and a
+ * fixed support's stiffness row (line_forces.c) uses only DOFs of that list */
+TEST(modal_recovery_fills_recorder_dofs)
+{
+    ole_desc d;
+    fx_reference_spans(&d, 2);
+    d.start_x_m = 30;
+    ole_model *m = fx_compile(&d);
+    char err[OLE_ERRLEN];
+    ole_modes b;
+    CHECK(ole_modes_compute(m, 30, 0, &b, err, sizeof err) == 0);
+    ole_run_opts o;
+    ole_run_opts_default(&d, &o);
+    ole_system s;
+    CHECK(ole_system_init(&s, m, &o, err, sizeof err) == 0);
+    ole_msys ms;
+    CHECK(ole_msys_init(&ms, &s, &b, 30, NULL, NULL, 0, err, sizeof err) == 0);
+    int nrec = ole_record_dofs(m, NULL), N = ms.N, n = m->n_dof;
+    int *dofs = malloc(sizeof *dofs * (size_t)nrec);
+    ole_record_dofs(m, dofs);
+    CHECK(nrec > 2 * s.nd);
+    double *y = calloc((size_t)ms.ny, sizeof *y), *u = calloc((size_t)n, sizeof *u);
+    srand(3);
+    for (int k = 0; k < N; k++) y[k] = 1e-3 * ((double)rand() / RAND_MAX - 0.5);
+    for (int k = 0; k < N; k++)
+        for (int i = 0; i < n; i++) u[i] += b.phi[(size_t)k * n + i] * y[k];
+    const double *yf = ole_msys_full(&ms, 0.0, y);
+    double worst = 0;
+    for (int i = 0; i < nrec; i++) worst = fmax(worst, fabs(yf[dofs[i]] - u[dofs[i]]));
+    CHECK(worst <= 1e-15);
+    ole_results r;
+    memset(&r, 0, sizeof r);
+    r.n_samples = 1;
+    CHECK(ole_line_forces_alloc(m, &r) == 0);
+    int missing = 0;
+    for (int i = 0; i < m->n_masts * OLE_SUP_ROW; i++) {
+        if (r.sup_dof[i] < 0) continue;
+        int found = 0;
+        for (int j = 0; j < nrec; j++) found |= dofs[j] == r.sup_dof[i];
+        missing += !found;
+    }
+    CHECK(missing == 0);
+    /* the forces recorded from the recovered state: droppers by their law, on the modes' u */
+    ole_line_forces_sample(&s, &r, 0, yf);
+    double dmax = 0;
+    for (int dd = 0; dd < s.nd; dd++) {
+        double du = (s.d_m[dd] >= 0 ? u[s.d_m[dd]] : 0) - (s.d_c[dd] >= 0 ? u[s.d_c[dd]] : 0);
+        dmax = fmax(dmax, fabs(r.dropper_N[dd] - fmax(0.0, s.d_flin0[dd] + s.d_k[dd] * du)));
+    }
+    CHECK(dmax <= 1e-9);
+    ole_line_forces_free(&r);
+    free(y); free(u); free(dofs);
+    ole_msys_free(&ms);
+    ole_system_free(&s);
+    ole_modes_free(&b);
+    ole_model_free(m);
+    ole_desc_free(&d);
 }

@@ -1,0 +1,94 @@
+/* line_forces.c: forces in the line at every output sample, by the laws of the
+ * model itself: dropper tension F = max(0, F0 + k (u_m - u_c)) (system.c);
+ * steady arm F = F_static - k_arm u_c (a massless spring about its static force);
+ * messenger support: spring-supported R = R_static - k_s u_m, fixed R = R_static +
+ * (K u) at the support's row of the full stiffness matrix (quasi-static: the
+ * consistent mass of the two adjacent elements and the damping are left out). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "assemble.h"
+#include "mesh.h"
+#include "line_forces.h"
+
+double ole_dropper_static_N(const ole_model *m, int i) { return m->droppers[i].static_force_N; }
+double ole_support_static_N(const ole_model *m, int s) { return m->support_reaction_N[s]; }
+double ole_arm_static_N(const ole_model *m, int s)
+{
+    return s > 0 && s + 1 < m->n_masts ? m->steady_arm_force_N[s] : 0.0;
+}
+
+/* the row of the full K at each fixed messenger support's displacement, on the free DOFs */
+static int support_rows(const ole_model *m, ole_results *r)
+{
+    ole_csc K = { 0 }, M = { 0 };
+    double *f = calloc(2 * (size_t)m->n_nodes, sizeof *f);
+    int rc = f ? ole_assemble_full(m, NULL, &K, &M, f) : OLE_ENUM;
+    for (int s = 0; !rc && s < m->n_masts; s++) {
+        int nm = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[s]), k = 0;
+        int *dof = r->sup_dof + (size_t)s * OLE_SUP_ROW;
+        double *kv = r->sup_k + (size_t)s * OLE_SUP_ROW;
+        for (int j = 0; j < OLE_SUP_ROW; j++) { dof[j] = -1; kv[j] = 0; }
+        if (m->desc.messenger_support_stiffness_N_m > 0 || nm < 0) continue;
+        int64_t c = 2 * (int64_t)nm;   /* K is symmetric: the row is the column */
+        for (int64_t p = K.colptr[c]; p < K.colptr[c + 1]; p++) {
+            int free_dof = m->keep[K.rowind[p]];
+            if (free_dof < 0 || K.val[p] == 0.0) continue;
+            if (k == OLE_SUP_ROW) { rc = OLE_ENUM; break; }
+            dof[k] = free_dof;
+            kv[k++] = K.val[p];
+        }
+    }
+    ole_csc_free(&K);
+    ole_csc_free(&M);
+    free(f);
+    return rc;
+}
+
+int ole_line_forces_alloc(const ole_model *m, ole_results *r)
+{
+    size_t ns = r->n_samples, nm = (size_t)m->n_masts;
+    r->n_live = 0;
+    r->live_dropper = malloc(sizeof *r->live_dropper * (size_t)(m->n_droppers + 1));
+    if (!r->live_dropper) return OLE_ENUM;
+    for (int i = 0; i < m->n_droppers; i++)   /* the order of system.c's droppers */
+        if (!m->droppers[i].missing) r->live_dropper[r->n_live++] = i;
+    r->dropper_N = malloc(sizeof *r->dropper_N * ns * (size_t)(r->n_live ? r->n_live : 1));
+    r->support_N = malloc(sizeof *r->support_N * ns * nm);
+    r->arm_N = malloc(sizeof *r->arm_N * ns * nm);
+    r->sup_dof = malloc(sizeof *r->sup_dof * nm * OLE_SUP_ROW);
+    r->sup_k = malloc(sizeof *r->sup_k * nm * OLE_SUP_ROW);
+    if (!r->dropper_N || !r->support_N || !r->arm_N || !r->sup_dof || !r->sup_k) return OLE_ENUM;
+    return support_rows(m, r);
+}
+
+void ole_line_forces_free(ole_results *r)
+{
+    free(r->live_dropper); free(r->dropper_N); free(r->support_N); free(r->arm_N);
+    free(r->sup_dof); free(r->sup_k);
+}
+
+static double dofv(const double *y, int dof) { return dof >= 0 ? y[dof] : 0.0; }
+
+void ole_line_forces_sample(const ole_system *s, ole_results *r, size_t k, const double *y)
+{
+    const ole_model *m = s->m;
+    size_t ns = r->n_samples;
+    for (int d = 0; d < s->nd; d++)
+        r->dropper_N[(size_t)d * ns + k] = fmax(0.0, s->d_flin0[d] + s->d_k[d] * (dofv(y, s->d_m[d]) - dofv(y, s->d_c[d])));
+    double ks = m->desc.messenger_support_stiffness_N_m, ka = m->desc.steady_arm_stiffness_N_m;
+    for (int i = 0; i < m->n_masts; i++) {
+        double uc = dofv(y, m->nodes[m->mast_node_c[i]].dof_u);
+        r->arm_N[(size_t)i * ns + k] = i > 0 && i + 1 < m->n_masts ? ole_arm_static_N(m, i) - ka * uc : 0.0;
+        double R = ole_support_static_N(m, i);
+        if (ks > 0) {
+            int nmn = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[i]);
+            R -= ks * dofv(y, m->nodes[nmn].dof_u);
+        } else {
+            const int *dof = r->sup_dof + (size_t)i * OLE_SUP_ROW;
+            const double *kv = r->sup_k + (size_t)i * OLE_SUP_ROW;
+            for (int j = 0; j < OLE_SUP_ROW && dof[j] >= 0; j++) R += kv[j] * y[dof[j]];
+        }
+        r->support_N[(size_t)i * ns + k] = R;
+    }
+}
