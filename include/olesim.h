@@ -86,6 +86,10 @@ typedef struct {
     double offset_m;                  /* distance behind the leading pantograph */
 } ole_panto_def;
 
+/* Basquin S-N curve: N(S) = cycles (range / S)^slope at S >= knee; below the knee slope2
+ * (0: a cut-off, no damage); knee 0: one slope; range 0: no curve given */
+typedef struct { double range, cycles, slope, knee, slope2; } ole_sn_def;
+
 typedef enum { OLE_FILTER_FFT = 0, OLE_FILTER_BUTTER = 1 } ole_filter_kind;
 typedef enum { OLE_INT_IDA = 0, OLE_INT_NEWMARK = 1, OLE_INT_CVODE = 2 } ole_integrator_kind;
 typedef enum { OLE_RED_NONE = 0, OLE_RED_MODAL = 1 } ole_reduction_kind;
@@ -128,6 +132,14 @@ typedef struct {
     ole_integrator_kind integrator;
     double newmark_dt_s;              /* Newmark: fixed step (s) */
     double hht_alpha;                 /* Newmark: HHT alpha in [-1/3, 0] (0: average acceleration) */
+    /* fatigue (optional section `fatigue:`; 0 where not given) */
+    double cw_area_m2, cw_fibre_m, cw_E_Pa;   /* contact wire's section for its stress: area, distance to the
+                                                 extreme (bottom) fibre, Young's modulus */
+    ole_sn_def dropper_sn, cw_sn;     /* S-N curves of the droppers (N) and the contact wire (MPa) */
+    /* wear index (optional section `wear:`) */
+    double wear_bin_m;                /* position bin (m), default 0.5 */
+    double wear_k, wear_hardness_Pa;  /* Archard k (-) and hardness H (Pa): k F s / H; default 1 and 1 (relative index, N m) */
+    double arc_coeff_m3_As, arc_current_A; /* electrical wear per arcing second: coefficient (m^3 per A s) and current; default 0 */
 } ole_desc;
 
 /* Fill d from a parsed tree; every key is checked (unknown, missing, type, range).
@@ -317,6 +329,8 @@ typedef struct {
     double *dropper_N;          /* n_live x n_samples: dropper tension (>= 0, 0 while slack) */
     double *support_N;          /* n_masts x n_samples: messenger support's vertical reaction (up +) */
     double *arm_N;              /* n_masts x n_samples: steady arm's vertical force on the contact wire (up +; 0 at end masts) */
+    int n_sloc, *sloc_node;     /* contact-wire stress locations (stress.c: dropper clamps, then steady arms): nodes */
+    double *cw_kappa;           /* n_sloc x n_samples: contact-wire curvature w'' there (1/m, static + dynamic) */
     int *sup_dof;               /* n_masts x OLE_SUP_ROW: free DOFs of a fixed support's row of K (-1: unused) */
     double *sup_k;              /* n_masts x OLE_SUP_ROW: their stiffness entries */
 } ole_results;

@@ -87,3 +87,12 @@ simulation:
                               #      measured: within 0.6 N of the converged answer at 300 km/h, 0.5 ms within 0.2 N
                               #      (README, Performance)
   hht_alpha: 0                # -    [assumed] numerical choice of olesim: average acceleration (no numerical damping)
+
+# fatigue: inputs of the contact wire's stress and of fatigue damage (issue 13); optional. The
+# standard says nothing about them: every number here is [assumed]. No S-N curve is given
+# (dropper_sn, contact_wire_sn): without a source for one, damage is left out (null).
+fatigue:
+  contact_wire:               # section for sigma = T/A + E c w'' at the bottom fibre
+    area_m2: 1.5e-4           # m^2  [assumed] 1.35 kg/m / 8890 kg/m^3 (copper) = 152 mm^2: the standard size 150 mm^2 (EN 50149 AC-150)
+    fibre_m: 6.91e-3          # m    [assumed] radius of a round section of 150 mm^2, sqrt(A / pi); a grooved wire's differs
+    youngs_modulus_Pa: 1.17e11 # Pa  [assumed] copper contact wire, E = 117 GPa: the Melton test-track contact wire (models/melton_like.yaml source)

@@ -148,3 +148,4 @@ render force_position 1500 620
 render force_window 1200 600
 render uplift_240 1100 600
 render histogram 1000 650
+[ ! -r "$out/droppers.csv" ] || bash "$(dirname "$0")/plot-fatigue.sh" "$out"

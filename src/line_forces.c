@@ -1,6 +1,7 @@
 /* line_forces.c: forces in the line at every output sample, by the laws of the
  * model itself: dropper tension F = max(0, F0 + k (u_m - u_c)) (system.c);
  * steady arm F = F_static - k_arm u_c (a massless spring about its static force);
+ * contact-wire curvature at dropper clamps and steady arms (stress.c);
  * messenger support: spring-supported R = R_static - k_s u_m, fixed R = R_static +
  * (K u) at the support's row of the full stiffness matrix (quasi-static: the
  * consistent mass of the two adjacent elements and the damping are left out). */
@@ -10,6 +11,7 @@
 #include "assemble.h"
 #include "mesh.h"
 #include "line_forces.h"
+#include "stress.h"
 
 double ole_dropper_static_N(const ole_model *m, int i) { return m->droppers[i].static_force_N; }
 double ole_support_static_N(const ole_model *m, int s) { return m->support_reaction_N[s]; }
@@ -58,14 +60,19 @@ int ole_line_forces_alloc(const ole_model *m, ole_results *r)
     r->arm_N = malloc(sizeof *r->arm_N * ns * nm);
     r->sup_dof = malloc(sizeof *r->sup_dof * nm * OLE_SUP_ROW);
     r->sup_k = malloc(sizeof *r->sup_k * nm * OLE_SUP_ROW);
-    if (!r->dropper_N || !r->support_N || !r->arm_N || !r->sup_dof || !r->sup_k) return OLE_ENUM;
+    r->n_sloc = ole_stress_nodes(m, NULL);
+    r->sloc_node = malloc(sizeof *r->sloc_node * (size_t)(r->n_sloc + 1));
+    r->cw_kappa = malloc(sizeof *r->cw_kappa * ns * (size_t)(r->n_sloc + 1));
+    if (!r->dropper_N || !r->support_N || !r->arm_N || !r->sup_dof || !r->sup_k || !r->sloc_node || !r->cw_kappa)
+        return OLE_ENUM;
+    ole_stress_nodes(m, r->sloc_node);
     return support_rows(m, r);
 }
 
 void ole_line_forces_free(ole_results *r)
 {
     free(r->live_dropper); free(r->dropper_N); free(r->support_N); free(r->arm_N);
-    free(r->sup_dof); free(r->sup_k);
+    free(r->sup_dof); free(r->sup_k); free(r->sloc_node); free(r->cw_kappa);
 }
 
 static double dofv(const double *y, int dof) { return dof >= 0 ? y[dof] : 0.0; }
@@ -91,4 +98,6 @@ void ole_line_forces_sample(const ole_system *s, ole_results *r, size_t k, const
         }
         r->support_N[(size_t)i * ns + k] = R;
     }
+    for (int i = 0; i < r->n_sloc; i++)   /* the static curvature plus the motion's */
+        r->cw_kappa[(size_t)i * ns + k] = ole_node_curvature(m, r->sloc_node[i], NULL) + ole_node_curvature(m, r->sloc_node[i], y);
 }

@@ -4,11 +4,18 @@
  * messenger support reaction, steady-arm force), line_forces.csv (their time
  * histories, the window's droppers and masts unless all are asked for),
  * contact_losses.csv (each loss of contact from the located loss / restore
- * events) and the headline numbers of summary.json. */
+ * events), cw_stress.csv (the contact wire's bottom-fibre stress at dropper
+ * clamps and steady arms, when the model gives its section), the Miner damage
+ * per passage of each history (rainflow.c, when the model gives an S-N curve;
+ * a passage: the whole run, every pantograph) and the headline numbers of summary.json. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "line_forces.h"
+#include "rainflow.h"
+#include "stress.h"
+#include "wear.h"
 #include "line_output.h"
 
 static void range_of(const double *x, size_t n, double *mx, double *mn)
@@ -36,6 +43,70 @@ static void slack_of(const ole_model *m, const ole_results *r, int d, int *episo
     if (slack) *slack_s += run_end_s(r) - t0;
 }
 
+/* Miner damage of the history x[0..n) on curve sn (NAN: no curve, or out of memory) */
+static double damage_of(const ole_sn_def *sn, const double *x, size_t n, double scale)
+{
+    if (!(sn->range > 0) || n == 0) return NAN;
+    double *tp = malloc(sizeof *tp * n), *st = malloc(sizeof *st * n);
+    ole_cycle *c = malloc(sizeof *c * n);
+    double D = NAN;
+    if (tp && st && c) {
+        for (size_t k = 0; k < n; k++) tp[k] = scale * x[k];
+        size_t nt = ole_turning_points(tp, n, tp), nc = ole_rainflow(tp, nt, st, c);
+        ole_sn_curve cv = { sn->range, sn->cycles, sn->slope, sn->knee, sn->slope2 };
+        D = ole_miner_damage(&cv, c, nc);
+    }
+    free(tp); free(st); free(c);
+    return D;
+}
+
+double ole_dropper_damage(const ole_model *m, const ole_results *r, int d)
+{
+    return damage_of(&m->desc.dropper_sn, r->dropper_N + (size_t)d * r->n_samples, r->n_samples, 1.0);
+}
+
+int ole_has_stress(const ole_model *m)
+{
+    return m->desc.cw_area_m2 > 0 && m->desc.cw_fibre_m > 0 && m->desc.cw_E_Pa > 0;
+}
+
+/* bottom-fibre stress (MPa) from curvature kappa: T/A + E c kappa */
+static double stress_MPa(const ole_model *m, double kappa)
+{
+    const ole_desc *d = &m->desc;
+    return 1e-6 * (d->contact.tension_N / d->cw_area_m2 + d->cw_E_Pa * d->cw_fibre_m * kappa);
+}
+
+double ole_cw_damage(const ole_model *m, const ole_results *r, int i)
+{
+    /* the range of E c kappa in MPa; T/A is constant and shifts only the means */
+    return damage_of(&m->desc.cw_sn, r->cw_kappa + (size_t)i * r->n_samples, r->n_samples,
+                     1e-6 * m->desc.cw_E_Pa * m->desc.cw_fibre_m);
+}
+
+static void dnum(FILE *f, double v) { if (isfinite(v)) fprintf(f, "%.6g", v); }
+
+int ole_write_cw_stress_csv(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f)
+{
+    (void)o;
+    size_t ns = r->n_samples;
+    fputs("kind,span,number,mast,x_m,static_MPa,max_MPa,min_MPa,range_MPa,damage\n", f);
+    for (int i = 0; i < r->n_sloc; i++) {
+        int node = r->sloc_node[i];
+        double kmx, kmn;
+        range_of(r->cw_kappa + (size_t)i * ns, ns, &kmx, &kmn);
+        if (i < r->n_live) {
+            const ole_dropper *dr = &m->droppers[r->live_dropper[i]];
+            fprintf(f, "dropper,%d,%d,,", dr->span + 1, dr->k + 1);
+        } else fprintf(f, "steady_arm,,,%d,", i - r->n_live + 2);
+        fprintf(f, "%.4f,%.4f,%.4f,%.4f,%.4f,", m->nodes[node].x_m, stress_MPa(m, ole_node_curvature(m, node, NULL)),
+                stress_MPa(m, kmx), stress_MPa(m, kmn), stress_MPa(m, kmx) - stress_MPa(m, kmn));
+        dnum(f, ole_cw_damage(m, r, i));
+        fputc('\n', f);
+    }
+    return ferror(f) ? OLE_EIO : OLE_OK;
+}
+
 int ole_write_droppers_csv(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f)
 {
     (void)o;
@@ -47,8 +118,10 @@ int ole_write_droppers_csv(const ole_model *m, const ole_run_opts *o, const ole_
         int ep;
         range_of(r->dropper_N + (size_t)d * ns, ns, &mx, &mn);
         slack_of(m, r, d, &ep, &ts);
-        fprintf(f, "%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%.6f,\n", dr->span + 1, dr->k + 1, dr->x_m,
+        fprintf(f, "%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%.6f,", dr->span + 1, dr->k + 1, dr->x_m,
                 ole_dropper_static_N(m, r->live_dropper[d]), mx, mn, mx - mn, ep, ts);
+        dnum(f, ole_dropper_damage(m, r, d));
+        fputc('\n', f);
     }
     return ferror(f) ? OLE_EIO : OLE_OK;
 }
@@ -100,7 +173,7 @@ int ole_write_line_forces_csv(const ole_model *m, const ole_run_opts *o, const o
 }
 
 /* the i-th loss episode (in log order) of any pantograph; 0 when there is none */
-static int loss_episode(const ole_results *r, size_t *pos, ole_loss *ep)
+int ole_loss_next(const ole_results *r, size_t *pos, ole_loss *ep)
 {
     for (size_t i = *pos; i < r->n_events; i++) {
         const ole_event *e = &r->events[i];
@@ -126,7 +199,7 @@ void ole_contact_loss_summary(const ole_model *m, const ole_results *r, ole_loss
     ole_loss ep;
     memset(s, 0, sizeof *s);
     double wlen = d->window_m[1] - d->window_m[0], lost = 0;
-    while (loss_episode(r, &pos, &ep)) {
+    while (ole_loss_next(r, &pos, &ep)) {
         double dt = ep.t1_s - ep.t0_s;
         s->episodes++;
         s->total_s += dt;
@@ -146,7 +219,7 @@ int ole_write_contact_losses_csv(const ole_model *m, const ole_run_opts *o, cons
     size_t pos = 0;
     ole_loss ep;
     fputs("pantograph,start_t_s,end_t_s,start_x_m,end_x_m,duration_s,restored\n", f);
-    while (loss_episode(r, &pos, &ep)) {
+    while (ole_loss_next(r, &pos, &ep)) {
         fprintf(f, "%d,%.7f,%.7f,%.4f,", ep.panto, ep.t0_s, ep.t1_s, ep.x0_m);
         if (isnan(ep.x1_m)) fputs("", f); else fprintf(f, "%.4f", ep.x1_m);
         fprintf(f, ",%.7f,%d\n", ep.t1_s - ep.t0_s, !ep.open);
@@ -164,8 +237,10 @@ void ole_line_summary_json(const ole_model *m, const ole_results *r, FILE *f)
     size_t ns = r->n_samples;
     double fmax_all = NAN, rmax = NAN;
     int imax = -1, irange = -1;
+    const ole_desc *de = &m->desc;   /* the headline numbers: locations inside the window */
     for (int d = 0; d < r->n_live; d++) {
         double mx, mn;
+        if (!in_window(de, m->droppers[r->live_dropper[d]].x_m)) continue;
         range_of(r->dropper_N + (size_t)d * ns, ns, &mx, &mn);
         if (imax < 0 || mx > fmax_all) { fmax_all = mx; imax = d; }
         if (irange < 0 || mx - mn > rmax) { rmax = mx - mn; irange = d; }
@@ -183,7 +258,34 @@ void ole_line_summary_json(const ole_model *m, const ole_results *r, FILE *f)
             fprintf(f, "{ \"span\": %d, \"number\": %d, \"x_m\": %.4f }", dr->span + 1, dr->k + 1, dr->x_m);
         }
     }
-    fputs(",\n  \"cw_stress_range_max_MPa\": null, \"damage_max\": null, \"wear_index_max\": null,\n", f);
+    double srange = NAN, dmax = NAN;
+    int is = -1, idm = -1;
+    for (int i = 0; i < r->n_sloc && ole_has_stress(m); i++) {
+        double kmx, kmn;
+        if (!in_window(de, m->nodes[r->sloc_node[i]].x_m)) continue;
+        range_of(r->cw_kappa + (size_t)i * ns, ns, &kmx, &kmn);
+        double sr = stress_MPa(m, kmx) - stress_MPa(m, kmn);
+        if (is < 0 || sr > srange) { srange = sr; is = i; }
+    }
+    for (int i = 0; i < r->n_live + r->n_sloc; i++) {   /* droppers, then the contact wire's locations */
+        double xi = i < r->n_live ? m->droppers[r->live_dropper[i]].x_m : m->nodes[r->sloc_node[i - r->n_live]].x_m;
+        if (!in_window(de, xi)) continue;
+        double D = i < r->n_live ? ole_dropper_damage(m, r, i)
+                 : ole_has_stress(m) ? ole_cw_damage(m, r, i - r->n_live) : NAN;
+        if (isfinite(D) && (idm < 0 || D > dmax)) { dmax = D; idm = i; }
+    }
+    fputs(",\n  \"cw_stress_range_max_MPa\": ", f); jnum(f, srange);
+    fputs(", \"cw_stress_range_max_x_m\": ", f); jnum(f, is >= 0 ? m->nodes[r->sloc_node[is]].x_m : NAN);
+    fputs(", \"damage_max\": ", f); jnum(f, dmax);
+    fputs(", \"damage_max_at\": ", f);
+    if (idm < 0) fputs("null", f);
+    else if (idm < r->n_live) fprintf(f, "{ \"component\": \"dropper\", \"x_m\": %.4f }", m->droppers[r->live_dropper[idm]].x_m);
+    else fprintf(f, "{ \"component\": \"contact_wire\", \"x_m\": %.4f }", m->nodes[r->sloc_node[idm - r->n_live]].x_m);
+    fputs(", \"passages_to_failure\": ", f); jnum(f, dmax > 0 ? 1.0 / dmax : NAN);
+    double wx, wmax = ole_wear_max(m, r, &wx);
+    fputs(", \"wear_index_max\": ", f); jnum(f, wmax);
+    fputs(", \"wear_index_max_x_m\": ", f); jnum(f, wx);
+    fputs(",\n", f);
     fprintf(f, "  \"contact_loss_episodes\": %d, \"contact_loss_total_s\": ", ls.episodes);
     jnum(f, ls.total_s);
     fputs(", \"contact_loss_longest_s\": ", f); jnum(f, ls.longest_s);

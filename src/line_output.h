@@ -12,13 +12,22 @@ typedef struct {
     double total_s, longest_s;
     double window_pct;       /* share of the window's length the leading pantograph runs without contact */
 } ole_loss_summary;
+/* the next loss episode after log position *pos (0 to start); 0 when there is none */
+int ole_loss_next(const ole_results *r, size_t *pos, ole_loss *ep);
 void ole_contact_loss_summary(const ole_model *m, const ole_results *r, ole_loss_summary *s);
 
 int ole_write_droppers_csv(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f);
 int ole_write_support_forces_csv(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f);
 int ole_write_line_forces_csv(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f);
 int ole_write_contact_losses_csv(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f);
-/* the headline keys of summary.json (each line ends with a comma) */
+/* contact-wire stress (needs the section: fatigue.contact_wire) */
+int ole_has_stress(const ole_model *m);
+int ole_write_cw_stress_csv(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f);
+/* Miner damage per passage of live dropper d / stress location i (NAN: no S-N curve in the model) */
+double ole_dropper_damage(const ole_model *m, const ole_results *r, int d);
+double ole_cw_damage(const ole_model *m, const ole_results *r, int i);
+/* the headline keys of summary.json (each line ends with a comma): droppers, stress locations and
+ * wear bins inside the window; contact losses of the whole run */
 void ole_line_summary_json(const ole_model *m, const ole_results *r, FILE *f);
 
 #endif

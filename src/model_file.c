@@ -609,9 +609,44 @@ static int model_name(const ctx *c, const ole_ynode *root, const char *path, ole
     return 0;
 }
 
+/* fatigue: (optional) the contact wire's section for its stress, S-N curves of droppers and contact wire */
+static int sn_curve(const ctx *c, const ole_ynode *m, const char *key, const char *unit, ole_sn_def *sn)
+{
+    char kr[32], kk[32];
+    snprintf(kr, sizeof kr, "range_%s", unit);
+    snprintf(kk, sizeof kk, "knee_%s", unit);
+    numfield f[] = { { kr, 1, 0.0, POS, &sn->range }, { "cycles", 1, 0.0, POS, &sn->cycles },
+                     { "slope", 1, 0.0, UPTO(50), &sn->slope }, { kk, 0, 0.0, NONNEG, &sn->knee },
+                     { "slope2", 0, 0.0, (rng){ 0, 50, 0, 0, NULL }, &sn->slope2 } };
+    return num_map(c, m, "fatigue", key, 0, f, 5);
+}
+
+static int fatigue(const ctx *c, const ole_ynode *root, ole_desc *d)
+{
+    static const char *const keys[] = { "contact_wire", "dropper_sn", "contact_wire_sn", NULL };
+    const ole_ynode *m;
+    if (child(c, root, "", "fatigue", 0, OLE_YMAP, "a mapping", &m)) return 1;
+    if (!m) return 0;
+    numfield sec[] = { { "area_m2", 1, 0.0, UPTO(0.01), &d->cw_area_m2 },
+                       { "fibre_m", 1, 0.0, UPTO(0.1), &d->cw_fibre_m },
+                       { "youngs_modulus_Pa", 1, 0.0, UPTO(1e13), &d->cw_E_Pa } };
+    return check_keys(c, m, "fatigue", keys) || num_map(c, m, "fatigue", "contact_wire", 0, sec, 3)
+        || sn_curve(c, m, "dropper_sn", "N", &d->dropper_sn) || sn_curve(c, m, "contact_wire_sn", "MPa", &d->cw_sn);
+}
+
+static int wear(const ctx *c, const ole_ynode *root, ole_desc *d)
+{
+    numfield f[] = { { "bin_m", 0, 0.5, UPTO(1000), &d->wear_bin_m },
+                     { "archard_k", 0, 1.0, POS, &d->wear_k },
+                     { "hardness_Pa", 0, 1.0, POS, &d->wear_hardness_Pa },
+                     { "arc_coeff_m3_As", 0, 0.0, NONNEG, &d->arc_coeff_m3_As },
+                     { "arc_current_A", 0, 0.0, NONNEG, &d->arc_current_A } };
+    return num_map(c, root, "", "wear", 0, f, 5);
+}
+
 int ole_desc_from_yaml(const ole_ynode *root, const char *path, ole_desc *d, char *err, size_t errlen)
 {
-    static const char *const keys[] = { "name", "catenary", "faults", "pantographs", "simulation", NULL };
+    static const char *const keys[] = { "name", "catenary", "faults", "pantographs", "simulation", "fatigue", "wear", NULL };
     ctx c = { path && *path ? path : "(model)", err, errlen };
     memset(d, 0, sizeof *d);
     snprintf(d->path, sizeof d->path, "%s", path ? path : "");
@@ -620,7 +655,8 @@ int ole_desc_from_yaml(const ole_ynode *root, const char *path, ole_desc *d, cha
         return OLE_EINPUT;
     }
     int bad = check_keys(&c, root, "", keys) || model_name(&c, root, d->path, d) || catenary(&c, root, d)
-           || faults(&c, root, d) || pantographs(&c, root, d) || simulation(&c, root, d);
+           || faults(&c, root, d) || pantographs(&c, root, d) || simulation(&c, root, d)
+           || fatigue(&c, root, d) || wear(&c, root, d);
     if (bad) ole_desc_free(d);
     return bad ? OLE_EINPUT : OLE_OK;
 }

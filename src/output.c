@@ -10,6 +10,7 @@
 #include <unistd.h>
 #include "olesim.h"
 #include "line_output.h"
+#include "wear.h"
 
 static const char *integrator_name(int k) { return k == OLE_INT_NEWMARK ? "newmark" : k == OLE_INT_CVODE ? "cvode" : "ida"; }
 
@@ -180,6 +181,8 @@ int ole_write_outputs(const ole_model *m, const ole_run_opts *o, const ole_resul
     if (!rc) rc = write_atomic(dir, "droppers.csv", ole_write_droppers_csv, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "support_forces.csv", ole_write_support_forces_csv, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "line_forces.csv", ole_write_line_forces_csv, m, o, r, err, errlen);
+    if (!rc && ole_has_stress(m)) rc = write_atomic(dir, "cw_stress.csv", ole_write_cw_stress_csv, m, o, r, err, errlen);
+    if (!rc) rc = write_atomic(dir, "wear.csv", ole_write_wear_csv, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "contact_losses.csv", ole_write_contact_losses_csv, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "summary.json", ole_write_summary_json, m, o, r, err, errlen);
     return rc;

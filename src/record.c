@@ -9,6 +9,7 @@
 #include "record.h"
 #include "line_forces.h"
 #include "mesh.h"
+#include "stress.h"
 
 /* beyond these a run has diverged: no catenary sees a contact force of 100 MN or moves 100 m */
 #define OLE_DIVERGED_N 1e8
@@ -125,6 +126,12 @@ int ole_record_dofs(const ole_model *m, int *dofs)
         PUT(m->nodes[nm].dof_r);
         for (int j = nm - 1; j <= nm + 1; j += 2)
             if (j >= first && j < end) { PUT(m->nodes[j].dof_u); PUT(m->nodes[j].dof_r); }
+    }
+    for (int i = 0; i < m->n_droppers + m->n_masts; i++) {   /* the stress locations' curvature (ole_stress_nodes) */
+        int node = i < m->n_droppers ? (m->droppers[i].missing ? -1 : m->droppers[i].node_c)
+                 : (i > m->n_droppers && i + 1 < m->n_droppers + m->n_masts ? m->mast_node_c[i - m->n_droppers] : -1);
+        int cd[6], nc = node >= 0 ? ole_curvature_dofs(m, node, cd) : 0;
+        for (int j = 0; j < nc; j++) PUT(cd[j]);
     }
 #undef PUT
     return n;

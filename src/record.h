@@ -13,7 +13,8 @@ int ole_record_sample(const ole_system *s, ole_results *r, size_t k, double t, c
 /* the free catenary DOFs ole_record_sample reads from y besides the contact elements' (which
  * ole_system_contact reads): the contact wire at every mast first, then both ends of every
  * dropper, then each messenger support's (a fixed support's neighbours in its row of K: its
- * rotation, the adjacent messenger nodes' displacement and rotation).  Into dofs (NULL: count
+ * rotation, the adjacent messenger nodes' displacement and rotation), then those of the
+ * contact wire's curvature at its stress locations (stress.c).  Into dofs (NULL: count
  * only); returns the count; may repeat a DOF.  A reduced model's recovery (ole_msys_full)
  * fills exactly these. */
 int ole_record_dofs(const ole_model *m, int *dofs);

@@ -38,5 +38,40 @@ expect "rainflow short row" 2 "short.csv:3: column 'b': not a number" "$OLESIM" 
 expect "rainflow no --column" 2 "usage: olesim rainflow" "$OLESIM" rainflow "$TMP/bad.csv"
 expect "rainflow unknown option" 2 "unknown option '--col'" "$OLESIM" rainflow "$TMP/bad.csv" --col b
 
+# a short run with a dropper S-N curve and the contact wire's section (tests/cli/small.yaml: no contact loss)
+SN=(--set fatigue.dropper_sn.range_N=100 --set fatigue.dropper_sn.cycles=2e6 --set fatigue.dropper_sn.slope=5
+    --set fatigue.contact_wire.area_m2=1.5e-4 --set fatigue.contact_wire.fibre_m=6.91e-3
+    --set fatigue.contact_wire.youngs_modulus_Pa=1.17e11)
+if "$OLESIM" run tests/cli/small.yaml --out "$TMP/run" --no-plots --quiet --all-forces "${SN[@]}" 2>"$TMP/err"; then
+    ok "run with fatigue inputs"
+    D=$TMP/run
+    nd=$(awk -F, 'NR > 1 && $10 > 0 && $5 >= $6 && $6 >= 0' "$D/droppers.csv" | wc -l)
+    nall=$(($(wc -l < "$D/droppers.csv") - 1))
+    if [ "$nall" -gt 0 ] && [ "$nd" -eq "$nall" ]; then ok "droppers.csv: every dropper has max >= min >= 0 and a damage"
+    else fail "droppers.csv rows" "$nd of $nall"; fi
+    # Miner by hand from the recorded history: rainflow of dropper 1 of span 1, D = sum n (S / 100)^5 / 2e6
+    "$OLESIM" rainflow "$D/line_forces.csv" --column dropper_1_1_N > "$TMP/c11.csv"
+    dh=$(awk -F, 'NR > 1 { d += $3 * ($1 / 100) ^ 5 / 2e6 } END { printf "%.6g", d }' "$TMP/c11.csv")
+    dc=$(awk -F, 'NR == 2 { print $10 }' "$D/droppers.csv")
+    if awk -v a="$dh" -v b="$dc" 'BEGIN { exit !(b > 0 && (a - b) / b < 1e-3 && (b - a) / b < 1e-3) }'; then
+        ok "droppers.csv damage = Miner of the rainflow of line_forces.csv ($dc, $dh)"
+    else fail "droppers.csv damage against the rainflow CLI" "$dc vs $dh"; fi
+    if [ "$(wc -l < "$D/contact_losses.csv")" -eq 1 ] && grep -q '"contact_loss_episodes": 0, "contact_loss_total_s": 0' "$D/summary.json"
+    then ok "a run without contact loss has no episode"; else fail "no contact loss" "$(cat "$D/contact_losses.csv")"; fi
+    ns=$(($(wc -l < "$D/cw_stress.csv") - 1))
+    nmast=$(grep -c '^mast,' "$D/geometry.csv")
+    if [ "$ns" -eq $((nall + nmast - 2)) ]; then ok "cw_stress.csv: every dropper clamp and steady arm"
+    else fail "cw_stress.csv rows" "$ns rows, $nall droppers, $nmast masts"; fi
+    for k in dropper_force_max_N dropper_force_range_max_N cw_stress_range_max_MPa damage_max wear_index_max \
+             contact_loss_episodes contact_loss_total_s; do
+        grep -q "\"$k\": " "$D/summary.json" || fail "summary.json key $k" "missing"
+    done
+    ok "summary.json: the headline keys"
+else fail "run with fatigue inputs" "$(head -c 300 "$TMP/err")"; fi
+expect "bad S-N slope" 2 "fatigue.dropper_sn.slope" "$OLESIM" run tests/cli/small.yaml --out "$TMP/bad" --no-plots --quiet \
+    --set fatigue.dropper_sn.range_N=100 --set fatigue.dropper_sn.cycles=2e6 --set fatigue.dropper_sn.slope=-1
+expect "unknown fatigue key" 2 "fatigue.*typo" "$OLESIM" run tests/cli/small.yaml --out "$TMP/bad" --no-plots --quiet \
+    --set fatigue.typo=1
+
 echo "fatigue: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

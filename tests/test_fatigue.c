@@ -10,6 +10,10 @@
 #include "line_forces.h"
 #include "modal_system.h"
 #include "record.h"
+#include "stress.h"
+#include "mesh.h"
+#include "linsolve.h"
+#include "wear.h"
 
 /* ASTM E1049-85 (reapproved 2017), Fig. 6(a) example history and Table 4 "Example of
  * Rainflow Counting" (clause 5.4.4): range 3: 0.5, 4: 1.5, 6: 0.5, 8: 1.0, 9: 0.5 cycles
@@ -190,11 +194,103 @@ TEST(modal_recovery_fills_recorder_dofs)
         dmax = fmax(dmax, fabs(r.dropper_N[dd] - fmax(0.0, s.d_flin0[dd] + s.d_k[dd] * du)));
     }
     CHECK(dmax <= 1e-9);
+    double kerr = 0;   /* the contact wire's curvature at clamps and steady arms, from the recovered state */
+    for (int i = 0; i < r.n_sloc; i++)
+        kerr = fmax(kerr, fabs(r.cw_kappa[i] - ole_node_curvature(m, r.sloc_node[i], NULL)
+                                             - ole_node_curvature(m, r.sloc_node[i], u)));
+    CHECK(r.n_sloc == s.nd + m->n_masts - 2);
+    CHECK(kerr <= 1e-12);
     ole_line_forces_free(&r);
     free(y); free(u); free(dofs);
     ole_msys_free(&ms);
     ole_system_free(&s);
     ole_modes_free(&b);
+    ole_model_free(m);
+    ole_desc_free(&d);
+}
+
+/* curvature of a tensioned beam (EI w'''' - T w'' = -P delta(x - L/2), pinned ends) under a
+ * point load P at mid-span, against the closed form: w'' = C sinh(x / lambda) on [0, L/2],
+ * lambda = sqrt(EI / T) (the bending boundary layer), C = P lambda / (2 EI cosh(L / 2 lambda));
+ * at the load w'' = P lambda tanh(L / 2 lambda) / (2 EI).  At the load and 0.1 m from it, for
+ * elements from 0.1 m (about lambda) down to lambda / 8: the error falls as h^2 (by more than 3
+ * per halving) and is below 1 % at lambda / 8.  The shipped 0.25 and 0.5 m are noted, unchecked */
+static double beam_curv_error(double h, double xoff, double *kap_out, double *exact_out)
+{
+    const double L = 4, T = 20000, EI = 195, P = 100, lam = sqrt(EI / T);
+    ole_desc d;
+    fx_single_wire(&d, L, T, 1.35, EI);
+    d.element_max_m = h;
+    ole_model *m = fx_compile(&d);
+    char err[OLE_ERRLEN];
+    ole_klu *F = ole_klu_factor(&m->K, err, sizeof err);
+    double *u = calloc((size_t)m->n_dof, sizeof *u);
+    int nl = ole_mesh_find_node(m, OLE_WIRE_CONTACT, L / 2), nx = ole_mesh_find_node(m, OLE_WIRE_CONTACT, L / 2 - xoff);
+    u[m->nodes[nl].dof_u] = -P;   /* downward */
+    ole_klu_solve(F, u, 1);
+    double x = L / 2 - xoff, C = P * lam / (2 * EI * cosh(L / (2 * lam)));
+    double exact = C * sinh(x / lam), kap = ole_node_curvature(m, nx, u);
+    if (kap_out) *kap_out = kap;
+    if (exact_out) *exact_out = exact;
+    free(u);
+    ole_klu_free(F);
+    ole_model_free(m);
+    ole_desc_free(&d);
+    return fabs(kap - exact) / fabs(exact);
+}
+
+TEST(stress_tensioned_beam_point_load)
+{
+    const double lam = sqrt(195.0 / 20000.0);
+    const double hs[] = { 0.1, 0.05, 0.025, 0.0125 };
+    for (int at = 0; at < 2; at++) {
+        double prev = INFINITY, k = 0, ex = 0;
+        for (int i = 0; i < 4; i++) {
+            double e = beam_curv_error(hs[i], at ? 0.1 : 0.0, &k, &ex);
+            NOTE("%s, h = %.4f m (lambda %.4f m): w'' = %.6f 1/m, exact %.6f, error %.3f %%",
+                 at ? "0.1 m from the load" : "at the load", hs[i], lam, k, ex, 100 * e);
+            CHECK(e < prev / 3);   /* second order: the error / 4 per halving, asymptotically */
+            prev = e;
+        }
+        CHECK(prev < 0.01);
+    }
+    for (int i = 0; i < 2; i++) {
+        double k, ex, h = i ? 0.5 : 0.25, e = beam_curv_error(h, 0.0, &k, &ex);
+        NOTE("at the load, h = %.2f m: w'' = %.6f 1/m, exact %.6f, error %.1f %%", h, k, ex, 100 * e);
+    }
+}
+
+/* wear index: 100 N over 10 m in 0.1 m samples gives k F dx / H = k 100 0.5 / H in every 0.5 m
+ * bin; an arcing episode of 0.01 s from 3.9 to 4.6 m gives c I 0.01 spread as 0.1 : 0.5 : 0.1 m
+ * over the bins [3.5, 4), [4, 4.5), [4.5, 5); without a loss of contact there is no electrical term */
+TEST(wear_archard_and_arcing)
+{
+    ole_desc d;
+    fx_single_wire(&d, 10, 20000, 1.35, 195);
+    d.wear_bin_m = 0.5; d.wear_k = 1e-3; d.wear_hardness_Pa = 1e9;
+    d.arc_coeff_m3_As = 1e-9; d.arc_current_A = 500;
+    ole_model *m = fx_compile(&d);
+    enum { NS = 101 };
+    double t[NS], x[NS], F[NS], mech[20], elec[20];
+    ole_event ev[2] = { { 0.2, 3.9, OLE_EV_CONTACT_LOSS, 0 }, { 0.21, 4.6, OLE_EV_CONTACT_RESTORE, 0 } };
+    for (int k = 0; k < NS; k++) { t[k] = 0.01 * k; x[k] = 0.1 * k; F[k] = 100; }
+    ole_results r;
+    memset(&r, 0, sizeof r);
+    r.n_panto = 1; r.n_samples = NS; r.t_s = t; r.x_m = x; r.force_N = F;
+    CHECK(ole_wear_nbins(m) == 20);
+    for (int with = 0; with < 2; with++) {
+        r.events = with ? ev : NULL;
+        r.n_events = with ? 2 : 0;
+        ole_wear_compute(m, &r, mech, elec, 20);
+        double E = 1e-9 * 500 * 0.01, tot = 0;
+        for (int b = 0; b < 20; b++) {
+            CHECK_REL(mech[b], 1e-3 * 100 * 0.5 / 1e9, 1e-12);
+            double want = !with ? 0 : b == 7 ? E / 7 : b == 8 ? 5 * E / 7 : b == 9 ? E / 7 : 0;
+            CHECK_CLOSE(elec[b], want, 1e-12 * E);
+            tot += elec[b];
+        }
+        CHECK_CLOSE(tot, with ? E : 0, 1e-12 * E);
+    }
     ole_model_free(m);
     ole_desc_free(&d);
 }

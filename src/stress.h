@@ -1,0 +1,17 @@
+/* stress.h: wire curvature from the Hermite elements and the longitudinal stress
+ * sigma = T/A + E c kappa at the contact wire's dropper clamps and steady arms (stress.c). */
+#ifndef OLE_STRESS_H
+#define OLE_STRESS_H
+#include "olesim.h"
+
+/* w'' at node i of its wire: the mean of the second derivatives of the Hermite
+ * elements on either side (one side at a wire's end).  From the free-DOF vector u
+ * (displacement from static; u NULL: from the static heights and slopes y_static) */
+double ole_node_curvature(const ole_model *m, int node, const double *u);
+/* the contact-wire nodes where the stress is recorded: every live dropper's clamp in
+ * model order, then every inner mast's steady arm; into nodes (NULL: count); returns the count */
+int ole_stress_nodes(const ole_model *m, int *nodes);
+/* the free DOFs ole_node_curvature reads at node i (u and r of it and its two neighbours); returns the count (<= 6) */
+int ole_curvature_dofs(const ole_model *m, int node, int *dofs);
+
+#endif
