@@ -58,9 +58,12 @@ double ole_memory_estimate(const ole_desc *d, double speed_kmh)
     double dofs = 2.0 * nodes + P;                    /* 2 DOFs per node, pantograph masses */
     bytes += RUN_B_PER_DOF * dofs + RUN_B_PER_PANTO_NODE * d->n_panto * nodes;
     /* results: time, per pantograph x, force, filtered force, head, wire; uplift at every mast;
-     * the filter's work arrays (two record lengths); the event log */
+     * the filter's work arrays (two record lengths); the event log; the line forces */
     double ns = run_samples(d, speed_kmh), np = d->n_panto > 0 ? d->n_panto : 1;
-    bytes += 8.0 * ns * (1 + 5 * np + (d->n_spans + 1) + 3);
+    double nd = 0;                                    /* line forces (line_forces.c): every dropper's tension and
+                                                         contact-wire curvature, every mast's support and arm force */
+    for (int s = 0; s < d->n_spans; s++) nd += d->spans[s].n_droppers;
+    bytes += 8.0 * ns * (1 + 5 * np + (d->n_spans + 1) + 3 + 2 * nd + 3 * (d->n_spans + 1));
     return bytes;
 }
 
