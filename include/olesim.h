@@ -135,6 +135,7 @@ typedef struct {
     /* fatigue (optional section `fatigue:`; 0 where not given) */
     double cw_area_m2, cw_fibre_m, cw_E_Pa;   /* contact wire's section for its stress: area, distance to the
                                                  extreme (bottom) fibre, Young's modulus */
+    double msg_area_m2, msg_fibre_m, msg_E_Pa; /* the messenger's, for its stress at the supports */
     ole_sn_def dropper_sn, cw_sn;     /* S-N curves of the droppers (N) and the contact wire (MPa) */
     /* wear index (optional section `wear:`) */
     double wear_bin_m;                /* position bin (m), default 0.5 */
@@ -331,6 +332,8 @@ typedef struct {
     double *arm_N;              /* n_masts x n_samples: steady arm's vertical force on the contact wire (up +; 0 at end masts) */
     int n_sloc, *sloc_node;     /* contact-wire stress locations (stress.c: dropper clamps, then steady arms): nodes */
     double *cw_kappa;           /* n_sloc x n_samples: contact-wire curvature w'' there (1/m, static + dynamic) */
+    int *msg_node;              /* n_masts: the messenger's node at each support (-1: none) */
+    double *msg_kappa;          /* n_masts x n_samples: the messenger's curvature there (1/m, static + dynamic) */
     int *sup_dof;               /* n_masts x OLE_SUP_ROW: free DOFs of a fixed support's row of K (-1: unused) */
     double *sup_k;              /* n_masts x OLE_SUP_ROW: their stiffness entries */
 } ole_results;

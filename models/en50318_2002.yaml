@@ -96,3 +96,7 @@ fatigue:
     area_m2: 1.5e-4           # m^2  [assumed] 1.35 kg/m / 8890 kg/m^3 (copper) = 152 mm^2: the standard size 150 mm^2 (EN 50149 AC-150)
     fibre_m: 6.91e-3          # m    [assumed] radius of a round section of 150 mm^2, sqrt(A / pi); a grooved wire's differs
     youngs_modulus_Pa: 1.17e11 # Pa  [assumed] copper contact wire, E = 117 GPa: the Melton test-track contact wire (models/melton_like.yaml source)
+  messenger_wire:             # section for its stress at the supports (a stranded wire: a nominal bottom-fibre figure)
+    area_m2: 1.2e-4           # m^2  [assumed] 1.07 kg/m / 8900 kg/m^3 (bronze) = 120 mm^2: the standard size Bz II 120
+    fibre_m: 6.18e-3          # m    [assumed] radius of a round section of 120 mm^2, sqrt(A / pi)
+    youngs_modulus_Pa: 1.0e11 # Pa   [assumed] bronze messenger, E = 100 GPa: the Melton test-track messenger (models/melton_like.yaml source)

@@ -63,8 +63,12 @@ int ole_line_forces_alloc(const ole_model *m, ole_results *r)
     r->n_sloc = ole_stress_nodes(m, NULL);
     r->sloc_node = malloc(sizeof *r->sloc_node * (size_t)(r->n_sloc + 1));
     r->cw_kappa = malloc(sizeof *r->cw_kappa * ns * (size_t)(r->n_sloc + 1));
-    if (!r->dropper_N || !r->support_N || !r->arm_N || !r->sup_dof || !r->sup_k || !r->sloc_node || !r->cw_kappa)
+    r->msg_node = malloc(sizeof *r->msg_node * nm);
+    r->msg_kappa = malloc(sizeof *r->msg_kappa * ns * nm);
+    if (!r->dropper_N || !r->support_N || !r->arm_N || !r->sup_dof || !r->sup_k || !r->sloc_node || !r->cw_kappa ||
+        !r->msg_node || !r->msg_kappa)
         return OLE_ENUM;
+    for (int s = 0; s < m->n_masts; s++) r->msg_node[s] = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[s]);
     ole_stress_nodes(m, r->sloc_node);
     return support_rows(m, r);
 }
@@ -73,6 +77,7 @@ void ole_line_forces_free(ole_results *r)
 {
     free(r->live_dropper); free(r->dropper_N); free(r->support_N); free(r->arm_N);
     free(r->sup_dof); free(r->sup_k); free(r->sloc_node); free(r->cw_kappa);
+    free(r->msg_node); free(r->msg_kappa);
 }
 
 static double dofv(const double *y, int dof) { return dof >= 0 ? y[dof] : 0.0; }
@@ -97,6 +102,8 @@ void ole_line_forces_sample(const ole_system *s, ole_results *r, size_t k, const
             for (int j = 0; j < OLE_SUP_ROW && dof[j] >= 0; j++) R += kv[j] * y[dof[j]];
         }
         r->support_N[(size_t)i * ns + k] = R;
+        int mn = r->msg_node[i];
+        r->msg_kappa[(size_t)i * ns + k] = mn < 0 ? 0.0 : ole_node_curvature(m, mn, NULL) + ole_node_curvature(m, mn, y);
     }
     for (int i = 0; i < r->n_sloc; i++)   /* the static curvature plus the motion's */
         r->cw_kappa[(size_t)i * ns + k] = ole_node_curvature(m, r->sloc_node[i], NULL) + ole_node_curvature(m, r->sloc_node[i], y);

@@ -130,14 +130,24 @@ int ole_write_support_forces_csv(const ole_model *m, const ole_run_opts *o, cons
 {
     (void)o;
     size_t ns = r->n_samples;
+    const ole_desc *d = &m->desc;
+    int st = d->msg_area_m2 > 0 && d->msg_fibre_m > 0 && d->msg_E_Pa > 0;
     fputs("mast,x_m,support_static_N,support_max_N,support_min_N,support_range_N,"
-          "arm_static_N,arm_max_N,arm_min_N,arm_range_N\n", f);
+          "arm_static_N,arm_max_N,arm_min_N,arm_range_N,"
+          "messenger_static_MPa,messenger_max_MPa,messenger_min_MPa,messenger_range_MPa\n", f);
     for (int i = 0; i < m->n_masts; i++) {
-        double smx, smn, amx, amn;
+        double smx, smn, amx, amn, kmx, kmn;
         range_of(r->support_N + (size_t)i * ns, ns, &smx, &smn);
         range_of(r->arm_N + (size_t)i * ns, ns, &amx, &amn);
-        fprintf(f, "%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", i + 1, m->mast_x_m[i],
+        range_of(r->msg_kappa + (size_t)i * ns, ns, &kmx, &kmn);
+        fprintf(f, "%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f", i + 1, m->mast_x_m[i],
                 ole_support_static_N(m, i), smx, smn, smx - smn, ole_arm_static_N(m, i), amx, amn, amx - amn);
+        if (st && r->msg_node[i] >= 0) {   /* bottom fibre: T/A + E c w'' */
+            double a = d->messenger.tension_N / d->msg_area_m2, b = d->msg_E_Pa * d->msg_fibre_m;
+            double k0 = ole_node_curvature(m, r->msg_node[i], NULL);
+            fprintf(f, ",%.4f,%.4f,%.4f,%.4f", 1e-6 * (a + b * k0), 1e-6 * (a + b * kmx), 1e-6 * (a + b * kmn), 1e-6 * b * (kmx - kmn));
+        } else fputs(",,,,", f);
+        fputc('\n', f);
     }
     return ferror(f) ? OLE_EIO : OLE_OK;
 }

@@ -623,14 +623,18 @@ static int sn_curve(const ctx *c, const ole_ynode *m, const char *key, const cha
 
 static int fatigue(const ctx *c, const ole_ynode *root, ole_desc *d)
 {
-    static const char *const keys[] = { "contact_wire", "dropper_sn", "contact_wire_sn", NULL };
+    static const char *const keys[] = { "contact_wire", "messenger_wire", "dropper_sn", "contact_wire_sn", NULL };
     const ole_ynode *m;
     if (child(c, root, "", "fatigue", 0, OLE_YMAP, "a mapping", &m)) return 1;
     if (!m) return 0;
     numfield sec[] = { { "area_m2", 1, 0.0, UPTO(0.01), &d->cw_area_m2 },
                        { "fibre_m", 1, 0.0, UPTO(0.1), &d->cw_fibre_m },
                        { "youngs_modulus_Pa", 1, 0.0, UPTO(1e13), &d->cw_E_Pa } };
+    numfield msec[] = { { "area_m2", 1, 0.0, UPTO(0.01), &d->msg_area_m2 },
+                        { "fibre_m", 1, 0.0, UPTO(0.1), &d->msg_fibre_m },
+                        { "youngs_modulus_Pa", 1, 0.0, UPTO(1e13), &d->msg_E_Pa } };
     return check_keys(c, m, "fatigue", keys) || num_map(c, m, "fatigue", "contact_wire", 0, sec, 3)
+        || num_map(c, m, "fatigue", "messenger_wire", 0, msec, 3)
         || sn_curve(c, m, "dropper_sn", "N", &d->dropper_sn) || sn_curve(c, m, "contact_wire_sn", "MPa", &d->cw_sn);
 }
 

@@ -13,7 +13,8 @@
  * case, the varied inputs, status ok / failed / pending, speed_kmh, the EN 50318
  * statistics of pantograph 0 (mean_N ... loss_pct) and uplift_max_mm, those of
  * pantograph p > 0 as p<p>_mean_N ..., the event counts of the whole run
- * (contact_loss_events, dropper_slack_events), wall_s (summary.json's; for a
+ * (contact_loss_events, dropper_slack_events), the wear-and-fatigue headline numbers
+ * (dropper_force_max_N ... contact_loss_total_s, empty where null), wall_s (summary.json's; for a
  * failed case the process's), and the error of a failed case), written
  * under a temporary name and renamed after every case, so an interrupted sweep
  * leaves a valid file.  A rerun skips the cases whose folder holds a complete
@@ -42,6 +43,9 @@
 #define MAX_JOBS 256
 #define ERR_MAX 400
 
+/* the wear-and-fatigue headline numbers of summary.json (line_output.c) */
+static const char *const LINE_KEYS[] = { "dropper_force_max_N", "dropper_force_range_max_N", "cw_stress_range_max_MPa",
+                                         "damage_max", "wear_index_max", "contact_loss_episodes", "contact_loss_total_s", NULL };
 static const char *const STATS[] = { "mean_N", "std_N", "stat_max_N", "stat_min_N", "max_N", "min_N", "loss_pct", NULL };
 
 /* ---------------------------------------------------------------- utilities */
@@ -648,7 +652,9 @@ static int write_results(const char *out, const plan_t *P, const row_t *rows)
         }
         if (!p) fputs(",uplift_max_mm", f);
     }
-    fputs(",contact_loss_events,dropper_slack_events,wall_s,error\n", f);
+    fputs(",contact_loss_events,dropper_slack_events", f);
+    for (int k = 0; LINE_KEYS[k]; k++) fprintf(f, ",%s", LINE_KEYS[k]);
+    fputs(",wall_s,error\n", f);
     for (int c = 0; c < P->n_cases; c++) {
         const row_t *r = &rows[c];
         const flat_t *j = &r->sum;
@@ -671,6 +677,10 @@ static int write_results(const char *out, const plan_t *P, const row_t *rows)
         if (ok && (v = flat_get(j, "events.contact_loss"))) fputs(v, f);
         fputc(',', f);
         if (ok && (v = flat_get(j, "events.dropper_slack"))) fputs(v, f);
+        for (int k = 0; LINE_KEYS[k]; k++) {   /* empty where the run has none (null) */
+            fputc(',', f);
+            if (ok && (v = flat_get(j, LINE_KEYS[k])) && strcmp(v, "null")) fputs(v, f);
+        }
         fputc(',', f);
         if (ok && (v = flat_get(j, "wall_s"))) fputs(v, f);
         else if (!ok && isfinite(r->wall_s)) fprintf(f, "%.3f", r->wall_s);

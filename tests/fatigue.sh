@@ -73,5 +73,20 @@ expect "bad S-N slope" 2 "fatigue.dropper_sn.slope" "$OLESIM" run tests/cli/smal
 expect "unknown fatigue key" 2 "fatigue.*typo" "$OLESIM" run tests/cli/small.yaml --out "$TMP/bad" --no-plots --quiet \
     --set fatigue.typo=1
 
+# sweep: the headline numbers as results.csv columns (--collect writes the same table)
+if "$OLESIM" sweep tests/cli/small.yaml --vary simulation.speed_kmh=150,200 --out "$TMP/sw" -j 1 --quiet \
+        --integrator newmark >"$TMP/out" 2>"$TMP/err"; then
+    cols=$(head -1 "$TMP/sw/results.csv")
+    c=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "dropper_force_max_N") print i }' "$TMP/sw/results.csv")
+    nv=$(awk -F, -v c="${c:-0}" 'NR > 1 && c > 0 && $c > 0' "$TMP/sw/results.csv" | wc -l)
+    miss=""
+    for k in dropper_force_max_N dropper_force_range_max_N cw_stress_range_max_MPa damage_max wear_index_max \
+             contact_loss_episodes contact_loss_total_s; do
+        case ",$cols," in *",$k,"*) ;; *) miss="$miss $k" ;; esac
+    done
+    if [ -z "$miss" ] && [ "$nv" -eq 2 ]; then ok "sweep results.csv: the wear-and-fatigue columns"
+    else fail "sweep results.csv columns" "missing:$miss; rows with a dropper force: $nv"; fi
+else fail "sweep of small.yaml" "$(head -c 300 "$TMP/err")"; fi
+
 echo "fatigue: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

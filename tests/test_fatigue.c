@@ -198,6 +198,9 @@ TEST(modal_recovery_fills_recorder_dofs)
     for (int i = 0; i < r.n_sloc; i++)
         kerr = fmax(kerr, fabs(r.cw_kappa[i] - ole_node_curvature(m, r.sloc_node[i], NULL)
                                              - ole_node_curvature(m, r.sloc_node[i], u)));
+    for (int i = 0; i < m->n_masts; i++)   /* the messenger's curvature at its supports */
+        kerr = fmax(kerr, fabs(r.msg_kappa[i] - ole_node_curvature(m, r.msg_node[i], NULL)
+                                              - ole_node_curvature(m, r.msg_node[i], u)));
     CHECK(r.n_sloc == s.nd + m->n_masts - 2);
     CHECK(kerr <= 1e-12);
     ole_line_forces_free(&r);
