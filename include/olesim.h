@@ -112,6 +112,10 @@ typedef struct {
     double offset_m;                  /* distance behind the leading pantograph */
 } ole_panto_def;
 
+/* Basquin S-N curve: N(S) = cycles (range / S)^slope at S >= knee; below the knee slope2
+ * (0: a cut-off, no damage); knee 0: one slope; range 0: no curve given */
+typedef struct { double range, cycles, slope, knee, slope2; } ole_sn_def;
+
 typedef enum { OLE_FILTER_FFT = 0, OLE_FILTER_BUTTER = 1 } ole_filter_kind;
 typedef enum { OLE_INT_IDA = 0, OLE_INT_NEWMARK = 1, OLE_INT_CVODE = 2 } ole_integrator_kind;
 typedef enum { OLE_RED_NONE = 0, OLE_RED_MODAL = 1 } ole_reduction_kind;
@@ -154,6 +158,15 @@ typedef struct {
     ole_integrator_kind integrator;
     double newmark_dt_s;              /* Newmark: fixed step (s) */
     double hht_alpha;                 /* Newmark: HHT alpha in [-1/3, 0] (0: average acceleration) */
+    /* fatigue (optional section `fatigue:`; 0 where not given) */
+    double cw_area_m2, cw_fibre_m, cw_E_Pa;   /* contact wire's section for its stress: area, distance to the
+                                                 extreme (bottom) fibre, Young's modulus */
+    double msg_area_m2, msg_fibre_m, msg_E_Pa; /* the messenger's, for its stress at the supports */
+    ole_sn_def dropper_sn, cw_sn;     /* S-N curves of the droppers (N) and the contact wire (MPa) */
+    /* wear index (optional section `wear:`) */
+    double wear_bin_m;                /* position bin (m), default 0.5 */
+    double wear_k, wear_hardness_Pa;  /* Archard k (-) and hardness H (Pa): k F s / H; default 1 and 1 (relative index, N m) */
+    double arc_coeff_m3_As, arc_current_A; /* electrical wear per arcing second: coefficient (m^3 per A s) and current; default 0 */
 } ole_desc;
 
 /* Fill d from a parsed tree; every key is checked (unknown, missing, type, range).
@@ -312,6 +325,7 @@ typedef struct {
     int modal_static;           /* modal: 1 (default) = static correction: the droppers' correction vectors in the basis and
                                    the contact point's residual flexibility in series with kc; 0 = the modes alone */
     double modal_contact_step_m;/* modal_static: also a contact-wire correction vector every this many metres (0 = none, default) */
+    int forces_all;             /* line_forces.csv: every dropper and mast (1) or those in the window (0, default) */
     void (*progress)(double fraction, void *ctx);
     void *progress_ctx;
     int n_snapshots;            /* wire shapes at these positions of the leading contact point (src/snapshot.c) */
@@ -358,7 +372,20 @@ typedef struct {
     int n_modes;                /* modal run: modes used (0: full model) */
     double modes_fmax_hz;       /* modal run: frequency of the highest mode used */
     int n_static;               /* modal run: static correction vectors added to the modes */
+    /* forces in the line at every output sample (line_forces.c; sized before the time loop) */
+    int n_live;                 /* droppers of the dynamic model (not missing) */
+    int *live_dropper;          /* n_live: index into ole_model.droppers */
+    double *dropper_N;          /* n_live x n_samples: dropper tension (>= 0, 0 while slack) */
+    double *support_N;          /* n_masts x n_samples: messenger support's vertical reaction (up +) */
+    double *arm_N;              /* n_masts x n_samples: steady arm's vertical force on the contact wire (up +; 0 at end masts) */
+    int n_sloc, *sloc_node;     /* contact-wire stress locations (stress.c: dropper clamps, then steady arms): nodes */
+    double *cw_kappa;           /* n_sloc x n_samples: contact-wire curvature w'' there (1/m, static + dynamic) */
+    int *msg_node;              /* n_masts: the messenger's node at each support (-1: none) */
+    double *msg_kappa;          /* n_masts x n_samples: the messenger's curvature there (1/m, static + dynamic) */
+    int *sup_dof;               /* n_masts x OLE_SUP_ROW: free DOFs of a fixed support's row of K (-1: unused) */
+    double *sup_k;              /* n_masts x OLE_SUP_ROW: their stiffness entries */
 } ole_results;
+#define OLE_SUP_ROW 8
 
 void ole_run_opts_default(const ole_desc *d, ole_run_opts *o);
 /* time integration from the static equilibrium; fills the samples and events */

@@ -208,3 +208,4 @@ if [ -s "$out/snapshots.csv" ] && [ -r "$plotdir/snapshots.gp" ]; then
     echo "snapshots = $(gp_quote "$out/snapshots.csv"); nsnap = $nsnap" >> "$tmp/params.gp"
     [ "$nsnap" -gt 0 ] && render snapshots 1500 $((220 + 260 * nsnap))
 fi
+[ ! -r "$out/droppers.csv" ] || bash "$(dirname "$0")/plot-fatigue.sh" "$out"

@@ -20,6 +20,7 @@
 
 #define MAX_SETS 256
 int ole_cmd_compare(int argc, char **argv);   /* compare.c */
+int ole_cmd_rainflow(int argc, char **argv);  /* cli_rainflow.c */
 
 typedef struct {
     const char *model;
@@ -29,6 +30,7 @@ typedef struct {
     int integrator;            /* -1: the model's */
     const char *out, *csv, *json_file;
     int quiet, json, plots, count, span;
+    int forces_all;             /* --all-forces: line_forces.csv for every dropper and mast */
     int reduction, n_modes;     /* --reduction modal, --modes N (with --fmax HZ: every mode up to HZ) */
     int no_static;              /* --no-static-correction: modes only */
     int short_window;           /* --allow-short-window: statistics over the part of the window the run covers */
@@ -75,7 +77,8 @@ typedef struct { const char *name, *synopsis, *options; } cmd_help;
 static const cmd_help COMMANDS[] = {
     { "run",
       "  olesim run MODEL [--speed KMH] [--set KEY=VALUE]... [--integrator ida|newmark|cvode] [--out DIR]\n"
-      "                   [--rtol R] [--atol M] [--snapshot X[,X...]] [--allow-short-window] [--quiet] [--json] [--no-plots]\n"
+      "                   [--rtol R] [--atol M] [--snapshot X[,X...]] [--allow-short-window] [--all-forces] [--quiet] [--json]\n"
+      "                   [--no-plots]\n"
       "  olesim run MODEL --reduction modal (--modes N | --fmax HZ) [--static-correction STEP_M | --no-static-correction] ...\n",
       "  --speed KMH           train speed (default simulation.speed_kmh)\n"
       O_SET O_INTEGRATOR O_TOL O_MODAL
@@ -83,6 +86,7 @@ static const cmd_help COMMANDS[] = {
       "  --json                print summary.json on stdout as well\n"
       "  --snapshot X[,X...]   wire shapes around the leading pantograph when it reaches each X (m):\n"
       "                        snapshots.csv and its plot (at most 16 positions)\n"
+      "  --all-forces          line_forces.csv for every dropper and mast (default: those inside the window)\n"
       O_SHORTWIN O_QUIET O_NOPLOTS },
     { "validate",
       "  olesim validate [CASE ...] [--json FILE] [--set KEY=VALUE]... [--integrator ida|newmark|cvode]\n"
@@ -136,6 +140,10 @@ static const cmd_help COMMANDS[] = {
       "  --static-correction STEP_M, --no-static-correction  as for run\n"
       "  --no-plots            no compare.png / compare.svg\n"
       "  --quiet               no progress lines\n" },
+    { "rainflow",
+      "  olesim rainflow FILE.csv --column NAME\n",
+      "  --column NAME         the CSV column to count (header name)\n"
+      "                        prints range,mean,count (ASTM E1049-85; 0.5 for a half cycle) in closing order\n" },
 };
 #define N_COMMANDS ((int)(sizeof COMMANDS / sizeof COMMANDS[0]))
 
@@ -243,6 +251,7 @@ static int parse_args(int argc, char **argv, int first, args_t *a, int want_mode
             if (!a->n_snapshots) return usage_error("%s needs positions X[,X...] (m)", o), 0;
         } else if (!strcmp(o, "--quiet")) a->quiet = 1;
         else if (!strcmp(o, "--no-plots")) a->plots = 0;
+        else if (!strcmp(o, "--all-forces")) a->forces_all = 1;
         else if (!strcmp(o, "--count") || !strcmp(o, "--span")) {
             if (!need(i, argc, argv) || !parse_num(o, argv[++i], &v)) return 0;
             if (v < 1 || v > 100000 || v != floor(v)) return usage_error("%s must be a whole number >= 1", o), 0;
@@ -364,6 +373,7 @@ static int simulate(const ole_model *m, const args_t *a, double speed, const cha
     if (!isnan(a->rtol)) o->rtol = a->rtol;
     if (!isnan(a->atol_m)) o->atol_m = a->atol_m;
     o->reduction = a->reduction;
+    o->forces_all = a->forces_all;
     o->n_modes = a->n_modes;
     o->fmax_hz = a->fmax_hz;
     if (a->no_static) o->modal_static = 0;
@@ -846,5 +856,6 @@ int main(int argc, char **argv)
     if (!strcmp(c, "info")) return cmd_info(argc, argv);
     if (!strcmp(c, "sweep")) return ole_cmd_sweep(argc, argv);
     if (!strcmp(c, "compare")) return ole_cmd_compare(argc, argv);
+    if (!strcmp(c, "rainflow")) return ole_cmd_rainflow(argc, argv);
     return usage_error("unknown command '%s'", c);
 }

@@ -291,7 +291,13 @@ static int presag(const ctx *c, const ole_ynode *it, const char *f, ole_span_def
  * One list per mapping of the schema; the parser checks against these lists and
  * ole_model_file_keys() (end of file) enumerates them, so docs/model-file.md can be
  * checked against the parser (tests/test_docs.c). */
-static const char *const root_keys[] = { "name", "catenary", "faults", "pantographs", "simulation", NULL };
+static const char *const root_keys[] = { "name", "catenary", "faults", "pantographs", "simulation", "fatigue", "wear",
+                                         NULL };
+static const char *const fatigue_keys[] = { "contact_wire", "messenger_wire", "dropper_sn", "contact_wire_sn", NULL };
+static const char *const section_keys[] = { "area_m2", "fibre_m", "youngs_modulus_Pa", NULL };
+static const char *const dropper_sn_keys[] = { "range_N", "cycles", "slope", "knee_N", "slope2", NULL };
+static const char *const cw_sn_keys[] = { "range_MPa", "cycles", "slope", "knee_MPa", "slope2", NULL };
+static const char *const wear_keys[] = { "bin_m", "archard_k", "hardness_Pa", "arc_coeff_m3_As", "arc_current_A", NULL };
 static const char *const catenary_keys[] = { "encumbrance_m", "mast_height_m", "last_mast_height_m", "spans",
     "contact_wire", "messenger_wire", "droppers", "steady_arm", "messenger_support", "masses", "damping",
     "gravity_m_s2", "irregularities", NULL };
@@ -638,6 +644,44 @@ static int model_name(const ctx *c, const ole_ynode *root, const char *path, ole
     return 0;
 }
 
+/* fatigue: (optional) the wires' sections for their stress, S-N curves of droppers and contact wire */
+static int sn_curve(const ctx *c, const ole_ynode *m, const char *key, const char *const *known, ole_sn_def *sn)
+{
+    numfield f[] = { { 1, 0.0, POS, &sn->range }, { 1, 0.0, POS, &sn->cycles },     /* in the order of the keys */
+                     { 1, 0.0, UPTO(50), &sn->slope }, { 0, 0.0, NONNEG, &sn->knee },
+                     { 0, 0.0, (rng){ 0, 50, 0, 0, NULL }, &sn->slope2 } };
+    return num_map(c, m, "fatigue", key, 0, known, f);
+}
+
+static int fatigue(const ctx *c, const ole_ynode *root, ole_desc *d)
+{
+    const ole_ynode *m;
+    numfield sec[] = { { 1, 0.0, UPTO(0.01), &d->cw_area_m2 },                      /* section_keys */
+                       { 1, 0.0, UPTO(0.1), &d->cw_fibre_m },
+                       { 1, 0.0, UPTO(1e13), &d->cw_E_Pa } };
+    numfield msec[] = { { 1, 0.0, UPTO(0.01), &d->msg_area_m2 },
+                        { 1, 0.0, UPTO(0.1), &d->msg_fibre_m },
+                        { 1, 0.0, UPTO(1e13), &d->msg_E_Pa } };
+    for (int i = 0; i < 3; i++) { *sec[i].out = 0.0; *msec[i].out = 0.0; }
+    d->dropper_sn = d->cw_sn = (ole_sn_def){ 0 };
+    if (child(c, root, "", "fatigue", 0, OLE_YMAP, "a mapping", &m)) return 1;
+    if (!m) return 0;
+    return check_keys(c, m, "fatigue", fatigue_keys) || num_map(c, m, "fatigue", "contact_wire", 0, section_keys, sec)
+        || num_map(c, m, "fatigue", "messenger_wire", 0, section_keys, msec)
+        || sn_curve(c, m, "dropper_sn", dropper_sn_keys, &d->dropper_sn)
+        || sn_curve(c, m, "contact_wire_sn", cw_sn_keys, &d->cw_sn);
+}
+
+static int wear(const ctx *c, const ole_ynode *root, ole_desc *d)
+{
+    numfield f[] = { { 0, 0.5, UPTO(1000), &d->wear_bin_m },                        /* wear_keys */
+                     { 0, 1.0, POS, &d->wear_k },
+                     { 0, 1.0, POS, &d->wear_hardness_Pa },
+                     { 0, 0.0, NONNEG, &d->arc_coeff_m3_As },
+                     { 0, 0.0, NONNEG, &d->arc_current_A } };
+    return num_map(c, root, "", "wear", 0, wear_keys, f);
+}
+
 int ole_desc_from_yaml(const ole_ynode *root, const char *path, ole_desc *d, char *err, size_t errlen)
 {
     const char *const *keys = root_keys;
@@ -649,7 +693,8 @@ int ole_desc_from_yaml(const ole_ynode *root, const char *path, ole_desc *d, cha
         return OLE_EINPUT;
     }
     int bad = check_keys(&c, root, "", keys) || model_name(&c, root, d->path, d) || catenary(&c, root, d)
-           || faults(&c, root, d) || pantographs(&c, root, d) || simulation(&c, root, d);
+           || faults(&c, root, d) || pantographs(&c, root, d) || simulation(&c, root, d)
+           || fatigue(&c, root, d) || wear(&c, root, d);
     if (bad) ole_desc_free(d);
     return bad ? OLE_EINPUT : OLE_OK;
 }
@@ -722,6 +767,12 @@ static const ole_key_group key_groups[] = {
     GROUP("faults[]", fault_keys),
     GROUP("pantographs[]", panto_keys),
     GROUP("simulation", simulation_keys),
+    GROUP("fatigue", fatigue_keys),
+    GROUP("fatigue.contact_wire", section_keys),
+    GROUP("fatigue.messenger_wire", section_keys),
+    GROUP("fatigue.dropper_sn", dropper_sn_keys),
+    GROUP("fatigue.contact_wire_sn", cw_sn_keys),
+    GROUP("wear", wear_keys),
 };
 
 const ole_key_group *ole_model_file_keys(int *n_groups)

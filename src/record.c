@@ -8,6 +8,9 @@
 #include "error.h"
 #include "record.h"
 #include "snapshot.h"
+#include "line_forces.h"
+#include "mesh.h"
+#include "stress.h"
 
 /* beyond these a run has diverged: no catenary sees a contact force of 100 MN or moves 100 m */
 #define OLE_DIVERGED_N 1e8
@@ -51,7 +54,7 @@ int ole_results_alloc(const ole_model *m, const ole_run_opts *o, ole_results *r,
     r->support_uplift_max_m = calloc((size_t)r->n_masts, sizeof *r->support_uplift_max_m);
     r->events = malloc(sizeof *r->events * r->cap_events);
     if (!r->t_s || !r->x_m || !r->force_N || !r->force_filt_N || !r->head_m || !r->wire_m ||
-        !r->uplift_m || !r->support_uplift_max_m || !r->events) {
+        !r->uplift_m || !r->support_uplift_max_m || !r->events || ole_line_forces_alloc(m, r)) {
         snprintf(err, errlen, "out of memory for %zu output samples", ns);
         ole_results_free(r);
         return OLE_ENUM;
@@ -69,6 +72,7 @@ void ole_results_free(ole_results *r)
     free(r->head_m); free(r->wire_m); free(r->uplift_m); free(r->support_uplift_max_m);
     free(r->head_filt_m); free(r->snap_u);
     free(r->events);
+    ole_line_forces_free(r);
     memset(r, 0, sizeof *r);
 }
 
@@ -110,7 +114,38 @@ int ole_record_sample(const ole_system *s, ole_results *r, size_t k, double t, c
         r->uplift_m[(size_t)i * ns + k] = dof >= 0 ? y[dof] : 0.0;
     }
     ole_snapshot_take(s, r, k, y);
+    ole_line_forces_sample(s, r, k, y);
     return OLE_OK;
+}
+
+int ole_record_dofs(const ole_model *m, int *dofs)
+{
+    int n = 0;
+#define PUT(d) do { int d_ = (d); if (d_ >= 0) { if (dofs) dofs[n] = d_; n++; } } while (0)
+    for (int i = 0; i < m->n_masts; i++) PUT(m->nodes[m->mast_node_c[i]].dof_u);
+    for (int i = 0; i < m->n_droppers; i++) {
+        if (m->droppers[i].missing) continue;
+        PUT(m->nodes[m->droppers[i].node_c].dof_u);
+        PUT(m->nodes[m->droppers[i].node_m].dof_u);
+    }
+    int first, end;
+    ole_mesh_wire_range(m, OLE_WIRE_MESSENGER, &first, &end);
+    for (int i = 0; i < m->n_masts; i++) {
+        int nm = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[i]);
+        if (nm < 0) continue;
+        PUT(m->nodes[nm].dof_u);   /* spring-supported: the spring's stretch */
+        PUT(m->nodes[nm].dof_r);
+        for (int j = nm - 1; j <= nm + 1; j += 2)
+            if (j >= first && j < end) { PUT(m->nodes[j].dof_u); PUT(m->nodes[j].dof_r); }
+    }
+    for (int i = 0; i < m->n_droppers + m->n_masts; i++) {   /* the stress locations' curvature (ole_stress_nodes) */
+        int node = i < m->n_droppers ? (m->droppers[i].missing ? -1 : m->droppers[i].node_c)
+                 : (i > m->n_droppers && i + 1 < m->n_droppers + m->n_masts ? m->mast_node_c[i - m->n_droppers] : -1);
+        int cd[6], nc = node >= 0 ? ole_curvature_dofs(m, node, cd) : 0;
+        for (int j = 0; j < nc; j++) PUT(cd[j]);
+    }
+#undef PUT
+    return n;
 }
 
 void ole_record_event(ole_results *r, double t, double x, int kind, int index)

@@ -1,0 +1,299 @@
+/* test_fatigue.c: rainflow counting (ASTM E1049-85), Palmgren-Miner damage with a
+ * Basquin curve, and the line forces of the static equilibrium. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "test.h"
+#include "olesim.h"
+#include "rainflow.h"
+#include "fixtures.h"
+#include "line_forces.h"
+#include "modal_system.h"
+#include "record.h"
+#include "stress.h"
+#include "mesh.h"
+#include "linsolve.h"
+#include "wear.h"
+
+/* ASTM E1049-85 (reapproved 2017), Fig. 6(a) example history and Table 4 "Example of
+ * Rainflow Counting" (clause 5.4.4): range 3: 0.5, 4: 1.5, 6: 0.5, 8: 1.0, 9: 0.5 cycles
+ * (ranges 1, 2, 5, 7, 10: none).  Order of closing traced by hand through 5.4.4's steps:
+ * 3 (half, through S), 4 (half, through S), 4 (full: E-F), 8 (half, through S), residue 9, 8, 6. */
+TEST(rainflow_astm_e1049_example)
+{
+    const double h[] = { -2, 1, -3, 5, -1, 3, -4, 4, -2 };
+    double tp[9], st[9];
+    ole_cycle c[9];
+    size_t n = ole_turning_points(h, 9, tp);
+    CHECK(n == 9);
+    size_t nc = ole_rainflow(tp, n, st, c);
+    const double range[] = { 3, 4, 4, 8, 9, 8, 6 }, count[] = { 0.5, 0.5, 1, 0.5, 0.5, 0.5, 0.5 };
+    const double mean[] = { -0.5, -1, 1, 1, 0.5, 0, 1 };
+    CHECK(nc == 7);
+    for (size_t i = 0; i < nc && i < 7; i++) {
+        CHECK_CLOSE(c[i].range, range[i], 0);
+        CHECK_CLOSE(c[i].count, count[i], 0);
+        CHECK_CLOSE(c[i].mean, mean[i], 0);
+    }
+    double tot[11] = { 0 };
+    for (size_t i = 0; i < nc; i++) tot[(int)c[i].range] += c[i].count;
+    const double table4[11] = { 0, 0, 0, 0.5, 1.5, 0, 0.5, 0, 1.0, 0.5, 0 };
+    for (int r = 0; r <= 10; r++) CHECK_CLOSE(tot[r], table4[r], 0);
+}
+
+/* intermediate samples, plateaus and repeated points reduce to the same reversals */
+TEST(rainflow_turning_points)
+{
+    const double x[] = { 0, 1, 2, 2, 2, 1, 0, -1, -1, 3, 3 };
+    double tp[11];
+    size_t n = ole_turning_points(x, 11, tp);
+    CHECK(n == 4);
+    CHECK(tp[0] == 0 && tp[1] == 2 && tp[2] == -1 && tp[3] == 3);
+    CHECK(ole_turning_points(x, 0, tp) == 0);
+    double one = 5;
+    CHECK(ole_turning_points(&one, 1, tp) == 1);
+    ole_cycle c[2];
+    double st[2];
+    CHECK(ole_rainflow(tp, 1, st, c) == 0);   /* one point: no cycle */
+}
+
+/* a cosine sampled 40 times per period over P periods: exactly P cycles of range 2 A
+ * (2 P half cycles through the moving start point), mean 0, nothing else */
+TEST(rainflow_sine_one_cycle_per_period)
+{
+    enum { PER = 40, P = 25, N = PER * P + 1 };
+    double *x = malloc(sizeof *x * N), *st = malloc(sizeof *st * N);
+    ole_cycle *c = malloc(sizeof *c * N);
+    const double A = 3.5, off = 1.25;
+    for (int i = 0; i < N; i++) x[i] = off + A * cos(2 * OLE_PI * i / PER);
+    size_t n = ole_turning_points(x, N, x);
+    CHECK(n == 2 * P + 1);
+    size_t nc = ole_rainflow(x, n, st, c);
+    double cyc = 0;
+    int other = 0;
+    for (size_t i = 0; i < nc; i++) {
+        if (fabs(c[i].range - 2 * A) < 1e-12 && fabs(c[i].mean - off) < 1e-12) cyc += c[i].count;
+        else other++;
+    }
+    CHECK_CLOSE(cyc, P, 0);
+    CHECK(other == 0);
+    /* a sine (starting at its mean) adds a half cycle of range A at each end: P - 1/2 cycles of 2A */
+    for (int i = 0; i < N; i++) x[i] = A * sin(2 * OLE_PI * (i + 0.0) / PER);
+    n = ole_turning_points(x, N, x);
+    nc = ole_rainflow(x, n, st, c);
+    double full = 0, half = 0;
+    for (size_t i = 0; i < nc; i++) {
+        if (fabs(c[i].range - 2 * A) < 1e-9) full += c[i].count;
+        else if (fabs(c[i].range - A) < 1e-9) half += c[i].count;
+    }
+    CHECK_CLOSE(full, P - 0.5, 0);
+    CHECK_CLOSE(half, 1.0, 0);
+    free(x); free(st); free(c);
+}
+
+/* constant amplitude: D = cycles / N(S) with N(S) = n_ref (s_ref / S)^m */
+TEST(miner_constant_amplitude)
+{
+    ole_sn_curve sn = { .s_ref = 100, .n_ref = 2e6, .slope = 5, .knee = 0, .slope2 = 0 };
+    enum { PER = 10, P = 1000, N = PER * P + 1 };
+    double *x = malloc(sizeof *x * N), *st = malloc(sizeof *st * N);
+    ole_cycle *c = malloc(sizeof *c * N);
+    const double S = 60;   /* range */
+    for (int i = 0; i < N; i++) x[i] = 0.5 * S * cos(2 * OLE_PI * i / PER);
+    size_t nc = ole_rainflow(x, ole_turning_points(x, N, x), st, c);
+    double NS = 2e6 * pow(100.0 / 60.0, 5);
+    CHECK_REL(ole_sn_cycles(&sn, S), NS, 1e-14);
+    CHECK_REL(ole_miner_damage(&sn, c, nc), P / NS, 1e-12);
+    /* a knee at 80 with a cut-off: no damage below it; with slope2 9 the curve continues from N(80) */
+    sn.knee = 80;
+    CHECK(isinf(ole_sn_cycles(&sn, S)));
+    CHECK_CLOSE(ole_miner_damage(&sn, c, nc), 0, 0);
+    sn.slope2 = 9;
+    double Nk = 2e6 * pow(100.0 / 80.0, 5);
+    CHECK_REL(ole_sn_cycles(&sn, S), Nk * pow(80.0 / 60.0, 9), 1e-14);
+    CHECK_REL(ole_sn_cycles(&sn, 80), Nk, 1e-14);
+    CHECK_REL(ole_miner_damage(&sn, c, nc), P / (Nk * pow(80.0 / 60.0, 9)), 1e-12);
+    CHECK(isinf(ole_sn_cycles(&sn, 0)));
+    free(x); free(st); free(c);
+}
+
+/* static forces of the line against the weight they carry.  Whole line (exact): messenger
+ * support reactions + steady-arm forces + the contact wire's end reactions = total weight.
+ * Per span: in the middle of a line of identical spans each span repeats its neighbour,
+ * so a mast's support carries one span of messenger plus one span's droppers, and its
+ * steady arm plus the span's droppers one span of contact wire plus the arm's mass:
+ *   R_support = rho_m g L + sum F_d,   F_arm + sum F_d = rho_c g L + m_arm g */
+TEST(static_forces_carry_the_weight)
+{
+    ole_desc d;
+    fx_reference(&d);
+    ole_model *m = fx_compile(&d);
+    double g = d.gravity_m_s2, L = d.spans[0].length_m, sum = 0;
+    for (int s = 0; s < m->n_masts; s++) sum += ole_support_static_N(m, s) + ole_arm_static_N(m, s);
+    sum += m->contact_end_reaction_N[0] + m->contact_end_reaction_N[1];
+    CHECK_REL(sum, m->total_weight_N, 1e-10);
+    int s = d.n_spans / 2;   /* span s lies between masts s and s + 1 */
+    double fd = 0;
+    for (int i = 0; i < m->n_droppers; i++) if (m->droppers[i].span == s) fd += ole_dropper_static_N(m, i);
+    double rs = ole_support_static_N(m, s), ra = ole_arm_static_N(m, s);
+    NOTE("span %d: droppers %.6f N, support %.6f N, arm %.6f N", s + 1, fd, rs, ra);
+    CHECK_REL(rs, d.messenger.mass_kg_m * g * L + fd, 1e-10);
+    CHECK_REL(ra + fd, d.contact.mass_kg_m * g * L + d.steady_arm_mass_kg * g, 1e-10);
+    ole_model_free(m);
+    ole_desc_free(&d);
+}
+
+/* a modal run's recovery (ole_msys_full) fills every DOF the recorder reads with
+ * u = Phi q exactly, so dropper, steady-arm and support forces are the model's; and a
+ * fixed support's stiffness row (line_forces.c) uses only DOFs of that list */
+TEST(modal_recovery_fills_recorder_dofs)
+{
+    ole_desc d;
+    fx_reference_spans(&d, 2);
+    d.start_x_m = 30;
+    ole_model *m = fx_compile(&d);
+    char err[OLE_ERRLEN];
+    ole_modes b;
+    CHECK(ole_modes_compute(m, 30, 0, &b, err, sizeof err) == 0);
+    ole_run_opts o;
+    ole_run_opts_default(&d, &o);
+    ole_system s;
+    CHECK(ole_system_init(&s, m, &o, err, sizeof err) == 0);
+    ole_msys ms;
+    CHECK(ole_msys_init(&ms, &s, &b, 30, NULL, NULL, 0, err, sizeof err) == 0);
+    int nrec = ole_record_dofs(m, NULL), N = ms.N, n = m->n_dof;
+    int *dofs = malloc(sizeof *dofs * (size_t)nrec);
+    ole_record_dofs(m, dofs);
+    CHECK(nrec > 2 * s.nd);
+    double *y = calloc((size_t)ms.ny, sizeof *y), *u = calloc((size_t)n, sizeof *u);
+    srand(3);
+    for (int k = 0; k < N; k++) y[k] = 1e-3 * ((double)rand() / RAND_MAX - 0.5);
+    for (int k = 0; k < N; k++)
+        for (int i = 0; i < n; i++) u[i] += b.phi[(size_t)k * n + i] * y[k];
+    const double *yf = ole_msys_full(&ms, 0.0, y);
+    double worst = 0;
+    for (int i = 0; i < nrec; i++) worst = fmax(worst, fabs(yf[dofs[i]] - u[dofs[i]]));
+    CHECK(worst <= 1e-15);
+    ole_results r;
+    memset(&r, 0, sizeof r);
+    r.n_samples = 1;
+    CHECK(ole_line_forces_alloc(m, &r) == 0);
+    int missing = 0;
+    for (int i = 0; i < m->n_masts * OLE_SUP_ROW; i++) {
+        if (r.sup_dof[i] < 0) continue;
+        int found = 0;
+        for (int j = 0; j < nrec; j++) found |= dofs[j] == r.sup_dof[i];
+        missing += !found;
+    }
+    CHECK(missing == 0);
+    /* the forces recorded from the recovered state: droppers by their law, on the modes' u */
+    ole_line_forces_sample(&s, &r, 0, yf);
+    double dmax = 0;
+    for (int dd = 0; dd < s.nd; dd++) {
+        double du = (s.d_m[dd] >= 0 ? u[s.d_m[dd]] : 0) - (s.d_c[dd] >= 0 ? u[s.d_c[dd]] : 0);
+        dmax = fmax(dmax, fabs(r.dropper_N[dd] - fmax(0.0, s.d_flin0[dd] + s.d_k[dd] * du)));
+    }
+    CHECK(dmax <= 1e-9);
+    double kerr = 0;   /* the contact wire's curvature at clamps and steady arms, from the recovered state */
+    for (int i = 0; i < r.n_sloc; i++)
+        kerr = fmax(kerr, fabs(r.cw_kappa[i] - ole_node_curvature(m, r.sloc_node[i], NULL)
+                                             - ole_node_curvature(m, r.sloc_node[i], u)));
+    for (int i = 0; i < m->n_masts; i++)   /* the messenger's curvature at its supports */
+        kerr = fmax(kerr, fabs(r.msg_kappa[i] - ole_node_curvature(m, r.msg_node[i], NULL)
+                                              - ole_node_curvature(m, r.msg_node[i], u)));
+    CHECK(r.n_sloc == s.nd + m->n_masts - 2);
+    CHECK(kerr <= 1e-12);
+    ole_line_forces_free(&r);
+    free(y); free(u); free(dofs);
+    ole_msys_free(&ms);
+    ole_system_free(&s);
+    ole_modes_free(&b);
+    ole_model_free(m);
+    ole_desc_free(&d);
+}
+
+/* curvature of a tensioned beam (EI w'''' - T w'' = -P delta(x - L/2), pinned ends) under a
+ * point load P at mid-span, against the closed form: w'' = C sinh(x / lambda) on [0, L/2],
+ * lambda = sqrt(EI / T) (the bending boundary layer), C = P lambda / (2 EI cosh(L / 2 lambda));
+ * at the load w'' = P lambda tanh(L / 2 lambda) / (2 EI).  At the load and 0.1 m from it, for
+ * elements from 0.1 m (about lambda) down to lambda / 8: the error falls as h^2 (by more than 3
+ * per halving) and is below 1 % at lambda / 8.  The shipped 0.25 and 0.5 m are noted, unchecked */
+static double beam_curv_error(double h, double xoff, double *kap_out, double *exact_out)
+{
+    const double L = 4, T = 20000, EI = 195, P = 100, lam = sqrt(EI / T);
+    ole_desc d;
+    fx_single_wire(&d, L, T, 1.35, EI);
+    d.element_max_m = h;
+    ole_model *m = fx_compile(&d);
+    char err[OLE_ERRLEN];
+    ole_klu *F = ole_klu_factor(&m->K, err, sizeof err);
+    double *u = calloc((size_t)m->n_dof, sizeof *u);
+    int nl = ole_mesh_find_node(m, OLE_WIRE_CONTACT, L / 2), nx = ole_mesh_find_node(m, OLE_WIRE_CONTACT, L / 2 - xoff);
+    u[m->nodes[nl].dof_u] = -P;   /* downward */
+    ole_klu_solve(F, u, 1);
+    double x = L / 2 - xoff, C = P * lam / (2 * EI * cosh(L / (2 * lam)));
+    double exact = C * sinh(x / lam), kap = ole_node_curvature(m, nx, u);
+    if (kap_out) *kap_out = kap;
+    if (exact_out) *exact_out = exact;
+    free(u);
+    ole_klu_free(F);
+    ole_model_free(m);
+    ole_desc_free(&d);
+    return fabs(kap - exact) / fabs(exact);
+}
+
+TEST(stress_tensioned_beam_point_load)
+{
+    const double lam = sqrt(195.0 / 20000.0);
+    const double hs[] = { 0.1, 0.05, 0.025, 0.0125 };
+    for (int at = 0; at < 2; at++) {
+        double prev = INFINITY, k = 0, ex = 0;
+        for (int i = 0; i < 4; i++) {
+            double e = beam_curv_error(hs[i], at ? 0.1 : 0.0, &k, &ex);
+            NOTE("%s, h = %.4f m (lambda %.4f m): w'' = %.6f 1/m, exact %.6f, error %.3f %%",
+                 at ? "0.1 m from the load" : "at the load", hs[i], lam, k, ex, 100 * e);
+            CHECK(e < prev / 3);   /* second order: the error / 4 per halving, asymptotically */
+            prev = e;
+        }
+        CHECK(prev < 0.01);
+    }
+    for (int i = 0; i < 2; i++) {
+        double k, ex, h = i ? 0.5 : 0.25, e = beam_curv_error(h, 0.0, &k, &ex);
+        NOTE("at the load, h = %.2f m: w'' = %.6f 1/m, exact %.6f, error %.1f %%", h, k, ex, 100 * e);
+    }
+}
+
+/* wear index: 100 N over 10 m in 0.1 m samples gives k F dx / H = k 100 0.5 / H in every 0.5 m
+ * bin; an arcing episode of 0.01 s from 3.9 to 4.6 m gives c I 0.01 spread as 0.1 : 0.5 : 0.1 m
+ * over the bins [3.5, 4), [4, 4.5), [4.5, 5); without a loss of contact there is no electrical term */
+TEST(wear_archard_and_arcing)
+{
+    ole_desc d;
+    fx_single_wire(&d, 10, 20000, 1.35, 195);
+    d.wear_bin_m = 0.5; d.wear_k = 1e-3; d.wear_hardness_Pa = 1e9;
+    d.arc_coeff_m3_As = 1e-9; d.arc_current_A = 500;
+    ole_model *m = fx_compile(&d);
+    enum { NS = 101 };
+    double t[NS], x[NS], F[NS], mech[20], elec[20];
+    ole_event ev[2] = { { 0.2, 3.9, OLE_EV_CONTACT_LOSS, 0 }, { 0.21, 4.6, OLE_EV_CONTACT_RESTORE, 0 } };
+    for (int k = 0; k < NS; k++) { t[k] = 0.01 * k; x[k] = 0.1 * k; F[k] = 100; }
+    ole_results r;
+    memset(&r, 0, sizeof r);
+    r.n_panto = 1; r.n_samples = NS; r.t_s = t; r.x_m = x; r.force_N = F;
+    CHECK(ole_wear_nbins(m) == 20);
+    for (int with = 0; with < 2; with++) {
+        r.events = with ? ev : NULL;
+        r.n_events = with ? 2 : 0;
+        ole_wear_compute(m, &r, mech, elec, 20);
+        double E = 1e-9 * 500 * 0.01, tot = 0;
+        for (int b = 0; b < 20; b++) {
+            CHECK_REL(mech[b], 1e-3 * 100 * 0.5 / 1e9, 1e-12);
+            double want = !with ? 0 : b == 7 ? E / 7 : b == 8 ? 5 * E / 7 : b == 9 ? E / 7 : 0;
+            CHECK_CLOSE(elec[b], want, 1e-12 * E);
+            tot += elec[b];
+        }
+        CHECK_CLOSE(tot, with ? E : 0, 1e-12 * E);
+    }
+    ole_model_free(m);
+    ole_desc_free(&d);
+}
