@@ -224,6 +224,28 @@ int ole_eig_arpack(const ole_csc *K, const ole_csc *M, int nev, double sigma,
 int ole_eig_dense(const ole_csc *K, const ole_csc *M, int nev,
                   double *lambda, double *modes, char *err, size_t errlen);
 
+/* spectrum slicing (src/eigen_slice.c): the lowest nev pairs (nev > 0) or every pair below
+ * lambda_max (nev <= 0) of K x = lambda M x, K and M banded (DOFs along the line, band <= 64),
+ * lambda >= 0; shift-invert Lanczos per slice on the band LDL^T of K - sigma M, every slice
+ * checked by Sylvester's inertia.  Allocates *lambda (ascending), *modes (n x *n_out,
+ * M-normalised; modes may be NULL), *resid (|K x - lambda M x| / |K x|; may be NULL). */
+typedef struct {
+    int slice_modes;                               /* pairs asked of one slice (0: default) */
+    void (*progress)(double fraction, void *ctx);  /* called after each slice (may be NULL) */
+    void *progress_ctx;
+} ole_slice_opts;
+typedef struct {
+    int n_slices, n_retries;
+    int n_bounds;              /* the slice boundaries (the first: the lower end of the search) */
+    double *bound;             /* (rad/s)^2 */
+    int64_t *count_below;      /* their inertia counts: eigenvalues below bound[i] */
+    double resid_max;          /* max over the pairs of |K x - lambda M x| / |K x| */
+} ole_slice_info;
+int ole_eig_slice(const ole_csc *K, const ole_csc *M, int nev, double lambda_max, const ole_slice_opts *o,
+                  int *n_out, double **lambda, double **modes, double **resid, ole_slice_info *info,
+                  char *err, size_t errlen);
+void ole_slice_info_free(ole_slice_info *info);
+
 /* modal basis of the catenary (droppers taut, pantographs excluded; src/modal.c):
  * the lowest modes of K x = w^2 M x, M-normalised (phi^T M phi = I) */
 typedef struct ole_modes {
@@ -231,10 +253,15 @@ typedef struct ole_modes {
     double *omega2;            /* n_modes: w^2 ascending, (rad/s)^2 */
     double *phi;               /* n_dof x n_modes, column-major */
     double t_eigen_s;          /* wall time of the eigen-solve */
-    int dense;                 /* 1: LAPACK (all or many modes of a small model), 0: ARPACK */
+    int dense;                 /* 1: LAPACK (all or many modes of a small model), 0: sliced (or ARPACK) */
+    int n_slices;              /* sliced solve: slices (0: not sliced) */
+    double resid_max;          /* sliced solve: max |K phi - w^2 M phi| / |K phi| */
 } ole_modes;
 /* n_modes > 0: that many; else every mode up to fmax_hz (> 0) */
 int ole_modes_compute(const ole_model *m, int n_modes, double fmax_hz, ole_modes *b, char *err, size_t errlen);
+/* the same with the slicing options (progress callback; so may be NULL) */
+int ole_modes_compute_opts(const ole_model *m, int n_modes, double fmax_hz, const ole_slice_opts *so,
+                           ole_modes *b, char *err, size_t errlen);
 void ole_modes_free(ole_modes *b);
 /* number of the basis' modes at or below fmax_hz */
 int ole_modes_count_below(const ole_modes *b, double fmax_hz);

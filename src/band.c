@@ -117,6 +117,41 @@ int64_t ole_band_factor(const ole_band *b, const double *D, double *L, int64_t r
     }
 }
 
+/* the same factor of a symmetric matrix that need not be positive definite (K - sigma M
+ * between eigenvalues), without pivoting: *neg = the number of negative D_i, which by
+ * Sylvester's law of inertia is the number of eigenvalues of (K, M) below sigma; *dmin =
+ * min |D_i| / |A_ii| (a small one: sigma near an eigenvalue of a leading block).  Returns
+ * 0, or 1 + the first row with a zero or non-finite pivot. */
+int64_t ole_band_factor_indef(const ole_band *b, const double *D, double *L, int64_t *neg, double *dmin)
+{
+    const int64_t n = b->n, w = b->w;
+    double t[64];
+    *neg = 0;
+    *dmin = INFINITY;
+    if (w > 64) return -1;
+    for (int64_t i = 0; i < n; i++) {
+        double *Li = L + i * w - (i - w + 1);
+        double *ti = t - (i - w + 1);
+        int64_t j0 = i - w + 1 > 0 ? i - w + 1 : 0;
+        double di = D[i];
+        for (int64_t j = i - w + 1; j < j0; j++) Li[j] = 0.0, ti[j] = 0.0;
+        for (int64_t j = j0; j < i; j++) {
+            const double *Lj = L + j * w - (j - w + 1);
+            double s = D[(i - j) * n + i];
+            for (int64_t k = j0; k < j; k++) s -= ti[k] * Lj[k];
+            ti[j] = s;
+            Li[j] = s * Lj[j];
+            di -= s * Li[j];
+        }
+        if (!(di != 0.0) || !isfinite(di)) return i + 1;
+        *neg += di < 0;
+        double r = fabs(di) / (D[i] != 0.0 ? fabs(D[i]) : 1.0);
+        if (r < *dmin) *dmin = r;
+        Li[i] = 1.0 / di;
+    }
+    return 0;
+}
+
 /* one row of x = U^-1 x: win[k] = x[i - W + 1 + k] (k < W - 1) moves on by one row */
 static inline __attribute__((always_inline)) double forward_row(const double *Li, double xi, double *win, const int W)
 {

@@ -19,6 +19,10 @@ void ole_band_gather(const ole_band *b, const ole_csc *A, const int64_t *map, co
  * 1 + the first row where the matrix is not positive definite.  Rows before r0 are kept: a
  * refactorization after a change of D in rows >= r0 only.  w <= 64 */
 int64_t ole_band_factor(const ole_band *b, const double *D, double *L, int64_t r0);
+/* the same without the positive-definite requirement (no pivoting): *neg = number of
+ * negative pivots = eigenvalues below the shift (Sylvester), *dmin = min |D_i| / |A_ii|;
+ * 0, or 1 + the first row with a zero or non-finite pivot */
+int64_t ole_band_factor_indef(const ole_band *b, const double *D, double *L, int64_t *neg, double *dmin);
 /* x = U^-1 x for x zero before `from` and after `last`; returns `end`: x[from .. end-1] is
  * the solution, exactly zero from `end` on (those entries are left unwritten) */
 int64_t ole_band_forward(const ole_band *b, const double *L, double *x, int64_t from, int64_t last);

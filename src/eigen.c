@@ -16,6 +16,7 @@
 #include <lapacke.h>
 
 #include "olesim.h"
+#include "eigen.h"
 
 _Static_assert(sizeof(SuiteSparse_long) == sizeof(int64_t), "klu_l needs 64-bit indices");
 
@@ -259,6 +260,7 @@ static int shift_op_solve(shift_op *op, double *y)
 
 typedef struct {
     a_int n, nev, ncv, lworkl, ido, info;
+    double tol;                /* ARPACK's relative Ritz tolerance (0: machine precision) */
     a_int iparam[11], ipntr[14];
     double *resid, *v, *workd, *workl, *d;
     a_int *select;
@@ -276,12 +278,12 @@ static void arpack_ws_free(arpack_ws *w)
     free(w->resid); free(w->v); free(w->workd); free(w->workl); free(w->d); free(w->select);
 }
 
-static int arpack_ws_init(arpack_ws *w, a_int n, a_int nev)
+static int arpack_ws_init(arpack_ws *w, a_int n, a_int nev, a_int ncv)
 {
     memset(w, 0, sizeof *w);
     w->n = n;
     w->nev = nev;
-    w->ncv = arpack_ncv(n, nev);
+    w->ncv = ncv > nev && ncv <= n ? ncv : arpack_ncv(n, nev);
     w->lworkl = w->ncv * (w->ncv + 8);
     w->resid = malloc((size_t)n * sizeof(double));
     w->v = malloc((size_t)n * (size_t)w->ncv * sizeof(double));
@@ -332,16 +334,16 @@ static const char *seupd_message(a_int info)
 }
 
 /* one reverse-communication request of dsaupd */
-static int arpack_apply(arpack_ws *w, shift_op *op, const ole_csc *M)
+static int arpack_apply(arpack_ws *w, ole_shift_solve solve, void *op, const ole_csc *M)
 {
     double *x = w->workd + w->ipntr[0] - 1, *y = w->workd + w->ipntr[1] - 1;
     if (w->ido == -1) {
         ole_csc_mul(M, x, y);
-        return shift_op_solve(op, y);
+        return solve(op, y);
     }
     if (w->ido == 1) {
         memcpy(y, w->workd + w->ipntr[2] - 1, (size_t)w->n * sizeof *y);
-        return shift_op_solve(op, y);
+        return solve(op, y);
     }
     if (w->ido == 2) {
         ole_csc_mul(M, x, y);
@@ -351,17 +353,17 @@ static int arpack_apply(arpack_ws *w, shift_op *op, const ole_csc *M)
 }
 
 /* the Lanczos iteration to convergence */
-static int arpack_iterate(arpack_ws *w, shift_op *op, const ole_csc *M, char *err, size_t errlen)
+static int arpack_iterate(arpack_ws *w, ole_shift_solve solve, void *op, const ole_csc *M, char *err, size_t errlen)
 {
     w->ido = 0;
     w->info = 0;
     for (;;) {
-        dsaupd_c(&w->ido, "G", w->n, "LM", w->nev, 0.0, w->resid, w->ncv, w->v, w->n,
+        dsaupd_c(&w->ido, "G", w->n, "LM", w->nev, w->tol, w->resid, w->ncv, w->v, w->n,
                  w->iparam, w->ipntr, w->workd, w->workl, w->lworkl, &w->info);
         if (w->ido == 99) break;
-        if (arpack_apply(w, op, M) != 0) {
-            set_err(err, errlen, "eigen: ARPACK request ido = %d failed (KLU solve status %ld)",
-                    (int)w->ido, (long)op->common.status);
+        if (arpack_apply(w, solve, op, M) != 0) {
+            set_err(err, errlen, "eigen: ARPACK request ido = %d failed (the shifted solve)",
+                    (int)w->ido);
             return OLE_ENUM;
         }
     }
@@ -381,7 +383,7 @@ static int arpack_iterate(arpack_ws *w, shift_op *op, const ole_csc *M, char *er
 static int arpack_extract(arpack_ws *w, double sigma, int want_vectors, char *err, size_t errlen)
 {
     a_int info = 0;
-    dseupd_c(want_vectors, "A", w->select, w->d, w->v, w->n, sigma, "G", w->n, "LM", w->nev, 0.0,
+    dseupd_c(want_vectors, "A", w->select, w->d, w->v, w->n, sigma, "G", w->n, "LM", w->nev, w->tol,
              w->resid, w->ncv, w->v, w->n, w->iparam, w->ipntr, w->workd, w->workl, w->lworkl, &info);
     if (info != 0) {
         set_err(err, errlen, "eigen: ARPACK dseupd info %d: %s", (int)info, seupd_message(info));
@@ -415,18 +417,21 @@ static int arpack_args(const ole_csc *K, int nev, double sigma, char *err, size_
     return OLE_OK;
 }
 
+static int klu_shift_solve(void *op, double *y) { return shift_op_solve(op, y); }
+
 /* ARPACK on an initialised operator: workspace, iteration, extraction, output */
-static int arpack_solve(shift_op *op, const ole_csc *M, int nev, double sigma,
-                        double *lambda, double *modes, char *err, size_t errlen)
+int ole_arpack_shifted(const ole_csc *M, int nev, int ncv, double tol, double sigma, ole_shift_solve solve,
+                       void *op, double *lambda, double *modes, char *err, size_t errlen)
 {
     arpack_ws w;
     int rc = OLE_OK;
-    if (arpack_ws_init(&w, (a_int)M->n, nev) != 0) {
+    if (arpack_ws_init(&w, (a_int)M->n, nev, ncv) != 0) {
         set_err(err, errlen, "eigen: out of memory for ARPACK workspace (n = %lld, ncv = %d)",
                 (long long)M->n, (int)w.ncv);
         rc = OLE_ENUM;
     }
-    if (rc == OLE_OK) rc = arpack_iterate(&w, op, M, err, errlen);
+    w.tol = tol;
+    if (rc == OLE_OK) rc = arpack_iterate(&w, solve, op, M, err, errlen);
     if (rc == OLE_OK) rc = arpack_extract(&w, sigma, modes != NULL, err, errlen);
     if (rc == OLE_OK) rc = emit(M, nev, w.d, w.v, w.n, lambda, modes, err, errlen);
     arpack_ws_free(&w);
@@ -444,7 +449,7 @@ int ole_eig_arpack(const ole_csc *K, const ole_csc *M, int nev, double sigma,
     if (rc != OLE_OK) return rc;
     shift_op op;
     rc = shift_op_init(&op, K, M, sigma, err, errlen);
-    if (rc == OLE_OK) rc = arpack_solve(&op, M, nev, sigma, lambda, modes, err, errlen);
+    if (rc == OLE_OK) rc = ole_arpack_shifted(M, nev, 0, 0.0, sigma, klu_shift_solve, &op, lambda, modes, err, errlen);
     shift_op_free(&op);
     return rc;
 }

@@ -541,34 +541,34 @@ static int cmd_modes(int argc, char **argv)
     char err[OLE_ERRLEN], tmp[4200];
     int rc = open_model(argc, argv, &a, &d, &m);
     if (rc) return rc;
-    int nev = a.count ? a.count : 10;
-    double *lam = NULL;
-    for (;;) {
-        if (nev >= m->n_dof) nev = m->n_dof - 1;
-        free(lam);
-        lam = malloc(sizeof *lam * (size_t)nev);
-        rc = lam ? ole_eig_arpack(&m->K, &m->M, nev, 0.0, lam, NULL, err, sizeof err) : OLE_ENUM;
-        if (rc) { fprintf(stderr, "olesim: %s: modes: %s\n", a.model, err); break; }
-        if (!(a.fmax_hz > 0) || sqrt(lam[nev - 1]) / (2 * OLE_PI) > a.fmax_hz || nev == m->n_dof - 1) break;
-        nev *= 2;
-    }
+    int nev = a.count ? a.count : (a.fmax_hz > 0 ? 0 : 10), got = 0;
+    double *lam = NULL, *res = NULL, t0 = now_s();
+    ole_slice_info si;
+    ole_slice_opts so = { 0 };
+    progress_t pr = { .t0 = t0, .label = "eigen-solve" };
+    if (isatty(2)) { so.progress = progress_cb; so.progress_ctx = &pr; }
+    rc = ole_eig_slice(&m->K, &m->M, nev, pow(2 * OLE_PI * a.fmax_hz, 2), &so, &got, &lam, NULL, &res, &si, err, sizeof err);
+    progress_end(&pr);
+    double t_eig = now_s() - t0;
+    if (rc) fprintf(stderr, "olesim: %s: modes: %s\n", a.model, err);
     if (!rc) {
-        int shown = 0;
         FILE *f = a.csv ? ole_cli_open_tmp("", a.csv, tmp, sizeof tmp) : NULL;
         if (a.csv && !f) rc = OLE_EIO;
-        if (f) fprintf(f, "mode,frequency_hz\n");
+        if (f) fprintf(f, "mode,frequency_hz,residual\n");
         printf("%s: natural frequencies, all droppers taut (%d DOFs)\n", d.name, m->n_dof);
-        for (int i = 0; i < nev; i++) {
+        for (int i = 0; i < got; i++) {
             double fhz = sqrt(fmax(lam[i], 0)) / (2 * OLE_PI);
-            if (a.fmax_hz > 0 && fhz > a.fmax_hz) break;
-            printf("  %4d %12.6f Hz\n", i + 1, fhz);
-            if (f) fprintf(f, "%d,%.9f\n", i + 1, fhz);
-            shown++;
+            if (i < 50 || i >= got - 5) printf("  %4d %12.6f Hz\n", i + 1, fhz);
+            else if (i == 50) printf("  ...\n");
+            if (f) fprintf(f, "%d,%.9f,%.3e\n", i + 1, fhz, res[i]);
         }
+        printf("%d modes in %d slices (%d retried), every slice checked by inertia; max residual "
+               "|K phi - lambda M phi| / |K phi| = %.2e; %.2f s\n", got, si.n_slices, si.n_retries, si.resid_max, t_eig);
         if (f) rc = ole_cli_commit_tmp("", f, tmp, a.csv);
-        (void)shown;
     }
     free(lam);
+    free(res);
+    ole_slice_info_free(&si);
     close_model(&d, m);
     return rc;
 }

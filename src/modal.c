@@ -1,10 +1,9 @@
 /* modal.c: the modal basis of a compiled model for the modal reduction: the
  * lowest eigenpairs of K x = w^2 M x of the catenary (droppers taut, the
- * pantographs excluded), M-normalised.  ARPACK shift-invert (sigma = 0, KLU)
- * for the large models; LAPACK (dense, every mode) for small models, where it
- * is both faster and able to return all n modes (ARPACK stops at n - 1).
- * A request by frequency grows the ARPACK request until the highest mode
- * found lies above the cut-off. */
+ * pantographs excluded), M-normalised.  Spectrum slicing on the band LDL^T
+ * (eigen_slice.c) for the large models, a request by frequency counted exactly by
+ * inertia; LAPACK (dense, every mode) for small models, where it is both faster and
+ * able to return all n modes; ARPACK on KLU when the band is too wide to slice. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -54,7 +53,31 @@ static int estimate_count(const ole_model *m, double fmax_hz)
     return (int)(1.1 * e) + 20;
 }
 
+/* the sliced solve (eigen_slice.c): n_modes modes, or every mode below fmax_hz */
+static int solve_sliced(const ole_model *m, int n_modes, double fmax_hz, const ole_slice_opts *so, ole_modes *b,
+                        char *err, size_t errlen)
+{
+    ole_slice_info si;
+    int got = 0;
+    double *res = NULL;
+    int rc = ole_eig_slice(&m->K, &m->M, n_modes > 0 ? n_modes : 0, pow(2 * OLE_PI * fmax_hz, 2), so, &got,
+                           &b->omega2, &b->phi, &res, &si, err, errlen);
+    if (rc) return rc;
+    b->n_modes = got;
+    b->resid_max = si.resid_max;
+    b->n_slices = si.n_slices;
+    free(res);
+    ole_slice_info_free(&si);
+    return OLE_OK;
+}
+
 int ole_modes_compute(const ole_model *m, int n_modes, double fmax_hz, ole_modes *b, char *err, size_t errlen)
+{
+    return ole_modes_compute_opts(m, n_modes, fmax_hz, NULL, b, err, errlen);
+}
+
+int ole_modes_compute_opts(const ole_model *m, int n_modes, double fmax_hz, const ole_slice_opts *so,
+                           ole_modes *b, char *err, size_t errlen)
 {
     int n = m->n_dof, rc = OLE_OK;
     memset(b, 0, sizeof *b);
@@ -68,6 +91,21 @@ int ole_modes_compute(const ole_model *m, int n_modes, double fmax_hz, ole_modes
     }
     double t0 = now_s();
     int dense = n <= DENSE_N || n_modes >= n - 1;
+    b->n_dof = n;
+    if (!dense) {
+        rc = solve_sliced(m, n_modes, fmax_hz, so, b, err, errlen);
+        if (rc == OLE_EINPUT && n_modes <= 0 && b->n_modes == 0 && !strstr(err, "band")) {
+            snprintf(err, errlen, "modal reduction: no mode below %g Hz", fmax_hz);
+            return OLE_EINPUT;
+        }
+        if (rc != OLE_EINPUT || !strstr(err, "band")) {   /* a band too wide: ARPACK on KLU below */
+            if (rc) { ole_modes_free(b); return rc; }
+            b->t_eigen_s = now_s() - t0;
+            return OLE_OK;
+        }
+        ole_modes_free(b);
+        b->n_dof = n;
+    }
     int nev = n_modes > 0 ? n_modes : (dense ? n : estimate_count(m, fmax_hz));
     if (nev > n - 1 && !dense) nev = n - 1;
     double *lam = NULL, *phi = NULL;
@@ -83,7 +121,6 @@ int ole_modes_compute(const ole_model *m, int n_modes, double fmax_hz, ole_modes
         if (nev > n - 1) nev = n - 1;
     }
     if (rc) { free(lam); free(phi); return rc; }
-    b->n_dof = n;
     b->n_modes = nev;
     b->omega2 = lam;
     b->phi = phi;
