@@ -22,6 +22,10 @@ out=bench/results/$stamp
 { echo; echo "one-core streaming rate (STREAM triad) at each catenary's working set, and the step it allows (288 bytes per unknown): $(basename "$out")-membw.csv"; echo;
   awk -F, 'NR == 1 { print "| unknowns | working set MB | GB/s | floor us / step |"; print "|---|---|---|---|"; next }
            { printf "| %s | %s | %s | %s |\n", $1, $2, $3, $4 }' "$out-membw.csv"; } >> "$out.md"
+./build/bench_eigen "$out-eigen.csv"
+{ echo; echo "eigen-solve of the reference catenary (one core): $(basename "$out")-eigen.csv"; echo;
+  awk -F, 'NR == 1 { print "| solver | modes | f_max Hz | CPU s | wall s | slices | max residual | max abs(PhiT M Phi - I) |"; print "|---|---|---|---|---|---|---|---|"; next }
+           { printf "| %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $8, $9 }' "$out-eigen.csv"; } >> "$out.md"
 ./build/bench_accuracy "$out-accuracy.csv"
 bash bench/plot-accuracy.sh "$out-accuracy.csv" "$out-accuracy"
 { echo; echo "accuracy against wall time (EN 50318, 300 km/h): $(basename "$out")-accuracy.csv, .png"; echo;

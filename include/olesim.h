@@ -236,6 +236,7 @@ typedef struct {
 } ole_slice_opts;
 typedef struct {
     int n_slices, n_retries;
+    int n_arpack;              /* slices where the own Lanczos did not converge and ARPACK solved */
     int n_bounds;              /* the slice boundaries (the first: the lower end of the search) */
     double *bound;             /* (rad/s)^2 */
     int64_t *count_below;      /* their inertia counts: eigenvalues below bound[i] */
@@ -245,6 +246,8 @@ int ole_eig_slice(const ole_csc *K, const ole_csc *M, int nev, double lambda_max
                   int *n_out, double **lambda, double **modes, double **resid, ole_slice_info *info,
                   char *err, size_t errlen);
 void ole_slice_info_free(ole_slice_info *info);
+
+enum { OLE_MODES_CACHE_OFF = 0, OLE_MODES_CACHE_MISS, OLE_MODES_CACHE_HIT, OLE_MODES_CACHE_STALE };
 
 /* modal basis of the catenary (droppers taut, pantographs excluded; src/modal.c):
  * the lowest modes of K x = w^2 M x, M-normalised (phi^T M phi = I) */
@@ -298,6 +301,7 @@ typedef struct {
     int n_modes;                /* modal: number of modes (> 0), or 0 with fmax_hz */
     double fmax_hz;             /* modal: every mode up to this frequency when n_modes == 0 */
     const ole_modes *modes;     /* modal: precomputed basis (NULL: computed in ole_simulate); its first modes are used */
+    const char *modes_cache_dir;/* modal, modes == NULL: the basis cache's directory (NULL: no cache; modes_cache.c) */
     int modal_static;           /* modal: 1 (default) = static correction: the droppers' correction vectors in the basis and
                                    the contact point's residual flexibility in series with kc; 0 = the modes alone */
     double modal_contact_step_m;/* modal_static: also a contact-wire correction vector every this many metres (0 = none, default) */
@@ -337,6 +341,7 @@ typedef struct {
     int n_modes;                /* modal run: modes used (0: full model) */
     double modes_fmax_hz;       /* modal run: frequency of the highest mode used */
     int n_static;               /* modal run: static correction vectors added to the modes */
+    int modes_cache;            /* modal run: OLE_MODES_CACHE_OFF / _MISS / _HIT / _STALE (an invalid entry recomputed) */
 } ole_results;
 
 void ole_run_opts_default(const ole_desc *d, ole_run_opts *o);

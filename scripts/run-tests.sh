@@ -13,7 +13,7 @@ count() {  # add the "unit: N passed, M failed" line of a sub-suite
 }
 log=$(mktemp -d)
 trap 'rm -rf "$log"' EXIT
-for suite in "${OLESIM_BUILD:-build}/unit_tests" "bash tests/cli.sh" "bash tests/hardening.sh" "bash tests/sweep.sh" "bash tests/regression.sh"; do
+for suite in "${OLESIM_BUILD:-build}/unit_tests" "bash tests/cli.sh" "bash tests/hardening.sh" "bash tests/sweep.sh" "bash tests/modes_cache.sh" "bash tests/regression.sh"; do
     name=$(basename "${suite##* }")
     echo "== $suite"
     $suite 2>&1 | tee "$log/$name.out"

@@ -14,10 +14,14 @@
 #include "eigen.h"
 #include "band.h"
 #include "error.h"
+#include <cblas.h>
+#include <lapacke.h>
 
 #define SLICE_MODES 32        /* eigenpairs asked of a slice: measured fastest (README, Modal reduction) */
 #define MAX_TRIES 4           /* per slice: a failed inertia check retries with more pairs */
 #define RITZ_TOL 1e-12        /* ARPACK tolerance: 1.9 x faster than 0 (machine precision), same residuals (measured) */
+#define LZ_STEPS_PER_MODE 5   /* own Lanczos basis: at most 5 c + 40 vectors (3 c + 40 left 5 of 56 slices to ARPACK) */
+#define PROJECT_SLICES 3      /* a slice's modes are M-orthogonalised against the 3 slices before it */
 #define PIVOT_MIN 1e-10       /* min |D_i| / |A_ii| at a shift: below it the shift is moved */
 
 typedef struct {
@@ -104,6 +108,9 @@ typedef struct {
     double scale;              /* max K_ii / M_ii: the size of an eigenvalue */
     int k_max;                 /* pairs one Lanczos run may ask for (< n) */
     double *e, *V;             /* one slice's eigenvalues and vectors (k_max, n x k_max) */
+    double *Q, *MQ, *T;        /* Lanczos basis, M times it, the tridiagonal and its eigenvectors */
+    int lz_cap;                /* columns of Q allocated (+1) */
+    int n_lanczos, n_arpack;   /* slices solved by own Lanczos / by the ARPACK fallback */
 } slicer;
 
 /* an upper end b > a with lo <= nu(b) - nu(a) <= hi by inertia counts alone (expansion from
@@ -135,11 +142,148 @@ static int find_upper(slicer *z, double a, int64_t nu_a, int lo, int hi, double 
     return 0;
 }
 
+/* ---------------------------------------------------------------- Lanczos */
+/* Shift-invert Lanczos in the M inner product on OP = (K - sigma M)^-1 M (self-adjoint in
+ * it), full re-orthogonalisation (classical Gram-Schmidt, twice, against Q through MQ = M Q),
+ * no restarts: the basis grows until every Ritz value of [a, b) has converged,
+ * |beta_m s_mi| <= RITZ_TOL |theta_i|, and their number is the inertia count c; then
+ * the Ritz vectors Q S.  1 when not converged within the basis size (exact multiple
+ * eigenvalues: one start vector spans one copy), and the caller falls back to ARPACK. */
+static int lz_grow(slicer *z, int mmax)
+{
+    if (mmax <= z->lz_cap) return 0;
+    size_t n = (size_t)z->K->n, m = (size_t)mmax;
+    double *Q = realloc(z->Q, sizeof *Q * n * (m + 1)), *MQ = Q ? realloc(z->MQ, sizeof *MQ * n * (m + 1)) : NULL;
+    if (Q) z->Q = Q;
+    if (MQ) z->MQ = MQ;
+    double *T = realloc(z->T, sizeof *T * (m * m + 6 * m + 8));
+    if (T) z->T = T;
+    if (!Q || !MQ || !T) return -1;
+    z->lz_cap = mmax;
+    return 0;
+}
+
+/* deterministic start vector (a fixed-seed LCG: the same basis every run) */
+static void lz_start(double *q, int64_t n, unsigned long long seed)
+{
+    unsigned long long x = 0x9E3779B97F4A7C15ull ^ seed;
+    for (int64_t i = 0; i < n; i++) {
+        x = x * 6364136223846793005ull + 1442695040888963407ull;
+        q[i] = (double)(x >> 11) / 9007199254740992.0 - 0.5;
+    }
+}
+
+/* Ritz values of the m-step T (alpha, beta): theta ascending in d, vectors in S; 0 or -1 */
+static int lz_ritz(const double *alpha, const double *beta, int m, double *d, double *e, double *S)
+{
+    memcpy(d, alpha, sizeof *d * (size_t)m);
+    if (m > 1) memcpy(e, beta, sizeof *e * (size_t)(m - 1));
+    return LAPACKE_dstev(LAPACK_COL_MAJOR, 'V', m, d, e, S, m) == 0 ? 0 : -1;
+}
+
+/* one step of subspace iteration and Rayleigh-Ritz on the k Ritz vectors in z->V: Y = OP V,
+ * (Y^T K Y) x = lambda (Y^T M Y) x, V = Y X.  The Lanczos basis carries round-off in every
+ * direction, which K magnifies in the residual of the lowest modes (1e-9 without this step);
+ * OP damps it by (lambda - sigma) / (lambda_high - sigma).  0, or 1 (then ARPACK) */
+static int lz_refine(slicer *z, int k)
+{
+    int n = (int)z->K->n, rc = 0;
+    double *Y = z->Q, *KY = z->MQ, *MY = z->MQ + (size_t)k * (size_t)n;   /* the basis is spent */
+    double *A = z->T, *B = A + (size_t)k * (size_t)k, *w = B + (size_t)k * (size_t)k;
+    if (2 * k > z->lz_cap || 2 * (size_t)k * (size_t)k + (size_t)k > (size_t)z->lz_cap * (size_t)z->lz_cap) return 1;
+    for (int j = 0; j < k; j++) {
+        double *y = Y + (size_t)j * n;
+        ole_csc_mul(z->M, z->V + (size_t)j * n, y);
+        ole_band_solve(&z->s.b, z->s.L, y);
+        ole_csc_mul(z->K, y, KY + (size_t)j * n);
+        ole_csc_mul(z->M, y, MY + (size_t)j * n);
+    }
+    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, k, k, n, 1.0, Y, n, KY, n, 0.0, A, k);
+    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, k, k, n, 1.0, Y, n, MY, n, 0.0, B, k);
+    if (LAPACKE_dsygvd(LAPACK_COL_MAJOR, 1, 'V', 'U', k, A, k, B, k, w) != 0) rc = 1;
+    if (!rc) {
+        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, k, k, 1.0, Y, n, A, k, 0.0, z->V, n);
+        memcpy(z->e, w, sizeof *w * (size_t)k);
+    }
+    return rc;
+}
+
+/* the converged pairs of [a, b) and the first converged one above b into z->e, z->V (ascending) */
+static int lz_collect(slicer *z, int m, const double *d, const double *S, double beta_m, double a, double b,
+                      int c, int *k_out)
+{
+    int64_t n = z->K->n;
+    int sel[512], k = 0, in = 0, conv_in = 0, above = -1;
+    double sigma = z->s.sigma;
+    /* lambda ascending: theta > 0 part descending (lambda >= sigma), then theta < 0 */
+    int order[1024], no = 0;
+    for (int i = m - 1; i >= 0 && no < 1024; i--) if (d[i] < 0) order[no++] = i;   /* lambda < sigma, ascending */
+    for (int i = m - 1; i >= 0 && no < 1024; i--) if (d[i] > 0) order[no++] = i;   /* lambda > sigma, ascending */
+    for (int t = 0; t < no; t++) {
+        int i = order[t];
+        double lam = sigma + 1.0 / d[i];
+        int conv = fabs(beta_m * S[(size_t)i * m + m - 1]) <= RITZ_TOL * fabs(d[i]);
+        if (lam >= a && lam < b) {
+            in++;
+            conv_in += conv;
+            if (conv && k < 512) sel[k++] = i;
+        } else if (lam >= b && conv && above < 0) above = i;
+    }
+    if (in != c || conv_in != c) return 1;
+    if (above >= 0 && k < 512) sel[k++] = above;
+    if (k > z->k_max) return 1;
+    for (int j = 0; j < k; j++) {
+        int i = sel[j];
+        z->e[j] = sigma + 1.0 / d[i];
+        cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, m, 1.0, z->Q, (int)n, S + (size_t)i * m, 1, 0.0,
+                    z->V + (size_t)j * n, 1);
+    }
+    *k_out = k;
+    return lz_refine(z, k);
+}
+
+static int lanczos(slicer *z, double a, double b, int c, int *k_out)
+{
+    int64_t n = z->K->n;
+    int mmax = LZ_STEPS_PER_MODE * c + 40, ni = (int)n;
+    if (mmax > n - 1) mmax = (int)n - 1;
+    if (mmax > 1000 || lz_grow(z, mmax) != 0) return 1;
+    double *alpha = z->T, *beta = alpha + mmax + 1, *d = beta + mmax + 1, *e = d + mmax + 1, *S = e + mmax + 1;
+    double *h = S + (size_t)mmax * (size_t)mmax, *h2 = h + mmax + 1;   /* Gram-Schmidt coefficients */
+    lz_start(z->Q, n, (unsigned long long)z->n_lanczos++);
+    ole_csc_mul(z->M, z->Q, z->MQ);
+    double q = sqrt(cblas_ddot(ni, z->Q, 1, z->MQ, 1));
+    cblas_dscal(ni, 1 / q, z->Q, 1);
+    cblas_dscal(ni, 1 / q, z->MQ, 1);
+    for (int j = 0; j < mmax; j++) {
+        double *w = z->Q + (size_t)(j + 1) * n, *mw = z->MQ + (size_t)(j + 1) * n;
+        memcpy(w, z->MQ + (size_t)j * n, sizeof *w * (size_t)n);
+        ole_band_solve(&z->s.b, z->s.L, w);
+        for (int pass = 0; pass < 2; pass++) {       /* w -= Q (MQ^T w), twice */
+            cblas_dgemv(CblasColMajor, CblasTrans, ni, j + 1, 1.0, z->MQ, ni, w, 1, 0.0, pass ? h2 : h, 1);
+            cblas_dgemv(CblasColMajor, CblasNoTrans, ni, j + 1, -1.0, z->Q, ni, pass ? h2 : h, 1, 1.0, w, 1);
+        }
+        alpha[j] = h[j] + h2[j];
+        ole_csc_mul(z->M, w, mw);
+        double bt = sqrt(fmax(cblas_ddot(ni, w, 1, mw, 1), 0));
+        beta[j] = bt;
+        int m = j + 1;
+        if (m >= c && ((m - c) % 8 == 0 || m == mmax || !(bt > 0))) {
+            if (lz_ritz(alpha, beta, m, d, e, S) != 0) return 1;
+            if (lz_collect(z, m, d, S, bt, a, b, c, k_out) == 0) return 0;
+        }
+        if (!(bt > 1e-300)) return 1;                /* invariant subspace before convergence */
+        cblas_dscal(ni, 1 / bt, w, 1);
+        cblas_dscal(ni, 1 / bt, mw, 1);
+    }
+    return 1;
+}
+
 /* one slice [a, b): its c = nu(b) - nu(a) pairs by shift-invert Lanczos at the slice's middle.
  * b then moves down into the widest gap of the upper third of the slice when the gap at b is
  * narrower than the mean spacing (a cluster of near-multiple eigenvalues stays in one slice);
  * every move is re-checked by inertia.  0: the pairs are z->e[*j0 .. *j0 + *cnt); 1: retry */
-static int slice_once(slicer *z, double a, int64_t nu_a, double b, int64_t nu_b, int extra,
+static int slice_once(slicer *z, double a, int64_t nu_a, double b, int64_t nu_b, int extra, int own,
                       double *b_out, int64_t *nu_out, int *j0_out, int *cnt, char *err, size_t errlen)
 {
     int c = (int)(nu_b - nu_a), k = c + extra, j0 = 0, j1;
@@ -150,8 +294,12 @@ static int slice_once(slicer *z, double a, int64_t nu_a, double b, int64_t nu_b,
         OLE_ERR(err, errlen, "eigen slicing: K - sigma M has a zero pivot at sigma = %.9g and near it", 0.5 * (a + b));
         return OLE_ENUM;
     }
-    int rc = ole_arpack_shifted(z->M, k, 0, RITZ_TOL, z->s.sigma, band_solve_op, &z->s, z->e, z->V, err, errlen);
-    if (rc) return rc;
+    if (own && lanczos(z, a, b, c, &k) != 0) return 1;
+    if (!own) {
+        int rc = ole_arpack_shifted(z->M, k, 0, RITZ_TOL, z->s.sigma, band_solve_op, &z->s, z->e, z->V, err, errlen);
+        if (rc) return rc;
+        z->n_arpack++;
+    }
     while (j0 < k && z->e[j0] < a) j0++;
     for (j1 = j0; j1 < k && z->e[j1] < b; j1++) {}
     if (j1 - j0 != c) return 1;                    /* inertia: every eigenvalue of [a, b) found */
@@ -225,12 +373,25 @@ static double diag_scale(const ole_csc *K, const ole_csc *M)
     return s > 0 ? s : 1.0;
 }
 
+/* X (n x nx) <- X - P (P^T M X), P (n x np) the previous slice's modes: the modes of two
+ * slices are M-orthogonal only to residual / gap, which is ~1e-9 at the narrow gaps inside a
+ * band of near-multiple frequencies; this brings it to round-off (z->V is free scratch here) */
+static void project_out(slicer *z, const double *P, int np, double *X, int nx)
+{
+    int n = (int)z->K->n;
+    double *MX = z->V, *C = z->T;
+    if ((size_t)np * (size_t)nx > (size_t)z->lz_cap * (size_t)z->lz_cap || nx > z->k_max) return;   /* T too small */
+    for (int j = 0; j < nx; j++) ole_csc_mul(z->M, X + (size_t)j * n, MX + (size_t)j * n);
+    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, np, nx, n, 1.0, P, n, MX, n, 0.0, C, np);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, nx, np, -1.0, P, n, C, np, 1.0, X, n);
+}
+
 /* the slices from a0 until nev pairs are out */
 static int slice_all(slicer *z, double a0, int64_t nu0, int nev, const ole_slice_opts *o,
                      double *lambda, double *modes, ole_slice_info *in, char *err, size_t errlen)
 {
     int64_t n = z->K->n, nu_a = nu0;
-    int found = 0, k0 = o && o->slice_modes > 0 ? o->slice_modes : SLICE_MODES;
+    int found = 0, starts[PROJECT_SLICES] = { 0 }, k0 = o && o->slice_modes > 0 ? o->slice_modes : SLICE_MODES;
     double a = a0, wpm = 0;
     while (found < nev) {
         int need = nev - found, lo = need < (3 * k0) / 4 ? need : (3 * k0) / 4, hi = lo + k0 / 2, rc = 1, j0 = 0, cnt = 0;
@@ -242,8 +403,8 @@ static int slice_all(slicer *z, double a0, int64_t nu0, int nev, const ole_slice
         }
         int extra = 4 + (int)(nu_t - nu_a) / 4;
         for (int t = 0; t < MAX_TRIES && rc == 1; t++) {
-            rc = slice_once(z, a, nu_a, bt, nu_t, extra, &b, &nu_b, &j0, &cnt, err, errlen);
-            if (rc == 1) { in->n_retries++; extra = 2 * extra + 4; }
+            rc = slice_once(z, a, nu_a, bt, nu_t, extra, t == 0, &b, &nu_b, &j0, &cnt, err, errlen);
+            if (rc == 1 && t > 0) { in->n_retries++; extra = 2 * extra + 4; }
         }
         if (rc == 1) {
             OLE_ERR(err, errlen, "eigen slicing: slice [%.9g, %.9g) (rad/s)^2 (%d pairs found before it): the "
@@ -257,6 +418,10 @@ static int slice_all(slicer *z, double a0, int64_t nu0, int nev, const ole_slice
         memcpy(lambda + found, z->e + j0, sizeof *lambda * (size_t)take);
         if (modes)
             memcpy(modes + (size_t)found * (size_t)n, z->V + (size_t)j0 * (size_t)n, sizeof *modes * (size_t)n * (size_t)take);
+        if (modes && found > 0) project_out(z, modes + (size_t)starts[0] * (size_t)n, found - starts[0],
+                                            modes + (size_t)found * (size_t)n, take);
+        for (int i = 0; i + 1 < PROJECT_SLICES; i++) starts[i] = starts[i + 1];   /* the first mode PROJECT_SLICES slices back */
+        starts[PROJECT_SLICES - 1] = found;
         wpm = (b - a) / cnt;
         a = b;
         nu_a = nu_b;
@@ -322,7 +487,8 @@ int ole_eig_slice(const ole_csc *K, const ole_csc *M, int nev, double lambda_max
         if (modes) { *modes = X; X = NULL; }
         if (resid) { *resid = res; res = NULL; }
     }
-    free(lam); free(X); free(res); free(kx); free(mx); free(z.e); free(z.V);
+    in->n_arpack = z.n_arpack;
+    free(lam); free(X); free(res); free(kx); free(mx); free(z.e); free(z.V); free(z.Q); free(z.MQ); free(z.T);
     band_shift_free(&z.s);
     if (rc) ole_slice_info_free(in);
     return rc;

@@ -17,6 +17,7 @@
 #include "record.h"
 #include "integrate.h"
 #include "modal_system.h"
+#include "modes_cache.h"
 #include "nvector_ops.h"
 /* ---------------------------------------------------------------- SUNDIALS glue */
 
@@ -343,36 +344,62 @@ static int integrate_newmark(ole_msys *ms, const ole_run_opts *o, ole_results *r
 
 /* ---------------------------------------------------------------- entry */
 
+static double since(const struct timespec *t0)
+{
+    struct timespec t1;
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    return (double)(t1.tv_sec - t0->tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0->tv_nsec);
+}
+
+/* the basis and its static correction vectors: from the cache, or computed (and saved) */
+static int modal_basis(const ole_model *m, const ole_run_opts *o, ole_results *r, ole_modes *own, const ole_modes **b,
+                       int *N, double **phi_s, double **w2_s, int *ns, char *err, size_t errlen)
+{
+    struct timespec t0;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    uint64_t key = 0;
+    r->modes_cache = OLE_MODES_CACHE_OFF;
+    if (!*b && o->modes_cache_dir) {
+        key = ole_modes_cache_key(m, o->n_modes, o->fmax_hz, o->modal_static, o->modal_contact_step_m);
+        int c = ole_modes_cache_load(o->modes_cache_dir, key, m, own, phi_s, w2_s, ns);
+        r->modes_cache = c == OLE_CACHE_HIT ? OLE_MODES_CACHE_HIT : c == OLE_CACHE_INVALID ? OLE_MODES_CACHE_STALE
+                                                                                           : OLE_MODES_CACHE_MISS;
+        if (c == OLE_CACHE_HIT) {
+            *b = own;
+            *N = own->n_modes;
+            r->t_eigen_s = since(&t0);
+            return OLE_OK;
+        }
+    }
+    int rc = OLE_OK;
+    if (!*b) {
+        rc = ole_modes_compute(m, o->n_modes, o->fmax_hz, own, err, errlen);
+        if (rc) return rc;
+        *b = own;
+    }
+    *N = o->n_modes > 0 ? o->n_modes : (o->fmax_hz > 0 ? ole_modes_count_below(*b, o->fmax_hz) : (*b)->n_modes);
+    if (*N > (*b)->n_modes || *N < 1) {
+        snprintf(err, errlen, "modal reduction: %d modes asked, the basis holds %d%s", *N, (*b)->n_modes,
+                 o->fmax_hz > 0 && *N < 1 ? " (none below the cut-off)" : "");
+        return OLE_EINPUT;
+    }
+    if (o->modal_static) rc = ole_modes_static(m, *b, *N, o->modal_contact_step_m, phi_s, w2_s, ns, err, errlen);
+    if (!rc && r->modes_cache != OLE_MODES_CACHE_OFF)
+        (void)ole_modes_cache_save(o->modes_cache_dir, key, *b, *N, *phi_s, *w2_s, *ns);   /* best effort */
+    r->t_eigen_s = since(&t0);
+    return rc;
+}
+
 int ole_integrate_modal(const ole_system *s, const ole_run_opts *o, ole_results *r, char *err, size_t errlen)
 {
     const ole_model *m = s->m;
     ole_modes own = { 0 };
     const ole_modes *b = o->modes;
-    int rc = OLE_OK;
-    if (!b) {
-        rc = ole_modes_compute(m, o->n_modes, o->fmax_hz, &own, err, errlen);
-        if (rc) return rc;
-        b = &own;
-        r->t_eigen_s = own.t_eigen_s;
-    }
-    int N = o->n_modes > 0 ? o->n_modes : (o->fmax_hz > 0 ? ole_modes_count_below(b, o->fmax_hz) : b->n_modes);
-    if (N > b->n_modes || N < 1) {
-        snprintf(err, errlen, "modal reduction: %d modes asked, the basis holds %d%s", N, b->n_modes,
-                 o->fmax_hz > 0 && N < 1 ? " (none below the cut-off)" : "");
-        ole_modes_free(&own);
-        return OLE_EINPUT;
-    }
-    ole_msys ms;
+    int N = 0, ns = 0;
     double *phi_s = NULL, *w2_s = NULL;
-    int ns = 0;
-    if (o->modal_static) {
-        struct timespec t0, t1;
-        clock_gettime(CLOCK_MONOTONIC, &t0);
-        rc = ole_modes_static(m, b, N, o->modal_contact_step_m, &phi_s, &w2_s, &ns, err, errlen);
-        clock_gettime(CLOCK_MONOTONIC, &t1);
-        r->t_eigen_s += (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
-        if (rc) { ole_modes_free(&own); return rc; }
-    }
+    int rc = modal_basis(m, o, r, &own, &b, &N, &phi_s, &w2_s, &ns, err, errlen);
+    if (rc) { free(phi_s); free(w2_s); ole_modes_free(&own); return rc; }
+    ole_msys ms;
     rc = ole_msys_init(&ms, s, b, N, phi_s, w2_s, ns, err, errlen);
     free(phi_s);
     free(w2_s);

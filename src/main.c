@@ -11,6 +11,7 @@
 #include <unistd.h>
 #include <dirent.h>
 #include <sys/stat.h>
+#include <cblas.h>
 #include "olesim.h"
 #include "cli_files.h"
 #include "sweep.h"
@@ -28,6 +29,8 @@ typedef struct {
     int quiet, json, plots, count, span;
     int reduction, n_modes;     /* --reduction modal, --modes N (with --fmax HZ: every mode up to HZ) */
     int no_static;              /* --no-static-correction: modes only */
+    const char *modes_cache;    /* --modes-cache DIR (default out/.modes) */
+    int no_modes_cache;         /* --no-modes-cache */
     double static_step_m;       /* --static-correction STEP (NAN: default) */
     double fmax_hz, force_N, rtol, atol_m;
     const char *cases[64];
@@ -63,7 +66,7 @@ static const char *HELP =
     "                   [--out DIR] [--set KEY=VALUE]... [--integrator ida] [--list] [--quiet]\n"
     "  olesim sweep --collect DIR\n"
     "  olesim compare MODEL [--speed KMH] --modes N1,N2,... [--integrator ida|cvode|newmark] [--out DIR]\n"
-    "  run / validate also take --reduction modal with --modes N or --fmax HZ\n"
+    "  run / validate also take --reduction modal with --modes N or --fmax HZ [--modes-cache DIR | --no-modes-cache]\n"
     "                   [--static-correction STEP_M | --no-static-correction] (compare too)\n"
     "  olesim --help | --version\n"
     "exit codes: 0 ok, 1 validation failed, 2 bad input, 3 numerical failure, 4 I/O error\n";
@@ -124,6 +127,12 @@ static int parse_args(int argc, char **argv, int first, args_t *a, int want_mode
             if (v < 1 || v > 1000000 || v != floor(v)) return usage_error("%s must be a whole number >= 1", o), 0;
             a->n_modes = (int)v;
         } else if (!strcmp(o, "--no-static-correction")) a->no_static = 1;
+        else if (!strcmp(o, "--no-modes-cache")) a->no_modes_cache = 1;
+        else if (!strcmp(o, "--modes-cache")) {
+            if (!need(i, argc, argv)) return 0;
+            a->modes_cache = argv[++i];
+            if (!a->modes_cache[0]) return usage_error("%s needs a directory", o), 0;
+        }
         else if (!strcmp(o, "--static-correction")) {
             if (!need(i, argc, argv) || !parse_num(o, argv[++i], &v)) return 0;
             if (v < 0) return usage_error("%s: a step in metres >= 0 (0: droppers only)", o), 0;
@@ -242,6 +251,17 @@ static void plot(const char *dir, int quiet)
 }
 
 /* ---------------------------------------------------------------- run */
+/* the modal basis cache under the output root: DIR/../.modes for --out DIR, else out/.modes */
+static const char *default_cache(const args_t *a)
+{
+    static char buf[4200];
+    const char *s = a->out ? strrchr(a->out, '/') : NULL;
+    if (!a->out) return "out/.modes";
+    if (!s) return ".modes";
+    snprintf(buf, sizeof buf, "%.*s/.modes", (int)(s - a->out), a->out);
+    return buf;
+}
+
 static int simulate(const ole_model *m, const args_t *a, double speed, const char *label,
                     ole_run_opts *o, ole_results *r)
 {
@@ -256,6 +276,7 @@ static int simulate(const ole_model *m, const args_t *a, double speed, const cha
     o->n_modes = a->n_modes;
     o->fmax_hz = a->fmax_hz;
     if (a->no_static) o->modal_static = 0;
+    o->modes_cache_dir = a->no_modes_cache ? NULL : a->modes_cache ? a->modes_cache : default_cache(a);
     if (!isnan(a->static_step_m)) o->modal_contact_step_m = a->static_step_m;
     if (o->reduction == OLE_RED_MODAL && !o->n_modes && !(o->fmax_hz > 0)) {
         fprintf(stderr, "olesim: --reduction modal needs --modes N or --fmax HZ\n");
@@ -562,8 +583,9 @@ static int cmd_modes(int argc, char **argv)
             else if (i == 50) printf("  ...\n");
             if (f) fprintf(f, "%d,%.9f,%.3e\n", i + 1, fhz, res[i]);
         }
-        printf("%d modes in %d slices (%d retried), every slice checked by inertia; max residual "
-               "|K phi - lambda M phi| / |K phi| = %.2e; %.2f s\n", got, si.n_slices, si.n_retries, si.resid_max, t_eig);
+        printf("%d modes in %d slices (%d by ARPACK, %d retried), every slice checked by inertia; max residual "
+               "|K phi - lambda M phi| / |K phi| = %.2e; %.2f s\n", got, si.n_slices, si.n_arpack, si.n_retries,
+               si.resid_max, t_eig);
         if (f) rc = ole_cli_commit_tmp("", f, tmp, a.csv);
     }
     free(lam);
@@ -625,6 +647,10 @@ static int cmd_elasticity(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
+    /* one BLAS thread unless asked otherwise: the machine is shared (sweep -j N runs processes
+     * side by side) and the eigen-solve's Lanczos products are too small to gain from threads
+     * (1800 modes: 6.1 s CPU with OpenBLAS' default threads, 3.9 s with one, measured) */
+    if (!getenv("OPENBLAS_NUM_THREADS")) openblas_set_num_threads(1);
     if (argc < 2) { fprintf(stderr, "olesim: a command is needed\n\n%s", HELP); return OLE_EINPUT; }
     const char *c = argv[1];
     int help = 0;

@@ -40,7 +40,9 @@ int ole_write_summary_json(const ole_model *m, const ole_run_opts *o, const ole_
     fprintf(f, ",\n  \"integrator\": \"%s\", \"reduction\": \"%s\", \"modes\": ", integrator_name(o->integrator),
             o->reduction == OLE_RED_MODAL ? "modal" : "none");
     if (o->reduction == OLE_RED_MODAL)
-        fprintf(f, "%d, \"modes_fmax_hz\": %.6g, \"static_vectors\": %d", r->n_modes, r->modes_fmax_hz, r->n_static);
+        fprintf(f, "%d, \"modes_fmax_hz\": %.6g, \"static_vectors\": %d, \"modes_cache\": \"%s\"", r->n_modes,
+                r->modes_fmax_hz, r->n_static, r->modes_cache == OLE_MODES_CACHE_HIT ? "hit" : r->modes_cache == OLE_MODES_CACHE_MISS
+                ? "miss" : r->modes_cache == OLE_MODES_CACHE_STALE ? "stale" : "off");
     else fputs("null", f);
     fprintf(f, ", \"unknowns\": %d,\n", o->reduction == OLE_RED_MODAL ? r->n_modes + r->n_static : m->n_dof);
     fprintf(f, "  \"rtol\": %.3g, \"atol_m\": %.3g, \"newmark_dt_s\": %.4g, \"hht_alpha\": %.4g, \"element_max_m\": %.4g,\n",

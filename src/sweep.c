@@ -475,7 +475,7 @@ static int usage(const char *msg, const char *arg)
 static int parse_opts(int argc, char **argv, opts_t *o)
 {
     static const char *const pass1[] = { "--set", "--integrator", "--reduction", "--modes", "--fmax", "--rtol",
-                                         "--atol", "--speed", NULL };
+                                         "--atol", "--speed", "--modes-cache", NULL };
     long nproc = sysconf(_SC_NPROCESSORS_ONLN);
     o->jobs = nproc > 0 ? (int)(nproc < MAX_JOBS ? nproc : MAX_JOBS) : 1;
     for (int i = 2; i < argc; i++) {
@@ -495,6 +495,7 @@ static int parse_opts(int argc, char **argv, opts_t *o)
             o->jobs = (int)v;
         } else if (!strcmp(a, "--list")) o->list = 1;
         else if (!strcmp(a, "--quiet")) o->quiet = 1;
+        else if (!strcmp(a, "--no-modes-cache") || !strcmp(a, "--no-static-correction")) sv_push(&o->pass, a);
         else if (takes) { sv_push(&o->pass, a); sv_push(&o->pass, argv[++i]); }
         else if (a[0] == '-' && a[1]) return usage("unknown option '%s'", a);
         else if (!o->model) o->model = a;

@@ -77,6 +77,7 @@ TEST(eig_slice_against_dense_identical_spans)
         double orth = m_orth_defect(&m->M, phi, got);
         CHECK(orth <= 1e-10);
         CHECK(si.resid_max <= 1e-8);
+        CHECK(si.n_arpack == 0);                     /* near-multiple: the own Lanczos separates them */
         NOTE("%lld DOFs, %d modes in %d slices (%d retried): eigenvalues within %.1e of LAPACK (smallest relative "
              "spacing %.1e), %d boundaries' inertia = LAPACK's count, |Phi^T M Phi - I| %.1e, max residual %.1e",
              (long long)n, got, si.n_slices, si.n_retries, worst, gap_min, si.n_bounds, orth, si.resid_max);
@@ -179,8 +180,9 @@ TEST(eig_slice_double_eigenvalues)
             bad += c != si.count_below[i];
         }
         CHECK(bad == 0);
-        NOTE("%d modes (%d double eigenvalues) in %d slices: within %.1e of the closed form, |Phi^T M Phi - I| %.1e, "
-             "inertia = closed-form count at %d boundaries", NEV, NEV / 2, si.n_slices, worst, orth, si.n_bounds);
+        NOTE("%d modes (%d double eigenvalues) in %d slices (%d by the ARPACK fallback): within %.1e of the closed "
+             "form, |Phi^T M Phi - I| %.1e, inertia = closed-form count at %d boundaries", NEV, NEV / 2, si.n_slices,
+             si.n_arpack, worst, orth, si.n_bounds);
     }
     free(lam); free(phi);
     ole_slice_info_free(&si);
@@ -203,6 +205,44 @@ TEST(eig_slice_bad_input)
     err[0] = 0;
     CHECK(ole_eig_slice(&m->K, &m->M, 0, 1e-9, NULL, &got, &lam, NULL, NULL, &si, err, sizeof err) == OLE_EINPUT);
     CHECK(err[0]);
+    ole_model_free(m);
+    ole_desc_free(&d);
+}
+
+/* the modal basis as the runs use it (4 spans, 0.5 m elements, 700 modes up to 99 Hz, sliced):
+ * Phi^T M Phi = I and Phi^T K Phi = diag(w^2) within 1e-10 across every slice */
+TEST(eig_slice_modal_basis_orthonormal)
+{
+    ole_desc d;
+    fx_reference_spans(&d, 4);
+    ole_model *m = fx_compile(&d);
+    CHECK(m != NULL);
+    if (!m) { ole_desc_free(&d); return; }
+    char err[OLE_ERRLEN] = "";
+    ole_modes b;
+    int rc = ole_modes_compute(m, 700, 0, &b, err, sizeof err);
+    CHECK(rc == OLE_OK && b.n_slices > 10 && !b.dense);
+    if (rc == OLE_OK) {
+        int n = b.n_dof, N = b.n_modes;
+        double *Mx = malloc(sizeof *Mx * n), *Kx = malloc(sizeof *Kx * n), eM = 0, eK = 0;
+        for (int j = 0; j < N; j++) {
+            ole_csc_mul(&m->M, b.phi + (size_t)j * n, Mx);
+            ole_csc_mul(&m->K, b.phi + (size_t)j * n, Kx);
+            for (int i = 0; i <= j; i++) {
+                double sm = 0, sk = 0;
+                const double *p = b.phi + (size_t)i * n;
+                for (int k = 0; k < n; k++) { sm += p[k] * Mx[k]; sk += p[k] * Kx[k]; }
+                eM = fmax(eM, fabs(sm - (i == j)));
+                eK = fmax(eK, fabs(sk - (i == j ? b.omega2[j] : 0)) / b.omega2[N - 1]);
+            }
+        }
+        CHECK(eM < 1e-10 && eK < 1e-10);
+        CHECK(b.resid_max < 1e-9);
+        NOTE("%d modes of %d DOFs in %d slices: max |Phi^T M Phi - I| %.1e, |Phi^T K Phi - W^2| / w_max^2 %.1e, "
+             "max residual %.1e", N, n, b.n_slices, eM, eK, b.resid_max);
+        free(Mx); free(Kx);
+    } else NOTE("%s", err);
+    ole_modes_free(&b);
     ole_model_free(m);
     ole_desc_free(&d);
 }
