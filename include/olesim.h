@@ -302,6 +302,8 @@ typedef struct {
     double fmax_hz;             /* modal: every mode up to this frequency when n_modes == 0 */
     const ole_modes *modes;     /* modal: precomputed basis (NULL: computed in ole_simulate); its first modes are used */
     const char *modes_cache_dir;/* modal, modes == NULL: the basis cache's directory (NULL: no cache; modes_cache.c) */
+    void (*eigen_progress)(double fraction, void *ctx);  /* modal: called during the eigen-solve (may be NULL) */
+    void *eigen_progress_ctx;
     int modal_static;           /* modal: 1 (default) = static correction: the droppers' correction vectors in the basis and
                                    the contact point's residual flexibility in series with kc; 0 = the modes alone */
     double modal_contact_step_m;/* modal_static: also a contact-wire correction vector every this many metres (0 = none, default) */

@@ -373,7 +373,8 @@ static int modal_basis(const ole_model *m, const ole_run_opts *o, ole_results *r
     }
     int rc = OLE_OK;
     if (!*b) {
-        rc = ole_modes_compute(m, o->n_modes, o->fmax_hz, own, err, errlen);
+        ole_slice_opts so = { .progress = o->eigen_progress, .progress_ctx = o->eigen_progress_ctx };
+        rc = ole_modes_compute_opts(m, o->n_modes, o->fmax_hz, &so, own, err, errlen);
         if (rc) return rc;
         *b = own;
     }

@@ -288,12 +288,19 @@ static int simulate(const ole_model *m, const args_t *a, double speed, const cha
         memset(r, 0, sizeof *r);
         return OLE_EINPUT;
     }
-    if (!a->quiet && isatty(2)) { o->progress = progress_cb; o->progress_ctx = &pr; }
+    progress_t pe = { now_s(), 0, "eigen-solve", 0 };
+    if (!a->quiet && isatty(2)) {
+        o->progress = progress_cb;
+        o->progress_ctx = &pr;
+        o->eigen_progress = progress_cb;
+        o->eigen_progress_ctx = &pe;
+    }
     if (speed / 3.6 >= 0.7 * m->wave_speed_m_s && !a->quiet)
         fprintf(stderr, "olesim: warning: %g km/h is %.0f %% of the contact wire's wave speed (%.1f m/s); "
                 "EN 50119 design practice stays below 70 %%\n", speed, 100 * speed / 3.6 / m->wave_speed_m_s, m->wave_speed_m_s);
     double t0 = now_s();
     int rc = ole_simulate(m, o, r, err, sizeof err);
+    progress_end(&pe);
     progress_end(&pr);
     r->t_integration_s = now_s() - t0 - r->t_eigen_s;   /* a modal run's eigen-solve is reported apart */
     if (!rc) {

@@ -35,9 +35,11 @@ static double dot(int n, const double *a, const double *b)
     return (s0 + s1) + (s2 + s3);
 }
 
+/* y += a x: BLAS (vectorized; this file's own loop compiled scalar and was a quarter of a
+ * modal Newmark step with the slack droppers' corrections, measured with perf) */
 static void axpy(int n, double a, const double *x, double *y)
 {
-    for (int k = 0; k < n; k++) y[k] += a * x[k];
+    cblas_daxpy(n, a, x, 1, y, 1);
 }
 
 void ole_msys_free(ole_msys *ms)
