@@ -268,6 +268,31 @@ int ole_eig_arpack(const ole_csc *K, const ole_csc *M, int nev, double sigma,
 int ole_eig_dense(const ole_csc *K, const ole_csc *M, int nev,
                   double *lambda, double *modes, char *err, size_t errlen);
 
+/* spectrum slicing (src/eigen_slice.c): the lowest nev pairs (nev > 0) or every pair below
+ * lambda_max (nev <= 0) of K x = lambda M x, K and M banded (DOFs along the line, band <= 64),
+ * lambda >= 0; shift-invert Lanczos per slice on the band LDL^T of K - sigma M, every slice
+ * checked by Sylvester's inertia.  Allocates *lambda (ascending), *modes (n x *n_out,
+ * M-normalised; modes may be NULL), *resid (|K x - lambda M x| / |K x|; may be NULL). */
+typedef struct {
+    int slice_modes;                               /* pairs asked of one slice (0: default) */
+    void (*progress)(double fraction, void *ctx);  /* called after each slice (may be NULL) */
+    void *progress_ctx;
+} ole_slice_opts;
+typedef struct {
+    int n_slices, n_retries;
+    int n_arpack;              /* slices where the own Lanczos did not converge and ARPACK solved */
+    int n_bounds;              /* the slice boundaries (the first: the lower end of the search) */
+    double *bound;             /* (rad/s)^2 */
+    int64_t *count_below;      /* their inertia counts: eigenvalues below bound[i] */
+    double resid_max;          /* max over the pairs of |K x - lambda M x| / |K x| */
+} ole_slice_info;
+int ole_eig_slice(const ole_csc *K, const ole_csc *M, int nev, double lambda_max, const ole_slice_opts *o,
+                  int *n_out, double **lambda, double **modes, double **resid, ole_slice_info *info,
+                  char *err, size_t errlen);
+void ole_slice_info_free(ole_slice_info *info);
+
+enum { OLE_MODES_CACHE_OFF = 0, OLE_MODES_CACHE_MISS, OLE_MODES_CACHE_HIT, OLE_MODES_CACHE_STALE };
+
 /* modal basis of the catenary (droppers taut, pantographs excluded; src/modal.c):
  * the lowest modes of K x = w^2 M x, M-normalised (phi^T M phi = I) */
 typedef struct ole_modes {
@@ -275,10 +300,15 @@ typedef struct ole_modes {
     double *omega2;            /* n_modes: w^2 ascending, (rad/s)^2 */
     double *phi;               /* n_dof x n_modes, column-major */
     double t_eigen_s;          /* wall time of the eigen-solve */
-    int dense;                 /* 1: LAPACK (all or many modes of a small model), 0: ARPACK */
+    int dense;                 /* 1: LAPACK (all or many modes of a small model), 0: sliced (or ARPACK) */
+    int n_slices;              /* sliced solve: slices (0: not sliced) */
+    double resid_max;          /* sliced solve: max |K phi - w^2 M phi| / |K phi| */
 } ole_modes;
 /* n_modes > 0: that many; else every mode up to fmax_hz (> 0) */
 int ole_modes_compute(const ole_model *m, int n_modes, double fmax_hz, ole_modes *b, char *err, size_t errlen);
+/* the same with the slicing options (progress callback; so may be NULL) */
+int ole_modes_compute_opts(const ole_model *m, int n_modes, double fmax_hz, const ole_slice_opts *so,
+                           ole_modes *b, char *err, size_t errlen);
 void ole_modes_free(ole_modes *b);
 /* number of the basis' modes at or below fmax_hz */
 int ole_modes_count_below(const ole_modes *b, double fmax_hz);
@@ -322,6 +352,9 @@ typedef struct {
     int n_modes;                /* modal: number of modes (> 0), or 0 with fmax_hz */
     double fmax_hz;             /* modal: every mode up to this frequency when n_modes == 0 */
     const ole_modes *modes;     /* modal: precomputed basis (NULL: computed in ole_simulate); its first modes are used */
+    const char *modes_cache_dir;/* modal, modes == NULL: the basis cache's directory (NULL: no cache; modes_cache.c) */
+    void (*eigen_progress)(double fraction, void *ctx);  /* modal: called during the eigen-solve (may be NULL) */
+    void *eigen_progress_ctx;
     int modal_static;           /* modal: 1 (default) = static correction: the droppers' correction vectors in the basis and
                                    the contact point's residual flexibility in series with kc; 0 = the modes alone */
     double modal_contact_step_m;/* modal_static: also a contact-wire correction vector every this many metres (0 = none, default) */
@@ -384,6 +417,7 @@ typedef struct {
     double *msg_kappa;          /* n_masts x n_samples: the messenger's curvature there (1/m, static + dynamic) */
     int *sup_dof;               /* n_masts x OLE_SUP_ROW: free DOFs of a fixed support's row of K (-1: unused) */
     double *sup_k;              /* n_masts x OLE_SUP_ROW: their stiffness entries */
+    int modes_cache;            /* modal run: OLE_MODES_CACHE_OFF / _MISS / _HIT / _STALE (an invalid entry recomputed) */
 } ole_results;
 #define OLE_SUP_ROW 8
 

@@ -12,6 +12,7 @@
 #include <unistd.h>
 #include <dirent.h>
 #include <sys/stat.h>
+#include <cblas.h>
 #include "olesim.h"
 #include "cli_files.h"
 #include "sweep.h"
@@ -34,6 +35,8 @@ typedef struct {
     int reduction, n_modes;     /* --reduction modal, --modes N (with --fmax HZ: every mode up to HZ) */
     int no_static;              /* --no-static-correction: modes only */
     int short_window;           /* --allow-short-window: statistics over the part of the window the run covers */
+    const char *modes_cache;    /* --modes-cache DIR (default out/.modes) */
+    int no_modes_cache;         /* --no-modes-cache */
     double static_step_m;       /* --static-correction STEP (NAN: default) */
     double fmax_hz, force_N, rtol, atol_m;
     const char *cases[64];
@@ -69,7 +72,9 @@ typedef struct { const char *name, *synopsis, *options; } cmd_help;
                      "  --modes N             the N lowest modes\n" \
                      "  --fmax HZ             every mode up to HZ\n" \
                      "  --static-correction STEP_M  also a contact-wire correction vector every STEP_M m (default 0: none)\n" \
-                     "  --no-static-correction      the modes alone (no dropper correction vectors)\n"
+                     "  --no-static-correction      the modes alone (no dropper correction vectors)\n" \
+                     "  --modes-cache DIR     modal: where the basis is cached (default .modes/ beside the output folder)\n" \
+                     "  --no-modes-cache      modal: compute the basis, neither read nor write the cache\n"
 #define O_QUIET      "  --quiet               no summary line, no progress, no warnings on stderr\n"
 #define O_NOPLOTS    "  --no-plots            do not call scripts/plot-run.sh\n"
 #define O_SHORTWIN   "  --allow-short-window  accept a window the run does not cover whole (statistics over the part covered)\n"
@@ -229,6 +234,12 @@ static int parse_args(int argc, char **argv, int first, args_t *a, int want_mode
             a->n_modes = (int)v;
         } else if (!strcmp(o, "--no-static-correction")) a->no_static = 1;
         else if (!strcmp(o, "--allow-short-window")) a->short_window = 1;
+        else if (!strcmp(o, "--no-modes-cache")) a->no_modes_cache = 1;
+        else if (!strcmp(o, "--modes-cache")) {
+            if (!need(i, argc, argv)) return 0;
+            a->modes_cache = argv[++i];
+            if (!a->modes_cache[0]) return usage_error("%s needs a directory", o), 0;
+        }
         else if (!strcmp(o, "--static-correction")) {
             if (!need(i, argc, argv) || !parse_num(o, argv[++i], &v)) return 0;
             if (v < 0) return usage_error("%s: a step in metres >= 0 (0: droppers only)", o), 0;
@@ -362,6 +373,17 @@ static int plot_with(const char *dir, const char *script)
 }
 
 /* ---------------------------------------------------------------- run */
+/* the modal basis cache under the output root: DIR/../.modes for --out DIR, else out/.modes */
+static const char *default_cache(const args_t *a)
+{
+    static char buf[4200];
+    const char *s = a->out ? strrchr(a->out, '/') : NULL;
+    if (!a->out) return "out/.modes";
+    if (!s) return ".modes";
+    snprintf(buf, sizeof buf, "%.*s/.modes", (int)(s - a->out), a->out);
+    return buf;
+}
+
 static int simulate(const ole_model *m, const args_t *a, double speed, const char *label,
                     ole_run_opts *o, ole_results *r)
 {
@@ -378,6 +400,7 @@ static int simulate(const ole_model *m, const args_t *a, double speed, const cha
     o->fmax_hz = a->fmax_hz;
     if (a->no_static) o->modal_static = 0;
     o->allow_short_window = a->short_window;
+    o->modes_cache_dir = a->no_modes_cache ? NULL : a->modes_cache ? a->modes_cache : default_cache(a);
     if (!isnan(a->static_step_m)) o->modal_contact_step_m = a->static_step_m;
     o->n_snapshots = a->n_snapshots;
     memcpy(o->snapshot_x_m, a->snapshot_x_m, sizeof o->snapshot_x_m);
@@ -391,12 +414,19 @@ static int simulate(const ole_model *m, const args_t *a, double speed, const cha
         memset(r, 0, sizeof *r);
         return OLE_EINPUT;
     }
-    if (!a->quiet && isatty(2)) { o->progress = progress_cb; o->progress_ctx = &pr; }
+    progress_t pe = { now_s(), 0, "eigen-solve", 0 };
+    if (!a->quiet && isatty(2)) {
+        o->progress = progress_cb;
+        o->progress_ctx = &pr;
+        o->eigen_progress = progress_cb;
+        o->eigen_progress_ctx = &pe;
+    }
     if (speed / 3.6 >= 0.7 * m->wave_speed_m_s && !a->quiet)
         fprintf(stderr, "olesim: warning: %g km/h is %.0f %% of the contact wire's wave speed (%.1f m/s); "
                 "EN 50119 design practice stays below 70 %%\n", speed, 100 * speed / 3.6 / m->wave_speed_m_s, m->wave_speed_m_s);
     double t0 = now_s();
     int rc = ole_simulate(m, o, r, err, sizeof err);
+    progress_end(&pe);
     progress_end(&pr);
     r->t_integration_s = now_s() - t0 - r->t_eigen_s;   /* a modal run's eigen-solve is reported apart */
     if (!rc) {
@@ -757,34 +787,35 @@ static int cmd_modes(int argc, char **argv)
     char err[OLE_ERRLEN], tmp[4200];
     int rc = open_model(argc, argv, &a, &d, &m);
     if (rc) return rc;
-    int nev = a.count ? a.count : 10;
-    double *lam = NULL;
-    for (;;) {
-        if (nev >= m->n_dof) nev = m->n_dof - 1;
-        free(lam);
-        lam = malloc(sizeof *lam * (size_t)nev);
-        rc = lam ? ole_eig_arpack(&m->K, &m->M, nev, 0.0, lam, NULL, err, sizeof err) : OLE_ENUM;
-        if (rc) { fprintf(stderr, "olesim: %s: modes: %s\n", a.model, err); break; }
-        if (!(a.fmax_hz > 0) || sqrt(lam[nev - 1]) / (2 * OLE_PI) > a.fmax_hz || nev == m->n_dof - 1) break;
-        nev *= 2;
-    }
+    int nev = a.count ? a.count : (a.fmax_hz > 0 ? 0 : 10), got = 0;
+    double *lam = NULL, *res = NULL, t0 = now_s();
+    ole_slice_info si;
+    ole_slice_opts so = { 0 };
+    progress_t pr = { .t0 = t0, .label = "eigen-solve" };
+    if (isatty(2)) { so.progress = progress_cb; so.progress_ctx = &pr; }
+    rc = ole_eig_slice(&m->K, &m->M, nev, pow(2 * OLE_PI * a.fmax_hz, 2), &so, &got, &lam, NULL, &res, &si, err, sizeof err);
+    progress_end(&pr);
+    double t_eig = now_s() - t0;
+    if (rc) fprintf(stderr, "olesim: %s: modes: %s\n", a.model, err);
     if (!rc) {
-        int shown = 0;
         FILE *f = a.csv ? ole_cli_open_tmp("", a.csv, tmp, sizeof tmp) : NULL;
         if (a.csv && !f) rc = OLE_EIO;
-        if (f) fprintf(f, "mode,frequency_hz\n");
+        if (f) fprintf(f, "mode,frequency_hz,residual\n");
         printf("%s: natural frequencies, all droppers taut (%d DOFs)\n", d.name, m->n_dof);
-        for (int i = 0; i < nev; i++) {
+        for (int i = 0; i < got; i++) {
             double fhz = sqrt(fmax(lam[i], 0)) / (2 * OLE_PI);
-            if (a.fmax_hz > 0 && fhz > a.fmax_hz) break;
-            printf("  %4d %12.6f Hz\n", i + 1, fhz);
-            if (f) fprintf(f, "%d,%.9f\n", i + 1, fhz);
-            shown++;
+            if (i < 50 || i >= got - 5) printf("  %4d %12.6f Hz\n", i + 1, fhz);
+            else if (i == 50) printf("  ...\n");
+            if (f) fprintf(f, "%d,%.9f,%.3e\n", i + 1, fhz, res[i]);
         }
+        printf("%d modes in %d slices (%d by ARPACK, %d retried), every slice checked by inertia; max residual "
+               "|K phi - lambda M phi| / |K phi| = %.2e; %.2f s\n", got, si.n_slices, si.n_arpack, si.n_retries,
+               si.resid_max, t_eig);
         if (f) rc = ole_cli_commit_tmp("", f, tmp, a.csv);
-        (void)shown;
     }
     free(lam);
+    free(res);
+    ole_slice_info_free(&si);
     close_model(&d, m);
     return rc;
 }
@@ -841,6 +872,10 @@ static int cmd_elasticity(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
+    /* one BLAS thread unless asked otherwise: the machine is shared (sweep -j N runs processes
+     * side by side) and the eigen-solve's Lanczos products are too small to gain from threads
+     * (1800 modes: 6.1 s CPU with OpenBLAS' default threads, 3.9 s with one, measured) */
+    if (!getenv("OPENBLAS_NUM_THREADS")) openblas_set_num_threads(1);
     if (argc < 2) { fprintf(stderr, "olesim: a command is needed\n\n"); print_help(stderr); return OLE_EINPUT; }
     const char *c = argv[1];
     int help = 0;
