@@ -371,7 +371,7 @@ static int case_files(args_t *a, char names[][1024], int max)
         for (int i = 0; i < a->n_cases && i < max; i++) snprintf(names[i], 1024, "%s", a->cases[i]);
         return a->n_cases < max ? a->n_cases : max;
     }
-    char dir[4200];
+    char dir[700];                            /* + '/' + a file name (<= 255) fits names[] */
     if (ole_datadir(dir, sizeof dir - 32)) return -1;
     strcat(dir, "/validation/en50318");
     DIR *dp = opendir(dir);

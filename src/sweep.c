@@ -495,6 +495,7 @@ static int parse_opts(int argc, char **argv, opts_t *o)
             o->jobs = (int)v;
         } else if (!strcmp(a, "--list")) o->list = 1;
         else if (!strcmp(a, "--quiet")) o->quiet = 1;
+        else if (!strcmp(a, "--allow-short-window")) sv_push(&o->pass, a);   /* to every case's run */
         else if (takes) { sv_push(&o->pass, a); sv_push(&o->pass, argv[++i]); }
         else if (a[0] == '-' && a[1]) return usage("unknown option '%s'", a);
         else if (!o->model) o->model = a;

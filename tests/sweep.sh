@@ -5,7 +5,8 @@
 # cases, a case without its summary is run again), a failing case recorded
 # with its error while the others carry on, an interrupted sweep leaving a
 # valid results.csv and resuming, --list printing one runnable command per
-# case, --collect, --cases CSV, a grid of two --vary, and bad command lines.
+# case, --collect, --cases CSV, a grid of two --vary, bad command lines, and a
+# window longer than a case's run (that case fails unless --allow-short-window).
 # Writes only into a temporary directory, removed on exit.  Each check prints
 # "ok - NAME" or "FAIL - NAME: details"; the last line is
 # "sweep: N passed, M failed" and the exit status is non-zero if any failed.
@@ -233,6 +234,18 @@ s --collect "$TMP/nothing-here"
 s models/does_not_exist.yaml --vary simulation.speed_kmh=150 --out "$TMP/h"
 [ "$RC" -eq 2 ] && grep -q "does_not_exist.yaml" "$TMP/err" || p+="missing model: exit $RC: $(errtxt); "
 check "bad command lines: exit 2 with a message, before any case runs" "$p"
+
+# ------------------------------------------------------------------ a window longer than the runs
+D9="$TMP/short"
+s "$SMALL" --vary simulation.end_x_m=60,100 -j 2 "${FAST[@]}" --out "$D9"
+R="$D9/results.csv"; p=""
+[ "$(field "$R" 1 status)" != ok ] || p+="the case ending at 60 m ran with window [20, 100] m; "
+[ "$(field "$R" 2 status)" = ok ] || p+="the case ending at 100 m: $(field "$R" 2 status); "
+check "sweep: a case whose run does not cover the window fails, the others run" "$p"
+s "$SMALL" --vary simulation.end_x_m=60,100 -j 2 "${FAST[@]}" --allow-short-window --out "$TMP/short2"
+R="$TMP/short2/results.csv"
+check "sweep --allow-short-window: passed to every case (both run)" \
+    "$([ "$(field "$R" 1 status)" = ok ] && [ "$(field "$R" 2 status)" = ok ] || echo "exit $RC: $(tr '\n' ' ' < "$R" | cut -c 1-300)")"
 
 echo "sweep: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
