@@ -131,7 +131,8 @@ static const cmd_help COMMANDS[] = {
       "  --list                print one self-contained shell command per case, run nothing\n"
       "  --collect DIR         gather DIR/case-*/ into DIR/results.csv\n"
       "  --speed KMH, --set KEY=VALUE, --integrator NAME, --reduction modal, --modes N, --fmax HZ,\n"
-      "  --rtol R, --atol M    passed to every case's run\n"
+      "  --rtol R, --atol M, --no-static-correction, --modes-cache DIR, --no-modes-cache,\n"
+      "  --allow-short-window  passed to every case's run\n"
       "  --quiet               no progress lines\n" },
     { "compare",
       "  olesim compare MODEL [--speed KMH] --modes N1,N2,... [--integrator ida|cvode|newmark] [--out DIR]\n"
@@ -523,7 +524,7 @@ static int case_files(args_t *a, char names[][1024], int max)
         for (int i = 0; i < a->n_cases && i < max; i++) snprintf(names[i], 1024, "%s", a->cases[i]);
         return a->n_cases < max ? a->n_cases : max;
     }
-    char dir[4200];
+    char dir[700];                            /* + '/' + a file name (<= 255) fits names[] */
     if (ole_datadir(dir, sizeof dir - 32)) return -1;
     strcat(dir, "/validation/en50318");
     DIR *dp = opendir(dir);

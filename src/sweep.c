@@ -501,6 +501,7 @@ static int parse_opts(int argc, char **argv, opts_t *o)
         } else if (!strcmp(a, "--list")) o->list = 1;
         else if (!strcmp(a, "--quiet")) o->quiet = 1;
         else if (!strcmp(a, "--no-modes-cache") || !strcmp(a, "--no-static-correction")) sv_push(&o->pass, a);
+        else if (!strcmp(a, "--allow-short-window")) sv_push(&o->pass, a);   /* to every case's run */
         else if (takes) { sv_push(&o->pass, a); sv_push(&o->pass, argv[++i]); }
         else if (a[0] == '-' && a[1]) return usage("unknown option '%s'", a);
         else if (!o->model) o->model = a;
