@@ -11,14 +11,13 @@ die() { echo "plot-comparison: $*" >&2; exit 1; }
 [ $# -eq 1 ] || die "usage: plot-comparison.sh OUTDIR"
 out=${1%/}
 plotdir=$(cd "$(dirname "$0")/plots" 2>/dev/null && pwd) || die "missing $(dirname "$0")/plots"
-GNUPLOT=${OLESIM_GNUPLOT:-gnuplot}
+. "$(dirname "$0")/plot-lib.sh" || die "missing $(dirname "$0")/plot-lib.sh"
 command -v "$GNUPLOT" >/dev/null 2>&1 || die "gnuplot not found (Debian: apt-get install gnuplot-nox)"
 for f in comparison.csv spectrum.csv passing.csv alignment.csv geometry.csv summary.json; do
     [ -r "$out/$f" ] || die "missing input: $out/$f"
 done
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/plot-comparison.XXXXXX") || die "cannot create a temporary folder"
-trap 'rm -rf "$tmp"; rm -f "$out"/.plot-comparison.*.tmp.$$' EXIT
-gp_quote() { printf "'%s'" "$(printf '%s' "$1" | sed "s/'/''/g")"; }
+trap 'rm -rf "$tmp"; rm -f "$out"/.plot.*.tmp.$$' EXIT
 
 flat=$(tr -d '\n' < "$out/summary.json")
 x0=$(echo "$flat" | sed -E 's/.*"window_m": \[([-0-9.e+]+), *([-0-9.e+]+)\].*/\1/')
@@ -46,22 +45,9 @@ tag = $(gp_quote "$name, $speed km/h")
 x0 = $x0; x1 = $x1; speed = $speed
 fdrop = ${fdrop:-10}
 EOP
-pngterm=png
-"$GNUPLOT" -e "set terminal" </dev/null 2>&1 | grep -qw pngcairo && pngterm=pngcairo
-render() {   # NAME WIDTH HEIGHT
-    local ext term part
-    for ext in png svg; do
-        if [ "$ext" = png ]; then term="$pngterm size $2,$3 noenhanced"
-        else term="svg size $2,$3 noenhanced background rgb 'white'"; fi
-        part="$out/.plot-comparison.$1.$ext.tmp.$$"
-        "$GNUPLOT" -e "set terminal $term; set output $(gp_quote "$part"); load $(gp_quote "$tmp/params.gp")" \
-            "$plotdir/$1.gp" </dev/null >"$tmp/gnuplot.log" 2>&1 ||
-            { cat "$tmp/gnuplot.log" >&2; die "gnuplot failed on $1.$ext"; }
-        [ -s "$part" ] || die "gnuplot wrote nothing for $1.$ext"
-        if [ "$ext" = png ]; then [ "$(tail -c 8 "$part" | od -An -tx1 | tr -d ' \n')" = 49454e44ae426082 ]
-        else tail -c 64 "$part" | grep -q '</svg>'; fi || die "gnuplot wrote an incomplete $1.$ext (file system full?)"
-        mv -f "$part" "$out/$1.$ext" || die "cannot rename $part to $out/$1.$ext"
-    done
+plot_init || die "cannot plot"
+render() {   # NAME WIDTH HEIGHT: scripts/plots/NAME.gp with the parameters above
+    plot_render "$out" "$1" "$2" "$3" "load $(gp_quote "$tmp/params.gp")" "$plotdir/$1.gp" || die "$1 not written"
 }
 render compare_force 1400 600
 [ $has_h -eq 0 ] || render compare_height 1400 600

@@ -9,22 +9,21 @@ die() { echo "plot-fatigue: $*" >&2; exit 1; }
 [ $# -eq 1 ] || die "usage: plot-fatigue.sh OUTDIR"
 out=${1%/}
 [ -r "$out/droppers.csv" ] || die "missing input: $out/droppers.csv"
-command -v gnuplot >/dev/null 2>&1 || die "gnuplot not found (Debian: apt-get install gnuplot-nox)"
-pngterm=png
-gnuplot -e "set terminal" </dev/null 2>&1 | grep -qw pngcairo && pngterm=pngcairo
-q() { printf "'%s'" "$(printf '%s' "$1" | sed "s/'/''/g")"; }
+. "$(dirname "$0")/plot-lib.sh" || die "missing $(dirname "$0")/plot-lib.sh"
+plot_init || die "cannot plot"
+# on failure no partial plot (plot_render) and no plot of an earlier run this call did not replace
+cleanup() {
+    local rc=$? p ext
+    [ "$rc" -eq 0 ] && return
+    for p in dropper_forces cw_stress_range wear dropper_damage; do for ext in png svg; do
+        case "$plot_written" in *" $p.$ext "*) ;; *) rm -f "$out/$p.$ext" ;; esac
+    done; done
+}
+trap cleanup EXIT
+q() { gp_quote "$1"; }
 common="set datafile separator comma; set grid lc rgb '#d8d8d8'; set key opaque box; set tics out nomirror; set xlabel 'x (m)'"
-render() {   # NAME SCRIPT
-    local ext term part
-    for ext in png svg; do
-        if [ "$ext" = png ]; then term="$pngterm size 1400,600 noenhanced"
-        else term="svg size 1400,600 noenhanced background rgb 'white'"; fi
-        part="$out/.plot-fatigue.$1.$ext.tmp.$$"
-        gnuplot -e "set terminal $term; set output $(q "$part"); $common; $2" </dev/null >/dev/null 2>&1 ||
-            { rm -f "$part"; die "gnuplot failed on $1.$ext"; }
-        [ -s "$part" ] || die "gnuplot wrote nothing for $1.$ext"
-        mv -f "$part" "$out/$1.$ext"
-    done
+render() {   # NAME COMMANDS
+    plot_render "$out" "$1" 1400 600 "$common; $2" || die "$1 not written"
 }
 d=$(q "$out/droppers.csv")
 render dropper_forces "set title 'dropper forces: static, min and max over the run'; set ylabel 'force (N)';

@@ -20,7 +20,7 @@ die() { echo "plot-run: $*" >&2; exit 1; }
 out=${1%/}
 [ -d "$out" ] || die "no such folder: $out"
 plotdir=$(cd "$(dirname "$0")/plots" 2>/dev/null && pwd) || die "missing $(dirname "$0")/plots"
-GNUPLOT=${OLESIM_GNUPLOT:-gnuplot}
+. "$(dirname "$0")/plot-lib.sh" || die "missing $(dirname "$0")/plot-lib.sh"
 command -v "$GNUPLOT" >/dev/null 2>&1 || die "gnuplot not found (Debian: apt-get install gnuplot-nox)"
 command -v awk >/dev/null 2>&1 || die "awk not found"
 for f in contact.csv supports.csv geometry.csv summary.json; do
@@ -31,15 +31,14 @@ for f in common.gp force_position.gp force_window.gp uplift_240.gp histogram.gp 
 done
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/plot-run.XXXXXX") || die "cannot create a temporary folder"
-PLOTS="force_position force_window uplift_240 histogram head_position snapshots"
-done_plots=" "
+PLOTS="force_position force_window uplift_240 histogram head_position snapshots"   # plot-fatigue.sh minds its own
 # on failure also the plots of an earlier run this call did not replace: none left stale
 cleanup() {
     local rc=$? p ext
-    rm -rf "$tmp"; rm -f "$out"/.plot-run.*.tmp."$$"
+    rm -rf "$tmp"; rm -f "$out"/.plot.*.tmp."$$"
     if [ "$rc" -ne 0 ]; then
         for p in $PLOTS; do for ext in png svg; do
-            case "$done_plots" in *" $p.$ext "*) ;; *) rm -f "$out/$p.$ext" ;; esac
+            case "$plot_written" in *" $p.$ext "*) ;; *) rm -f "$out/$p.$ext" ;; esac
         done; done
     fi
 }
@@ -47,8 +46,6 @@ trap cleanup EXIT
 
 # ---------------------------------------------------------------- helpers
 
-# a gnuplot single-quoted string literal
-gp_quote() { printf "'%s'" "$(printf '%s' "$1" | sed "s/'/''/g")"; }
 
 is_num() { awk -v v="$1" 'BEGIN { exit !(v ~ /^[-+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?$/) }'; }
 
@@ -172,30 +169,9 @@ EOF
 
 # ---------------------------------------------------------------- render
 
-pngterm=png
-"$GNUPLOT" -e "set terminal" </dev/null 2>&1 | grep -qw pngcairo && pngterm=pngcairo
-"$GNUPLOT" -e "set terminal" </dev/null 2>&1 | grep -qw svg || die "gnuplot has no svg terminal"
-
-# FILE EXT: the file is whole: a PNG ends with its IEND chunk (type and CRC), an SVG with </svg>
-complete() {
-    if [ "$2" = png ]; then [ "$(tail -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = 49454e44ae426082 ]
-    else tail -c 64 "$1" | grep -q '</svg>'; fi
-}
-
-render() {   # NAME WIDTH HEIGHT
-    local ext term part
-    for ext in png svg; do
-        if [ "$ext" = png ]; then term="$pngterm size $2,$3 noenhanced"
-        else term="svg size $2,$3 noenhanced background rgb 'white'"; fi
-        part="$out/.plot-run.$1.$ext.tmp.$$"
-        "$GNUPLOT" -e "set terminal $term; set output $(gp_quote "$part"); load $(gp_quote "$tmp/params.gp")" \
-            "$plotdir/$1.gp" </dev/null >"$tmp/gnuplot.log" 2>&1 ||
-            { cat "$tmp/gnuplot.log" >&2; die "gnuplot failed on $1.$ext"; }
-        [ -s "$part" ] || die "gnuplot wrote nothing for $1.$ext"
-        complete "$part" "$ext" || die "gnuplot wrote an incomplete $1.$ext (file system full?)"
-        mv -f "$part" "$out/$1.$ext" || die "cannot rename $part to $out/$1.$ext"
-        done_plots="$done_plots$1.$ext "
-    done
+plot_init || die "cannot plot"
+render() {   # NAME WIDTH HEIGHT: scripts/plots/NAME.gp with the parameters above
+    plot_render "$out" "$1" "$2" "$3" "load $(gp_quote "$tmp/params.gp")" "$plotdir/$1.gp" || die "$1 not written"
 }
 
 render force_position 1500 620

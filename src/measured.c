@@ -12,6 +12,7 @@
 #include <string.h>
 #include <fftw3.h>
 #include "measured.h"
+#include "atomic_file.h"
 
 const char *const ole_criterion_names[OLE_NCR] = { "std_N", "uplift_max_mm", "contact_range_mm" };
 static const char *const COLS[OLE_NCOL] = { "x_m", "force_N", "height_m", "t_s" };
@@ -606,26 +607,6 @@ void ole_comparison_free(ole_comparison *c)
 
 /* ---------------------------------------------------------------- output */
 
-static int commit(FILE *f, const char *tmp, const char *path, char *err, size_t errlen)
-{
-    int bad = ferror(f);
-    if (fclose(f) != 0 || bad || rename(tmp, path) != 0) {
-        snprintf(err, errlen, "%s: write failed: %s", path, strerror(errno));
-        remove(tmp);
-        return OLE_EIO;
-    }
-    return OLE_OK;
-}
-
-static FILE *open_tmp(const char *dir, const char *name, char *path, char *tmp, size_t n, char *err, size_t errlen)
-{
-    snprintf(path, n, "%s/%s", dir, name);
-    snprintf(tmp, n, "%s/.%s.tmp", dir, name);
-    FILE *f = fopen(tmp, "w");
-    if (!f) snprintf(err, errlen, "%s: cannot write: %s", path, strerror(errno));
-    return f;
-}
-
 static void passing(FILE *f, const ole_model *m, double v)
 {
     const ole_desc *d = &m->desc;
@@ -646,12 +627,10 @@ static void passing(FILE *f, const ole_model *m, double v)
     if (ng) fprintf(f, "dropper,%.6f,%.4f\n", v / (gaps / ng), gaps / ng);
 }
 
-int ole_write_comparison(const ole_model *m, double speed_kmh, const ole_comparison *c, const char *dir,
-                         char *err, size_t errlen)
+/* the four files of a comparison, one writer each */
+static void comparison_csv(FILE *f, const ole_model *m, double v, const ole_comparison *c)
 {
-    char path[4200], tmp[4200];
-    FILE *f = open_tmp(dir, "comparison.csv", path, tmp, sizeof path, err, errlen);
-    if (!f) return OLE_EIO;
+    (void)m; (void)v;
     fputs(c->h_model ? "x_m,force_model_N,force_measured_N,height_model_m,height_measured_m\n"
                      : "x_m,force_model_N,force_measured_N\n", f);
     for (size_t i = 0; i < c->n; i++) {
@@ -659,15 +638,24 @@ int ole_write_comparison(const ole_model *m, double speed_kmh, const ole_compari
         if (c->h_model) fprintf(f, ",%.9f,%.9f", c->h_model[i], c->h_meas[i]);
         fputc('\n', f);
     }
-    int rc = commit(f, tmp, path, err, errlen);
-    if (rc || !(f = open_tmp(dir, "spectrum.csv", path, tmp, sizeof path, err, errlen))) return rc ? rc : OLE_EIO;
+}
+
+static void spectrum_csv(FILE *f, const ole_model *m, double v, const ole_comparison *c)
+{
+    (void)m; (void)v;
     fputs("f_hz,psd_model_N2_Hz,psd_measured_N2_Hz\n", f);
     for (size_t k = 0; k < c->n_freq; k++) fprintf(f, "%.6f,%.6e,%.6e\n", c->freq_hz[k], c->psd_model[k], c->psd_meas[k]);
-    rc = commit(f, tmp, path, err, errlen);
-    if (rc || !(f = open_tmp(dir, "passing.csv", path, tmp, sizeof path, err, errlen))) return rc ? rc : OLE_EIO;
-    passing(f, m, speed_kmh / 3.6);
-    rc = commit(f, tmp, path, err, errlen);
-    if (rc || !(f = open_tmp(dir, "alignment.csv", path, tmp, sizeof path, err, errlen))) return rc ? rc : OLE_EIO;
+}
+
+static void passing_csv(FILE *f, const ole_model *m, double v, const ole_comparison *c)
+{
+    (void)c;
+    passing(f, m, v);
+}
+
+static void alignment_csv(FILE *f, const ole_model *m, double v, const ole_comparison *c)
+{
+    (void)m; (void)v;
     fputs("shift_m,corr_force,corr_height\n", f);
     for (long i = 0; i < c->n_shift; i++) {
         long S = (c->n_shift - 1) / 2;
@@ -677,5 +665,20 @@ int ole_write_comparison(const ole_model *m, double speed_kmh, const ole_compari
         if (c->height.curve && isfinite(c->height.curve[i])) fprintf(f, "%.8f", c->height.curve[i]);
         fputc('\n', f);
     }
-    return commit(f, tmp, path, err, errlen);
+}
+
+int ole_write_comparison(const ole_model *m, double speed_kmh, const ole_comparison *c, const char *dir,
+                         char *err, size_t errlen)
+{
+    static const struct { const char *name; void (*fn)(FILE *, const ole_model *, double, const ole_comparison *); }
+        files[] = { { "comparison.csv", comparison_csv }, { "spectrum.csv", spectrum_csv },
+                    { "passing.csv", passing_csv }, { "alignment.csv", alignment_csv } };
+    int rc = OLE_OK;
+    for (size_t i = 0; i < sizeof files / sizeof files[0] && !rc; i++) {
+        ole_afile a;
+        if ((rc = ole_afile_open(&a, dir, files[i].name, err, errlen))) break;
+        files[i].fn(a.f, m, speed_kmh / 3.6, c);
+        rc = ole_afile_commit(&a, OLE_OK, err, errlen);
+    }
+    return rc;
 }

@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include "olesim.h"
+#include "atomic_file.h"
 #include "line_output.h"
 #include "wear.h"
 
@@ -143,16 +144,9 @@ static int write_events(const ole_model *m, const ole_run_opts *o, const ole_res
 static int write_atomic(const char *dir, const char *name, writer_fn fn, const ole_model *m,
                         const ole_run_opts *o, const ole_results *r, char *err, size_t errlen)
 {
-    char path[4096], tmp[4200];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    snprintf(tmp, sizeof tmp, "%s/.%s.tmp.%ld", dir, name, (long)getpid());
-    FILE *f = fopen(tmp, "w");
-    if (!f) { snprintf(err, errlen, "%s: cannot write: %s", path, strerror(errno)); return OLE_EIO; }
-    int rc = fn(m, o, r, f);
-    if (fclose(f) != 0) rc = OLE_EIO;
-    if (rc == OLE_OK && rename(tmp, path) != 0) rc = OLE_EIO;
-    if (rc) { snprintf(err, errlen, "%s: write failed: %s", path, strerror(errno)); remove(tmp); }
-    return rc;
+    ole_afile a;
+    int rc = ole_afile_open(&a, dir, name, err, errlen);
+    return rc ? rc : ole_afile_commit(&a, fn(m, o, r, a.f), err, errlen);
 }
 
 /* mkdir -p: every missing folder of the path */

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "snapshot.h"
+#include "atomic_file.h"
 
 int ole_snapshot_alloc(const ole_model *m, const ole_run_opts *o, double run_end_x_m, ole_results *r,
                        char *err, size_t errlen)
@@ -76,18 +77,10 @@ static void write_one(FILE *f, const ole_model *m, const ole_results *r, int i)
 
 int ole_write_snapshots(const ole_model *m, const ole_results *r, const char *dir, char *err, size_t errlen)
 {
-    char path[4200], tmp[4300];
-    snprintf(path, sizeof path, "%s/snapshots.csv", dir);
-    snprintf(tmp, sizeof tmp, "%s/.snapshots.csv.tmp", dir);
-    FILE *f = fopen(tmp, "w");
-    if (!f) { snprintf(err, errlen, "%s: cannot write: %s", path, strerror(errno)); return OLE_EIO; }
-    fputs("snapshot,pantograph_x_m,t_s,kind,x_m,z_m,disp_mm,z_top_m,disp_top_mm,slack\n", f);
-    for (int i = 0; i < r->n_snap; i++) if (!isnan(r->snap_t_s[i])) write_one(f, m, r, i);
-    int bad = ferror(f);
-    if (fclose(f) != 0 || bad || rename(tmp, path) != 0) {
-        snprintf(err, errlen, "%s: write failed: %s", path, strerror(errno));
-        remove(tmp);
-        return OLE_EIO;
-    }
-    return OLE_OK;
+    ole_afile a;
+    int rc = ole_afile_open(&a, dir, "snapshots.csv", err, errlen);
+    if (rc) return rc;
+    fputs("snapshot,pantograph_x_m,t_s,kind,x_m,z_m,disp_mm,z_top_m,disp_top_mm,slack\n", a.f);
+    for (int i = 0; i < r->n_snap; i++) if (!isnan(r->snap_t_s[i])) write_one(a.f, m, r, i);
+    return ole_afile_commit(&a, OLE_OK, err, errlen);
 }

@@ -124,7 +124,7 @@ if [ -n "$REALGP" ]; then
     {
         echo '#!/bin/sh'
         echo "\"$REALGP\" \"\$@\"; rc=\$?"
-        echo "for f in \"$TMP/ptrunc\"/.plot-run.force_window.svg.tmp.*; do [ -f \"\$f\" ] && truncate -s 200 \"\$f\"; done"
+        echo "for f in \"$TMP/ptrunc\"/.plot.force_window.svg.tmp.*; do [ -f \"\$f\" ] && truncate -s 200 \"\$f\"; done"
         echo 'exit $rc'
     } > "$TMP/gp-trunc"
     # a gnuplot that answers the terminal query and fails every plot
