@@ -97,6 +97,8 @@ typedef struct {
     ole_wire_id wire;
     double x_m;               /* absolute position along the line */
     double mass_kg;           /* >= 0 */
+    double stiffness_N_m;     /* >= 0: vertical spring to ground at the mass (a section insulator's or
+                                 neutral section's mounting), about the static position; 0 = none */
 } ole_mass_def;
 
 typedef struct {

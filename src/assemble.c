@@ -215,7 +215,7 @@ static int add_masses(const ole_model *m, ole_triplets *tm, double *f)
     return rc;
 }
 
-static int add_springs(const ole_model *m, const unsigned char *dropper_on, ole_triplets *tk)
+static int add_springs(const ole_model *m, const unsigned char *dropper_on, int dynamic, ole_triplets *tk)
 {
     const ole_desc *d = &m->desc;
     int rc = 0;
@@ -226,6 +226,10 @@ static int add_springs(const ole_model *m, const unsigned char *dropper_on, ole_
     }
     for (int s = 1; s + 1 < m->n_masts; s++)
         rc |= add_spring(tk, m->mast_node_c[s], -1, d->steady_arm_stiffness_N_m);
+    for (int i = 0; dynamic && i < d->n_masses; i++)   /* insulators: about the static position */
+        if (d->masses[i].stiffness_N_m > 0)
+            rc |= add_spring(tk, ole_mesh_find_node(m, d->masses[i].wire, d->masses[i].x_m), -1,
+                             d->masses[i].stiffness_N_m);
     if (d->messenger_support_stiffness_N_m > 0)
         for (int s = 0; s < m->n_masts; s++)
             rc |= add_spring(tk, ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[s]), -1,
@@ -233,7 +237,8 @@ static int add_springs(const ole_model *m, const unsigned char *dropper_on, ole_
     return rc;
 }
 
-int ole_assemble_full(const ole_model *m, const unsigned char *dropper_on, ole_csc *K, ole_csc *M, double *f_grav)
+int ole_assemble_full(const ole_model *m, const unsigned char *dropper_on, int dynamic, ole_csc *K, ole_csc *M,
+                      double *f_grav)
 {
     int64_t n = 2 * (int64_t)m->n_nodes;
     ole_triplets tk = { .n = n }, tm = { .n = n };
@@ -241,7 +246,7 @@ int ole_assemble_full(const ole_model *m, const unsigned char *dropper_on, ole_c
     int rc = add_wire(m, OLE_WIRE_CONTACT, &tk, &tm, f_grav);
     rc |= add_wire(m, OLE_WIRE_MESSENGER, &tk, &tm, f_grav);
     rc |= add_masses(m, &tm, f_grav);
-    rc |= add_springs(m, dropper_on, &tk);
+    rc |= add_springs(m, dropper_on, dynamic, &tk);
     if (!rc) rc = ole_csc_from_triplets(&tk, K);
     if (!rc) rc = ole_csc_from_triplets(&tm, M);
     ole_trip_free(&tk);

@@ -15,8 +15,11 @@ int ole_csc_from_triplets(const ole_triplets *t, ole_csc *A);
 /* for every entry of A, its position in B (B's pattern must contain A's); map[A->nnz] */
 int ole_csc_map(const ole_csc *A, const ole_csc *B, int64_t *map);
 /* full-DOF (2 per node, no constraint) mass and stiffness.  dropper_on[i]: dropper
- * spring i included (NULL: none); support and steady-arm springs always */
-int ole_assemble_full(const ole_model *m, const unsigned char *dropper_on, ole_csc *K, ole_csc *M, double *f_grav);
+ * spring i included (NULL: none); support and steady-arm springs always; dynamic != 0:
+ * also the lumped masses' own springs to ground (section insulators), which act about
+ * the static position and so carry no static load (left out of the statics) */
+int ole_assemble_full(const ole_model *m, const unsigned char *dropper_on, int dynamic, ole_csc *K, ole_csc *M,
+                      double *f_grav);
 /* submatrix on the rows/cols with keep[i] >= 0 (keep = new index) */
 int ole_csc_sub(const ole_csc *A, const int *keep, int64_t n_keep, ole_csc *S);
 

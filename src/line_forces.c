@@ -25,7 +25,7 @@ static int support_rows(const ole_model *m, ole_results *r)
 {
     ole_csc K = { 0 }, M = { 0 };
     double *f = calloc(2 * (size_t)m->n_nodes, sizeof *f);
-    int rc = f ? ole_assemble_full(m, NULL, &K, &M, f) : OLE_ENUM;
+    int rc = f ? ole_assemble_full(m, NULL, 1, &K, &M, f) : OLE_ENUM;
     for (int s = 0; !rc && s < m->n_masts; s++) {
         int nm = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[s]), k = 0;
         int *dof = r->sup_dof + (size_t)s * OLE_SUP_ROW;

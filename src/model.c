@@ -37,7 +37,7 @@ static int dynamic_matrices(ole_model *m, char *err, size_t errlen)
     int rc = OLE_ENUM;
     if (!on || !f) goto done;
     for (int i = 0; i < m->n_droppers; i++) on[i] = !m->droppers[i].missing;
-    if (ole_assemble_full(m, on, &K, &M, f)) goto done;
+    if (ole_assemble_full(m, on, 1, &K, &M, f)) goto done;
     m->total_weight_N = 0;
     for (int64_t i = 0; i < nf; i += 2) m->total_weight_N -= f[i];
     for (int i = 0; i < m->n_nodes; i++) {

@@ -309,7 +309,7 @@ static const char *const dropper_keys[] = { "stiffness_N_m", "axial_stiffness_N"
 static const char *const steady_arm_keys[] = { "mass_kg", "stiffness_N_m", NULL };
 static const char *const damping_keys[] = { "alpha_1_s", "beta_s", NULL };
 static const char *const support_keys[] = { "type", "stiffness_N_m", NULL };
-static const char *const mass_keys[] = { "wire", "x_m", "mass_kg", NULL };
+static const char *const mass_keys[] = { "wire", "x_m", "mass_kg", "stiffness_N_m", NULL };
 static const char *const irregularity_keys[] = { "x_m", "height_mm", NULL };
 static const char *const fault_keys[] = { "type", "span", "dropper", "length_m", NULL };
 static const char *const panto_keys[] = { "masses_kg", "stiffness_N_m", "damping_Ns_m", "static_force_N",
@@ -425,7 +425,8 @@ static int masses(const ctx *c, const ole_ynode *cat, const char *pf, ole_desc *
         if (want(c, it, fi.s, OLE_YMAP, "a mapping") || check_keys(c, it, fi.s, keys)
             || choice(c, it, fi.s, "wire", 1, wires, 0, &w)
             || num(c, it, fi.s, "x_m", 1, 0.0, on_line, &m->x_m)
-            || num(c, it, fi.s, "mass_kg", 1, 0.0, NONNEG, &m->mass_kg))
+            || num(c, it, fi.s, "mass_kg", 1, 0.0, NONNEG, &m->mass_kg)
+            || num(c, it, fi.s, "stiffness_N_m", 0, 0.0, NONNEG, &m->stiffness_N_m))
             return 1;
         m->wire = (ole_wire_id)w;
         d->n_masses = i + 1;

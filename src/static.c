@@ -96,7 +96,7 @@ static int sys_init(sys_t *S, const ole_model *m, const unsigned char *on)
     S->R = calloc((size_t)S->n, sizeof *S->R);
     S->presc = calloc((size_t)S->n, sizeof *S->presc);
     if (!S->f || !S->y || !S->R || !S->presc) return OLE_ENUM;
-    return ole_assemble_full(m, on, &S->K, &S->M, S->f);
+    return ole_assemble_full(m, on, 0, &S->K, &S->M, S->f);
 }
 
 /* prescribe the supports both stages share: contact-wire ends, fixed messenger supports;

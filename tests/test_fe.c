@@ -7,6 +7,7 @@
 #include <lapacke.h>
 #include "test.h"
 #include "fixtures.h"
+#include "mesh.h"
 
 static double hz(double lambda) { return sqrt(lambda) / (2 * OLE_PI); }
 
@@ -194,5 +195,59 @@ TEST(fe_reference_mesh_convergence)
 done:
     ole_model_free(m1);
     ole_model_free(m2);
+    ole_desc_free(&d);
+}
+
+/* lowest root of the symmetric mode of a taut string (L, T, rho, fixed ends) carrying at
+ * mid-span a mass m0 on a spring k to ground: -2 T w'(L/2) = (k - m0 w^2) w(L/2) with
+ * w = sin(beta x), beta = omega / c, i.e. (k - m0 w^2) sin(beta L/2) / beta + 2 T cos(beta L/2) = 0 */
+static double string_spring_mass_root(double L, double T, double rho, double k, double m0)
+{
+    double c = sqrt(T / rho);
+#define G(w) ((k - m0 * (w) * (w)) * sin((w) / c * L / 2) / ((w) / c) + 2 * T * cos((w) / c * L / 2))
+    double a = 1e-6, b = a;
+    while (G(b) > 0) { a = b; b += 1e-3; }
+    for (int i = 0; i < 200; i++) { double mid = 0.5 * (a + b); if (G(mid) > 0) a = mid; else b = mid; }
+#undef G
+    return 0.5 * (a + b);
+}
+
+TEST(fe_insulator_spring_mass_on_string)
+{
+    ole_desc d;
+    double L = 60, T = 20000, rho = 1.35, k = 2000, m0 = 20;   /* a section insulator's order of magnitude */
+    fx_single_wire(&d, L, T, rho, 0);
+    free(d.masses);
+    d.masses = calloc(1, sizeof *d.masses);
+    d.masses[0] = (ole_mass_def){ .wire = OLE_WIRE_CONTACT, .x_m = L / 2, .mass_kg = m0, .stiffness_N_m = k };
+    d.n_masses = 1;
+    ole_model *m = fx_compile(&d);
+    d.masses[0].stiffness_N_m = 0;
+    ole_model *mk0 = fx_compile(&d);
+    CHECK(m != NULL && mk0 != NULL);
+    if (!m || !mk0) return;
+    double lam[20];
+    char err[OLE_ERRLEN];
+    CHECK(ole_eig_dense(&m->K, &m->M, 20, lam, NULL, err, sizeof err) == 0);
+    double w = string_spring_mass_root(L, T, rho, k, m0), best = HUGE_VAL;
+    for (int i = 0; i < 20; i++) best = fmin(best, fabs(sqrt(lam[i]) / w - 1));
+    CHECK(best < 1e-3);
+    /* the spring carries no static load: the statics are those of the mass without it */
+    double dmax = 0;
+    for (int i = 0; i < 2 * m->n_nodes; i++) dmax = fmax(dmax, fabs(m->y_static[i] - mk0->y_static[i]));
+    CHECK(dmax == 0.0);
+    /* and K differs from the springless model's by k at the mass's displacement only */
+    int nd = ole_mesh_find_node(m, OLE_WIRE_CONTACT, L / 2), dof = m->nodes[nd].dof_u;
+    double kdiff = 0, other = 0;
+    for (int64_t j = 0; j < m->K.n; j++)
+        for (int64_t p = m->K.colptr[j]; p < m->K.colptr[j + 1]; p++) {
+            double dk = m->K.val[p] - mk0->K.val[p];
+            if (j == dof && m->K.rowind[p] == dof) kdiff = dk; else other = fmax(other, fabs(dk));
+        }
+    CHECK(fabs(kdiff - k) < 1e-9 * k && other == 0.0);
+    NOTE("string + insulator (m %g kg, k %g N/m) at mid-span: symmetric mode %.5f Hz closed form, FE rel. error %.2e",
+         m0, k, w / (2 * OLE_PI), best);
+    ole_model_free(m);
+    ole_model_free(mk0);
     ole_desc_free(&d);
 }

@@ -183,7 +183,7 @@ TEST(model_defaults_and_features)
         "  messenger_wire: {tension_N: 13000, mass_kg_m: 0.6, EI_Nm2: 0}\n"
         "  droppers: {stiffness_N_m: 1.26e6, mass_kg_m: 0.093, clamp_contact_kg: 0.15, clamp_messenger_kg: 0.15}\n"
         "  messenger_support: {type: fixed}\n"
-        "  masses: [{wire: messenger, x_m: 130, mass_kg: 0.5}]\n"
+        "  masses: [{wire: messenger, x_m: 130, mass_kg: 0.5}, {wire: contact, x_m: 60, mass_kg: 12, stiffness_N_m: 800}]\n"
         "faults:\n"
         "  - {type: missing_dropper, span: 3, dropper: 2}\n"
         "  - {type: dropper_length, span: 1, dropper: 3, length_m: 1.05}\n"
@@ -207,7 +207,8 @@ TEST(model_defaults_and_features)
     /* solid round section: EI = E A^2 / (4 pi) */
     CHECK_CLOSE(d.contact.EI_Nm2, 1.17e11 * 1.2e-4 * 1.2e-4 / (4 * 3.14159265358979323846), 1e-9);
     CHECK(d.messenger.EI_Nm2 == 0 && d.dropper_mass_kg_m == 0.093 && d.clamp_messenger_kg == 0.15);
-    CHECK(d.n_masses == 1 && d.masses[0].wire == OLE_WIRE_MESSENGER && d.masses[0].x_m == 130);
+    CHECK(d.n_masses == 2 && d.masses[0].wire == OLE_WIRE_MESSENGER && d.masses[0].x_m == 130);
+    CHECK(d.masses[0].stiffness_N_m == 0 && d.masses[1].wire == OLE_WIRE_CONTACT && d.masses[1].stiffness_N_m == 800);
     CHECK(d.spans[2].dropper_missing[1] == 1 && d.spans[1].dropper_missing[1] == 0);
     CHECK_CLOSE(d.spans[0].dropper_len_m[2], 1.05, 0);
     CHECK(isnan(d.spans[0].dropper_len_m[1]));
@@ -333,6 +334,8 @@ static const bad_row bad_rows[] = {
       "must be >= 0 and <= 60 (on the line" },
     { CATB "  masses: [{wire: feeder, x_m: 7, mass_kg: 0.5}]\n" PAN SIM, NULL, 7, "catenary.masses[0].wire",
       "must be one of contact, messenger" },
+    { CATB "  masses: [{wire: contact, x_m: 7, mass_kg: 0.5, stiffness_N_m: -1}]\n" PAN SIM, NULL, 7,
+      "catenary.masses[0].stiffness_N_m", "must be >= 0" },
     { BASE "faults: [{type: missing_dropper, span: 2, dropper: 1}]\n", NULL, 9, "faults[0].span",
       "must be >= 1 and <= 1 (the number of spans), got 2" },
     { BASE "faults: [{type: missing_dropper, span: 1, dropper: 4}]\n", NULL, 9, "faults[0].dropper",
