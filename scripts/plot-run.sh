@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # plot-run.sh OUTDIR: plots an `olesim run` output folder (docs/commands.md "Output folder of run";
 # quantities of EN 50318:2002 "Processing of results") with gnuplot: force_position, force_window,
-# uplift_240, histogram and head_position (head height of every pantograph), each as
+# uplift_240, histogram, head_position (head height of every pantograph) and span_stats (spans.csv), each as
 # OUTDIR/NAME.png and OUTDIR/NAME.svg, written to a temporary name, checked complete (PNG ends
 # with its IEND chunk, SVG with </svg>) and renamed; snapshots (wire shapes at the --snapshot
 # positions) when OUTDIR/snapshots.csv exists.  force_position's axis is scaled to the raw
@@ -31,7 +31,7 @@ for f in common.gp force_position.gp force_window.gp uplift_240.gp histogram.gp 
 done
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/plot-run.XXXXXX") || die "cannot create a temporary folder"
-PLOTS="force_position force_window uplift_240 histogram head_position snapshots"
+PLOTS="force_position force_window uplift_240 histogram head_position snapshots span_stats"
 done_plots=" "
 # on failure also the plots of an earlier run this call did not replace: none left stale
 cleanup() {
@@ -191,7 +191,7 @@ render() {   # NAME WIDTH HEIGHT
         "$GNUPLOT" -e "set terminal $term; set output $(gp_quote "$part"); load $(gp_quote "$tmp/params.gp")" \
             "$plotdir/$1.gp" </dev/null >"$tmp/gnuplot.log" 2>&1 ||
             { cat "$tmp/gnuplot.log" >&2; die "gnuplot failed on $1.$ext"; }
-        [ -s "$part" ] || die "gnuplot wrote nothing for $1.$ext"
+        [ -s "$part" ] || die "gnuplot wrote nothing for $1.$ext (file system full?)"
         complete "$part" "$ext" || die "gnuplot wrote an incomplete $1.$ext (file system full?)"
         mv -f "$part" "$out/$1.$ext" || die "cannot rename $part to $out/$1.$ext"
         done_plots="$done_plots$1.$ext "
@@ -207,5 +207,11 @@ if [ -s "$out/snapshots.csv" ] && [ -r "$plotdir/snapshots.gp" ]; then
     nsnap=$(awk -F, 'NR > 1 { if (!($1 in s)) { s[$1] = 1; n++ } } END { print n + 0 }' "$out/snapshots.csv")
     echo "snapshots = $(gp_quote "$out/snapshots.csv"); nsnap = $nsnap" >> "$tmp/params.gp"
     [ "$nsnap" -gt 0 ] && render snapshots 1500 $((220 + 260 * nsnap))
+fi
+# span_stats: one point per span and pantograph (spans.csv), when a span lies wholly in the window
+if [ -s "$out/spans.csv" ] && [ -r "$plotdir/span_stats.gp" ]; then
+    read -r n_sp n_pa < <(awk -F, 'NR > 1 && NF { n++; if ($2 + 1 > p) p = $2 + 1 } END { print n + 0, p + 0 }' "$out/spans.csv")
+    echo "spans_csv = $(gp_quote "$out/spans.csv"); n_panto = $n_pa; n_spans = $((n_pa > 0 ? n_sp / n_pa : 0))" >> "$tmp/params.gp"
+    [ "$n_sp" -gt 0 ] && render span_stats 1500 600
 fi
 [ ! -r "$out/droppers.csv" ] || bash "$(dirname "$0")/plot-fatigue.sh" "$out"

@@ -10,7 +10,10 @@
 #include <unistd.h>
 #include "olesim.h"
 #include "line_output.h"
+#include "spans.h"
 #include "wear.h"
+
+#define OLE_WORST_SPANS 5   /* spans listed in worst_spans */
 
 static const char *integrator_name(int k) { return k == OLE_INT_NEWMARK ? "newmark" : k == OLE_INT_CVODE ? "cvode" : "ida"; }
 
@@ -82,6 +85,7 @@ int ole_write_summary_json(const ole_model *m, const ole_run_opts *o, const ole_
             r->ev_count[OLE_EV_DROPPER_SLACK], r->ev_count[OLE_EV_DROPPER_TAUT],
             r->ev_count[OLE_EV_CONTACT_LOSS], r->ev_count[OLE_EV_CONTACT_RESTORE]);
     ole_line_summary_json(m, r, f);
+    if (ole_spans_summary_json(m, r, OLE_WORST_SPANS, f)) return OLE_EIO;
     fprintf(f, "  \"solver\": { \"steps\": %ld, \"residual_evals\": %ld, \"jacobian_evals\": %ld, \"factorizations\": %ld } }\n",
             r->steps, r->res_evals, r->jac_evals, r->factorizations);
     return ferror(f) ? OLE_EIO : OLE_OK;
@@ -189,6 +193,7 @@ int ole_write_outputs(const ole_model *m, const ole_run_opts *o, const ole_resul
     if (!rc && ole_has_stress(m)) rc = write_atomic(dir, "cw_stress.csv", ole_write_cw_stress_csv, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "wear.csv", ole_write_wear_csv, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "contact_losses.csv", ole_write_contact_losses_csv, m, o, r, err, errlen);
+    if (!rc) rc = write_atomic(dir, "spans.csv", ole_write_spans_csv, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "summary.json", ole_write_summary_json, m, o, r, err, errlen);
     return rc;
 }
