@@ -22,7 +22,7 @@ render() {   # NAME SCRIPT
         part="$out/.plot-fatigue.$1.$ext.tmp.$$"
         gnuplot -e "set terminal $term; set output $(q "$part"); $common; $2" </dev/null >/dev/null 2>&1 ||
             { rm -f "$part"; die "gnuplot failed on $1.$ext"; }
-        [ -s "$part" ] || die "gnuplot wrote nothing for $1.$ext"
+        [ -s "$part" ] || die "gnuplot wrote nothing for $1.$ext (file system full?)"
         mv -f "$part" "$out/$1.$ext"
     done
 }

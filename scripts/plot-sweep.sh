@@ -139,7 +139,7 @@ for ext in png svg; do
     mkdir -p "$(dirname "$prefix")"
     gnuplot -e "set terminal $term; set output '$part'" "$gp" </dev/null >"$tmp/gnuplot.log" 2>&1 ||
         { cat "$tmp/gnuplot.log" >&2; die "gnuplot failed on $prefix.$ext"; }
-    [ -s "$part" ] || die "gnuplot wrote nothing for $prefix.$ext"
+    [ -s "$part" ] || die "gnuplot wrote nothing for $prefix.$ext (file system full?)"
     mv -f "$part" "$prefix.$ext"
 done
 echo "plot-sweep: $prefix.png, $prefix.svg ($n_ok of $n_all cases ok)"
