@@ -36,7 +36,7 @@ plot_render() {
         part="$out/.plot.$name.$ext.tmp.$$"
         log=$("$GNUPLOT" -e "set terminal $term; set output $(gp_quote "$part"); $cmds" ${script:+"$script"} \
               </dev/null 2>&1) || { rm -f "$part"; echo "$log" >&2; echo "gnuplot failed on $name.$ext" >&2; return 1; }
-        [ -s "$part" ] || { rm -f "$part"; echo "gnuplot wrote nothing for $name.$ext" >&2; return 1; }
+        [ -s "$part" ] || { rm -f "$part"; echo "gnuplot wrote nothing for $name.$ext (file system full?)" >&2; return 1; }
         plot_complete "$part" "$ext" ||
             { rm -f "$part"; echo "gnuplot wrote an incomplete $name.$ext (file system full?)" >&2; return 1; }
         mv -f "$part" "$out/$name.$ext" || { rm -f "$part"; echo "cannot rename $part to $out/$name.$ext" >&2; return 1; }
