@@ -227,7 +227,7 @@ static int integrate_sundials(ole_msys *ms, const ole_run_opts *o, ole_results *
         return OLE_ENUM;
     }
     double *y = N_VGetArrayPointer(w.y);
-    rc = ole_record_sample(s, r, 0, 0.0, ole_msys_full(ms, 0.0, y), err, errlen);
+    rc = ole_msys_sample(ms, r, 0, 0.0, y, err, errlen);
     for (size_t k = 1; k < r->n_samples && !rc; ) {
         double tout = (double)k / r->sample_hz;
         if (k == r->n_samples - 1) tout = t_end;
@@ -249,10 +249,11 @@ static int integrate_sundials(ole_msys *ms, const ole_run_opts *o, ole_results *
             rc = OLE_ENUM;
             break;
         }
-        rc = ole_record_sample(s, r, k, tout, ole_msys_full(ms, tout, y), err, errlen);
+        rc = ole_msys_sample(ms, r, k, tout, y, err, errlen);
         if (o->progress) o->progress((double)k / (double)(r->n_samples - 1), o->progress_ctx);
         k++;
     }
+    if (!rc) rc = ole_msys_flush(ms, r, err, errlen);
     drv_counters(&w, ms, r);
     drv_free(&w);
     return rc;
@@ -281,7 +282,8 @@ static int integrate_newmark(ole_msys *ms, const ole_run_opts *o, ole_results *r
     double *f0 = calloc((size_t)ny, sizeof(double)), *f1 = calloc((size_t)ny, sizeof(double));
     double *res = calloc((size_t)ny, sizeof(double)), *yi = calloc((size_t)ny, sizeof(double));
     double *g0 = calloc((size_t)nr + 1, sizeof(double)), *g1 = calloc((size_t)nr + 1, sizeof(double));
-    if (!y0 || !y1 || !f0 || !f1 || !res || !yi || !g0 || !g1) {
+    unsigned char *slack0 = malloc((size_t)ms->nd + 1);
+    if (!y0 || !y1 || !f0 || !f1 || !res || !yi || !g0 || !g1 || !slack0) {
         snprintf(err, errlen, "modal Newmark: out of memory");
         rc = OLE_ENUM;
     }
@@ -290,7 +292,7 @@ static int integrate_newmark(ole_msys *ms, const ole_run_opts *o, ole_results *r
         ole_msys_rhs(ms, 0.0, y0, f0);
         ole_msys_roots(ms, 0.0, y0, g0);
         r->res_evals++;
-        rc = ole_record_sample(s, r, 0, 0.0, ole_msys_full(ms, 0.0, y0), err, errlen);
+        rc = ole_msys_sample(ms, r, 0, 0.0, y0, err, errlen);
     }
     for (long st = 0, k = 1; !rc && (size_t)k < r->n_samples; st++) {
         double t0 = (double)st * h, t1 = (double)(st + 1) * h;
@@ -298,13 +300,20 @@ static int integrate_newmark(ole_msys *ms, const ole_run_opts *o, ole_results *r
         /* Within one active set (slack droppers, closed contacts) at fixed t1 the modal equations
          * are linear, so a Newton solve is exact: iterate until the active set at the new state
          * is the one the solve assumed (then f1 = f(y1) is already at hand) */
+        /* The first pass assumes the droppers' states of the step's start (ms->act of the last full
+         * rhs: no product with all of B); every later rhs is full and tests the set */
         int it, done = 0;
+        memcpy(slack0, ms->act, (size_t)ms->nd);
         for (it = 0; it < NM_MAXIT && !done; it++) {
-            ole_msys_rhs(ms, t1, y1, f1);
+            if (it == 0) ole_msys_rhs_given(ms, t1, y1, f1, slack0);
+            else ole_msys_rhs(ms, t1, y1, f1);
             r->res_evals++;
             if (it > 0 && !ole_msys_active_changed(ms)) { done = 1; break; }
             for (int i = 0; i < ny; i++) res[i] = -(cj * (y1[i] - y0[i]) - f0[i] - f1[i]);   /* -(2/h)(y1 - y0 - h/2 (f0 + f1)) */
-            if (ole_msys_lin_setup(ms, t1, cj, y1)) { rc = OLE_ENUM; break; }
+            if (it == 0 ? ole_msys_lin_setup_given(ms, t1, cj, y1, slack0) : ole_msys_lin_setup(ms, t1, cj, y1)) {
+                rc = OLE_ENUM;
+                break;
+            }
             ole_msys_lin_solve(ms, res);
             for (int i = 0; i < ny; i++) y1[i] += res[i];
         }
@@ -331,7 +340,7 @@ static int integrate_newmark(ole_msys *ms, const ole_run_opts *o, ole_results *r
             double t2 = th * th, t3 = t2 * th;
             double h00 = 2 * t3 - 3 * t2 + 1, h10 = (t3 - 2 * t2 + th) * h, h01 = 3 * t2 - 2 * t3, h11 = (t3 - t2) * h;
             for (int j = 0; j < ny; j++) yi[j] = h00 * y0[j] + h10 * f0[j] + h01 * y1[j] + h11 * f1[j];
-            rc = ole_record_sample(s, r, (size_t)k, tk, ole_msys_full(ms, tk, yi), err, errlen);
+            rc = ole_msys_sample(ms, r, (size_t)k, tk, yi, err, errlen);
             if (o->progress) o->progress((double)k / (double)(r->n_samples - 1), o->progress_ctx);
         }
         double *tp;
@@ -339,8 +348,9 @@ static int integrate_newmark(ole_msys *ms, const ole_run_opts *o, ole_results *r
         tp = f0; f0 = f1; f1 = tp;
         tp = g0; g0 = g1; g1 = tp;
     }
+    if (!rc) rc = ole_msys_flush(ms, r, err, errlen);
     r->jac_evals = r->factorizations = ms->setups;
-    free(y0); free(y1); free(f0); free(f1); free(res); free(yi); free(g0); free(g1);
+    free(y0); free(y1); free(f0); free(f1); free(res); free(yi); free(g0); free(g1); free(slack0);
     return rc;
 }
 
@@ -353,66 +363,91 @@ static double since(const struct timespec *t0)
     return (double)(t1.tv_sec - t0->tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0->tv_nsec);
 }
 
-/* the basis and its static correction vectors: from the cache, or computed (and saved) */
-static int modal_basis(const ole_model *m, const ole_run_opts *o, ole_results *r, ole_modes *own, const ole_modes **b,
-                       int *N, double **phi_s, double **w2_s, int *ns, char *err, size_t errlen)
+/* the basis and its static correction vectors: from the cache (with the residual flexibility
+ * blocks, *fel), or computed (*save: the caller saves the entry once it has them all) */
+typedef struct {
+    ole_modes own;
+    const ole_modes *b;
+    int N, ns, save;
+    double *phi_s, *w2_s, *fel;
+    size_t nfel;
+    uint64_t key;
+} basis_t;
+
+static void basis_free(basis_t *B)
 {
-    struct timespec t0;
-    clock_gettime(CLOCK_MONOTONIC, &t0);
-    uint64_t key = 0;
+    free(B->phi_s); free(B->w2_s); free(B->fel);
+    ole_modes_free(&B->own);
+}
+
+static int modal_basis(const ole_model *m, const ole_run_opts *o, ole_results *r, basis_t *B, char *err, size_t errlen)
+{
     r->modes_cache = OLE_MODES_CACHE_OFF;
-    if (!*b && o->modes_cache_dir) {
-        key = ole_modes_cache_key(m, o->n_modes, o->fmax_hz, o->modal_static, o->modal_contact_step_m);
-        int c = ole_modes_cache_load(o->modes_cache_dir, key, m, own, phi_s, w2_s, ns);
+    if (!B->b && o->modes_cache_dir) {
+        B->key = ole_modes_cache_key(m, o->n_modes, o->fmax_hz, o->modal_static, o->modal_contact_step_m);
+        int c = ole_modes_cache_load(o->modes_cache_dir, B->key, m, &B->own, &B->phi_s, &B->w2_s, &B->ns, &B->fel,
+                                     &B->nfel);
         r->modes_cache = c == OLE_CACHE_HIT ? OLE_MODES_CACHE_HIT : c == OLE_CACHE_INVALID ? OLE_MODES_CACHE_STALE
                                                                                            : OLE_MODES_CACHE_MISS;
         if (c == OLE_CACHE_HIT) {
-            *b = own;
-            *N = own->n_modes;
-            r->t_eigen_s = since(&t0);
+            B->b = &B->own;
+            B->N = B->own.n_modes;
             return OLE_OK;
         }
     }
     int rc = OLE_OK;
-    if (!*b) {
+    if (!B->b) {
         ole_slice_opts so = { .progress = o->eigen_progress, .progress_ctx = o->eigen_progress_ctx };
-        rc = ole_modes_compute_opts(m, o->n_modes, o->fmax_hz, &so, own, err, errlen);
+        rc = ole_modes_compute_opts(m, o->n_modes, o->fmax_hz, &so, &B->own, err, errlen);
         if (rc) return rc;
-        *b = own;
+        B->b = &B->own;
     }
-    *N = o->n_modes > 0 ? o->n_modes : (o->fmax_hz > 0 ? ole_modes_count_below(*b, o->fmax_hz) : (*b)->n_modes);
-    if (*N > (*b)->n_modes || *N < 1) {
-        snprintf(err, errlen, "modal reduction: %d modes asked, the basis holds %d%s", *N, (*b)->n_modes,
-                 o->fmax_hz > 0 && *N < 1 ? " (none below the cut-off)" : "");
+    const ole_modes *b = B->b;
+    B->N = o->n_modes > 0 ? o->n_modes : (o->fmax_hz > 0 ? ole_modes_count_below(b, o->fmax_hz) : b->n_modes);
+    if (B->N > b->n_modes || B->N < 1) {
+        snprintf(err, errlen, "modal reduction: %d modes asked, the basis holds %d%s", B->N, b->n_modes,
+                 o->fmax_hz > 0 && B->N < 1 ? " (none below the cut-off)" : "");
         return OLE_EINPUT;
     }
-    if (o->modal_static) rc = ole_modes_static(m, *b, *N, o->modal_contact_step_m, phi_s, w2_s, ns, err, errlen);
-    if (!rc && r->modes_cache != OLE_MODES_CACHE_OFF)
-        (void)ole_modes_cache_save(o->modes_cache_dir, key, *b, *N, *phi_s, *w2_s, *ns);   /* best effort */
+    if (o->modal_static) rc = ole_modes_static(m, b, B->N, o->modal_contact_step_m, &B->phi_s, &B->w2_s, &B->ns, err, errlen);
+    B->save = !rc && r->modes_cache != OLE_MODES_CACHE_OFF;
+    return rc;
+}
+
+/* the basis, the modal system and its residual flexibility (cached or computed); r->t_eigen_s */
+static int modal_setup(const ole_system *s, const ole_run_opts *o, ole_results *r, basis_t *B, ole_msys *ms,
+                       char *err, size_t errlen)
+{
+    const ole_model *m = s->m;
+    struct timespec t0;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    B->b = o->modes;
+    int rc = modal_basis(m, o, r, B, err, errlen);
+    if (!rc) rc = ole_msys_init(ms, s, B->b, B->N, B->phi_s, B->w2_s, B->ns, err, errlen);
+    if (rc) { r->t_eigen_s = since(&t0); return rc; }
+    size_t nfel = ole_msys_resflex_size(ms);
+    if (o->modal_static && B->fel && B->nfel == nfel) {
+        if ((rc = ole_msys_resflex_set(ms, B->fel)))   /* from the cache: ms owns it now */
+            snprintf(err, errlen, "residual flexibility: out of memory");
+        B->fel = NULL;
+    } else if (o->modal_static) {
+        rc = ole_msys_resflex(ms, err, errlen);
+    }
+    if (!rc && B->save)   /* best effort */
+        (void)ole_modes_cache_save(o->modes_cache_dir, B->key, B->b, B->N, B->phi_s, B->w2_s, B->ns, ms->Fel,
+                                   ms->Fel ? nfel : 0);
+    if (rc) ole_msys_free(ms);
     r->t_eigen_s = since(&t0);
     return rc;
 }
 
 int ole_integrate_modal(const ole_system *s, const ole_run_opts *o, ole_results *r, char *err, size_t errlen)
 {
-    const ole_model *m = s->m;
-    ole_modes own = { 0 };
-    const ole_modes *b = o->modes;
-    int N = 0, ns = 0;
-    double *phi_s = NULL, *w2_s = NULL;
-    int rc = modal_basis(m, o, r, &own, &b, &N, &phi_s, &w2_s, &ns, err, errlen);
-    if (rc) { free(phi_s); free(w2_s); ole_modes_free(&own); return rc; }
+    basis_t B = { 0 };
     ole_msys ms;
-    rc = ole_msys_init(&ms, s, b, N, phi_s, w2_s, ns, err, errlen);
-    free(phi_s);
-    free(w2_s);
-    if (!rc && o->modal_static) {
-        struct timespec t0, t1;
-        clock_gettime(CLOCK_MONOTONIC, &t0);
-        if ((rc = ole_msys_resflex(&ms, err, errlen))) ole_msys_free(&ms);
-        clock_gettime(CLOCK_MONOTONIC, &t1);
-        r->t_eigen_s += (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
-    }
+    int rc = modal_setup(s, o, r, &B, &ms, err, errlen);
+    int N = B.N, ns = B.ns;
+    const ole_modes *b = B.b;
     if (!rc) {
         r->n_static = ns;
         r->n_modes = N;
@@ -430,6 +465,6 @@ int ole_integrate_modal(const ole_system *s, const ole_run_opts *o, ole_results 
         openblas_set_num_threads(nthreads);
         ole_msys_free(&ms);
     }
-    ole_modes_free(&own);
+    basis_free(&B);
     return rc;
 }

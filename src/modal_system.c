@@ -43,12 +43,28 @@ static void axpy(int n, double a, const double *x, double *y)
     cblas_daxpy(n, a, x, 1, y, 1);
 }
 
+/* output samples per batched recovery: Phi_rec is read once per QCAP samples */
+#define QCAP 32
+
+/* the recorder lists a DOF more than once (a dropper's clamp is also a curvature DOF): keep each once */
+static int unique_dofs(int *dof, int n, int n_dof)
+{
+    unsigned char *seen = calloc((size_t)n_dof + 1, 1);
+    if (!seen) return n;   /* duplicates are harmless, only slower */
+    int u = 0;
+    for (int i = 0; i < n; i++)
+        if (!seen[dof[i]]) { seen[dof[i]] = 1; dof[u++] = dof[i]; }
+    free(seen);
+    return u;
+}
+
 void ole_msys_free(ole_msys *ms)
 {
     free(ms->w2); free(ms->cd); free(ms->phic); free(ms->B); free(ms->phimast); free(ms->rec_dof); free(ms->phirec); free(ms->umax);
     free(ms->yfull); free(ms->du); free(ms->a); free(ms->wkind); free(ms->W); free(ms->Y);
     free(ms->sig); free(ms->Dinv); free(ms->S); free(ms->piv); free(ms->rhs); free(ms->r);
     free(ms->Fel); free(ms->inv_w2); free(ms->act); free(ms->act_setup); free(ms->g_last);
+    free(ms->du_q); free(ms->qy); free(ms->qt); free(ms->qu); free(ms->qk);
     memset(ms, 0, sizeof *ms);
 }
 
@@ -76,11 +92,18 @@ int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_m
     ms->phimast = calloc((size_t)m->n_masts * Nz, sizeof(double));
     ms->n_rec = ole_record_dofs(m, NULL);
     ms->rec_dof = calloc((size_t)ms->n_rec + 1, sizeof(int));
+    if (ms->rec_dof) { ole_record_dofs(m, ms->rec_dof); ms->n_rec = unique_dofs(ms->rec_dof, ms->n_rec, n); }
     ms->phirec = calloc(((size_t)ms->n_rec + 1) * Nz, sizeof(double));
-    if (ms->rec_dof) ole_record_dofs(m, ms->rec_dof);
+    ms->qcap = QCAP;
+    ms->qy = malloc(sizeof(double) * (size_t)QCAP * (size_t)ms->ny);
+    ms->qt = malloc(sizeof(double) * QCAP);
+    ms->qk = malloc(sizeof(size_t) * QCAP);
+    ms->qu = malloc(sizeof(double) * QCAP * ((size_t)ms->n_rec + 1));
     ms->umax = calloc(Nz, sizeof(double));
     ms->yfull = calloc(2 * (size_t)n + 2 * (size_t)s->P, sizeof(double));
     ms->du = calloc((size_t)s->nd + 1, sizeof(double));
+    ms->du_q = malloc(sizeof(double) * Nz);
+    if (ms->du_q) for (int k = 0; k < N; k++) ms->du_q[k] = NAN;   /* du is not B q of any state yet */
     ms->a = calloc((size_t)(s->np + 1) * Nz, sizeof(double));
     ms->wkind = calloc(cw, sizeof(int));
     ms->W = calloc(cw * Nz, sizeof(double));
@@ -96,32 +119,46 @@ int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_m
     ms->g_last = calloc(cw, sizeof(double));
     if (!ms->w2 || !ms->cd || !ms->phic || !ms->B || !ms->phimast || !ms->rec_dof || !ms->phirec || !ms->umax || !ms->yfull || !ms->du ||
         !ms->a || !ms->wkind || !ms->W || !ms->Y || !ms->sig || !ms->Dinv || !ms->S || !ms->piv || !ms->rhs || !ms->r ||
-        !ms->act || !ms->act_setup || !ms->g_last) {
+        !ms->act || !ms->act_setup || !ms->g_last || !ms->du_q || !ms->qy || !ms->qt || !ms->qk || !ms->qu) {
         snprintf(err, errlen, "modal reduction: out of memory (%d modes)", N);
         ole_msys_free(ms);
         return OLE_ENUM;
     }
     const double al = m->desc.rayleigh_alpha_1_s, be = m->desc.rayleigh_beta_s;
     for (int k = 0; k < N; k++) {
-        const double *ph = k < n_modes ? b->phi + (size_t)k * (size_t)n : phi_s + (size_t)(k - n_modes) * (size_t)n;
         ms->w2[k] = k < n_modes ? b->omega2[k] : w2_s[k - n_modes];
         ms->cd[k] = al + be * ms->w2[k];   /* Phi^T (alpha M + beta K) Phi = alpha I + beta diag(w^2) */
+    }
+    /* the rows of Phi the time loop reads, gathered in blocks of KB modes: Phi is stored by
+     * columns (modes), the rows are N long, so a block writes whole cache lines */
+    enum { KB = 16 };
+    const double *ph[KB];
+    for (int k0 = 0; k0 < N; k0 += KB) {
+        int kb = N - k0 < KB ? N - k0 : KB;
+        for (int j = 0; j < kb; j++) {
+            int k = k0 + j;
+            ph[j] = k < n_modes ? b->phi + (size_t)k * (size_t)n : phi_s + (size_t)(k - n_modes) * (size_t)n;
+        }
+#define GATHER(dst, dof) do { int d_ = (dof); double *o_ = (dst) + k0; \
+        if (d_ >= 0) for (int j = 0; j < kb; j++) o_[j] = ph[j][d_]; } while (0)
         for (int i = 0; i < nc; i++) {
-            int du = m->nodes[i].dof_u, dr = m->nodes[i].dof_r;
-            if (du >= 0) ms->phic[(size_t)(2 * i) * Nz + k] = ph[du];
-            if (dr >= 0) ms->phic[(size_t)(2 * i + 1) * Nz + k] = ph[dr];
+            GATHER(ms->phic + (size_t)(2 * i) * Nz, m->nodes[i].dof_u);
+            GATHER(ms->phic + (size_t)(2 * i + 1) * Nz, m->nodes[i].dof_r);
         }
-        for (int d = 0; d < s->nd; d++)
-            ms->B[(size_t)d * Nz + k] = (s->d_m[d] >= 0 ? ph[s->d_m[d]] : 0.0) - (s->d_c[d] >= 0 ? ph[s->d_c[d]] : 0.0);
-        for (int i = 0; i < m->n_masts; i++) {
-            int dof = m->nodes[m->mast_node_c[i]].dof_u;
-            ms->phimast[(size_t)i * Nz + k] = dof >= 0 ? ph[dof] : 0.0;
+        for (int d = 0; d < s->nd; d++) {
+            double *o = ms->B + (size_t)d * Nz + k0;
+            for (int j = 0; j < kb; j++)
+                o[j] = (s->d_m[d] >= 0 ? ph[j][s->d_m[d]] : 0.0) - (s->d_c[d] >= 0 ? ph[j][s->d_c[d]] : 0.0);
         }
-        for (int i = 0; i < ms->n_rec; i++) ms->phirec[(size_t)i * Nz + k] = ph[ms->rec_dof[i]];
-        double mx = 0;
-        for (int i = 0; i < m->n_nodes; i++)
-            if (m->nodes[i].dof_u >= 0) mx = fmax(mx, fabs(ph[m->nodes[i].dof_u]));
-        ms->umax[k] = mx;
+        for (int i = 0; i < m->n_masts; i++) GATHER(ms->phimast + (size_t)i * Nz, m->nodes[m->mast_node_c[i]].dof_u);
+        for (int i = 0; i < ms->n_rec; i++) GATHER(ms->phirec + (size_t)i * Nz, ms->rec_dof[i]);
+#undef GATHER
+        for (int j = 0; j < kb; j++) {
+            double mx = 0;
+            for (int i = 0; i < m->n_nodes; i++)
+                if (m->nodes[i].dof_u >= 0) mx = fmax(mx, fabs(ph[j][m->nodes[i].dof_u]));
+            ms->umax[k0 + j] = mx;
+        }
     }
     return OLE_OK;
 }
@@ -183,6 +220,7 @@ static void dropper_du(ole_msys *ms, const double *q)
 {
     if (ms->nd)   /* the largest product of a step (nd x N): BLAS (integrate_modal.c keeps it single-threaded) */
         cblas_dgemv(CblasRowMajor, CblasNoTrans, ms->nd, ms->N, 1.0, ms->B, ms->N, q, 1, 0.0, ms->du, 1);
+    memcpy(ms->du_q, q, sizeof(double) * (size_t)ms->N);   /* ms->du is B q at this q (setups reuse it) */
 }
 
 static void pantograph_rhs(const ole_msys *ms, int p, double fc, const double *z, const double *zd, double *fz, double *fzd)
@@ -200,33 +238,64 @@ static void pantograph_rhs(const ole_msys *ms, int p, double fc, const double *z
     }
 }
 
-void ole_msys_rhs(ole_msys *ms, double t, const double *y, double *f)
+static void linear_rhs(const ole_msys *ms, const double *y, double *f)
+{
+    int N = ms->N;
+    const double *q = y, *qd = y + N;
+    for (int k = 0; k < N; k++) {
+        f[k] = qd[k];
+        f[N + k] = -ms->cd[k] * qd[k] - ms->w2[k] * q[k];
+    }
+}
+
+/* the contacts' forces and the pantographs' equations; mark: note the active set and events */
+static void contacts_rhs(ole_msys *ms, double t, const double *y, double *f, int mark)
 {
     const ole_system *s = ms->s;
     int N = ms->N, P = ms->P;
-    const double *q = y, *qd = y + N;
-    double *fq = f, *fqd = f + N;
-    for (int k = 0; k < N; k++) {
-        fq[k] = qd[k];
-        fqd[k] = -ms->cd[k] * qd[k] - ms->w2[k] * q[k];
-    }
-    dropper_du(ms, q);
-    for (int d = 0; d < ms->nd; d++) {
-        double du = ms->du[d], flin = s->d_flin0[d] + s->d_k[d] * du;
-        double corr = (fmax(flin, 0.0) - fmax(s->d_flin0[d], 0.0)) - s->d_k[d] * du;
-        if (corr != 0.0) axpy(N, -corr, ms->B + (size_t)d * N, fqd);
-        ms->act[d] = !(flin > 0);
-        ms->g_last[d] = flin;
-    }
     for (int p = 0; p < ms->np; p++) {
         mcontact c;
         double *av = ms->a + (size_t)p * N;
         contact(ms, p, t, y, &c, av);
-        if (c.c.force_N != 0.0) axpy(N, c.c.force_N, av, fqd);
-        ms->act[ms->nd + p] = !s->moving_force && c.c.force_N > 0;
-        ms->g_last[ms->nd + p] = s->moving_force ? 1.0 : c.c.pen_m;
+        if (c.c.force_N != 0.0) axpy(N, c.c.force_N, av, f + N);
+        if (mark) {
+            ms->act[ms->nd + p] = !s->moving_force && c.c.force_N > 0;
+            ms->g_last[ms->nd + p] = s->moving_force ? 1.0 : c.c.pen_m;
+        }
         pantograph_rhs(ms, p, c.c.force_N, y + 2 * N, y + 2 * N + P, f + 2 * N, f + 2 * N + P);
     }
+}
+
+void ole_msys_rhs(ole_msys *ms, double t, const double *y, double *f)
+{
+    const ole_system *s = ms->s;
+    int N = ms->N;
+    linear_rhs(ms, y, f);
+    dropper_du(ms, y);
+    for (int d = 0; d < ms->nd; d++) {
+        double du = ms->du[d], flin = s->d_flin0[d] + s->d_k[d] * du;
+        double corr = (fmax(flin, 0.0) - fmax(s->d_flin0[d], 0.0)) - s->d_k[d] * du;
+        if (corr != 0.0) axpy(N, -corr, ms->B + (size_t)d * N, f + N);
+        ms->act[d] = !(flin > 0);
+        ms->g_last[d] = flin;
+    }
+    contacts_rhs(ms, t, y, f, 1);
+}
+
+/* f with the droppers' states given (slack[d] = 1: slack), not tested: only the slack ones'
+ * b_d . q are formed (a taut dropper's correction does not depend on q), O(N (slack + 1)) */
+void ole_msys_rhs_given(ole_msys *ms, double t, const double *y, double *f, const unsigned char *slack)
+{
+    const ole_system *s = ms->s;
+    int N = ms->N;
+    linear_rhs(ms, y, f);
+    for (int d = 0; d < ms->nd; d++) {
+        double f0p = fmax(s->d_flin0[d], 0.0), corr;
+        if (slack[d]) corr = -f0p - s->d_k[d] * dot(N, ms->B + (size_t)d * N, y);   /* flin <= 0 */
+        else corr = s->d_flin0[d] - f0p;                                           /* flin > 0 */
+        if (corr != 0.0) axpy(N, -corr, ms->B + (size_t)d * N, f + N);
+    }
+    contacts_rhs(ms, t, y, f, 0);
 }
 
 void ole_msys_residual(ole_msys *ms, double t, const double *y, const double *yp, double *r)
@@ -270,6 +339,36 @@ const double *ole_msys_full(ole_msys *ms, double t, const double *y)
     return ms->yfull;
 }
 
+int ole_msys_flush(ole_msys *ms, ole_results *r, char *err, size_t errlen)
+{
+    int N = ms->N, nq = ms->nq, ny = ms->ny, rc = OLE_OK;
+    ms->nq = 0;
+    if (!nq) return OLE_OK;
+    /* U (n_rec x nq) = Phi_rec (n_rec x N) Q^T, Q's rows the queued states' first N entries */
+    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, ms->n_rec, nq, N, 1.0, ms->phirec, N, ms->qy, ny, 0.0,
+                ms->qu, nq);
+    for (int j = 0; j < nq && !rc; j++) {
+        const double *y = ms->qy + (size_t)j * ny;
+        for (int i = 0; i < ms->n_rec; i++) ms->yfull[ms->rec_dof[i]] = ms->qu[(size_t)i * nq + j];
+        for (int p = 0; p < ms->np; p++) {   /* after the recorder's DOFs: a contact element's sees its own value */
+            mcontact c;
+            contact(ms, p, ms->qt[j], y, &c, NULL);
+        }
+        memcpy(ms->yfull + 2 * ms->n, y + 2 * N, sizeof(double) * 2 * (size_t)ms->P);
+        rc = ole_record_sample(ms->s, r, ms->qk[j], ms->qt[j], ms->yfull, err, errlen);
+    }
+    return rc;
+}
+
+int ole_msys_sample(ole_msys *ms, ole_results *r, size_t k, double t, const double *y, char *err, size_t errlen)
+{
+    memcpy(ms->qy + (size_t)ms->nq * ms->ny, y, sizeof(double) * (size_t)ms->ny);
+    ms->qt[ms->nq] = t;
+    ms->qk[ms->nq] = k;
+    if (++ms->nq < ms->qcap) return OLE_OK;
+    return ole_msys_flush(ms, r, err, errlen);
+}
+
 /* ---------------------------------------------------------------- Newton matrix */
 
 static int lu_factor(int n, double *A, int *piv)
@@ -302,14 +401,28 @@ static void lu_solve(int n, const double *A, const int *piv, double *b)
     }
 }
 
+static int lin_setup(ole_msys *ms, double t, double cj, const double *y, const unsigned char *slack);
+
 int ole_msys_lin_setup(ole_msys *ms, double t, double cj, const double *y)
+{
+    return lin_setup(ms, t, cj, y, NULL);
+}
+
+int ole_msys_lin_setup_given(ole_msys *ms, double t, double cj, const double *y, const unsigned char *slack)
+{
+    return lin_setup(ms, t, cj, y, slack);
+}
+
+/* slack: the droppers' states to assume, or NULL: those at y */
+static int lin_setup(ole_msys *ms, double t, double cj, const double *y, const unsigned char *slack)
 {
     const ole_system *s = ms->s;
     const ole_desc *d = &ms->m->desc;
     int N = ms->N, P = ms->P, nw = 0;
+    if (cj != ms->cj || !ms->setups)
+        for (int k = 0; k < N; k++) ms->Dinv[k] = 1.0 / (ms->w2[k] + cj * (cj + ms->cd[k]));
     ms->cj = cj;
     ms->setups++;
-    for (int k = 0; k < N; k++) ms->Dinv[k] = 1.0 / (ms->w2[k] + cj * (cj + ms->cd[k]));
     double kc[OLE_MAX_PANTO] = { 0 };
     for (int p = 0; p < ms->np; p++) {
         mcontact c;
@@ -318,9 +431,9 @@ int ole_msys_lin_setup(ole_msys *ms, double t, double cj, const double *y)
         ms->act_setup[ms->nd + p] = kc[p] > 0;
         if (kc[p] > 0) {   /* off the line a_p = 0: lambda = -x_zhead keeps the head's kc */ ms->wkind[nw] = p; ms->sig[nw] = -kc[p]; nw++; }
     }
-    dropper_du(ms, y);
+    if (!slack && memcmp(ms->du_q, y, sizeof(double) * (size_t)N)) dropper_du(ms, y);   /* not the last product's q */
     for (int dd = 0; dd < ms->nd; dd++) {
-        ms->act_setup[dd] = !(s->d_flin0[dd] + s->d_k[dd] * ms->du[dd] > 0);
+        ms->act_setup[dd] = slack ? slack[dd] : !(s->d_flin0[dd] + s->d_k[dd] * ms->du[dd] > 0);
         if (!ms->act_setup[dd]) continue;   /* taut: in the modal stiffness */
         memcpy(ms->W + (size_t)nw * N, ms->B + (size_t)dd * N, sizeof(double) * (size_t)N);
         ms->wkind[nw] = -1 - dd;
@@ -390,6 +503,22 @@ int ole_msys_lin_solve(ole_msys *ms, double *b)
     }
     memcpy(b + 2 * N, ms->rhs + nw, sizeof(double) * 2 * (size_t)P);
     return 0;
+}
+
+size_t ole_msys_resflex_size(const ole_msys *ms)
+{
+    int nc = ms->m->n_nodes_c;
+    return (size_t)16 * (size_t)(nc > 1 ? nc - 1 : 1);
+}
+
+int ole_msys_resflex_set(ole_msys *ms, double *Fel)
+{
+    free(ms->Fel);
+    ms->Fel = Fel;
+    ms->inv_w2 = ms->inv_w2 ? ms->inv_w2 : malloc(sizeof(double) * (size_t)ms->N);
+    if (!ms->inv_w2) { free(ms->Fel); ms->Fel = NULL; return OLE_ENUM; }
+    for (int k = 0; k < ms->N; k++) ms->inv_w2[k] = 1.0 / ms->w2[k];
+    return OLE_OK;
 }
 
 /* K^-1 blocks on every contact-wire element, by KLU solves with the unit loads of the

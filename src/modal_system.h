@@ -31,10 +31,16 @@ typedef struct {
     double *B;                 /* nd x N row-major: b_d */
     double *phimast;           /* n_masts x N row-major */
     int n_rec, *rec_dof;       /* the DOFs the recorder reads (ole_record_dofs) */
-    double *phirec;            /* n_rec x N row-major: Phi's rows there */
+    double *phirec;            /* n_rec x N row-major: Phi's rows there (each DOF once) */
+    /* output samples queued for one batched recovery (ole_msys_sample): Phi_rec [q_1 .. q_nq]
+     * is one dgemm, so Phi_rec (n_rec x N, larger than the caches) is read once per batch */
+    int qcap, nq;
+    double *qy, *qt, *qu;      /* qcap x ny states, qcap times, n_rec x qcap recovered DOFs */
+    size_t *qk;                /* qcap sample indices */
     double *umax;              /* N: largest |Phi| over the translational DOFs (tolerance scaling) */
     double *yfull;             /* 2n + 2P: full-layout scratch state for system.c / run.c helpers */
-    double *du;                /* nd */
+    double *du;                /* nd: B q at q = du_q (the last ole_msys_rhs or setup) */
+    double *du_q;              /* N */
     /* residual flexibility of the contact point (modal_system.c): the quasi-static compliance
      * the basis misses, r(x) = N K^-1 N^T - sum_k (N v_k)^2 / w_k^2, in series with the penalty spring */
     double *Fel;               /* (n_nodes_c - 1) x 16: K^-1 on element i's (u_i, r_i, u_i+1, r_i+1), 0 where fixed; NULL = off */
@@ -63,6 +69,9 @@ int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_m
                   const double *w2_s, int ns, char *err, size_t errlen);
 /* residual flexibility of the contact point: K^-1 blocks of every contact-wire element */
 int ole_msys_resflex(ole_msys *ms, char *err, size_t errlen);
+/* its size (entries of ms->Fel), and setting it from saved blocks (ms takes Fel) */
+size_t ole_msys_resflex_size(const ole_msys *ms);
+int ole_msys_resflex_set(ole_msys *ms, double *Fel);   /* OLE_ENUM: out of memory (Fel freed) */
 /* static correction vectors (modal.c) */
 int ole_modes_static(const ole_model *m, const ole_modes *b, int N, double contact_step_m,
                      double **phi_out, double **w2_out, int *ns_out, char *err, size_t errlen);
@@ -77,8 +86,17 @@ int ole_msys_active_changed(const ole_msys *ms);
  * (ole_record_dofs: masts, droppers, supports), the pantograph state;
  * returns ms->yfull, the state ole_record_sample / ole_record_root read */
 const double *ole_msys_full(ole_msys *ms, double t, const double *y);
+/* record output sample k at (t, y) through ole_record_sample, queued: the queue is recovered
+ * and recorded in order when full and by ole_msys_flush (call it before reading r) */
+int ole_msys_sample(ole_msys *ms, ole_results *r, size_t k, double t, const double *y, char *err, size_t errlen);
+int ole_msys_flush(ole_msys *ms, ole_results *r, char *err, size_t errlen);
 /* cj I - df/dy at (t, y): factorize; solve in place (b -> x) */
 int ole_msys_lin_setup(ole_msys *ms, double t, double cj, const double *y);
+/* the same with the droppers' states given (slack[d] = 1: slack; e.g. ms->act of the last rhs)
+ * instead of those at y, and f at y under them (no test of the set, no product with all of B:
+ * O(N (slack + contacts)); the Newmark step's first pass) */
+int ole_msys_lin_setup_given(ole_msys *ms, double t, double cj, const double *y, const unsigned char *slack);
+void ole_msys_rhs_given(ole_msys *ms, double t, const double *y, double *f, const unsigned char *slack);
 int ole_msys_lin_solve(ole_msys *ms, double *b);
 /* IDA-style residual F = y' - f(t, y) */
 void ole_msys_residual(ole_msys *ms, double t, const double *y, const double *yp, double *r);

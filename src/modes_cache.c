@@ -3,8 +3,8 @@
  * program version, the assembled catenary K and M (mesh, wires, droppers taut, supports),
  * the droppers' end DOFs and the line length (the static corrections), the request (N or
  * f_max), the static-correction choice and step -- and of nothing else (speed, pantograph,
- * window, integrator).  A file: header (magic, format, version, key, sizes), payload, and
- * a checksum of the payload; anything that does not match is a miss and is recomputed.
+ * window, integrator).  A file: header (magic, format, version, key, sizes), payload (with
+ * the contact wire's K^-1 element blocks of the residual flexibility), and a checksum of it; anything that does not match is a miss and is recomputed.
  * Written to a temporary file and renamed: concurrent writers of one entry cannot corrupt
  * it (the last rename wins, each file whole).  Host byte order: a cache is per machine. */
 #include <errno.h>
@@ -17,7 +17,7 @@
 #include "olesim.h"
 #include "modes_cache.h"
 
-#define MAGIC "OLEMODE1"
+#define MAGIC "OLEMODE2"   /* 2: the residual flexibility blocks too, 4-lane checksum */
 #define FNV_OFF 0xcbf29ce484222325ull
 #define FNV_PRIME 0x100000001b3ull
 
@@ -25,7 +25,7 @@ typedef struct {
     char magic[8];
     char version[24];
     uint64_t key;
-    int64_t n_dof, n_modes, ns;
+    int64_t n_dof, n_modes, ns, nfel;
     uint64_t checksum;
 } cache_head;
 
@@ -73,15 +73,37 @@ uint64_t ole_modes_cache_key(const ole_model *m, int n_modes, double fmax_hz, in
     return fnv_bytes(h, req, sizeof req);
 }
 
-static uint64_t payload_sum(const ole_modes *b, const double *phi_s, const double *w2_s, int ns)
+/* the payload's checksum: FNV-1a on four interleaved lanes of 64-bit words (one lane's
+ * multiply chain is latency-bound; four keep pace with the read), lanes folded at the end */
+static void sum4(uint64_t l[4], const double *p, size_t n)
+{
+    size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+        uint64_t w[4];
+        memcpy(w, p + i, sizeof w);
+        for (int j = 0; j < 4; j++) l[j] = (l[j] ^ w[j]) * FNV_PRIME;
+    }
+    for (; i < n; i++) {
+        uint64_t w;
+        memcpy(&w, p + i, sizeof w);
+        l[0] = (l[0] ^ w) * FNV_PRIME;
+    }
+}
+
+static uint64_t payload_sum(const ole_modes *b, const double *phi_s, const double *w2_s, int ns, const double *fel,
+                            size_t nfel)
 {
     size_t n = (size_t)b->n_dof;
-    uint64_t h = fnv_words(FNV_OFF, b->omega2, (size_t)b->n_modes);
-    h = fnv_words(h, b->phi, n * (size_t)b->n_modes);
+    uint64_t l[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
+    sum4(l, b->omega2, (size_t)b->n_modes);
+    sum4(l, b->phi, n * (size_t)b->n_modes);
     if (ns > 0) {
-        h = fnv_words(h, w2_s, (size_t)ns);
-        h = fnv_words(h, phi_s, n * (size_t)ns);
+        sum4(l, w2_s, (size_t)ns);
+        sum4(l, phi_s, n * (size_t)ns);
     }
+    if (nfel) sum4(l, fel, nfel);
+    uint64_t h = FNV_OFF;
+    for (int j = 0; j < 4; j++) h = fnv_bytes(h, &l[j], sizeof l[j]);
     return h;
 }
 
@@ -96,22 +118,24 @@ static int read_all(FILE *f, void *p, size_t n)
 }
 
 int ole_modes_cache_load(const char *dir, uint64_t key, const ole_model *m, ole_modes *b,
-                         double **phi_s, double **w2_s, int *ns)
+                         double **phi_s, double **w2_s, int *ns, double **fel, size_t *nfel)
 {
     char path[4200];
     entry_path(path, sizeof path, dir, key);
     memset(b, 0, sizeof *b);
-    *phi_s = *w2_s = NULL;
+    *phi_s = *w2_s = *fel = NULL;
     *ns = 0;
+    *nfel = 0;
     FILE *f = fopen(path, "rb");
     if (!f) return errno == ENOENT ? OLE_CACHE_ABSENT : OLE_CACHE_INVALID;
     cache_head h;
     struct stat st;
     int ok = fread(&h, sizeof h, 1, f) == 1 && fstat(fileno(f), &st) == 0 && !memcmp(h.magic, MAGIC, 8)
              && !strncmp(h.version, OLESIM_VERSION, sizeof h.version) && h.key == key && h.n_dof == m->n_dof
-             && h.n_modes >= 1 && h.n_modes <= h.n_dof && h.ns >= 0 && h.ns <= h.n_dof;
+             && h.n_modes >= 1 && h.n_modes <= h.n_dof && h.ns >= 0 && h.ns <= h.n_dof
+             && h.nfel >= 0 && h.nfel <= 16 * h.n_dof;
     size_t n = (size_t)m->n_dof;
-    if (ok) ok = (uint64_t)st.st_size == sizeof h + sizeof(double) * ((size_t)(h.n_modes + h.ns) * (n + 1));
+    if (ok) ok = (uint64_t)st.st_size == sizeof h + sizeof(double) * ((size_t)(h.n_modes + h.ns) * (n + 1) + (size_t)h.nfel);
     if (ok) {
         b->n_dof = m->n_dof;
         b->n_modes = (int)h.n_modes;
@@ -122,20 +146,24 @@ int ole_modes_cache_load(const char *dir, uint64_t key, const ole_model *m, ole_
             *w2_s = malloc(sizeof **w2_s * (size_t)h.ns);
             *phi_s = malloc(sizeof **phi_s * n * (size_t)h.ns);
         }
-        ok = b->omega2 && b->phi && (h.ns == 0 || (*w2_s && *phi_s))
+        *nfel = (size_t)h.nfel;
+        if (h.nfel > 0) *fel = malloc(sizeof **fel * *nfel);
+        ok = b->omega2 && b->phi && (h.ns == 0 || (*w2_s && *phi_s)) && (h.nfel == 0 || *fel)
              && read_all(f, b->omega2, sizeof *b->omega2 * (size_t)h.n_modes)
              && read_all(f, b->phi, sizeof *b->phi * n * (size_t)h.n_modes)
              && (h.ns == 0 || (read_all(f, *w2_s, sizeof **w2_s * (size_t)h.ns)
-                               && read_all(f, *phi_s, sizeof **phi_s * n * (size_t)h.ns)));
-        if (ok) ok = payload_sum(b, *phi_s, *w2_s, *ns) == h.checksum;
+                               && read_all(f, *phi_s, sizeof **phi_s * n * (size_t)h.ns)))
+             && read_all(f, *fel, sizeof **fel * *nfel);
+        if (ok) ok = payload_sum(b, *phi_s, *w2_s, *ns, *fel, *nfel) == h.checksum;
         for (int j = 1; ok && j < b->n_modes; j++) ok = b->omega2[j] >= b->omega2[j - 1];
     }
     fclose(f);
     if (!ok) {
         ole_modes_free(b);
-        free(*phi_s); free(*w2_s);
-        *phi_s = *w2_s = NULL;
+        free(*phi_s); free(*w2_s); free(*fel);
+        *phi_s = *w2_s = *fel = NULL;
         *ns = 0;
+        *nfel = 0;
         return OLE_CACHE_INVALID;
     }
     return OLE_CACHE_HIT;
@@ -156,7 +184,7 @@ static int make_dirs(const char *dir)
 }
 
 int ole_modes_cache_save(const char *dir, uint64_t key, const ole_modes *b, int N,
-                         const double *phi_s, const double *w2_s, int ns)
+                         const double *phi_s, const double *w2_s, int ns, const double *fel, size_t nfel)
 {
     if (make_dirs(dir) != 0) return -1;
     char path[4200], tmp[4300];
@@ -172,7 +200,8 @@ int ole_modes_cache_save(const char *dir, uint64_t key, const ole_modes *b, int 
     h.n_dof = b->n_dof;
     h.n_modes = N;
     h.ns = ns;
-    h.checksum = payload_sum(&head, phi_s, w2_s, ns);
+    h.nfel = (int64_t)nfel;
+    h.checksum = payload_sum(&head, phi_s, w2_s, ns, fel, nfel);
     size_t n = (size_t)b->n_dof;
     FILE *f = fopen(tmp, "wb");
     if (!f) return -1;
@@ -180,7 +209,8 @@ int ole_modes_cache_save(const char *dir, uint64_t key, const ole_modes *b, int 
              && fwrite(b->omega2, sizeof(double), (size_t)N, f) == (size_t)N
              && fwrite(b->phi, sizeof(double), n * (size_t)N, f) == n * (size_t)N
              && (ns == 0 || (fwrite(w2_s, sizeof(double), (size_t)ns, f) == (size_t)ns
-                             && fwrite(phi_s, sizeof(double), n * (size_t)ns, f) == n * (size_t)ns));
+                             && fwrite(phi_s, sizeof(double), n * (size_t)ns, f) == n * (size_t)ns))
+             && (nfel == 0 || fwrite(fel, sizeof(double), nfel, f) == nfel);
     ok = fclose(f) == 0 && ok;
     if (!ok || rename(tmp, path) != 0) {
         unlink(tmp);
