@@ -191,7 +191,7 @@ render() {   # NAME WIDTH HEIGHT
         "$GNUPLOT" -e "set terminal $term; set output $(gp_quote "$part"); load $(gp_quote "$tmp/params.gp")" \
             "$plotdir/$1.gp" </dev/null >"$tmp/gnuplot.log" 2>&1 ||
             { cat "$tmp/gnuplot.log" >&2; die "gnuplot failed on $1.$ext"; }
-        [ -s "$part" ] || die "gnuplot wrote nothing for $1.$ext"
+        [ -s "$part" ] || die "gnuplot wrote nothing for $1.$ext (file system full?)"
         complete "$part" "$ext" || die "gnuplot wrote an incomplete $1.$ext (file system full?)"
         mv -f "$part" "$out/$1.$ext" || die "cannot rename $part to $out/$1.$ext"
         done_plots="$done_plots$1.$ext "

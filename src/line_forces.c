@@ -1,7 +1,7 @@
 /* line_forces.c: forces in the line at every output sample, by the laws of the
  * model itself: dropper tension F = max(0, F0 + k (u_m - u_c)) (system.c);
  * steady arm F = F_static - k_arm u_c (a massless spring about its static force);
- * contact-wire curvature at dropper clamps and steady arms (stress.c);
+ * contact-wire curvature at dropper clamps and steady arms (stress.c, recovered);
  * messenger support: spring-supported R = R_static - k_s u_m, fixed R = R_static +
  * (K u) at the support's row of the full stiffness matrix (quasi-static: the
  * consistent mass of the two adjacent elements and the damping are left out). */
@@ -103,8 +103,8 @@ void ole_line_forces_sample(const ole_system *s, ole_results *r, size_t k, const
         }
         r->support_N[(size_t)i * ns + k] = R;
         int mn = r->msg_node[i];
-        r->msg_kappa[(size_t)i * ns + k] = mn < 0 ? 0.0 : ole_node_curvature(m, mn, NULL) + ole_node_curvature(m, mn, y);
+        r->msg_kappa[(size_t)i * ns + k] = mn < 0 ? 0.0 : ole_node_curvature_recovered(m, mn, NULL) + ole_node_curvature_recovered(m, mn, y);
     }
     for (int i = 0; i < r->n_sloc; i++)   /* the static curvature plus the motion's */
-        r->cw_kappa[(size_t)i * ns + k] = ole_node_curvature(m, r->sloc_node[i], NULL) + ole_node_curvature(m, r->sloc_node[i], y);
+        r->cw_kappa[(size_t)i * ns + k] = ole_node_curvature_recovered(m, r->sloc_node[i], NULL) + ole_node_curvature_recovered(m, r->sloc_node[i], y);
 }

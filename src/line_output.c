@@ -6,8 +6,9 @@
  * contact_losses.csv (each loss of contact from the located loss / restore
  * events), cw_stress.csv (the contact wire's bottom-fibre stress at dropper
  * clamps and steady arms, when the model gives its section), the Miner damage
- * per passage of each history (rainflow.c, when the model gives an S-N curve;
- * a passage: the whole run, every pantograph) and the headline numbers of summary.json. */
+ * of each history (rainflow.c, when the model gives an S-N curve) over the whole run
+ * and per passage of each pantograph (damage.csv: pantograph p's passage over a point is
+ * the samples at which p is the pantograph nearest to it) and the headline numbers of summary.json. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -44,7 +45,7 @@ static void slack_of(const ole_model *m, const ole_results *r, int d, int *episo
 }
 
 /* Miner damage of the history x[0..n) on curve sn (NAN: no curve, or out of memory) */
-static double damage_of(const ole_sn_def *sn, const double *x, size_t n, double scale)
+double ole_damage_of(const ole_sn_def *sn, const double *x, size_t n, double scale)
 {
     if (!(sn->range > 0) || n == 0) return NAN;
     double *tp = malloc(sizeof *tp * n), *st = malloc(sizeof *st * n);
@@ -62,7 +63,30 @@ static double damage_of(const ole_sn_def *sn, const double *x, size_t n, double 
 
 double ole_dropper_damage(const ole_model *m, const ole_results *r, int d)
 {
-    return damage_of(&m->desc.dropper_sn, r->dropper_N + (size_t)d * r->n_samples, r->n_samples, 1.0);
+    return ole_damage_of(&m->desc.dropper_sn, r->dropper_N + (size_t)d * r->n_samples, r->n_samples, 1.0);
+}
+
+void ole_passage_samples(const ole_results *r, double x, int p, size_t *k0, size_t *k1)
+{
+    size_t ns = r->n_samples;
+    *k0 = *k1 = 0;
+    int seen = 0;
+    for (size_t k = 0; k < ns; k++) {
+        int best = 0;   /* the nearest pantograph; a tie goes to the lower index */
+        for (int q = 1; q < r->n_panto; q++)
+            if (fabs(r->x_m[(size_t)q * ns + k] - x) < fabs(r->x_m[(size_t)best * ns + k] - x)) best = q;
+        if (best != p) { if (seen) break; continue; }
+        if (!seen) { *k0 = k; seen = 1; }
+        *k1 = k + 1;
+    }
+}
+
+double ole_dropper_damage_passage(const ole_model *m, const ole_results *r, int d, int p)
+{
+    size_t k0, k1;
+    ole_passage_samples(r, m->droppers[r->live_dropper[d]].x_m, p, &k0, &k1);
+    if (k1 <= k0) return m->desc.dropper_sn.range > 0 ? 0.0 : NAN;
+    return ole_damage_of(&m->desc.dropper_sn, r->dropper_N + (size_t)d * r->n_samples + k0, k1 - k0, 1.0);
 }
 
 int ole_has_stress(const ole_model *m)
@@ -80,8 +104,17 @@ static double stress_MPa(const ole_model *m, double kappa)
 double ole_cw_damage(const ole_model *m, const ole_results *r, int i)
 {
     /* the range of E c kappa in MPa; T/A is constant and shifts only the means */
-    return damage_of(&m->desc.cw_sn, r->cw_kappa + (size_t)i * r->n_samples, r->n_samples,
+    return ole_damage_of(&m->desc.cw_sn, r->cw_kappa + (size_t)i * r->n_samples, r->n_samples,
                      1e-6 * m->desc.cw_E_Pa * m->desc.cw_fibre_m);
+}
+
+double ole_cw_damage_passage(const ole_model *m, const ole_results *r, int i, int p)
+{
+    size_t k0, k1;
+    ole_passage_samples(r, m->nodes[r->sloc_node[i]].x_m, p, &k0, &k1);
+    if (k1 <= k0) return m->desc.cw_sn.range > 0 ? 0.0 : NAN;
+    return ole_damage_of(&m->desc.cw_sn, r->cw_kappa + (size_t)i * r->n_samples + k0, k1 - k0,
+                         1e-6 * m->desc.cw_E_Pa * m->desc.cw_fibre_m);
 }
 
 static void dnum(FILE *f, double v) { if (isfinite(v)) fprintf(f, "%.6g", v); }
@@ -99,10 +132,38 @@ int ole_write_cw_stress_csv(const ole_model *m, const ole_run_opts *o, const ole
             const ole_dropper *dr = &m->droppers[r->live_dropper[i]];
             fprintf(f, "dropper,%d,%d,,", dr->span + 1, dr->k + 1);
         } else fprintf(f, "steady_arm,,,%d,", i - r->n_live + 2);
-        fprintf(f, "%.4f,%.4f,%.4f,%.4f,%.4f,", m->nodes[node].x_m, stress_MPa(m, ole_node_curvature(m, node, NULL)),
+        fprintf(f, "%.4f,%.4f,%.4f,%.4f,%.4f,", m->nodes[node].x_m, stress_MPa(m, ole_node_curvature_recovered(m, node, NULL)),
                 stress_MPa(m, kmx), stress_MPa(m, kmn), stress_MPa(m, kmx) - stress_MPa(m, kmn));
         dnum(f, ole_cw_damage(m, r, i));
         fputc('\n', f);
+    }
+    return ferror(f) ? OLE_EIO : OLE_OK;
+}
+
+/* damage.csv: per dropper (and contact-wire location with a section) and pantograph */
+int ole_write_damage_csv(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f)
+{
+    (void)o;
+    int nl = ole_has_stress(m) ? r->n_sloc : 0;
+    fputs("component,span,number,mast,x_m,pantograph,passage_start_s,passage_end_s,damage,passages_to_failure\n", f);
+    for (int i = 0; i < r->n_live + nl; i++) {
+        int dr = i < r->n_live, j = dr ? i : i - r->n_live;
+        double x = dr ? m->droppers[r->live_dropper[j]].x_m : m->nodes[r->sloc_node[j]].x_m;
+        for (int p = 0; p < r->n_panto; p++) {
+            size_t k0, k1;
+            ole_passage_samples(r, x, p, &k0, &k1);
+            if (dr) fprintf(f, "dropper,%d,%d,,", m->droppers[r->live_dropper[j]].span + 1, m->droppers[r->live_dropper[j]].k + 1);
+            else if (j < r->n_live) fprintf(f, "contact_wire_clamp,%d,%d,,", m->droppers[r->live_dropper[j]].span + 1,
+                                            m->droppers[r->live_dropper[j]].k + 1);
+            else fprintf(f, "contact_wire_steady_arm,,,%d,", j - r->n_live + 2);
+            fprintf(f, "%.4f,%d,", x, p);
+            if (k1 > k0) fprintf(f, "%.6f,%.6f,", r->t_s[k0], r->t_s[k1 - 1]); else fputs(",,", f);
+            double D = dr ? ole_dropper_damage_passage(m, r, j, p) : ole_cw_damage_passage(m, r, j, p);
+            dnum(f, D);
+            fputc(',', f);
+            if (D > 0) dnum(f, 1.0 / D);
+            fputc('\n', f);
+        }
     }
     return ferror(f) ? OLE_EIO : OLE_OK;
 }
@@ -144,7 +205,7 @@ int ole_write_support_forces_csv(const ole_model *m, const ole_run_opts *o, cons
                 ole_support_static_N(m, i), smx, smn, smx - smn, ole_arm_static_N(m, i), amx, amn, amx - amn);
         if (st && r->msg_node[i] >= 0) {   /* bottom fibre: T/A + E c w'' */
             double a = d->messenger.tension_N / d->msg_area_m2, b = d->msg_E_Pa * d->msg_fibre_m;
-            double k0 = ole_node_curvature(m, r->msg_node[i], NULL);
+            double k0 = ole_node_curvature_recovered(m, r->msg_node[i], NULL);
             fprintf(f, ",%.4f,%.4f,%.4f,%.4f", 1e-6 * (a + b * k0), 1e-6 * (a + b * kmx), 1e-6 * (a + b * kmn), 1e-6 * b * (kmx - kmn));
         } else fputs(",,,,", f);
         fputc('\n', f);
@@ -284,6 +345,17 @@ void ole_line_summary_json(const ole_model *m, const ole_results *r, FILE *f)
                  : ole_has_stress(m) ? ole_cw_damage(m, r, i - r->n_live) : NAN;
         if (isfinite(D) && (idm < 0 || D > dmax)) { dmax = D; idm = i; }
     }
+    double dpm = NAN;   /* the largest damage of one pantograph's passage */
+    int ipm = -1, ppm = -1;
+    for (int i = 0; i < r->n_live + r->n_sloc; i++) {
+        double xi = i < r->n_live ? m->droppers[r->live_dropper[i]].x_m : m->nodes[r->sloc_node[i - r->n_live]].x_m;
+        if (!in_window(de, xi)) continue;
+        for (int p = 0; p < r->n_panto; p++) {
+            double D = i < r->n_live ? ole_dropper_damage_passage(m, r, i, p)
+                     : ole_has_stress(m) ? ole_cw_damage_passage(m, r, i - r->n_live, p) : NAN;
+            if (isfinite(D) && (ipm < 0 || D > dpm)) { dpm = D; ipm = i; ppm = p; }
+        }
+    }
     fputs(",\n  \"cw_stress_range_max_MPa\": ", f); jnum(f, srange);
     fputs(", \"cw_stress_range_max_x_m\": ", f); jnum(f, is >= 0 ? m->nodes[r->sloc_node[is]].x_m : NAN);
     fputs(", \"damage_max\": ", f); jnum(f, dmax);
@@ -292,6 +364,12 @@ void ole_line_summary_json(const ole_model *m, const ole_results *r, FILE *f)
     else if (idm < r->n_live) fprintf(f, "{ \"component\": \"dropper\", \"x_m\": %.4f }", m->droppers[r->live_dropper[idm]].x_m);
     else fprintf(f, "{ \"component\": \"contact_wire\", \"x_m\": %.4f }", m->nodes[r->sloc_node[idm - r->n_live]].x_m);
     fputs(", \"passages_to_failure\": ", f); jnum(f, dmax > 0 ? 1.0 / dmax : NAN);
+    fputs(",\n  \"damage_passage_max\": ", f); jnum(f, dpm);
+    fputs(", \"damage_passage_max_at\": ", f);
+    if (ipm < 0) fputs("null", f);
+    else fprintf(f, "{ \"component\": \"%s\", \"x_m\": %.4f, \"pantograph\": %d }", ipm < r->n_live ? "dropper" : "contact_wire",
+                 ipm < r->n_live ? m->droppers[r->live_dropper[ipm]].x_m : m->nodes[r->sloc_node[ipm - r->n_live]].x_m, ppm);
+    fputs(", \"pantograph_passages_to_failure\": ", f); jnum(f, dpm > 0 ? 1.0 / dpm : NAN);
     double wx, wmax = ole_wear_max(m, r, &wx);
     fputs(", \"wear_index_max\": ", f); jnum(f, wmax);
     fputs(", \"wear_index_max_x_m\": ", f); jnum(f, wx);

@@ -184,6 +184,7 @@ int ole_write_outputs(const ole_model *m, const ole_run_opts *o, const ole_resul
     if (!rc) rc = write_atomic(dir, "geometry.csv", write_geometry, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "events.csv", write_events, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "droppers.csv", ole_write_droppers_csv, m, o, r, err, errlen);
+    if (!rc) rc = write_atomic(dir, "damage.csv", ole_write_damage_csv, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "support_forces.csv", ole_write_support_forces_csv, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "line_forces.csv", ole_write_line_forces_csv, m, o, r, err, errlen);
     if (!rc && ole_has_stress(m)) rc = write_atomic(dir, "cw_stress.csv", ole_write_cw_stress_csv, m, o, r, err, errlen);

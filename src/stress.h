@@ -8,6 +8,11 @@
  * elements on either side (one side at a wire's end).  From the free-DOF vector u
  * (displacement from static; u NULL: from the static heights and slopes y_static) */
 double ole_node_curvature(const ole_model *m, int node, const double *u);
+/* the same from the tensioned beam's exact element solution through the element's end
+ * values (EI w'''' - T w'' = -q; q the wire's weight for the static state, 0 for u):
+ * resolves the bending boundary layer lambda = sqrt(EI / T) at a point load on elements
+ * longer than lambda.  What the outputs use; falls back to the above without EI or T */
+double ole_node_curvature_recovered(const ole_model *m, int node, const double *u);
 /* the contact-wire nodes where the stress is recorded: every live dropper's clamp in
  * model order, then every inner mast's steady arm; into nodes (NULL: count); returns the count */
 int ole_stress_nodes(const ole_model *m, int *nodes);

@@ -68,6 +68,27 @@ if "$OLESIM" run tests/cli/small.yaml --out "$TMP/run" --no-plots --quiet --all-
     done
     ok "summary.json: the headline keys"
 else fail "run with fatigue inputs" "$(head -c 300 "$TMP/err")"; fi
+# two pantographs 30 m apart (small.yaml with a copy of its pantograph): damage per passage of each.
+# Miner is additive, so per dropper the two passages' damages add up to the run's (droppers.csv)
+# but for the cycles split at the boundary: at most one cycle of the dropper's largest range,
+# 1 / N(range_N) (measured: at most 0.41 of it); a passage the run ends before is empty, damage 0
+awk '{ print } /contact_stiffness_N_m: 50000/ && !done { print "  - masses_kg: [7.2, 15.0]"; print "    stiffness_N_m: [4200, 50]";
+       print "    damping_Ns_m: [10, 90]"; print "    static_force_N: 120"; print "    static_force_mass: 1";
+       print "    contact_stiffness_N_m: 50000"; print "    offset_m: 30"; done = 1 }' tests/cli/small.yaml > "$TMP/two.yaml"
+if "$OLESIM" run "$TMP/two.yaml" --out "$TMP/two" --no-plots --quiet --set 'simulation.window_m=[20,85]' "${SN[@]}" 2>"$TMP/err"; then
+    D=$TMP/two
+    chk=$(awk -F, 'FNR == 1 { next }
+        FILENAME ~ /damage/ && $1 == "dropper" { s[$5] += $9; n[$5]++; if ($6 == 1 && $7 != "" && $7 <= e0[$5]) bad++; if ($6 == 0) e0[$5] = $8 }
+        FILENAME ~ /droppers/ { D[$3] = $10; b[$3] = ($7 / 100) ^ 5 / 2e6 }
+        END { mx = 0; for (x in D) { d = D[x] - s[x]; if (d < 0) d = -d; if (d / b[x] > mx) mx = d / b[x]; if (n[x] != 2 || !(s[x] > 0)) bad++ }
+              printf "%d %.3f", bad, mx }' "$D/damage.csv" "$D/droppers.csv")
+    if [ "${chk% *}" = 0 ] && awk -v r="${chk#* }" 'BEGIN { exit !(r <= 1) }'; then
+        ok "damage.csv: two passages per dropper add up to the run's damage (largest gap ${chk#* } of one cycle)"
+    else fail "damage.csv per pantograph" "$chk"; fi
+    if grep -q '"damage_passage_max": [0-9]' "$D/summary.json" && grep -q '"pantograph": [01] }' "$D/summary.json"
+    then ok "summary.json: damage_passage_max and its pantograph"; else fail "damage_passage_max" "$(grep damage_passage "$D/summary.json")"; fi
+else fail "two-pantograph run" "$(head -c 300 "$TMP/err")"; fi
+
 expect "bad S-N slope" 2 "fatigue.dropper_sn.slope" "$OLESIM" run tests/cli/small.yaml --out "$TMP/bad" --no-plots --quiet \
     --set fatigue.dropper_sn.range_N=100 --set fatigue.dropper_sn.cycles=2e6 --set fatigue.dropper_sn.slope=-1
 expect "unknown fatigue key" 2 "fatigue.*typo" "$OLESIM" run tests/cli/small.yaml --out "$TMP/bad" --no-plots --quiet \

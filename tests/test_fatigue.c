@@ -14,6 +14,7 @@
 #include "mesh.h"
 #include "linsolve.h"
 #include "wear.h"
+#include "line_output.h"
 
 /* ASTM E1049-85 (reapproved 2017), Fig. 6(a) example history and Table 4 "Example of
  * Rainflow Counting" (clause 5.4.4): range 3: 0.5, 4: 1.5, 6: 0.5, 8: 1.0, 9: 0.5 cycles
@@ -123,6 +124,43 @@ TEST(miner_constant_amplitude)
  * so a mast's support carries one span of messenger plus one span's droppers, and its
  * steady arm plus the span's droppers one span of contact wire plus the arm's mass:
  *   R_support = rho_m g L + sum F_d,   F_arm + sum F_d = rho_c g L + m_arm g */
+/* damage per passage of each pantograph: two pantographs 100 m apart at 0.1 m per sample pass
+ * x = 50 m; pantograph 0 is the nearer one up to sample 1000 (the tie goes to 0), pantograph 1
+ * after.  A history alternating -A, +A at every sample has one reversal of range 2A per sample
+ * step, each half a cycle: a piece of n samples does (n - 1) / 2 cycles, damage (n - 1) / 2N(2A)
+ * (Basquin N(100 N) = 1e6).  The two passages add up to the whole run's damage but for the one
+ * half cycle split at the boundary (Miner is additive): exactly 0.5 / N(2A) */
+TEST(damage_per_pantograph_passage)
+{
+    enum { NS = 2000 };
+    static double x[2 * NS], h[NS];
+    for (int k = 0; k < NS; k++) {
+        x[k] = 0.1 * k; x[NS + k] = 0.1 * k - 100.0;
+        h[k] = k % 2 ? 50.0 : -50.0;
+    }
+    ole_results r;
+    memset(&r, 0, sizeof r);
+    r.n_samples = NS; r.n_panto = 2; r.x_m = x;
+    size_t a0, a1, b0, b1;
+    ole_passage_samples(&r, 50.0, 0, &a0, &a1);
+    ole_passage_samples(&r, 50.0, 1, &b0, &b1);
+    CHECK(a0 == 0 && a1 == 1001 && b0 == 1001 && b1 == NS);
+    ole_sn_def sn = { 100.0, 1e6, 5.0, 0.0, 0.0 };
+    double D0 = ole_damage_of(&sn, h + a0, a1 - a0, 1.0), D1 = ole_damage_of(&sn, h + b0, b1 - b0, 1.0);
+    double D = ole_damage_of(&sn, h, NS, 1.0);
+    NOTE("passage 0: D = %.6g (closed form %.6g), passage 1: %.6g (%.6g), whole run %.6g", D0, 500.0 / 1e6,
+         D1, 499.0 / 1e6, D);
+    CHECK(fabs(D0 - 500.0 / 1e6) < 1e-15);
+    CHECK(fabs(D1 - 499.0 / 1e6) < 1e-15);
+    CHECK(fabs(D - 1999.0 / 2 / 1e6) < 1e-15);
+    CHECK(fabs(D - D0 - D1 - 0.5 / 1e6) < 1e-15);
+    r.n_panto = 1;   /* one pantograph: its passage is the whole run */
+    ole_passage_samples(&r, 50.0, 0, &a0, &a1);
+    CHECK(a0 == 0 && a1 == NS);
+    ole_sn_def none = { 0 };
+    CHECK(isnan(ole_damage_of(&none, h, NS, 1.0)));
+}
+
 TEST(static_forces_carry_the_weight)
 {
     ole_desc d;
@@ -196,11 +234,11 @@ TEST(modal_recovery_fills_recorder_dofs)
     CHECK(dmax <= 1e-9);
     double kerr = 0;   /* the contact wire's curvature at clamps and steady arms, from the recovered state */
     for (int i = 0; i < r.n_sloc; i++)
-        kerr = fmax(kerr, fabs(r.cw_kappa[i] - ole_node_curvature(m, r.sloc_node[i], NULL)
-                                             - ole_node_curvature(m, r.sloc_node[i], u)));
+        kerr = fmax(kerr, fabs(r.cw_kappa[i] - ole_node_curvature_recovered(m, r.sloc_node[i], NULL)
+                                             - ole_node_curvature_recovered(m, r.sloc_node[i], u)));
     for (int i = 0; i < m->n_masts; i++)   /* the messenger's curvature at its supports */
-        kerr = fmax(kerr, fabs(r.msg_kappa[i] - ole_node_curvature(m, r.msg_node[i], NULL)
-                                              - ole_node_curvature(m, r.msg_node[i], u)));
+        kerr = fmax(kerr, fabs(r.msg_kappa[i] - ole_node_curvature_recovered(m, r.msg_node[i], NULL)
+                                              - ole_node_curvature_recovered(m, r.msg_node[i], u)));
     CHECK(r.n_sloc == s.nd + m->n_masts - 2);
     CHECK(kerr <= 1e-12);
     ole_line_forces_free(&r);
@@ -218,7 +256,8 @@ TEST(modal_recovery_fills_recorder_dofs)
  * at the load w'' = P lambda tanh(L / 2 lambda) / (2 EI).  At the load and 0.1 m from it, for
  * elements from 0.1 m (about lambda) down to lambda / 8: the error falls as h^2 (by more than 3
  * per halving) and is below 1 % at lambda / 8.  The shipped 0.25 and 0.5 m are noted, unchecked */
-static double beam_curv_error(double h, double xoff, double *kap_out, double *exact_out)
+typedef double (*curv_fn)(const ole_model *, int, const double *);
+static double beam_curv_error_by(curv_fn fn, double h, double xoff, double *kap_out, double *exact_out)
 {
     const double L = 4, T = 20000, EI = 195, P = 100, lam = sqrt(EI / T);
     ole_desc d;
@@ -232,7 +271,7 @@ static double beam_curv_error(double h, double xoff, double *kap_out, double *ex
     u[m->nodes[nl].dof_u] = -P;   /* downward */
     ole_klu_solve(F, u, 1);
     double x = L / 2 - xoff, C = P * lam / (2 * EI * cosh(L / (2 * lam)));
-    double exact = C * sinh(x / lam), kap = ole_node_curvature(m, nx, u);
+    double exact = C * sinh(x / lam), kap = fn(m, nx, u);
     if (kap_out) *kap_out = kap;
     if (exact_out) *exact_out = exact;
     free(u);
@@ -240,6 +279,11 @@ static double beam_curv_error(double h, double xoff, double *kap_out, double *ex
     ole_model_free(m);
     ole_desc_free(&d);
     return fabs(kap - exact) / fabs(exact);
+}
+
+static double beam_curv_error(double h, double xoff, double *kap_out, double *exact_out)
+{
+    return beam_curv_error_by(ole_node_curvature, h, xoff, kap_out, exact_out);
 }
 
 TEST(stress_tensioned_beam_point_load)
@@ -260,6 +304,33 @@ TEST(stress_tensioned_beam_point_load)
     for (int i = 0; i < 2; i++) {
         double k, ex, h = i ? 0.5 : 0.25, e = beam_curv_error(h, 0.0, &k, &ex);
         NOTE("at the load, h = %.2f m: w'' = %.6f 1/m, exact %.6f, error %.1f %%", h, k, ex, 100 * e);
+    }
+}
+
+/* the recovered curvature (the tensioned beam's exact solution fitted through each element's
+ * end values, what the outputs use) against the same closed form, at the load and 0.5 m from
+ * it (5 lambda: the layer has decayed to e^-5 there, so that error is taken against the peak),
+ * on the shipped 0.5 and 0.25 m elements and finer ones: at the load below 1 % on 0.5 m and
+ * 0.3 % on 0.25 m elements (22 % for the element's own w''), falling with every refinement;
+ * the nodal values of the Hermite elements are then the only error left */
+TEST(stress_recovered_curvature_point_load)
+{
+    const double hs[] = { 0.5, 0.25, 0.125, 0.05, 0.0125 }, lim_at[] = { 0.01, 0.003, 0.001, 1e-4, 1e-5 };
+    double peak;
+    beam_curv_error(0.1, 0.0, NULL, &peak);
+    for (int at = 0; at < 2; at++) {
+        double prev = INFINITY;
+        for (int i = 0; i < 5; i++) {
+            double k, ex, kh, exh, off = at ? 0.5 : 0.0;
+            beam_curv_error_by(ole_node_curvature_recovered, hs[i], off, &k, &ex);
+            beam_curv_error(hs[i], off, &kh, &exh);
+            double e = fabs(k - ex) / peak;
+            NOTE("%s, h = %.4f m: recovered w'' = %.6g 1/m (error %.4f %% of the peak), element's own %.6g (%.2f %%), exact %.6g",
+                 at ? "0.5 m from the load" : "at the load", hs[i], k, 100 * e, kh, 100 * fabs(kh - ex) / peak, ex);
+            CHECK(e < (at ? 0.005 : lim_at[i]));
+            CHECK(e < prev);
+            prev = e;
+        }
     }
 }
 
