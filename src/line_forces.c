@@ -1,7 +1,8 @@
 /* line_forces.c: forces in the line at every output sample, by the laws of the
  * model itself: dropper tension F = max(0, F0 + k (u_m - u_c)) (system.c);
  * steady arm F = F_static - k_arm u_c (a massless spring about its static force);
- * contact-wire curvature at dropper clamps and steady arms (stress.c, recovered);
+ * contact-wire curvature at dropper clamps and steady arms (stress.c, recovered, with the
+ * contact forces of the sample as point loads);
  * messenger support: spring-supported R = R_static - k_s u_m, fixed R = R_static +
  * (K u) at the support's row of the full stiffness matrix (quasi-static: the
  * consistent mass of the two adjacent elements and the damping are left out). */
@@ -105,6 +106,10 @@ void ole_line_forces_sample(const ole_system *s, ole_results *r, size_t k, const
         int mn = r->msg_node[i];
         r->msg_kappa[(size_t)i * ns + k] = mn < 0 ? 0.0 : ole_node_curvature_recovered(m, mn, NULL) + ole_node_curvature_recovered(m, mn, y);
     }
+    double px[OLE_MAX_PANTO], pf[OLE_MAX_PANTO];   /* the contact forces of this sample (record.c sets them first) */
+    int np = r->force_N && r->x_m ? (r->n_panto < OLE_MAX_PANTO ? r->n_panto : OLE_MAX_PANTO) : 0;
+    for (int p = 0; p < np; p++) { px[p] = r->x_m[(size_t)p * ns + k]; pf[p] = r->force_N[(size_t)p * ns + k]; }
     for (int i = 0; i < r->n_sloc; i++)   /* the static curvature plus the motion's */
-        r->cw_kappa[(size_t)i * ns + k] = ole_node_curvature_recovered(m, r->sloc_node[i], NULL) + ole_node_curvature_recovered(m, r->sloc_node[i], y);
+        r->cw_kappa[(size_t)i * ns + k] = ole_node_curvature_recovered(m, r->sloc_node[i], NULL)
+                                        + ole_node_curvature_loaded(m, r->sloc_node[i], y, px, pf, np);
 }

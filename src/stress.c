@@ -5,7 +5,8 @@
  * w up +, so a sagging curvature w'' > 0 stretches the bottom fibre).  The recovered
  * curvature (what the outputs use) refits each element to the tensioned beam's own
  * solution of EI w'''' - T w'' = -q: w = q s^2 / 2T + a + b s + lambda^2 (c e^(-s/lambda)
- * + d e^(-(h-s)/lambda)), lambda = sqrt(EI / T), through the element's end values. */
+ * + d e^(-(h-s)/lambda)), lambda = sqrt(EI / T), through the element's end values, plus
+ * the free-space solution of a point load (a pantograph's contact force) on the element. */
 #include <math.h>
 #include "mesh.h"
 #include "stress.h"
@@ -95,11 +96,23 @@ static double tension_curv(double h, double lam, double qT, double xi, const dou
     return qT + (xi == 0.0 ? b[2] + b[3] * E : b[2] * E + b[3]);
 }
 
-double ole_node_curvature_recovered(const ole_model *m, int i, const double *u)
+/* the free-space solution of EI w'''' - T w'' = P delta(x - a) per unit P, beta = 1 / (2 sqrt(T EI)):
+ * G(x) = -beta (lam^2 e^(-|x|/lam) + lam |x|), G' = -beta lam sgn(x) (1 - e^(-|x|/lam)), G'' = -beta e^(-|x|/lam) */
+static void point_load(double x, double lam, double beta, double g[3])
+{
+    double e = exp(-fabs(x) / lam), sg = x < 0 ? -1.0 : 1.0;
+    g[0] = -beta * (lam * lam * e + lam * fabs(x));
+    g[1] = -beta * lam * sg * (1 - e);
+    g[2] = -beta * e;
+}
+
+double ole_node_curvature_loaded(const ole_model *m, int i, const double *u, const double *load_x,
+                                 const double *load_N, int n_loads)
 {
     const ole_wire_def *w = m->nodes[i].wire == OLE_WIRE_CONTACT ? &m->desc.contact : &m->desc.messenger;
     if (!(w->EI_Nm2 > 0) || !(w->tension_N > 0)) return ole_node_curvature(m, i, u);
-    double lam = sqrt(w->EI_Nm2 / w->tension_N), qT = u ? 0.0 : w->mass_kg_m * m->desc.gravity_m_s2 / w->tension_N;
+    double lam = sqrt(w->EI_Nm2 / w->tension_N), beta = 0.5 / sqrt(w->tension_N * w->EI_Nm2);
+    double qT = u ? 0.0 : w->mass_kg_m * m->desc.gravity_m_s2 / w->tension_N;
     int first, end, n = 0;
     ole_mesh_wire_range(m, m->nodes[i].wire, &first, &end);
     double sum = 0, q[4];
@@ -107,12 +120,28 @@ double ole_node_curvature_recovered(const ole_model *m, int i, const double *u)
         int j = i + side;
         if (j < first || j >= end) continue;
         int a = side < 0 ? j : i, b = side < 0 ? i : j;
-        double h = m->nodes[b].x_m - m->nodes[a].x_m, xi = side < 0 ? 1.0 : 0.0;
+        double xa = m->nodes[a].x_m, xb = m->nodes[b].x_m, h = xb - xa, xi = side < 0 ? 1.0 : 0.0;
         nodal(m, a, u, &q[0], &q[1]);
         nodal(m, b, u, &q[2], &q[3]);
         /* a boundary layer much longer than the element: the cubic is already exact enough */
-        sum += h < 1e-2 * lam ? hermite_curv(h, xi, q) : tension_curv(h, lam, qT, xi, q);
+        if (h < 1e-2 * lam) { sum += hermite_curv(h, xi, q); n++; continue; }
+        double extra = 0;   /* point loads on this element: their own solution out of the end values */
+        for (int l = 0; l < n_loads; l++) {
+            if (!(load_x[l] >= xa && load_x[l] <= xb) || load_N[l] == 0.0) continue;
+            double ga[3], gb[3];
+            point_load(xa - load_x[l], lam, beta, ga);
+            point_load(xb - load_x[l], lam, beta, gb);
+            q[0] -= load_N[l] * ga[0]; q[1] -= load_N[l] * ga[1];
+            q[2] -= load_N[l] * gb[0]; q[3] -= load_N[l] * gb[1];
+            extra += load_N[l] * (side < 0 ? gb[2] : ga[2]);
+        }
+        sum += tension_curv(h, lam, qT, xi, q) + extra;
         n++;
     }
     return n ? sum / n : 0.0;
+}
+
+double ole_node_curvature_recovered(const ole_model *m, int i, const double *u)
+{
+    return ole_node_curvature_loaded(m, i, u, NULL, NULL, 0);
 }

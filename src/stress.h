@@ -13,6 +13,10 @@ double ole_node_curvature(const ole_model *m, int node, const double *u);
  * resolves the bending boundary layer lambda = sqrt(EI / T) at a point load on elements
  * longer than lambda.  What the outputs use; falls back to the above without EI or T */
 double ole_node_curvature_recovered(const ole_model *m, int node, const double *u);
+/* the same with upward point loads load_N[l] (N) at load_x[l] (m) on the node's wire (the
+ * contact forces): a load on an adjacent element enters through its own exact solution */
+double ole_node_curvature_loaded(const ole_model *m, int node, const double *u, const double *load_x,
+                                 const double *load_N, int n_loads);
 /* the contact-wire nodes where the stress is recorded: every live dropper's clamp in
  * model order, then every inner mast's steady arm; into nodes (NULL: count); returns the count */
 int ole_stress_nodes(const ole_model *m, int *nodes);

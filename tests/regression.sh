@@ -2,7 +2,9 @@
 # regression.sh: whole runs against committed answers.  Runs the EN 50318
 # validation cases (full length, both speeds), checks every row lies in its
 # band (the standard) and every value matches validation/en50318/answers.csv
-# within its tolerance (regression).  Ends with "regression: N passed, M failed".
+# within its tolerance (regression), and the wear-and-fatigue headline numbers
+# of each case's summary.json against validation/en50318/line_answers.csv.
+# Ends with "regression: N passed, M failed".
 set -u
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 cd "$ROOT"
@@ -34,5 +36,17 @@ while IFS=, read -r case q want tol; do
         bad "$case $q = $got, answer $want +- $tol"
     fi
 done < validation/en50318/answers.csv
+
+# the wear-and-fatigue headline numbers of each case's summary.json (validate runs into out/NAME/)
+while IFS=, read -r case k want tol; do
+    case "$case" in ""|\#*|case) continue ;; esac
+    got=$(grep -o "\"$k\": [-+0-9.eE]*" "out/$case/summary.json" 2>/dev/null | head -1 | awk '{ print $2 }')
+    if [ -z "$got" ]; then bad "$case $k: no value in out/$case/summary.json"; continue; fi
+    if awk -v g="$got" -v w="$want" -v t="$tol" 'BEGIN { d = g - w; if (d < 0) d = -d; exit !(d <= t) }'; then
+        ok "$case $k = $got (answer $want +- $tol)"
+    else
+        bad "$case $k = $got, answer $want +- $tol"
+    fi
+done < validation/en50318/line_answers.csv
 echo "regression: $pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -334,6 +334,49 @@ TEST(stress_recovered_curvature_point_load)
     }
 }
 
+/* a point load between nodes (the pantograph's contact force inside an element): P = 100 N down
+ * at x0 = 2.1 m on the pinned 4 m beam, given to the elements as the Hermite shape functions'
+ * consistent nodal loads, the curvature recovered with the load passed as a point load, against
+ * the closed form w''(x) = P lam sinh(x / lam) sinh((L - x0) / lam) / (EI sinh(L / lam)) for
+ * x <= x0 (mirrored beyond): at the nodes either side of the load on 0.25 m elements (0.1 and
+ * 0.15 m from it) within 0.5 % of the peak P / (2 sqrt(T EI)); without the load term the fit is off */
+TEST(stress_recovered_curvature_load_between_nodes)
+{
+    const double L = 4, T = 20000, EI = 195, P = 100, x0 = 2.1, lam = sqrt(EI / T), peak = P / (2 * sqrt(T * EI));
+    ole_desc d;
+    fx_single_wire(&d, L, T, 1.35, EI);
+    d.element_max_m = 0.25;
+    ole_model *m = fx_compile(&d);
+    char err[OLE_ERRLEN];
+    ole_klu *F = ole_klu_factor(&m->K, err, sizeof err);
+    double *u = calloc((size_t)m->n_dof, sizeof *u);
+    int na = ole_mesh_find_node(m, OLE_WIRE_CONTACT, 2.0), nb = ole_mesh_find_node(m, OLE_WIRE_CONTACT, 2.25);
+    CHECK(na >= 0 && nb == na + 1);
+    double h = m->nodes[nb].x_m - m->nodes[na].x_m, xi = (x0 - m->nodes[na].x_m) / h;
+    double N[4] = { 1 - 3 * xi * xi + 2 * xi * xi * xi, h * (xi - 2 * xi * xi + xi * xi * xi),
+                    3 * xi * xi - 2 * xi * xi * xi, h * (xi * xi * xi - xi * xi) };
+    int dof[4] = { m->nodes[na].dof_u, m->nodes[na].dof_r, m->nodes[nb].dof_u, m->nodes[nb].dof_r };
+    for (int j = 0; j < 4; j++) u[dof[j]] += -P * N[j];
+    ole_klu_solve(F, u, 1);
+    double lx = x0, lf = -P;
+    for (int s = 0; s < 2; s++) {
+        int nd = s ? nb : na;
+        double x = m->nodes[nd].x_m;
+        double ex = x <= x0 ? P * lam * sinh(x / lam) * sinh((L - x0) / lam) / (EI * sinh(L / lam))
+                            : P * lam * sinh((L - x) / lam) * sinh(x0 / lam) / (EI * sinh(L / lam));
+        double k = ole_node_curvature_loaded(m, nd, u, &lx, &lf, 1), k0 = ole_node_curvature_recovered(m, nd, u);
+        double kh = ole_node_curvature(m, nd, u);
+        NOTE("node at %.2f m (%.2f m from the load): w'' = %.6g 1/m with the load (error %.3f %% of the peak), "
+             "%.6g without (%.1f %%), element's own %.6g (%.1f %%), exact %.6g", x, fabs(x - x0), k,
+             100 * fabs(k - ex) / peak, k0, 100 * fabs(k0 - ex) / peak, kh, 100 * fabs(kh - ex) / peak, ex);
+        CHECK(fabs(k - ex) < 0.005 * peak);
+    }
+    free(u);
+    ole_klu_free(F);
+    ole_model_free(m);
+    ole_desc_free(&d);
+}
+
 /* wear index: 100 N over 10 m in 0.1 m samples gives k F dx / H = k 100 0.5 / H in every 0.5 m
  * bin; an arcing episode of 0.01 s from 3.9 to 4.6 m gives c I 0.01 spread as 0.1 : 0.5 : 0.1 m
  * over the bins [3.5, 4), [4, 4.5), [4.5, 5); without a loss of contact there is no electrical term */
