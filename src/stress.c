@@ -2,7 +2,12 @@
  * Hermite element's second derivative w''(xi) = [(12 xi - 6) u_i + h (6 xi - 4) r_i
  * + (6 - 12 xi) u_j + h (6 xi - 2) r_j] / h^2, and the contact wire's
  * longitudinal stress at its bottom fibre sigma = T/A + E c w'' (Euler-Bernoulli;
- * w up +, so a sagging curvature w'' > 0 stretches the bottom fibre). */
+ * w up +, so a sagging curvature w'' > 0 stretches the bottom fibre).  The recovered
+ * curvature (what the outputs use) refits each element to the tensioned beam's own
+ * solution of EI w'''' - T w'' = -q: w = q s^2 / 2T + a + b s + lambda^2 (c e^(-s/lambda)
+ * + d e^(-(h-s)/lambda)), lambda = sqrt(EI / T), through the element's end values, plus
+ * the free-space solution of a point load (a pantograph's contact force) on the element. */
+#include <math.h>
 #include "mesh.h"
 #include "stress.h"
 
@@ -56,4 +61,87 @@ int ole_curvature_dofs(const ole_model *m, int i, int *dofs)
         if (m->nodes[j].dof_r >= 0) dofs[n++] = m->nodes[j].dof_r;
     }
     return n;
+}
+
+/* solve the 4x4 system A x = b in place (partial pivoting); 0 when singular */
+static int solve4(double A[4][4], double b[4])
+{
+    for (int c = 0; c < 4; c++) {
+        int p = c;
+        for (int i = c + 1; i < 4; i++) if (fabs(A[i][c]) > fabs(A[p][c])) p = i;
+        if (A[p][c] == 0.0) return 0;
+        for (int j = 0; j < 4; j++) { double t = A[c][j]; A[c][j] = A[p][j]; A[p][j] = t; }
+        double t = b[c]; b[c] = b[p]; b[p] = t;
+        for (int i = c + 1; i < 4; i++) {
+            double f = A[i][c] / A[c][c];
+            for (int j = c; j < 4; j++) A[i][j] -= f * A[c][j];
+            b[i] -= f * b[c];
+        }
+    }
+    for (int c = 3; c >= 0; c--) {
+        for (int j = c + 1; j < 4; j++) b[c] -= A[c][j] * b[j];
+        b[c] /= A[c][c];
+    }
+    return 1;
+}
+
+/* w'' at the end xi (0 or 1) of an element of length h with end values q, distributed
+ * load qT = q / T (1/m) and boundary layer lam, from the tensioned beam's exact solution */
+static double tension_curv(double h, double lam, double qT, double xi, const double q[4])
+{
+    double E = exp(-h / lam), l2 = lam * lam;
+    double A[4][4] = { { 1, 0, l2, l2 * E }, { 0, 1, -lam, lam * E }, { 1, h, l2 * E, l2 }, { 0, 1, -lam * E, lam } };
+    double b[4] = { q[0], q[1], q[2] - 0.5 * qT * h * h, q[3] - qT * h };
+    if (!solve4(A, b)) return hermite_curv(h, xi, q);
+    return qT + (xi == 0.0 ? b[2] + b[3] * E : b[2] * E + b[3]);
+}
+
+/* the free-space solution of EI w'''' - T w'' = P delta(x - a) per unit P, beta = 1 / (2 sqrt(T EI)):
+ * G(x) = -beta (lam^2 e^(-|x|/lam) + lam |x|), G' = -beta lam sgn(x) (1 - e^(-|x|/lam)), G'' = -beta e^(-|x|/lam) */
+static void point_load(double x, double lam, double beta, double g[3])
+{
+    double e = exp(-fabs(x) / lam), sg = x < 0 ? -1.0 : 1.0;
+    g[0] = -beta * (lam * lam * e + lam * fabs(x));
+    g[1] = -beta * lam * sg * (1 - e);
+    g[2] = -beta * e;
+}
+
+double ole_node_curvature_loaded(const ole_model *m, int i, const double *u, const double *load_x,
+                                 const double *load_N, int n_loads)
+{
+    const ole_wire_def *w = m->nodes[i].wire == OLE_WIRE_CONTACT ? &m->desc.contact : &m->desc.messenger;
+    if (!(w->EI_Nm2 > 0) || !(w->tension_N > 0)) return ole_node_curvature(m, i, u);
+    double lam = sqrt(w->EI_Nm2 / w->tension_N), beta = 0.5 / sqrt(w->tension_N * w->EI_Nm2);
+    double qT = u ? 0.0 : w->mass_kg_m * m->desc.gravity_m_s2 / w->tension_N;
+    int first, end, n = 0;
+    ole_mesh_wire_range(m, m->nodes[i].wire, &first, &end);
+    double sum = 0, q[4];
+    for (int side = -1; side <= 1; side += 2) {
+        int j = i + side;
+        if (j < first || j >= end) continue;
+        int a = side < 0 ? j : i, b = side < 0 ? i : j;
+        double xa = m->nodes[a].x_m, xb = m->nodes[b].x_m, h = xb - xa, xi = side < 0 ? 1.0 : 0.0;
+        nodal(m, a, u, &q[0], &q[1]);
+        nodal(m, b, u, &q[2], &q[3]);
+        /* a boundary layer much longer than the element: the cubic is already exact enough */
+        if (h < 1e-2 * lam) { sum += hermite_curv(h, xi, q); n++; continue; }
+        double extra = 0;   /* point loads on this element: their own solution out of the end values */
+        for (int l = 0; l < n_loads; l++) {
+            if (!(load_x[l] >= xa && load_x[l] <= xb) || load_N[l] == 0.0) continue;
+            double ga[3], gb[3];
+            point_load(xa - load_x[l], lam, beta, ga);
+            point_load(xb - load_x[l], lam, beta, gb);
+            q[0] -= load_N[l] * ga[0]; q[1] -= load_N[l] * ga[1];
+            q[2] -= load_N[l] * gb[0]; q[3] -= load_N[l] * gb[1];
+            extra += load_N[l] * (side < 0 ? gb[2] : ga[2]);
+        }
+        sum += tension_curv(h, lam, qT, xi, q) + extra;
+        n++;
+    }
+    return n ? sum / n : 0.0;
+}
+
+double ole_node_curvature_recovered(const ole_model *m, int i, const double *u)
+{
+    return ole_node_curvature_loaded(m, i, u, NULL, NULL, 0);
 }
