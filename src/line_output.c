@@ -17,6 +17,7 @@
 #include "rainflow.h"
 #include "stress.h"
 #include "wear.h"
+#include "contact_loss.h"
 #include "line_output.h"
 
 static void range_of(const double *x, size_t n, double *mx, double *mn)
@@ -239,61 +240,6 @@ int ole_write_line_forces_csv(const ole_model *m, const ole_run_opts *o, const o
             if (all || in_window(d, m->mast_x_m[i]))
                 fprintf(f, ",%.4f,%.4f", r->support_N[(size_t)i * ns + k], r->arm_N[(size_t)i * ns + k]);
         fputc('\n', f);
-    }
-    return ferror(f) ? OLE_EIO : OLE_OK;
-}
-
-/* the i-th loss episode (in log order) of any pantograph; 0 when there is none */
-int ole_loss_next(const ole_results *r, size_t *pos, ole_loss *ep)
-{
-    for (size_t i = *pos; i < r->n_events; i++) {
-        const ole_event *e = &r->events[i];
-        if (e->kind != OLE_EV_CONTACT_LOSS) continue;
-        *ep = (ole_loss){ e->index, e->t_s, run_end_s(r), e->x_m, NAN, 1 };
-        for (size_t j = i + 1; j < r->n_events; j++) {
-            const ole_event *g = &r->events[j];
-            if (g->kind == OLE_EV_CONTACT_RESTORE && g->index == e->index) {
-                ep->t1_s = g->t_s; ep->x1_m = g->x_m; ep->open = 0;
-                break;
-            }
-        }
-        *pos = i + 1;
-        return 1;
-    }
-    return 0;
-}
-
-void ole_contact_loss_summary(const ole_model *m, const ole_results *r, ole_loss_summary *s)
-{
-    const ole_desc *d = &m->desc;
-    size_t pos = 0;
-    ole_loss ep;
-    memset(s, 0, sizeof *s);
-    double wlen = d->window_m[1] - d->window_m[0], lost = 0;
-    while (ole_loss_next(r, &pos, &ep)) {
-        double dt = ep.t1_s - ep.t0_s;
-        s->episodes++;
-        s->total_s += dt;
-        if (dt > s->longest_s) s->longest_s = dt;
-        if (ep.panto == 0) {   /* the leading pantograph's length without contact inside the window */
-            double x1 = isnan(ep.x1_m) ? r->x_m[r->n_samples - 1] : ep.x1_m;
-            double a = fmax(ep.x0_m, d->window_m[0]), b = fmin(x1, d->window_m[1]);
-            if (b > a) lost += b - a;
-        }
-    }
-    s->window_pct = wlen > 0 ? 100 * lost / wlen : NAN;
-}
-
-int ole_write_contact_losses_csv(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f)
-{
-    (void)m; (void)o;
-    size_t pos = 0;
-    ole_loss ep;
-    fputs("pantograph,start_t_s,end_t_s,start_x_m,end_x_m,duration_s,restored\n", f);
-    while (ole_loss_next(r, &pos, &ep)) {
-        fprintf(f, "%d,%.7f,%.7f,%.4f,", ep.panto, ep.t0_s, ep.t1_s, ep.x0_m);
-        if (isnan(ep.x1_m)) fputs("", f); else fprintf(f, "%.4f", ep.x1_m);
-        fprintf(f, ",%.7f,%d\n", ep.t1_s - ep.t0_s, !ep.open);
     }
     return ferror(f) ? OLE_EIO : OLE_OK;
 }

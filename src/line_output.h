@@ -1,25 +1,12 @@
-/* line_output.h: outputs of the forces in the line and of the contact losses (line_output.c). */
+/* line_output.h: outputs of the forces in the line, stresses and damage (line_output.c). */
 #ifndef OLE_LINE_OUTPUT_H
 #define OLE_LINE_OUTPUT_H
 #include <stdio.h>
 #include "olesim.h"
 
-/* one loss of contact: pantograph, start / end time and position (end at the run's end,
- * x1 NAN, open = 1 when it is not restored) */
-typedef struct { int panto; double t0_s, t1_s, x0_m, x1_m; int open; } ole_loss;
-typedef struct {
-    int episodes;            /* every pantograph's, over the whole run */
-    double total_s, longest_s;
-    double window_pct;       /* share of the window's length the leading pantograph runs without contact */
-} ole_loss_summary;
-/* the next loss episode after log position *pos (0 to start); 0 when there is none */
-int ole_loss_next(const ole_results *r, size_t *pos, ole_loss *ep);
-void ole_contact_loss_summary(const ole_model *m, const ole_results *r, ole_loss_summary *s);
-
 int ole_write_droppers_csv(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f);
 int ole_write_support_forces_csv(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f);
 int ole_write_line_forces_csv(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f);
-int ole_write_contact_losses_csv(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f);
 /* contact-wire stress (needs the section: fatigue.contact_wire) */
 int ole_has_stress(const ole_model *m);
 int ole_write_cw_stress_csv(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f);

@@ -10,6 +10,7 @@
 #include <unistd.h>
 #include "olesim.h"
 #include "atomic_file.h"
+#include "contact_loss.h"
 #include "line_output.h"
 #include "spans.h"
 #include "wear.h"

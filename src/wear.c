@@ -1,13 +1,13 @@
 /* wear.c: contact-wire wear index per position bin.  Mechanical, Archard's law
  * V = k F s / H: sum over every pantograph's samples of k F dx / H (F the contact
  * force, dx the travel to the next sample, in the bin of the midpoint).  Electrical,
- * per arcing episode (each loss of contact, line_output.c): c I t, spread over the
+ * per arcing episode (each loss of contact, contact_loss.c): c I t, spread over the
  * bins the episode crosses in proportion to its length in each.  With the defaults
  * (k = 1, H = 1 Pa, c = 0) it is the relative index sum F dx in N m. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "line_output.h"
+#include "contact_loss.h"
 #include "wear.h"
 
 /* a description built in code (tests) leaves them 0: the model file's defaults */
