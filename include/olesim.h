@@ -69,6 +69,10 @@ void ole_yaml_free(ole_ynode *root);
  * the value is parsed as YAML (scalar or flow sequence). Creates missing map keys. */
 int ole_yaml_set(ole_ynode *root, const char *assignment, char *err, size_t errlen);
 const ole_ynode *ole_ymap_get(const ole_ynode *map, const char *key);
+/* 0 and *v when n is a scalar that is a whole finite number, else -1 */
+int ole_ynumber(const ole_ynode *n, double *v);
+/* "PATH:LINE: FIELD: WHAT" (the node's line, 1 without a node) into err; returns OLE_EINPUT */
+int ole_ybad(char *err, size_t errlen, const char *path, const ole_ynode *n, const char *field, const char *what);
 
 /* ---------------------------------------------------------------- description */
 #define OLE_MAX_DROPPERS 64   /* per span */

@@ -23,20 +23,6 @@ const char *const ole_measured_keys[] = { "file", "columns", "scale", "offset_m"
 
 /* ---------------------------------------------------------------- case section */
 
-static int bad(char *err, size_t errlen, const char *path, const ole_ynode *n, const char *field, const char *what)
-{
-    snprintf(err, errlen, "%s:%d: %s: %s", path, n ? n->line : 1, field, what);
-    return OLE_EINPUT;
-}
-
-static int number(const ole_ynode *n, double *v)
-{
-    char *end;
-    if (!n || n->kind != OLE_YSCALAR) return -1;
-    errno = 0;
-    *v = strtod(n->scalar, &end);
-    return (*n->scalar && !*end && !errno && isfinite(*v)) ? 0 : -1;
-}
 
 static int col_index(const char *name)
 {
@@ -49,19 +35,19 @@ static int col_map(const char *path, const ole_ynode *n, const char *what, ole_m
 {
     char f[200];
     snprintf(f, sizeof f, "measured.%s", what);
-    if (n->kind != OLE_YMAP) return bad(err, errlen, path, n, f, "must be a mapping (x_m, force_N, height_m, t_s)");
+    if (n->kind != OLE_YMAP) return ole_ybad(err, errlen, path, n, f, "must be a mapping (x_m, force_N, height_m, t_s)");
     for (int i = 0; i < n->n; i++) {
         int c = col_index(n->keys[i]);
         snprintf(f, sizeof f, "measured.%s.%s", what, n->keys[i]);
-        if (c < 0) return bad(err, errlen, path, n->items[i], f, "unknown column (x_m, force_N, height_m, t_s)");
+        if (c < 0) return ole_ybad(err, errlen, path, n->items[i], f, "unknown column (x_m, force_N, height_m, t_s)");
         const ole_ynode *v = n->items[i];
         if (!strcmp(what, "columns")) {
             if (v->kind != OLE_YSCALAR || !*v->scalar || strlen(v->scalar) >= sizeof md->col[c])
-                return bad(err, errlen, path, v, f, "must be the column's header name");
+                return ole_ybad(err, errlen, path, v, f, "must be the column's header name");
             snprintf(md->col[c], sizeof md->col[c], "%s", v->scalar);
             md->col_given[c] = 1;
-        } else if (number(v, &md->scale[c]) || !(md->scale[c] > 0))
-            return bad(err, errlen, path, v, f, "must be a number > 0 (the factor to SI units)");
+        } else if (ole_ynumber(v, &md->scale[c]) || !(md->scale[c] > 0))
+            return ole_ybad(err, errlen, path, v, f, "must be a number > 0 (the factor to SI units)");
     }
     return OLE_OK;
 }
@@ -69,13 +55,13 @@ static int col_map(const char *path, const ole_ynode *n, const char *what, ole_m
 static int uplifts(const char *path, const ole_ynode *n, ole_measured *md, char *err, size_t errlen)
 {
     if (n->kind != OLE_YMAP || n->n > OLE_MAX_UPLIFT)
-        return bad(err, errlen, path, n, "measured.uplift_max_mm", "must be a mapping support position (m): uplift (mm), at most 64");
+        return ole_ybad(err, errlen, path, n, "measured.uplift_max_mm", "must be a mapping support position (m): uplift (mm), at most 64");
     for (int i = 0; i < n->n; i++) {
         char f[200], *end;
         snprintf(f, sizeof f, "measured.uplift_max_mm.%s", n->keys[i]);
         double x = strtod(n->keys[i], &end);
-        if (!*n->keys[i] || *end || !isfinite(x)) return bad(err, errlen, path, n->items[i], f, "the key must be a support position (m)");
-        if (number(n->items[i], &md->uplift_mm[i])) return bad(err, errlen, path, n->items[i], f, "must be a number (mm)");
+        if (!*n->keys[i] || *end || !isfinite(x)) return ole_ybad(err, errlen, path, n->items[i], f, "the key must be a support position (m)");
+        if (ole_ynumber(n->items[i], &md->uplift_mm[i])) return ole_ybad(err, errlen, path, n->items[i], f, "must be a number (mm)");
         md->uplift_x_m[i] = x;
         md->uplift_line[i] = n->key_lines ? n->key_lines[i] : n->items[i]->line;
     }
@@ -94,30 +80,30 @@ static void relative(const char *case_path, const char *name, char *out, size_t 
 static int section(const char *path, const ole_ynode *n, ole_measured *md, char *err, size_t errlen)
 {
     const char *const *keys = ole_measured_keys;
-    if (n->kind != OLE_YMAP) return bad(err, errlen, path, n, "measured", "must be a mapping (file, columns, scale, offset_m, search_m, uplift_max_mm, uplift_file)");
+    if (n->kind != OLE_YMAP) return ole_ybad(err, errlen, path, n, "measured", "must be a mapping (file, columns, scale, offset_m, search_m, uplift_max_mm, uplift_file)");
     for (int i = 0; i < n->n; i++) {
         int k;
         for (k = 0; keys[k] && strcmp(keys[k], n->keys[i]); k++) {}
         char f[200];
         snprintf(f, sizeof f, "measured.%s", n->keys[i]);
-        if (!keys[k]) return bad(err, errlen, path, n->items[i], f, "unknown key (file, columns, scale, offset_m, search_m, uplift_max_mm, uplift_file)");
+        if (!keys[k]) return ole_ybad(err, errlen, path, n->items[i], f, "unknown key (file, columns, scale, offset_m, search_m, uplift_max_mm, uplift_file)");
     }
     const ole_ynode *file = ole_ymap_get(n, "file"), *v;
     if (!file || file->kind != OLE_YSCALAR || !*file->scalar)
-        return bad(err, errlen, path, file ? file : n, "measured.file", "required: the record (CSV), relative to this file");
+        return ole_ybad(err, errlen, path, file ? file : n, "measured.file", "required: the record (CSV), relative to this file");
     relative(path, file->scalar, md->file, sizeof md->file);
     int rc = OLE_OK;
     if ((v = ole_ymap_get(n, "uplift_file"))) {
         if (v->kind != OLE_YSCALAR || !*v->scalar)
-            return bad(err, errlen, path, v, "measured.uplift_file", "must be a CSV file, relative to this file");
+            return ole_ybad(err, errlen, path, v, "measured.uplift_file", "must be a CSV file, relative to this file");
         relative(path, v->scalar, md->uplift_file, sizeof md->uplift_file);
     }
     if (!rc && (v = ole_ymap_get(n, "columns"))) rc = col_map(path, v, "columns", md, err, errlen);
     if (!rc && (v = ole_ymap_get(n, "scale"))) rc = col_map(path, v, "scale", md, err, errlen);
-    if (!rc && (v = ole_ymap_get(n, "offset_m")) && number(v, &md->offset_m))
-        rc = bad(err, errlen, path, v, "measured.offset_m", "must be a number (m)");
-    if (!rc && (v = ole_ymap_get(n, "search_m")) && (number(v, &md->search_m) || md->search_m < 0 || md->search_m > 1000))
-        rc = bad(err, errlen, path, v, "measured.search_m", "must be a number in [0, 1000] (m)");
+    if (!rc && (v = ole_ymap_get(n, "offset_m")) && ole_ynumber(v, &md->offset_m))
+        rc = ole_ybad(err, errlen, path, v, "measured.offset_m", "must be a number (m)");
+    if (!rc && (v = ole_ymap_get(n, "search_m")) && (ole_ynumber(v, &md->search_m) || md->search_m < 0 || md->search_m > 1000))
+        rc = ole_ybad(err, errlen, path, v, "measured.search_m", "must be a number in [0, 1000] (m)");
     if (!rc && (v = ole_ymap_get(n, "uplift_max_mm"))) rc = uplifts(path, v, md, err, errlen);
     return rc;
 }
@@ -132,8 +118,8 @@ ole_measured *ole_measured_parse(const char *case_path, const ole_ynode *meas, c
     md->tolerance_pct = 20.0;   /* EN 50318:2002, second stage: +- 20 % of the measured value */
     snprintf(md->case_path, sizeof md->case_path, "%s", case_path);
     int rc = section(case_path, meas, md, err, errlen);
-    if (!rc && tol && (number(tol, &md->tolerance_pct) || !(md->tolerance_pct > 0) || md->tolerance_pct > 100))
-        rc = bad(err, errlen, case_path, tol, "tolerance_pct", "must be a number in (0, 100] (%)");
+    if (!rc && tol && (ole_ynumber(tol, &md->tolerance_pct) || !(md->tolerance_pct > 0) || md->tolerance_pct > 100))
+        rc = ole_ybad(err, errlen, case_path, tol, "tolerance_pct", "must be a number in (0, 100] (%)");
     if (rc) { free(md); return NULL; }
     return md;
 }

@@ -11,45 +11,32 @@
 const char *const ole_quantity_names[OLE_NQ] = { "mean_N", "std_N", "stat_max_N", "stat_min_N",
                                                  "max_N", "min_N", "uplift_max_mm", "loss_pct" };
 
-static int bad(char *err, size_t errlen, const char *path, const ole_ynode *n, const char *field, const char *what)
-{
-    snprintf(err, errlen, "%s:%d: %s: %s", path, n ? n->line : 1, field, what);
-    return OLE_EINPUT;
-}
-
-static int number(const ole_ynode *n, double *v)
-{
-    char *end;
-    if (!n || n->kind != OLE_YSCALAR) return -1;
-    *v = strtod(n->scalar, &end);
-    return (*n->scalar && !*end && isfinite(*v)) ? 0 : -1;
-}
 
 static int bands(const char *path, const ole_ynode *b, ole_case *c, char *err, size_t errlen)
 {
-    if (b->kind != OLE_YMAP) return bad(err, errlen, path, b, "bands", "must be a mapping quantity: [min, max]");
+    if (b->kind != OLE_YMAP) return ole_ybad(err, errlen, path, b, "bands", "must be a mapping quantity: [min, max]");
     for (int i = 0; i < b->n; i++) {
         int q;
         for (q = 0; q < OLE_NQ && strcmp(b->keys[i], ole_quantity_names[q]); q++) {}
         char f[160];
         snprintf(f, sizeof f, "bands.%s", b->keys[i]);
-        if (q == OLE_NQ) return bad(err, errlen, path, b->items[i], f, "unknown quantity (mean_N, std_N, stat_max_N, stat_min_N, max_N, min_N, uplift_max_mm, loss_pct)");
+        if (q == OLE_NQ) return ole_ybad(err, errlen, path, b->items[i], f, "unknown quantity (mean_N, std_N, stat_max_N, stat_min_N, max_N, min_N, uplift_max_mm, loss_pct)");
         const ole_ynode *r = b->items[i];
-        if (r->kind != OLE_YSEQ || r->n != 2 || number(r->items[0], &c->band[q][0]) || number(r->items[1], &c->band[q][1])
+        if (r->kind != OLE_YSEQ || r->n != 2 || ole_ynumber(r->items[0], &c->band[q][0]) || ole_ynumber(r->items[1], &c->band[q][1])
             || c->band[q][0] > c->band[q][1])
-            return bad(err, errlen, path, r, f, "must be [min, max] with min <= max");
+            return ole_ybad(err, errlen, path, r, f, "must be [min, max] with min <= max");
     }
     return OLE_OK;
 }
 
 static int sets(const char *path, const ole_ynode *s, ole_case *c, char *err, size_t errlen)
 {
-    if (s->kind != OLE_YSEQ) return bad(err, errlen, path, s, "set", "must be a list of \"KEY=VALUE\" strings");
+    if (s->kind != OLE_YSEQ) return ole_ybad(err, errlen, path, s, "set", "must be a list of \"KEY=VALUE\" strings");
     c->sets = calloc((size_t)s->n + 1, sizeof *c->sets);
-    if (!c->sets) return bad(err, errlen, path, s, "set", "out of memory");
+    if (!c->sets) return ole_ybad(err, errlen, path, s, "set", "out of memory");
     for (int i = 0; i < s->n; i++) {
         if (s->items[i]->kind != OLE_YSCALAR || !strchr(s->items[i]->scalar, '='))
-            return bad(err, errlen, path, s->items[i], "set", "each item must be a \"KEY=VALUE\" string");
+            return ole_ybad(err, errlen, path, s->items[i], "set", "each item must be a \"KEY=VALUE\" string");
         c->sets[c->n_sets++] = strdup(s->items[i]->scalar);
     }
     return OLE_OK;
@@ -72,18 +59,18 @@ static const char *const filter_keys[] = { "kind", "cutoff_hz", NULL };
 static int filter(const char *path, const ole_ynode *f, ole_case *c, char *err, size_t errlen)
 {
     const char *what = "must be a mapping {kind: fft|butterworth, cutoff_hz: HZ}";
-    if (f->kind != OLE_YMAP) return bad(err, errlen, path, f, "filter", what);
+    if (f->kind != OLE_YMAP) return ole_ybad(err, errlen, path, f, "filter", what);
     for (int i = 0; i < f->n; i++) {
         const ole_ynode *v = f->items[i];
         double hz;
         if (!strcmp(f->keys[i], "kind")) {
             if (v->kind != OLE_YSCALAR || (strcmp(v->scalar, "fft") && strcmp(v->scalar, "butterworth")))
-                return bad(err, errlen, path, v, "filter.kind", "fft or butterworth");
-            if (add_set(c, "simulation.filter", v->scalar)) return bad(err, errlen, path, v, "filter", "out of memory");
+                return ole_ybad(err, errlen, path, v, "filter.kind", "fft or butterworth");
+            if (add_set(c, "simulation.filter", v->scalar)) return ole_ybad(err, errlen, path, v, "filter", "out of memory");
         } else if (!strcmp(f->keys[i], "cutoff_hz")) {
-            if (number(v, &hz) || !(hz > 0)) return bad(err, errlen, path, v, "filter.cutoff_hz", "a number > 0 (Hz)");
-            if (add_set(c, "simulation.cutoff_hz", v->scalar)) return bad(err, errlen, path, v, "filter", "out of memory");
-        } else return bad(err, errlen, path, v, "filter", what);
+            if (ole_ynumber(v, &hz) || !(hz > 0)) return ole_ybad(err, errlen, path, v, "filter.cutoff_hz", "a number > 0 (Hz)");
+            if (add_set(c, "simulation.cutoff_hz", v->scalar)) return ole_ybad(err, errlen, path, v, "filter", "out of memory");
+        } else return ole_ybad(err, errlen, path, v, "filter", what);
     }
     return OLE_OK;
 }
@@ -93,23 +80,23 @@ static const char *const case_keys[] = { "name", "model", "speed_kmh", "set", "b
 static int fill(const char *path, const ole_ynode *root, ole_case *c, char *err, size_t errlen)
 {
     const char *const *keys = case_keys;
-    if (root->kind != OLE_YMAP) return bad(err, errlen, path, root, "case", "must be a mapping");
+    if (root->kind != OLE_YMAP) return ole_ybad(err, errlen, path, root, "case", "must be a mapping");
     for (int i = 0; i < root->n; i++) {
         int k;
         for (k = 0; keys[k] && strcmp(keys[k], root->keys[i]); k++) {}
-        if (!keys[k]) return bad(err, errlen, path, root->items[i], root->keys[i],
+        if (!keys[k]) return ole_ybad(err, errlen, path, root->items[i], root->keys[i],
                                  "unknown key (name, model, speed_kmh, set, bands, measured, tolerance_pct, filter)");
     }
     const ole_ynode *meas = ole_ymap_get(root, "measured"), *tol = ole_ymap_get(root, "tolerance_pct"),
                     *flt = ole_ymap_get(root, "filter");
     const ole_ynode *n = ole_ymap_get(root, "name"), *m = ole_ymap_get(root, "model"),
                     *v = ole_ymap_get(root, "speed_kmh"), *s = ole_ymap_get(root, "set"), *b = ole_ymap_get(root, "bands");
-    if (!n || n->kind != OLE_YSCALAR) return bad(err, errlen, path, n ? n : root, "name", "required: a string");
-    if (!m || m->kind != OLE_YSCALAR) return bad(err, errlen, path, m ? m : root, "model", "required: the model file, relative to this file");
-    if (number(v, &c->speed_kmh) || !(c->speed_kmh > 0)) return bad(err, errlen, path, v ? v : root, "speed_kmh", "required: a number > 0");
-    if (!b && !meas) return bad(err, errlen, path, root, "bands", "required (or measured: a measured record)");
-    if (b && meas) return bad(err, errlen, path, b, "bands", "not with measured: (the band is the measured value +- tolerance_pct)");
-    if (tol && !meas) return bad(err, errlen, path, tol, "tolerance_pct", "only with measured:");
+    if (!n || n->kind != OLE_YSCALAR) return ole_ybad(err, errlen, path, n ? n : root, "name", "required: a string");
+    if (!m || m->kind != OLE_YSCALAR) return ole_ybad(err, errlen, path, m ? m : root, "model", "required: the model file, relative to this file");
+    if (ole_ynumber(v, &c->speed_kmh) || !(c->speed_kmh > 0)) return ole_ybad(err, errlen, path, v ? v : root, "speed_kmh", "required: a number > 0");
+    if (!b && !meas) return ole_ybad(err, errlen, path, root, "bands", "required (or measured: a measured record)");
+    if (b && meas) return ole_ybad(err, errlen, path, b, "bands", "not with measured: (the band is the measured value +- tolerance_pct)");
+    if (tol && !meas) return ole_ybad(err, errlen, path, tol, "tolerance_pct", "only with measured:");
     snprintf(c->name, sizeof c->name, "%s", n->scalar);
     const char *slash = strrchr(path, '/');
     if (m->scalar[0] == '/' || !slash) snprintf(c->model, sizeof c->model, "%s", m->scalar);

@@ -6,6 +6,7 @@
 #include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <yaml.h>
@@ -465,4 +466,18 @@ int ole_yaml_set(ole_ynode *root, const char *a, char *err, size_t errlen)
     ole_yaml_free(val);
     free(key);
     return rc;
+}
+
+int ole_ynumber(const ole_ynode *n, double *v)
+{
+    char *end;
+    if (!n || n->kind != OLE_YSCALAR) return -1;
+    *v = strtod(n->scalar, &end);
+    return (*n->scalar && !*end && isfinite(*v)) ? 0 : -1;
+}
+
+int ole_ybad(char *err, size_t errlen, const char *path, const ole_ynode *n, const char *field, const char *what)
+{
+    snprintf(err, errlen, "%s:%d: %s: %s", path, n ? n->line : 1, field, what);
+    return OLE_EINPUT;
 }
