@@ -60,7 +60,7 @@ static int unique_dofs(int *dof, int n, int n_dof)
 
 void ole_msys_free(ole_msys *ms)
 {
-    free(ms->w2); free(ms->cd); free(ms->phic); free(ms->B); free(ms->phimast); free(ms->rec_dof); free(ms->phirec); free(ms->umax);
+    free(ms->w2); free(ms->cd); free(ms->phic); free(ms->B); free(ms->rec_dof); free(ms->phirec); free(ms->umax);
     free(ms->yfull); free(ms->du); free(ms->a); free(ms->wkind); free(ms->W); free(ms->Y);
     free(ms->sig); free(ms->Dinv); free(ms->S); free(ms->piv); free(ms->rhs); free(ms->r);
     free(ms->Fel); free(ms->inv_w2); free(ms->act); free(ms->act_setup); free(ms->g_last);
@@ -89,7 +89,6 @@ int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_m
     ms->cd = malloc(sizeof(double) * Nz);
     ms->phic = calloc(2 * (size_t)nc * Nz, sizeof(double));
     ms->B = calloc((size_t)(s->nd + 1) * Nz, sizeof(double));
-    ms->phimast = calloc((size_t)m->n_masts * Nz, sizeof(double));
     ms->n_rec = ole_record_dofs(m, NULL);
     ms->rec_dof = calloc((size_t)ms->n_rec + 1, sizeof(int));
     if (ms->rec_dof) { ole_record_dofs(m, ms->rec_dof); ms->n_rec = unique_dofs(ms->rec_dof, ms->n_rec, n); }
@@ -117,7 +116,7 @@ int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_m
     ms->act = calloc(cw, 1);
     ms->act_setup = calloc(cw, 1);
     ms->g_last = calloc(cw, sizeof(double));
-    if (!ms->w2 || !ms->cd || !ms->phic || !ms->B || !ms->phimast || !ms->rec_dof || !ms->phirec || !ms->umax || !ms->yfull || !ms->du ||
+    if (!ms->w2 || !ms->cd || !ms->phic || !ms->B || !ms->rec_dof || !ms->phirec || !ms->umax || !ms->yfull || !ms->du ||
         !ms->a || !ms->wkind || !ms->W || !ms->Y || !ms->sig || !ms->Dinv || !ms->S || !ms->piv || !ms->rhs || !ms->r ||
         !ms->act || !ms->act_setup || !ms->g_last || !ms->du_q || !ms->qy || !ms->qt || !ms->qk || !ms->qu) {
         snprintf(err, errlen, "modal reduction: out of memory (%d modes)", N);
@@ -150,7 +149,6 @@ int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_m
             for (int j = 0; j < kb; j++)
                 o[j] = (s->d_m[d] >= 0 ? ph[j][s->d_m[d]] : 0.0) - (s->d_c[d] >= 0 ? ph[j][s->d_c[d]] : 0.0);
         }
-        for (int i = 0; i < m->n_masts; i++) GATHER(ms->phimast + (size_t)i * Nz, m->nodes[m->mast_node_c[i]].dof_u);
         for (int i = 0; i < ms->n_rec; i++) GATHER(ms->phirec + (size_t)i * Nz, ms->rec_dof[i]);
 #undef GATHER
         for (int j = 0; j < kb; j++) {

@@ -29,7 +29,6 @@ typedef struct {
     double *w2, *cd;           /* w^2, modal damping alpha + beta w^2 */
     double *phic;              /* (2 n_nodes_c) x N row-major: rows of Phi at contact-wire node i's u (2i) and r (2i+1); 0 if fixed */
     double *B;                 /* nd x N row-major: b_d */
-    double *phimast;           /* n_masts x N row-major */
     int n_rec, *rec_dof;       /* the DOFs the recorder reads (ole_record_dofs) */
     double *phirec;            /* n_rec x N row-major: Phi's rows there (each DOF once) */
     /* output samples queued for one batched recovery (ole_msys_sample): Phi_rec [q_1 .. q_nq]
