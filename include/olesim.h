@@ -477,4 +477,104 @@ void ole_case_values(const ole_results *r, double v[OLE_NQ]);
  * (buf then names the last place looked at). */
 int ole_datadir(char *buf, size_t n);
 
+/* ---------------------------------------------------------------- routes */
+/* A route (src/route_file.c, src/route.c): an ordered chain of tension sections joined by
+ * overlaps, where the last spans of one section and the first spans of the next hang from the
+ * same masts.  Each section is its own catenary, compiled on its own (FE model and statics):
+ * sections are mechanically independent (each wire anchored at both ends, masts rigid), so they
+ * interact only through the pantographs.  Pantographs and simulation are the route's.  A model
+ * file without `route:` is a one-section route. */
+#define OLE_MAX_SECTIONS 512
+typedef struct {
+    char name[64];
+    ole_desc d;               /* the section as a model: its catenary; pantographs, simulation, fatigue and wear
+                                 copied from the route file (the integrator sets the section's own start and window);
+                                 positions inside its catenary (masses, irregularities) are local: from its first mast */
+    double x0_m;              /* route chainage of its first mast */
+    double length_m;          /* its first to its last mast */
+    int overlap_spans;        /* spans shared with the previous section (0 for the first) */
+    double own_m[2];          /* chainage it answers for in per-section statistics: from the middle of the overlap with
+                                 the previous section (its first mast for the first) to the middle of the next
+                                 overlap (its last mast for the last); consecutive sections' own_m meet */
+} ole_route_section;
+
+typedef struct {
+    char name[128], path[1024];
+    int n_sec;
+    ole_route_section *sec;   /* n_sec, in chainage order */
+    ole_desc d;               /* route-level description: pantographs, simulation (start_x_m, end_x_m, window_m in route
+                                 chainage), fatigue, wear, filter; its catenary is section 0's (a one-section route: the model) */
+    double length_m;          /* chainage of the route's last mast */
+    int n_masts;              /* every mast of the route, in chainage order, an overlap's masts once */
+    double *mast_x_m;         /* n_masts: chainage */
+} ole_route;
+/* load a model file as a route: with `route:` its sections; without, the file as one section.
+ * Overrides as ole_desc_load (dotted paths; route.sections.K.catenary... inside a route). */
+int ole_route_load(const char *path, const char *const *sets, int n_sets, ole_route *r, char *err, size_t errlen);
+void ole_route_free(ole_route *r);
+
+typedef struct {
+    double t_s, x_m;          /* time, chainage */
+    int kind;                 /* OLE_EV_*: dropper slack/taut (index: the dropper in its section's list), contact loss /
+                                 restore of one wire (index: the pantograph) */
+    int index, section;
+} ole_route_event;
+
+typedef struct {
+    double t_on_s, t_off_s;   /* integrated from / until (NAN: never) */
+    double compile_s;         /* wall time compiling it (FE model, statics, system) */
+    double bytes;             /* memory of its compiled model, system and integrator state while active */
+    int n_masts;
+    double *mast_x_m;         /* n_masts: chainage */
+    double *uplift_max_m;     /* n_masts: largest contact-wire uplift at each of its masts while integrated */
+    long ev_count[OLE_EV_KINDS];
+    double contact_s[OLE_MAX_PANTO];        /* time pantograph p was in contact with this section's wire (s) */
+    ole_force_stats stats[OLE_MAX_PANTO];   /* post-processing: the total force over own_m */
+} ole_route_sec_result;
+
+typedef struct {
+    int n_panto, n_sec;
+    size_t n_samples;
+    double sample_hz;
+    double *t_s;              /* ns */
+    double *x_m;              /* np x ns: chainage of pantograph p's contact point ([p * ns + k]) */
+    double *force_N;          /* np x ns: total contact force, the sum over the wires it touches */
+    double *force_filt_N;     /* np x ns: filtered (post-processing) */
+    double *head_m;           /* np x ns: head height (absolute, m) */
+    int *wire_sec;            /* np x ns x 2 ([(p * ns + k) * 2 + j]): the sections whose contact wire lies over the
+                                 head (j = 0 the lower index; -1 none) */
+    double *wire_force_N;     /* np x ns x 2: the force on each of them (N, >= 0) */
+    ole_route_sec_result *sec;/* n_sec */
+    ole_route_event *events;
+    size_t n_events, cap_events;
+    long ev_count[OLE_EV_KINDS];
+    ole_force_stats stats[OLE_MAX_PANTO];   /* post-processing: over simulation.window_m (chainage) */
+    long steps, factorizations;
+    double simulated_s, t_compile_s, t_integration_s, t_post_s;
+    int max_active;           /* most sections integrated at once */
+    double peak_bytes;        /* most memory of the sections integrated at once (sum of their `bytes`) */
+} ole_route_results;
+
+/* called once per section, after its last step, with its compiled model and its own record over the
+ * samples it was integrated (an ole_results of that model: force_N = its wire's share, x_m local, t_s
+ * route time, its droppers' and supports' forces, events); both are freed when it returns.  A nonzero
+ * return stops the run with that code (err filled). */
+typedef int (*ole_section_done_fn)(void *ctx, int sec, const ole_model *m, const ole_results *r,
+                                   char *err, size_t errlen);
+typedef struct {
+    ole_run_opts o;           /* speed, Newmark step, progress ... (ole_run_opts_default of the route's desc) */
+    int all_active;           /* 1: integrate every section over the whole run (tests of the activation) */
+    ole_section_done_fn section_done;
+    void *section_done_ctx;
+} ole_route_opts;
+void ole_route_opts_default(const ole_route *rt, ole_route_opts *o);
+/* Newmark over the sections that matter: a section joins when a pantograph comes within reach of
+ * its contact wire and leaves when every pantograph has passed its last mast */
+int ole_route_simulate(const ole_route *rt, const ole_route_opts *o, ole_route_results *res, char *err, size_t errlen);
+int ole_route_postprocess(const ole_route *rt, ole_route_results *res, char *err, size_t errlen);
+void ole_route_results_free(ole_route_results *r);
+/* output folder of a route run (docs/commands.md) */
+int ole_route_write_outputs(const ole_route *rt, const ole_route_opts *o, const ole_route_results *r,
+                            const char *dir, char *err, size_t errlen);
+
 #endif
