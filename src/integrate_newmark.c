@@ -1,10 +1,12 @@
 /* integrate_newmark.c: fixed-step implicit Newmark (Newmark 1959, average acceleration
  * beta = 1/4, gamma = 1/2) or HHT-alpha (Hilber, Hughes & Taylor 1977: alpha in [-1/3, 0],
- * beta = (1 - alpha)^2 / 4, gamma = 1/2 - alpha) for the system of system.c.  K_eff of the
- * catenary is symmetric positive definite: its band factor U D U^T (band.c, DOFs
- * numbered along the line) is computed once and again, from the first row that changed, when
- * the slack-dropper set changes; the pantographs and penalty contacts are condensed exactly
- * (Schur complement) each step, from the forward substitutions of the contact loads alone. */
+ * beta = (1 - alpha)^2 / 4, gamma = 1/2 - alpha) for one or several catenaries (a model, or a
+ * route's active tension sections: newmark.h) coupled through the same pantographs.  K_eff of
+ * each catenary is symmetric positive definite: its band factor U D U^T (band.c, DOFs numbered
+ * along the line) is computed when it joins and again, from the first row that changed, when its
+ * slack-dropper set changes; the pantographs and penalty contacts (one per pantograph and wire)
+ * are condensed exactly (Schur complement) each step, from the forward substitutions of the
+ * contact loads alone. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,6 +14,7 @@
 #include "band.h"
 #include "record.h"
 #include "integrate.h"
+#include "newmark.h"
 
 /* Default step 1 ms: output is at 1 kHz, a 0.5 m element is crossed at 83 m/s
  * (300 km/h) in 6 ms, and the 20 Hz band of the statistics has > 50 steps per period
@@ -20,23 +23,39 @@
 #define NM_MAXIT 8            /* active-set passes per step */
 #define NM_WMAX 64            /* band widths beyond this are refused (mesh.c numbering gives <= 8) */
 
+/* one catenary: its state in the system's full layout y = [u, v, z, zd] (the pantograph part
+ * a copy of the run's, kept equal by panto_update), its effective stiffness and factor */
 typedef struct {
     const ole_system *s;
-    int n, P, np, N, nd, nr, nq;
-    double h, al, sc, be, ga, ca, bh, ka;   /* sc = 1 + alpha, ca = 1/(beta h^2), bh = 1/(beta h), ka = 1/(2 beta) - 1 */
+    void *owner;
+    int n, N, nd, nr;
     int64_t *dpos;                          /* per dropper: (c,c) (m,m) (c,m) in Dk, -1 none */
     double *Db, *Dk, *L;                    /* K_eff of all droppers taut / of the slack set, by
                                              * diagonals; its band factor U D U^T */
     int64_t zr[2 * OLE_MAX_PANTO];          /* Z_p = U^-1 N_p^T is nonzero on [zr[2p], zr[2p+1]) */
-    unsigned char *sl_f, *sl_u, *on_u;      /* slack droppers factorized / in use; contacts in use */
-    double *y0, *y1, *A0, *A1, *yp, *R, *F0, *B, *G, *g0, *g1, *yi, *App, *D, *db, *evt;
-    int *evi;
+    unsigned char *sl_f, *sl_u, on_u[OLE_MAX_PANTO];  /* slack droppers factorized / in use; contacts in use */
+    double *y0, *y1, *A0, *A1, *F0, *B, *g0, *g1, *yi, *ex, *az;   /* az: n zeros */
+    double G[OLE_MAX_PANTO * OLE_MAX_PANTO];
     ole_contact ct[OLE_MAX_PANTO];
-    double *ex;                             /* n: dropper and contact forces (zero elsewhere) */
-    double nonfinite;                       /* NaN if the last pass met a non-finite catenary value */
-} nm_t;
+    int xdirty;
+    double nonfinite;                       /* NaN if the last pass met a non-finite value */
+} nm_cat;
 
-/* A x = b in place (A row-major n x n), partial pivoting */
+#define NM_MAXCAT 8
+struct ole_nm {
+    int P, np, nq, ncat, started;
+    double h, al, sc, be, ga, ca, bh, ka;   /* sc = 1 + alpha, ca = 1/(beta h^2), bh = 1/(beta h), ka = 1/(2 beta) - 1 */
+    const ole_system *s0;                   /* the pantographs' data (any catenary's system) */
+    double z0[2 * OLE_MAX_PANTO * OLE_MAX_PMASS], z1[2 * OLE_MAX_PANTO * OLE_MAX_PMASS];   /* z, zd */
+    double za0[OLE_MAX_PANTO * OLE_MAX_PMASS], za1[OLE_MAX_PANTO * OLE_MAX_PMASS];         /* zdd */
+    double zF0[OLE_MAX_PANTO * OLE_MAX_PMASS], Rz[OLE_MAX_PANTO * OLE_MAX_PMASS];
+    double mass[OLE_MAX_PANTO * OLE_MAX_PMASS];
+    double App[OLE_MAX_PANTO * OLE_MAX_PMASS * OLE_MAX_PANTO * OLE_MAX_PMASS];
+    double *D, *db;                         /* the condensed system: contacts of every catenary, then pantograph masses */
+    nm_cat *cat[NM_MAXCAT];
+    long res_evals, jac_evals, factorizations;
+};
+
 static int dense_solve(int n, double *A, double *b)
 {
     for (int k = 0; k < n; k++) {
@@ -60,163 +79,258 @@ static int dense_solve(int n, double *A, double *b)
     return 0;
 }
 
-/* blocks of y: b = 0 catenary, 1 pantographs: displacement / velocity offsets in y, offset in A, length */
-static void blk(const nm_t *w, int b, int *q, int *v, int *a, int *len)
+
+/* blocks of a catenary's y: b = 0 catenary, 1 pantographs: displacement / velocity offsets in y, offset in A, length */
+static void blk(const nm_cat *c, int P, int b, int *q, int *v, int *a, int *len)
 {
-    *q = b ? 2 * w->n : 0;
-    *v = b ? 2 * w->n + w->P : w->n;
-    *a = b ? w->n : 0;
-    *len = b ? w->P : w->n;
+    *q = b ? 2 * c->n : 0;
+    *v = b ? 2 * c->n + P : c->n;
+    *a = b ? c->n : 0;
+    *len = b ? P : c->n;
 }
 
-/* state at t0 + th h: Hermite cubic in the displacements, linear in the velocities */
-static void interp(nm_t *w, double th, double *y)
+/* state of catenary c at t0 + th h: Hermite cubic in the displacements, linear in the velocities */
+static void interp(const ole_nm *w, const nm_cat *c, double th, double *y)
 {
     double t2 = th * th, t3 = t2 * th, h = w->h;
     double h00 = 2 * t3 - 3 * t2 + 1, h10 = (t3 - 2 * t2 + th) * h, h01 = 3 * t2 - 2 * t3, h11 = (t3 - t2) * h;
     for (int b = 0, q, v, a, len; b < 2; b++) {
-        blk(w, b, &q, &v, &a, &len);
+        blk(c, w->P, b, &q, &v, &a, &len);
         for (int i = 0; i < len; i++) {
-            y[q + i] = h00 * w->y0[q + i] + h10 * w->y0[v + i] + h01 * w->y1[q + i] + h11 * w->y1[v + i];
-            y[v + i] = (1 - th) * w->y0[v + i] + th * w->y1[v + i];
+            y[q + i] = h00 * c->y0[q + i] + h10 * c->y0[v + i] + h01 * c->y1[q + i] + h11 * c->y1[v + i];
+            y[v + i] = (1 - th) * c->y0[v + i] + th * c->y1[v + i];
         }
     }
 }
 
-/* R = force rows of system.c's residual at (t, y) with accelerations A (NULL: none): catenary
- * rows at R + n, pantograph rows at R + 2n + P; hht: the HHT combination (1 + alpha) R - alpha F0
- * with the previous step's forces F0 */
-static void residual(nm_t *w, double t, const double *y, const double *A, int hht, double *R, ole_results *r)
+/* force rows at zero accelerations of the state y1 (t = 0: y0) of every catenary into its F0 (rows n..2n)
+ * and of the pantographs (with the sum of the contact forces over the wires) into zF0 */
+static void forces0(ole_nm *w, double t, int initial)
 {
-    int n = w->n, P = w->P;
-    const double *a = w->yp;                /* zero unless scaled accelerations are needed */
-    if (A && w->sc == 1.0) a = A;
-    else if (A) for (int i = 0; i < n + P; i++) w->yp[i] = A[i] / w->sc;
-    ole_system_force_rows(w->s, t, y, a, a + n, R + n, R + 2 * n + P);
-    if (A && w->sc != 1.0) memset(w->yp, 0, sizeof(double) * (size_t)(n + P));
-    r->res_evals++;
-    if (hht && w->al != 0.0) {
-        for (int i = n; i < 2 * n; i++) R[i] = w->sc * R[i] - w->al * w->F0[i];
-        for (int i = 2 * n + P; i < w->N; i++) R[i] = w->sc * R[i] - w->al * w->F0[i];
+    double fc[OLE_MAX_PANTO] = { 0 }, zero[OLE_MAX_PANTO * OLE_MAX_PMASS] = { 0 };
+    const double *y = NULL;
+    for (int k = 0; k < w->ncat; k++) {
+        nm_cat *c = w->cat[k];
+        double f[OLE_MAX_PANTO];
+        const double *yc = initial ? c->y0 : c->y1;
+        ole_system_catenary_rows(c->s, t, yc, c->az, c->F0 + c->n, f);
+        for (int p = 0; p < w->np; p++) fc[p] += f[p];
+        y = yc;
+        w->res_evals++;
     }
+    if (y) ole_system_panto_rows(w->s0, fc, y, zero, w->zF0);
+    else memset(w->zF0, 0, sizeof w->zF0);
 }
 
 /* K_eff = (1+alpha)(K + gamma/(beta h) C - k of the slack droppers) + M/(beta h^2); (re)factorize */
-static int factor(nm_t *w, int first, ole_results *r, char *err, size_t errlen)
+static int factor(ole_nm *w, nm_cat *c, int first, char *err, size_t errlen)
 {
-    const ole_band *b = &w->s->band;
+    const ole_band *b = &c->s->band;
     int64_t n = b->n, r0 = first ? 0 : n;
-    for (int d = 0; d < w->nd && !first; d++)           /* the first row a changed dropper touches */
-        if (w->sl_u[d] != w->sl_f[d])
+    for (int d = 0; d < c->nd && !first; d++)           /* the first row a changed dropper touches */
+        if (c->sl_u[d] != c->sl_f[d])
             for (int j = 0; j < 2; j++) {
-                int dof = j ? w->s->d_m[d] : w->s->d_c[d];
+                int dof = j ? c->s->d_m[d] : c->s->d_c[d];
                 if (dof >= 0 && dof < r0) r0 = dof;
             }
     for (int64_t d = 0; d < b->wd && r0 < n; d++)
-        memcpy(w->Dk + d * n + r0, w->Db + d * n + r0, sizeof(double) * (size_t)(n - r0));
-    for (int d = 0; d < w->nd; d++) {
-        if (!w->sl_u[d]) continue;
-        const int64_t *q = &w->dpos[3 * d];
-        double k = w->sc * w->s->d_k[d];
-        for (int j = 0; j < 3; j++) if (q[j] >= 0 && q[j] % n >= r0) w->Dk[q[j]] += j < 2 ? -k : k;
+        memcpy(c->Dk + d * n + r0, c->Db + d * n + r0, sizeof(double) * (size_t)(n - r0));
+    for (int d = 0; d < c->nd; d++) {
+        if (!c->sl_u[d]) continue;
+        const int64_t *q = &c->dpos[3 * d];
+        double k = w->sc * c->s->d_k[d];
+        for (int j = 0; j < 3; j++) if (q[j] >= 0 && q[j] % n >= r0) c->Dk[q[j]] += j < 2 ? -k : k;
     }
-    r->jac_evals++;
-    r->factorizations++;
-    memcpy(w->sl_f, w->sl_u, (size_t)w->nd);
-    int64_t bad = ole_band_factor(b, w->Dk, w->L, r0);
+    w->jac_evals++;
+    w->factorizations++;
+    memcpy(c->sl_f, c->sl_u, (size_t)c->nd);
+    int64_t bad = ole_band_factor(b, c->Dk, c->L, r0);
     if (!bad) return OLE_OK;
     snprintf(err, errlen, "Newmark: the effective stiffness is not positive definite (unknown %lld)", (long long)bad - 1);
     return OLE_ENUM;
 }
 
-static void nm_free(nm_t *w)
+static void cat_free(nm_cat *c)
 {
-    double *d[] = { w->ex, w->Db, w->Dk, w->L, w->y0, w->y1, w->A0, w->A1, w->yp, w->R, w->F0, w->B, w->G, w->g0, w->g1,
-                    w->yi, w->App, w->D, w->db, w->evt };
+    if (!c) return;
+    double *d[] = { c->az, c->ex, c->Db, c->Dk, c->L, c->y0, c->y1, c->A0, c->A1, c->F0, c->B, c->g0, c->g1, c->yi };
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) free(d[i]);
-    free(w->dpos); free(w->sl_f); free(w->sl_u); free(w->on_u); free(w->evi);
+    free(c->dpos); free(c->sl_f); free(c->sl_u);
+    free(c);
 }
 
-static int nm_setup(nm_t *w, const ole_system *s, const ole_run_opts *o, double h, ole_results *r,
-                    char *err, size_t errlen)
+void ole_nm_free(ole_nm *w)
 {
-    const ole_model *m = s->m;
-    const ole_csc *K = &m->K;
-    int n = s->n, P = s->P, np = s->np;
-    memset(w, 0, sizeof *w);
-    w->s = s; w->n = n; w->P = P; w->np = np; w->N = s->N; w->nd = s->nd;
-    w->nr = ole_system_nroots(s); w->nq = np + P;
+    if (!w) return;
+    for (int k = 0; k < w->ncat; k++) cat_free(w->cat[k]);
+    free(w->D); free(w->db);
+    free(w);
+}
+
+static int oom(char *err, size_t errlen, int n)
+{
+    snprintf(err, errlen, "Newmark: out of memory (%d unknowns)", n);
+    return OLE_ENUM;
+}
+
+/* the condensed system's storage for ncat catenaries */
+static int size_dense(ole_nm *w, int ncat)
+{
+    size_t nq = (size_t)(ncat * w->np + w->P);
+    free(w->D); free(w->db);
+    w->D = calloc(nq * nq + 1, sizeof(double));
+    w->db = calloc(nq + 1, sizeof(double));
+    return w->D && w->db ? 0 : -1;
+}
+
+int ole_nm_create(ole_nm **out, const ole_system *s, const ole_run_opts *o, char *err, size_t errlen)
+{
+    double h = o->newmark_dt_s > 0 ? o->newmark_dt_s : NM_DEFAULT_DT_S;
+    *out = NULL;
+    if (!(o->hht_alpha >= -1.0 / 3.0 - 1e-12 && o->hht_alpha <= 0.0) || !isfinite(h)) {
+        snprintf(err, errlen, isfinite(h) ? "Newmark: HHT alpha must lie in [-1/3, 0] (got %g)"
+                                          : "Newmark: the step must be finite (got %g s)", isfinite(h) ? o->hht_alpha : h);
+        return OLE_EINPUT;
+    }
+    ole_nm *w = calloc(1, sizeof *w);
+    if (!w) return oom(err, errlen, s->N);
+    w->s0 = s; w->P = s->P; w->np = s->np;
     w->h = h; w->al = o->hht_alpha; w->sc = 1 + w->al;
     w->be = 0.25 * (1 - w->al) * (1 - w->al); w->ga = 0.5 - w->al;
     w->ca = 1 / (w->be * h * h); w->bh = 1 / (w->be * h); w->ka = 0.5 / w->be - 1;
-    size_t N = (size_t)s->N, nr = (size_t)w->nr + 1, nq = (size_t)w->nq;
-    w->Db = calloc(ole_band_dsize(&s->band), sizeof(double));
-    w->Dk = calloc(ole_band_dsize(&s->band), sizeof(double));
-    w->L = calloc(ole_band_lsize(&s->band), sizeof(double));
-    w->ex = calloc((size_t)n + 1, sizeof(double));
-    w->y0 = calloc(N, sizeof(double)); w->y1 = calloc(N, sizeof(double)); w->yi = calloc(N, sizeof(double));
-    w->yp = calloc(N, sizeof(double)); w->R = calloc(N, sizeof(double)); w->F0 = calloc(N, sizeof(double));
-    w->A0 = calloc((size_t)(n + P), sizeof(double)); w->A1 = calloc((size_t)(n + P), sizeof(double));
-    w->B = calloc((size_t)n * (size_t)(1 + np), sizeof(double));
-    w->G = calloc((size_t)(np * np + 1), sizeof(double));
-    w->g0 = calloc(nr, sizeof(double)); w->g1 = calloc(nr, sizeof(double)); w->evt = calloc(nr, sizeof(double));
-    w->evi = calloc(nr, sizeof(int));
-    w->App = calloc((size_t)(P * P + 1), sizeof(double));
-    w->D = calloc(nq * nq + 1, sizeof(double)); w->db = calloc(nq + 1, sizeof(double));
-    w->dpos = malloc(sizeof(int64_t) * (size_t)(3 * w->nd + 1));
-    w->sl_f = calloc((size_t)w->nd + 1, 1); w->sl_u = calloc((size_t)w->nd + 1, 1); w->on_u = calloc((size_t)np + 1, 1);
-    if (s->band.w > NM_WMAX) {
-        snprintf(err, errlen, "Newmark: the mesh couples unknowns %lld places apart (at most %d)",
-                 (long long)s->band.w - 1, NM_WMAX - 1);
-        return OLE_EINPUT;
-    }
-    if (!w->ex || !w->Db || !w->Dk || !w->L || !w->y0 || !w->y1 || !w->yi || !w->yp || !w->R || !w->F0 || !w->A0 || !w->A1 || !w->B ||
-        !w->G || !w->g0 || !w->g1 || !w->evt || !w->evi || !w->App || !w->D || !w->db || !w->dpos ||
-        !w->sl_f || !w->sl_u || !w->on_u) {
-        snprintf(err, errlen, "Newmark: out of memory (%d unknowns)", s->N);
-        return OLE_ENUM;
-    }
-    for (int d = 0; d < w->nd; d++) {
-        int64_t c = s->d_c[d], mm = s->d_m[d], bn = s->band.n;
-        int64_t *q = &w->dpos[3 * d];
-        q[0] = c >= 0 ? c : -1;
-        q[1] = mm >= 0 ? mm : -1;
-        q[2] = c >= 0 && mm >= 0 ? (c > mm ? c - mm : mm - c) * bn + (c > mm ? c : mm) : -1;
-    }
-    {   /* K_eff with every dropper taut, by diagonals */
-        double *ke = malloc(sizeof(double) * (size_t)(K->nnz ? K->nnz : 1));
-        if (!ke) { snprintf(err, errlen, "Newmark: out of memory (%d unknowns)", s->N); return OLE_ENUM; }
-        for (int64_t p = 0; p < K->nnz; p++)
-            ke[p] = w->sc * (K->val[p] + w->ga * w->bh * m->C.val[p]) + w->ca * m->M.val[p];
-        ole_band_gather(&s->band, K, s->band_map, ke, w->Db);
-        free(ke);
-    }
+    int P = w->P;
     /* pantograph chains: mass / (beta h^2) + (1 + alpha)(k + gamma/(beta h) c) */
-    double mass[OLE_MAX_PANTO * OLE_MAX_PMASS];
-    for (int p = 0; p < np; p++) {
-        const ole_panto_def *pd = &m->desc.panto[p];
+    for (int p = 0; p < w->np; p++) {
+        const ole_panto_def *pd = &s->m->desc.panto[p];
         for (int i = 0, a = s->zoff[p]; i < pd->n_masses; i++, a++) {
             double kk = w->sc * (pd->k_N_m[i] + w->ga * w->bh * pd->c_Ns_m[i]);
-            mass[a] = pd->mass_kg[i];
+            w->mass[a] = pd->mass_kg[i];
             w->App[a * P + a] += pd->mass_kg[i] * w->ca + kk;
             if (i + 1 < pd->n_masses) w->App[a * P + a + 1] -= kk;
             if (i + 1 < pd->n_masses) w->App[(a + 1) * P + a] -= kk, w->App[(a + 1) * P + a + 1] += kk;
         }
     }
-    /* initial state, consistent accelerations: M a0 = -f(0, y0), m_j zdd_j = -f_j */
-    for (int i = 0; i < P; i++) w->y0[2 * n + i] = o->panto_z0_m;
-    ole_system_roots(s, 0.0, w->y0, w->g0);
-    for (int d = 0; d < w->nd; d++) w->sl_u[d] = !(w->g0[d] > 0);
-    residual(w, 0.0, w->y0, NULL, 0, w->F0, r);
-    r->factorizations++;
-    if (ole_band_factor(&s->band, s->Md, w->L, 0)) {
-        snprintf(err, errlen, "Newmark: the mass matrix is not positive definite");
-        return OLE_ENUM;
+    for (int i = 0; i < P; i++) w->z0[i] = w->z1[i] = o->panto_z0_m;
+    if (size_dense(w, 1)) { ole_nm_free(w); return oom(err, errlen, s->N); }
+    *out = w;
+    return OLE_OK;
+}
+
+double ole_nm_step_s(const ole_nm *w) { return w->h; }
+int ole_nm_count(const ole_nm *w) { return w->ncat; }
+void *ole_nm_owner(const ole_nm *w, int k) { return w->cat[k]->owner; }
+void ole_nm_counters(const ole_nm *w, long *res, long *jac, long *fact)
+{
+    *res = w->res_evals; *jac = w->jac_evals; *fact = w->factorizations;
+}
+
+/* the pantograph part of every catenary's y (both ends of the step) from the run's */
+static void mirror(ole_nm *w, nm_cat *only)
+{
+    for (int k = 0; k < w->ncat; k++) {
+        nm_cat *c = only ? only : w->cat[k];
+        memcpy(c->y0 + 2 * c->n, w->z0, sizeof(double) * (size_t)(2 * w->P));
+        memcpy(c->y1 + 2 * c->n, w->z1, sizeof(double) * (size_t)(2 * w->P));
+        memcpy(c->A0 + c->n, w->za0, sizeof(double) * (size_t)w->P);
+        memcpy(c->A1 + c->n, w->za1, sizeof(double) * (size_t)w->P);
+        if (only) return;
     }
-    for (int i = 0; i < n; i++) w->A0[i] = -w->F0[n + i];
-    ole_band_solve(&s->band, w->L, w->A0);
-    for (int i = 0; i < P; i++) w->A0[n + i] = -w->F0[2 * n + P + i] / mass[i];
-    return factor(w, 1, r, err, errlen);
+}
+
+int ole_nm_add(ole_nm *w, const ole_system *s, void *owner, char *err, size_t errlen)
+{
+    const ole_model *m = s->m;
+    const ole_csc *K = &m->K;
+    int n = s->n, P = s->P;
+    if (w->ncat == NM_MAXCAT) {
+        snprintf(err, errlen, "Newmark: more than %d catenaries at once", NM_MAXCAT);
+        return OLE_EINPUT;
+    }
+    if (s->band.w > NM_WMAX) {
+        snprintf(err, errlen, "Newmark: the mesh couples unknowns %lld places apart (at most %d)",
+                 (long long)s->band.w - 1, NM_WMAX - 1);
+        return OLE_EINPUT;
+    }
+    nm_cat *c = calloc(1, sizeof *c);
+    if (!c) return oom(err, errlen, s->N);
+    c->s = s; c->owner = owner; c->n = n; c->N = s->N; c->nd = s->nd; c->nr = ole_system_nroots(s);
+    size_t N = (size_t)s->N, nr = (size_t)c->nr + 1;
+    c->Db = calloc(ole_band_dsize(&s->band), sizeof(double));
+    c->Dk = calloc(ole_band_dsize(&s->band), sizeof(double));
+    c->L = calloc(ole_band_lsize(&s->band), sizeof(double));
+    c->ex = calloc((size_t)n + 1, sizeof(double));
+    c->az = calloc((size_t)n + 1, sizeof(double));
+    c->y0 = calloc(N, sizeof(double)); c->y1 = calloc(N, sizeof(double)); c->yi = calloc(N, sizeof(double));
+    c->F0 = calloc(N, sizeof(double));
+    c->A0 = calloc((size_t)(n + P), sizeof(double)); c->A1 = calloc((size_t)(n + P), sizeof(double));
+    c->B = calloc((size_t)n * (size_t)(1 + w->np), sizeof(double));
+    c->g0 = calloc(nr, sizeof(double)); c->g1 = calloc(nr, sizeof(double));
+    c->dpos = malloc(sizeof(int64_t) * (size_t)(3 * c->nd + 1));
+    c->sl_f = calloc((size_t)c->nd + 1, 1); c->sl_u = calloc((size_t)c->nd + 1, 1);
+    double *ke = malloc(sizeof(double) * (size_t)(K->nnz ? K->nnz : 1));
+    if (!c->az || !c->ex || !c->Db || !c->Dk || !c->L || !c->y0 || !c->y1 || !c->yi || !c->F0 || !c->A0 || !c->A1 || !c->B ||
+        !c->g0 || !c->g1 || !c->dpos || !c->sl_f || !c->sl_u || !ke || size_dense(w, w->ncat + 1)) {
+        free(ke); cat_free(c);
+        return oom(err, errlen, s->N);
+    }
+    for (int d = 0; d < c->nd; d++) {
+        int64_t cc = s->d_c[d], mm = s->d_m[d], bn = s->band.n;
+        int64_t *q = &c->dpos[3 * d];
+        q[0] = cc >= 0 ? cc : -1;
+        q[1] = mm >= 0 ? mm : -1;
+        q[2] = cc >= 0 && mm >= 0 ? (cc > mm ? cc - mm : mm - cc) * bn + (cc > mm ? cc : mm) : -1;
+    }
+    /* K_eff with every dropper taut, by diagonals */
+    for (int64_t p = 0; p < K->nnz; p++)
+        ke[p] = w->sc * (K->val[p] + w->ga * w->bh * m->C.val[p]) + w->ca * m->M.val[p];
+    ole_band_gather(&s->band, K, s->band_map, ke, c->Db);
+    free(ke);
+    w->cat[w->ncat++] = c;
+    mirror(w, c);
+    /* its state: static (zero) catenary, the pantographs' as they are; the droppers' slack set from it */
+    ole_system_roots(s, 0.0, c->y0, c->g0);
+    for (int d = 0; d < c->nd; d++) c->sl_u[d] = !(c->g0[d] > 0);
+    int rc = OLE_OK;
+    if (w->started) {   /* joins during the run: at rest and untouched (its forces are zero), accelerations zero */
+        double fc[OLE_MAX_PANTO];
+        ole_system_catenary_rows(s, 0.0, c->y0, c->az, c->F0 + n, fc);
+        w->res_evals++;
+        rc = factor(w, c, 1, err, errlen);
+    }
+    if (rc) { w->ncat--; cat_free(c); }
+    return rc;
+}
+
+int ole_nm_start(ole_nm *w, char *err, size_t errlen)
+{
+    int P = w->P;
+    forces0(w, 0.0, 1);
+    for (int k = 0; k < w->ncat; k++) {
+        nm_cat *c = w->cat[k];
+        const ole_system *s = c->s;
+        w->factorizations++;
+        if (ole_band_factor(&s->band, s->Md, c->L, 0)) {
+            snprintf(err, errlen, "Newmark: the mass matrix is not positive definite");
+            return OLE_ENUM;
+        }
+        for (int i = 0; i < c->n; i++) c->A0[i] = -c->F0[c->n + i];
+        ole_band_solve(&s->band, c->L, c->A0);
+    }
+    for (int i = 0; i < P; i++) w->za0[i] = -w->zF0[i] / w->mass[i];
+    mirror(w, NULL);
+    for (int k = 0; k < w->ncat; k++) {
+        int rc = factor(w, w->cat[k], 1, err, errlen);
+        if (rc) return rc;
+    }
+    w->started = 1;
+    return OLE_OK;
+}
+
+void ole_nm_remove(ole_nm *w, int k)
+{
+    cat_free(w->cat[k]);
+    for (int j = k + 1; j < w->ncat; j++) w->cat[j - 1] = w->cat[j];
+    w->ncat--;
 }
 
 /* ---- the two passes over the catenary that make a step (a band width W known at compile
@@ -342,26 +456,6 @@ NM_PASSES(8)
 typedef void (*nm_pass1_fn)(const nm_pass *);
 static const nm_pass1_fn nm_p1[9] = { NULL, NULL, pass1_2, pass1_3, pass1_4, pass1_5, pass1_6, pass1_7, pass1_8 };
 
-static void nm_pass_init(const nm_t *w, nm_pass *k, int predict, const double *F0)
-{
-    const ole_system *s = w->s;
-    int64_t n = w->n;
-    *k = (nm_pass){ .n = n, .band = &s->band, .Kd = s->Kd, .Md = s->Md, .L = w->L, .u0 = w->y0, .v0 = w->y0 + n, .a0 = w->A0,
-                    .ex = w->ex, .F0 = F0, .u1 = w->y1, .v1 = w->y1 + n, .a1 = w->A1,
-                    .y = w->B, .predict = predict,
-                    .h = w->h, .hh = 0.5 * w->h * w->h, .ca = w->ca, .bh = w->bh, .ka = w->ka,
-                    .g0 = w->h * (1 - w->ga), .g1 = w->h * w->ga, .sc = w->sc,
-                    .qa = w->sc * s->ray_b, .pa = w->sc * s->ray_a, .al = w->al };
-}
-
-static void pass1(const nm_t *w, const nm_pass *k)
-{
-    int64_t bw = w->s->band.w;
-    if (bw <= 8 && nm_p1[bw]) nm_p1[bw](k); else pass1_body(k, bw);
-}
-
-/* pass 2, chunks downwards: du = U^-T D^-1 y in place (y is not needed after it), then the
- * Newmark relations of the chunk; the result is NaN if any new value is not finite */
 OLE_SIMD static double pass2(const nm_pass *k)
 {
     double chk = 0;
@@ -373,190 +467,306 @@ OLE_SIMD static double pass2(const nm_pass *k)
     return chk;
 }
 
-/* the predictor of catenary DOF i alone (the forces of droppers and contacts need it first) */
-static void predict_dof(nm_t *w, int i)
+
+static void nm_pass_init(const ole_nm *w, const nm_cat *c, nm_pass *k, int predict, const double *F0)
 {
-    if (i < 0) return;
-    int n = w->n;
-    w->y1[i] = w->y0[i] + w->h * w->y0[n + i] + 0.5 * w->h * w->h * w->A0[i];
+    const ole_system *s = c->s;
+    int64_t n = c->n;
+    *k = (nm_pass){ .n = n, .band = &s->band, .Kd = s->Kd, .Md = s->Md, .L = c->L, .u0 = c->y0, .v0 = c->y0 + n, .a0 = c->A0,
+                    .ex = c->ex, .F0 = F0, .u1 = c->y1, .v1 = c->y1 + n, .a1 = c->A1,
+                    .y = c->B, .predict = predict,
+                    .h = w->h, .hh = 0.5 * w->h * w->h, .ca = w->ca, .bh = w->bh, .ka = w->ka,
+                    .g0 = w->h * (1 - w->ga), .g1 = w->h * w->ga, .sc = w->sc,
+                    .qa = w->sc * s->ray_b, .pa = w->sc * s->ray_a, .al = w->al };
 }
 
-/* the pantograph masses: predictor (du NULL) or correction by dz */
-static void panto_update(nm_t *w, const double *dz)
+static void pass1(const nm_cat *c, const nm_pass *k)
 {
-    int n = w->n, P = w->P;
+    int64_t bw = c->s->band.w;
+    if (bw <= 8 && nm_p1[bw]) nm_p1[bw](k); else pass1_body(k, bw);
+}
+
+/* the predictor of catenary DOF i alone (the forces of droppers and contacts need it first) */
+static void predict_dof(const ole_nm *w, nm_cat *c, int i)
+{
+    if (i < 0) return;
+    int n = c->n;
+    c->y1[i] = c->y0[i] + w->h * c->y0[n + i] + 0.5 * w->h * w->h * c->A0[i];
+}
+
+/* the pantograph masses: predictor (dz NULL) or correction by dz; copied into every catenary's state */
+static void panto_update(ole_nm *w, const double *dz)
+{
+    int P = w->P;
     double h = w->h, g0 = h * (1 - w->ga), g1 = h * w->ga;
     for (int j = 0; j < P; j++) {
-        int q = 2 * n + j, v = 2 * n + P + j, a = n + j;
-        if (dz) w->y1[q] += dz[j];
-        else w->y1[q] = w->y0[q] + h * w->y0[v] + 0.5 * h * h * w->A0[a];
-        double acc = w->ca * (w->y1[q] - w->y0[q]) - w->bh * w->y0[v] - w->ka * w->A0[a];
-        w->A1[a] = acc;
-        w->y1[v] = w->y0[v] + g0 * w->A0[a] + g1 * acc;
+        if (dz) w->z1[j] += dz[j];
+        else w->z1[j] = w->z0[j] + h * w->z0[P + j] + 0.5 * h * h * w->za0[j];
+        double acc = w->ca * (w->z1[j] - w->z0[j]) - w->bh * w->z0[P + j] - w->ka * w->za0[j];
+        w->za1[j] = acc;
+        w->z1[P + j] = w->z0[P + j] + g0 * w->za0[j] + g1 * acc;
     }
+    for (int k = 0; k < w->ncat; k++) {
+        nm_cat *c = w->cat[k];
+        memcpy(c->y1 + 2 * c->n, w->z1, sizeof(double) * (size_t)(2 * P));
+        memcpy(c->A1 + c->n, w->za1, sizeof(double) * (size_t)P);
+    }
+}
+
+/* the contact states and slack sets of every catenary from the current iterate; 1 if none changed */
+static int active_sets(ole_nm *w, double t1, int it)
+{
+    int same = it > 0;
+    for (int k = 0; k < w->ncat; k++) {
+        nm_cat *c = w->cat[k];
+        const ole_system *s = c->s;
+        ole_system_roots(s, t1, c->y1, c->g1);
+        for (int d = 0; d < c->nd; d++) {
+            unsigned char sl = !(c->g1[d] > 0);
+            same &= sl == c->sl_u[d];
+            c->sl_u[d] = sl;
+        }
+        for (int p = 0; p < w->np; p++) {
+            unsigned char on = !s->moving_force && c->g1[c->nd + p] > 0;
+            same &= on == c->on_u[p];
+            c->on_u[p] = on;
+        }
+    }
+    return same;
+}
+
+/* Z_p = U^-1 N_p^T of catenary c's contacts and G = Z^T D^-1 Z (when the contact elements or the factor changed) */
+static void contact_flex(ole_nm *w, nm_cat *c)
+{
+    const ole_system *s = c->s;
+    int n = c->n, np = w->np;
+    for (int p = 0; p < np; p++) {
+        double *x = c->B + (size_t)(1 + p) * n;
+        int64_t lo = n, hi = -1;
+        for (int64_t i = c->zr[2 * p]; i < c->zr[2 * p + 1]; i++) x[i] = 0.0;
+        for (int j = 0; j < 4; j++) {
+            int dof = c->ct[p].dof[j];
+            if (dof < 0) continue;
+            x[dof] = c->ct[p].N[j];
+            if (dof < lo) lo = dof;
+            if (dof > hi) hi = dof;
+        }
+        c->zr[2 * p] = lo;
+        c->zr[2 * p + 1] = hi < 0 ? lo : ole_band_forward(&s->band, c->L, x, lo, hi);
+    }
+    for (int p = 0; p < np; p++)
+        for (int q = 0; q < np; q++) {
+            int64_t lo = c->zr[2 * p] > c->zr[2 * q] ? c->zr[2 * p] : c->zr[2 * q];
+            int64_t hi = c->zr[2 * p + 1] < c->zr[2 * q + 1] ? c->zr[2 * p + 1] : c->zr[2 * q + 1];
+            c->G[p * np + q] = ole_band_dot_dinv(&s->band, c->L, c->B + (size_t)(1 + p) * n, c->B + (size_t)(1 + q) * n, lo, hi);
+        }
+    c->xdirty = 0;
 }
 
 /* one step t0 -> t1: constant-acceleration predictor, then solve / check / switch of the
  * contact and dropper states until they agree with the solution (within a state set the
- * system is linear, so one Newton solve is exact).  The solve: K_eff du + sum_p N_p^T l_p = -R_u,
- * l_p = c_p (N_p du - dz_head,p), App dz - sum_p e_head,p l_p = -R_z, c_p = (1+alpha) kc if in
- * contact.  With K_eff = U D U^T, y = U^-1 (-R_u) and Z_p = U^-1 N_p^T (a forward substitution
- * that starts at the contact element and ends where it underflows), G = Z^T D^-1 Z is the
- * wire's flexibility between the contacts and N_p K_eff^-1 (-R_u) = Z_p^T D^-1 y, so the dense
- * (np + P) system l_p / c_p + (G l)_p + dz_head,p = Z_p^T D^-1 y gives l, and
- * du = U^-T D^-1 (y - Z l). */
-static int step(nm_t *w, double t1, ole_results *r, char *err, size_t errlen)
+ * system is linear, so one Newton solve is exact).  The solve, for every catenary c:
+ * K_eff,c du_c + sum_p N_cp^T l_cp = -R_c, l_cp = c_cp (N_cp du_c - dz_head,p), and
+ * App dz - sum_cp e_head,p l_cp = -R_z, c_cp = (1+alpha) kc if pantograph p touches wire c.
+ * With K_eff,c = U D U^T, y = U^-1 (-R_c) and Z_p = U^-1 N_p^T (a forward substitution that
+ * starts at the contact element and ends where it underflows), G_c = Z^T D^-1 Z is the wire's
+ * flexibility between the contacts and N_p K_eff^-1 (-R_c) = Z_p^T D^-1 y, so the dense
+ * (ncat np + P) system l_cp / c_cp + (G_c l_c)_p + dz_head,p = Z_p^T D^-1 y gives l, and
+ * du_c = U^-T D^-1 (y - Z l_c). */
+int ole_nm_step(ole_nm *w, double t1, char *err, size_t errlen)
 {
-    const ole_system *s = w->s;
-    int n = w->n, P = w->P, np = w->np, nq = w->nq, xdirty = 1;
+    int P = w->P, np = w->np, nc = w->ncat, nq = nc * np + P;
     double zdd[OLE_MAX_PANTO * OLE_MAX_PMASS];
-    nm_pass k;
+    const ole_system *s0 = w->s0;
     panto_update(w, NULL);
-    for (int d = 0; d < w->nd; d++) { predict_dof(w, s->d_c[d]); predict_dof(w, s->d_m[d]); }
-    for (int p = 0; p < np; p++) {
-        ole_system_contact(s, p, t1, w->y1, &w->ct[p]);
-        for (int j = 0; j < 4; j++) predict_dof(w, w->ct[p].dof[j]);
+    for (int k = 0; k < nc; k++) {
+        nm_cat *c = w->cat[k];
+        const ole_system *s = c->s;
+        c->xdirty = 1;
+        for (int d = 0; d < c->nd; d++) { predict_dof(w, c, s->d_c[d]); predict_dof(w, c, s->d_m[d]); }
+        for (int p = 0; p < np; p++) {
+            ole_system_contact(s, p, t1, c->y1, &c->ct[p]);
+            for (int j = 0; j < 4; j++) predict_dof(w, c, c->ct[p].dof[j]);
+        }
     }
     for (int it = 0;; it++) {
-        ole_system_roots(s, t1, w->y1, w->g1);
-        int same = it > 0;
-        for (int d = 0; d < w->nd; d++) {
-            unsigned char sl = !(w->g1[d] > 0);
-            same &= sl == w->sl_u[d];
-            w->sl_u[d] = sl;
-        }
-        for (int p = 0; p < np; p++) {
-            unsigned char on = !s->moving_force && w->g1[w->nd + p] > 0;
-            same &= on == w->on_u[p];
-            w->on_u[p] = on;
-        }
-        if (same) return OLE_OK;
+        if (active_sets(w, t1, it)) return OLE_OK;
         if (it == NM_MAXIT) return OLE_OK;   /* cycling (not met in the tests): keep the last pass */
-        if (memcmp(w->sl_u, w->sl_f, (size_t)w->nd)) {
-            int rc = factor(w, 0, r, err, errlen);
-            if (rc) return rc;
-            xdirty = 1;
-        }
-        /* forces of droppers and contacts, pantograph rows (HHT-combined as the catenary's) */
-        for (int i = 0; i < P; i++) zdd[i] = w->A1[n + i] / w->sc;
-        ole_system_sparse_forces(s, t1, w->y1, zdd, w->ex, w->R + 2 * n + P);
-        r->res_evals++;
-        for (int i = 2 * n + P; i < w->N && w->al != 0.0; i++) w->R[i] = w->sc * w->R[i] - w->al * w->F0[i];
-        nm_pass_init(w, &k, it == 0, w->al != 0.0 ? w->F0 + n : NULL);
-        pass1(w, &k);
-        for (int d = 0; d < w->nd; d++) {                 /* ex back to zero */
-            if (s->d_c[d] >= 0) w->ex[s->d_c[d]] = 0;
-            if (s->d_m[d] >= 0) w->ex[s->d_m[d]] = 0;
-        }
-        for (int p = 0; p < np; p++)
-            for (int j = 0; j < 4; j++) if (w->ct[p].dof[j] >= 0) w->ex[w->ct[p].dof[j]] = 0;
-        double *y = w->B;
-        for (int p = 0; p < np && xdirty; p++) {          /* Z_p = U^-1 N_p^T */
-            double *x = w->B + (size_t)(1 + p) * n;
-            int64_t lo = n, hi = -1;
-            for (int64_t i = w->zr[2 * p]; i < w->zr[2 * p + 1]; i++) x[i] = 0.0;
-            for (int j = 0; j < 4; j++) {
-                int dof = w->ct[p].dof[j];
-                if (dof < 0) continue;
-                x[dof] = w->ct[p].N[j];
-                if (dof < lo) lo = dof;
-                if (dof > hi) hi = dof;
+        double fc[OLE_MAX_PANTO] = { 0 };
+        for (int k = 0; k < nc; k++) {
+            nm_cat *c = w->cat[k];
+            if (memcmp(c->sl_u, c->sl_f, (size_t)c->nd)) {
+                int rc = factor(w, c, 0, err, errlen);
+                if (rc) return rc;
+                c->xdirty = 1;
             }
-            w->zr[2 * p] = lo;
-            w->zr[2 * p + 1] = hi < 0 ? lo : ole_band_forward(&s->band, w->L, x, lo, hi);
+            double f[OLE_MAX_PANTO];
+            ole_system_catenary_forces(c->s, t1, c->y1, c->ex, f);    /* droppers and contacts */
+            for (int p = 0; p < np; p++) fc[p] += f[p];
         }
-        for (int p = 0; p < np && xdirty; p++)            /* G = Z^T D^-1 Z */
-            for (int q = 0; q < np; q++) {
-                int64_t lo = w->zr[2 * p] > w->zr[2 * q] ? w->zr[2 * p] : w->zr[2 * q];
-                int64_t hi = w->zr[2 * p + 1] < w->zr[2 * q + 1] ? w->zr[2 * p + 1] : w->zr[2 * q + 1];
-                w->G[p * np + q] = ole_band_dot_dinv(&s->band, w->L, w->B + (size_t)(1 + p) * n, w->B + (size_t)(1 + q) * n, lo, hi);
-            }
-        xdirty = 0;
-        /* unknowns: contact force increments lambda (np), pantograph displacement increments (P) */
+        /* pantograph rows (HHT-combined as the catenary's) with the sum of the contact forces */
+        for (int i = 0; i < P; i++) zdd[i] = w->za1[i] / w->sc;
+        ole_system_panto_rows(s0, fc, w->cat[0]->y1, zdd, w->Rz);
+        w->res_evals++;
+        for (int i = 0; i < P && w->al != 0.0; i++) w->Rz[i] = w->sc * w->Rz[i] - w->al * w->zF0[i];
         memset(w->D, 0, sizeof(double) * (size_t)(nq * nq));
-        for (int p = 0; p < np; p++) {
-            double *row = w->D + (size_t)p * nq;
-            w->db[p] = 0;
-            if (!w->on_u[p]) { row[p] = 1; continue; }
-            for (int q = 0; q < np; q++) row[q] = w->G[p * np + q];
-            row[p] += 1 / (w->sc * s->m->desc.panto[p].contact_stiffness_N_m);
-            row[np + s->zoff[p]] = 1;
-            w->db[p] = ole_band_dot_dinv(&s->band, w->L, w->B + (size_t)(1 + p) * n, y, w->zr[2 * p], w->zr[2 * p + 1]);
+        for (int k = 0; k < nc; k++) {
+            nm_cat *c = w->cat[k];
+            const ole_system *s = c->s;
+            int n = c->n;
+            nm_pass kp;
+            nm_pass_init(w, c, &kp, it == 0, w->al != 0.0 ? c->F0 + n : NULL);
+            pass1(c, &kp);
+            for (int d = 0; d < c->nd; d++) {                 /* ex back to zero */
+                if (s->d_c[d] >= 0) c->ex[s->d_c[d]] = 0;
+                if (s->d_m[d] >= 0) c->ex[s->d_m[d]] = 0;
+            }
+            for (int p = 0; p < np; p++)
+                for (int j = 0; j < 4; j++) if (c->ct[p].dof[j] >= 0) c->ex[c->ct[p].dof[j]] = 0;
+            if (c->xdirty) contact_flex(w, c);
+            /* unknowns: contact force increments lambda (np per catenary), pantograph displacement increments (P) */
+            for (int p = 0; p < np; p++) {
+                int r = k * np + p;
+                double *row = w->D + (size_t)r * nq;
+                w->db[r] = 0;
+                if (!c->on_u[p]) { row[r] = 1; continue; }
+                for (int q = 0; q < np; q++) row[k * np + q] = c->G[p * np + q];
+                row[r] += 1 / (w->sc * s->m->desc.panto[p].contact_stiffness_N_m);
+                row[nc * np + s0->zoff[p]] = 1;
+                w->db[r] = ole_band_dot_dinv(&s->band, c->L, c->B + (size_t)(1 + p) * n, c->B, c->zr[2 * p], c->zr[2 * p + 1]);
+            }
         }
         for (int i = 0; i < P; i++) {
-            memcpy(w->D + (size_t)(np + i) * nq + np, w->App + (size_t)i * P, sizeof(double) * (size_t)P);
-            w->db[np + i] = -w->R[2 * n + P + i];
+            memcpy(w->D + (size_t)(nc * np + i) * nq + nc * np, w->App + (size_t)i * P, sizeof(double) * (size_t)P);
+            w->db[nc * np + i] = -w->Rz[i];
         }
-        for (int p = 0; p < np; p++) w->D[(size_t)(np + s->zoff[p]) * nq + p] = -1;
+        for (int k = 0; k < nc; k++)
+            for (int p = 0; p < np; p++) w->D[(size_t)(nc * np + s0->zoff[p]) * nq + k * np + p] = -1;
         if (dense_solve(nq, w->D, w->db)) {
             snprintf(err, errlen, "Newmark: singular pantograph-contact system at t = %.6f s", t1);
             return OLE_ENUM;
         }
-        for (int p = 0; p < np; p++) {
-            const double *x = w->B + (size_t)(1 + p) * n;
-            for (int64_t i = w->zr[2 * p]; i < w->zr[2 * p + 1]; i++) y[i] -= w->db[p] * x[i];
+        for (int k = 0; k < nc; k++) {
+            nm_cat *c = w->cat[k];
+            int n = c->n;
+            double *y = c->B;
+            for (int p = 0; p < np; p++) {
+                const double *x = c->B + (size_t)(1 + p) * n;
+                double l = w->db[k * np + p];
+                for (int64_t i = c->zr[2 * p]; i < c->zr[2 * p + 1]; i++) y[i] -= l * x[i];
+            }
+            nm_pass kp;
+            nm_pass_init(w, c, &kp, it == 0, NULL);
+            c->nonfinite = pass2(&kp);
         }
-        w->nonfinite = pass2(&k);
-        panto_update(w, w->db + np);
+        panto_update(w, w->db + nc * np);
     }
 }
 
-static int check_finite(const nm_t *w, double t, char *err, size_t errlen)
+/* the run's end of a step: finite values, or a message naming what and where */
+int ole_nm_check_finite(const ole_nm *w, double t, char *err, size_t errlen)
 {
-    double z = w->nonfinite;                 /* the catenary: from the last pass */
-    for (int i = 2 * w->n; i < w->N; i++) z += 0.0 * w->y1[i];
+    int P = w->P;
+    double z = 0;
+    for (int k = 0; k < w->ncat; k++) z += w->cat[k]->nonfinite;      /* the catenaries: from the last pass */
+    for (int i = 0; i < 2 * P; i++) z += 0.0 * w->z1[i];
     if (z == 0.0) return OLE_OK;
-    const ole_system *s = w->s;
-    for (int i = 0; i < w->N; i++) {
-        if (isfinite(w->y1[i])) continue;
-        int n = w->n, P = w->P, j = i - 2 * n, p = 0;
-        char q[96];
-        if (i < 2 * n) {
-            snprintf(q, sizeof q, "catenary %s (unknown %d)", i < n ? "displacement" : "velocity", i % n);
-        } else {
-            while (p + 1 < s->np && s->zoff[p + 1] <= j % P) p++;
-            snprintf(q, sizeof q, "%s of pantograph %d mass %d", j < P ? "displacement" : "velocity", p,
-                     j % P - s->zoff[p]);
+    const ole_system *s0 = w->s0;
+    for (int k = 0; k < w->ncat; k++) {
+        const nm_cat *c = w->cat[k];
+        for (int i = 0; i < 2 * c->n; i++) {
+            if (isfinite(c->y1[i])) continue;
+            snprintf(err, errlen, "Newmark: non-finite catenary %s (unknown %d%s) at t = %.6f s, pantograph 0 at x = %.2f m",
+                     i < c->n ? "displacement" : "velocity", i % c->n, w->ncat > 1 ? " of an active section" : "", t,
+                     s0->x0_m[0] + s0->v_m_s * t);
+            return OLE_ENUM;
         }
-        snprintf(err, errlen, "Newmark: non-finite %s at t = %.6f s, pantograph %d at x = %.2f m",
-                 q, t, p, s->x0_m[p] + s->v_m_s * t);
+    }
+    for (int i = 0; i < 2 * P; i++) {
+        if (isfinite(w->z1[i])) continue;
+        int j = i % P, p = 0;
+        while (p + 1 < s0->np && s0->zoff[p + 1] <= j) p++;
+        snprintf(err, errlen, "Newmark: non-finite %s of pantograph %d mass %d at t = %.6f s, pantograph %d at x = %.2f m",
+                 i < P ? "displacement" : "velocity", p, j - s0->zoff[p], t, p, s0->x0_m[p] + s0->v_m_s * t);
         return OLE_ENUM;
     }
-    return OLE_OK;
+    snprintf(err, errlen, "Newmark: non-finite value at t = %.6f s", t);
+    return OLE_ENUM;
 }
 
-/* sign changes of the event functions within the step, logged in time order */
-static void events(nm_t *w, double t0, ole_results *r)
+/* sign changes of catenary k's event functions within the step, in time order, to fn */
+void ole_nm_events(ole_nm *w, int k, double t0, ole_nm_event_fn fn, void *ctx)
 {
+    nm_cat *c = w->cat[k];
     int ne = 0;
-    for (int i = 0; i < w->nr; i++) {
-        if ((w->g0[i] > 0) == (w->g1[i] > 0)) continue;
-        double th = w->g0[i] / (w->g0[i] - w->g1[i]);
-        int k = ne++;
-        for (; k > 0 && w->evt[k - 1] > th; k--) { w->evt[k] = w->evt[k - 1]; w->evi[k] = w->evi[k - 1]; }
-        w->evt[k] = th;
-        w->evi[k] = i;
+    double evt[64];
+    int evi[64];
+    for (int i = 0; i < c->nr; i++) {
+        if ((c->g0[i] > 0) == (c->g1[i] > 0)) continue;
+        double th = c->g0[i] / (c->g0[i] - c->g1[i]);
+        if (ne == 64) {            /* more than 64 in one step (not met): log the rest unsorted */
+            interp(w, c, th, c->yi);
+            fn(ctx, k, t0 + th * w->h, c->yi, i, c->g1[i] > 0 ? 1 : -1);
+            continue;
+        }
+        int j = ne++;
+        for (; j > 0 && evt[j - 1] > th; j--) { evt[j] = evt[j - 1]; evi[j] = evi[j - 1]; }
+        evt[j] = th;
+        evi[j] = i;
     }
     for (int e = 0; e < ne; e++) {
-        interp(w, w->evt[e], w->yi);
-        ole_record_root(w->s, r, t0 + w->evt[e] * w->h, w->yi, w->evi[e], w->g1[w->evi[e]] > 0 ? 1 : -1);
+        interp(w, c, evt[e], c->yi);
+        fn(ctx, k, t0 + evt[e] * w->h, c->yi, evi[e], c->g1[evi[e]] > 0 ? 1 : -1);
     }
+}
+
+/* after an accepted step: HHT's force rows of the new state, then the new state becomes the old */
+void ole_nm_accept(ole_nm *w, double t1)
+{
+    if (w->al != 0.0) forces0(w, t1, 0);
+    for (int k = 0; k < w->ncat; k++) {
+        nm_cat *c = w->cat[k];
+        double *t;
+        t = c->y0; c->y0 = c->y1; c->y1 = t;
+        t = c->A0; c->A0 = c->A1; c->A1 = t;
+        t = c->g0; c->g0 = c->g1; c->g1 = t;
+    }
+    memcpy(w->z0, w->z1, sizeof w->z0);
+    memcpy(w->za0, w->za1, sizeof w->za0);
+}
+
+/* catenary k's state (full layout) at t0 + th h (th >= 1 - 1e-9: the new state itself) */
+const double *ole_nm_state(ole_nm *w, int k, double th)
+{
+    nm_cat *c = w->cat[k];
+    if (th >= 1 - 1e-9) return c->y1;
+    interp(w, c, th, c->yi);
+    return c->yi;
+}
+
+/* ---- a model's run: one catenary for the whole run */
+typedef struct { const ole_system *s; ole_results *r; } one_run;
+
+static void one_root(void *ctx, int k, double t, const double *y, int i, int dir)
+{
+    (void)k;
+    one_run *o = ctx;
+    ole_record_root(o->s, o->r, t, y, i, dir);
 }
 
 int ole_integrate_newmark(const ole_system *s, const ole_run_opts *o, ole_results *r, char *err, size_t errlen)
 {
-    double h = o->newmark_dt_s > 0 ? o->newmark_dt_s : NM_DEFAULT_DT_S, t_end = r->simulated_s;
-    if (!(o->hht_alpha >= -1.0 / 3.0 - 1e-12 && o->hht_alpha <= 0.0) || !isfinite(h)) {
-        snprintf(err, errlen, isfinite(h) ? "Newmark: HHT alpha must lie in [-1/3, 0] (got %g)"
-                                          : "Newmark: the step must be finite (got %g s)", isfinite(h) ? o->hht_alpha : h);
-        return OLE_EINPUT;
-    }
-    nm_t w;
-    int rc = nm_setup(&w, s, o, h, r, err, errlen);
-    if (!rc) rc = ole_record_sample(s, r, 0, 0.0, w.y0, err, errlen);
+    double t_end = r->simulated_s;
+    ole_nm *w;
+    int rc = ole_nm_create(&w, s, o, err, errlen);
+    if (rc) return rc;
+    if (!(rc = ole_nm_add(w, s, NULL, err, errlen))) rc = ole_nm_start(w, err, errlen);
+    double h = w->h;
+    one_run cx = { s, r };
+    if (!rc) rc = ole_record_sample(s, r, 0, 0.0, w->cat[0]->y0, err, errlen);
     for (long st = 0, k = 1; !rc && (size_t)k < r->n_samples; st++) {
         double t0 = (double)st * h, t1 = (double)(st + 1) * h;
-        if ((rc = step(&w, t1, r, err, errlen)) || (rc = check_finite(&w, t1, err, errlen))) {
+        if ((rc = ole_nm_step(w, t1, err, errlen)) || (rc = ole_nm_check_finite(w, t1, err, errlen))) {
             size_t len = strlen(err);   /* a solver failure: say when and where */
             if (rc == OLE_ENUM && !strstr(err, "t = ") && len < errlen)
                 snprintf(err + len, errlen - len, " (at t = %.6f s, pantograph 0 at x = %.2f m)", t1,
@@ -564,21 +774,19 @@ int ole_integrate_newmark(const ole_system *s, const ole_run_opts *o, ole_result
             break;
         }
         r->steps++;
-        events(&w, t0, r);
-        if (w.al != 0.0) residual(&w, t1, w.y1, NULL, 0, w.F0, r);
+        ole_nm_events(w, 0, t0, one_root, &cx);
         for (; (size_t)k < r->n_samples && !rc; k++) {
             double tk = (size_t)k + 1 == r->n_samples ? t_end : (double)k / r->sample_hz, th = (tk - t0) / h;
             if (th > 1 + 1e-9) break;
-            if (th < 1 - 1e-9) interp(&w, th, w.yi);
-            rc = ole_record_sample(s, r, (size_t)k, tk, th < 1 - 1e-9 ? w.yi : w.y1, err, errlen);
+            rc = ole_record_sample(s, r, (size_t)k, tk, ole_nm_state(w, 0, th), err, errlen);
             if (o->progress) o->progress((double)k / (double)(r->n_samples - 1), o->progress_ctx);
         }
-        if (o->newmark_step_fn) o->newmark_step_fn(t1, w.y1, o->newmark_step_ctx);
-        double *t;
-        t = w.y0; w.y0 = w.y1; w.y1 = t;
-        t = w.A0; w.A0 = w.A1; w.A1 = t;
-        t = w.g0; w.g0 = w.g1; w.g1 = t;
+        if (o->newmark_step_fn) o->newmark_step_fn(t1, w->cat[0]->y1, o->newmark_step_ctx);
+        ole_nm_accept(w, t1);
     }
-    nm_free(&w);
+    long res, jac, fact;
+    ole_nm_counters(w, &res, &jac, &fact);
+    r->res_evals += res; r->jac_evals += jac; r->factorizations += fact;
+    ole_nm_free(w);
     return rc;
 }

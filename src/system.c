@@ -219,6 +219,13 @@ void ole_system_contact(const ole_system *s, int p, double t, const double *y, o
     int i, j;
     c->x_m = s->x0_m[p] + s->v_m_s * t;
     c->on_line = c->x_m >= 0 && c->x_m <= s->line_m;
+    if (!c->on_line && (c->x_m < 0 ? s->no_contact_before : s->no_contact_after)) {   /* no wire of this section */
+        for (int k = 0; k < 4; k++) { c->dof[k] = -1; c->N[k] = 0; }
+        c->wire_m = 0;
+        c->pen_m = -1.0;
+        c->force_N = 0;
+        return;
+    }
     double x = clampx(c->x_m, s->line_m);
     ole_contact_element(m, x, &i, &j, c->N);
     c->dof[0] = m->nodes[i].dof_u; c->dof[1] = m->nodes[i].dof_r;
@@ -257,11 +264,9 @@ static void pantograph_residual(const ole_system *s, int p, double fc, const dou
     }
 }
 
-void ole_system_sparse_forces(const ole_system *s, double t, const double *y, const double *zdd,
-                              double *rv, double *rzd)
+void ole_system_catenary_forces(const ole_system *s, double t, const double *y, double *rv, double *fc)
 {
-    int n = s->n, P = s->P;
-    const double *u = y, *z = y + 2 * n, *zd = y + 2 * n + P;
+    const double *u = y;
     for (int d = 0; d < s->nd; d++) {
         double du = dofv(u, s->d_m[d]) - dofv(u, s->d_c[d]);
         double flin = s->d_flin0[d] + s->d_k[d] * du;
@@ -274,19 +279,40 @@ void ole_system_sparse_forces(const ole_system *s, double t, const double *y, co
         ole_system_contact(s, p, t, y, &c);
         for (int k = 0; k < 4; k++)
             if (c.dof[k] >= 0) rv[c.dof[k]] -= c.N[k] * c.force_N;
-        pantograph_residual(s, p, c.force_N, z, zd, zdd, rzd);
+        fc[p] = c.force_N;
     }
 }
 
-void ole_system_force_rows(const ole_system *s, double t, const double *y, const double *a, const double *zdd,
-                           double *rv, double *rzd)
+void ole_system_panto_rows(const ole_system *s, const double *fc, const double *y, const double *zdd, double *rzd)
+{
+    int n = s->n, P = s->P;
+    for (int p = 0; p < s->np; p++) pantograph_residual(s, p, fc[p], y + 2 * n, y + 2 * n + P, zdd, rzd);
+}
+
+void ole_system_sparse_forces(const ole_system *s, double t, const double *y, const double *zdd,
+                              double *rv, double *rzd)
+{
+    double fc[OLE_MAX_PANTO];
+    ole_system_catenary_forces(s, t, y, rv, fc);
+    ole_system_panto_rows(s, fc, y, zdd, rzd);
+}
+
+void ole_system_catenary_rows(const ole_system *s, double t, const double *y, const double *a, double *rv, double *fc)
 {
     int n = s->n;
     const double *u = y, *v = y + n;
     double *q = s->scr, *pa = s->scr + n, al = s->ray_a, be = s->ray_b;
     for (int i = 0; i < n; i++) { q[i] = u[i] + be * v[i]; pa[i] = a[i] + al * v[i]; }
     ole_band_symv2(&s->band, s->Kd, q, s->Md, pa, rv);   /* M a + C v + K u */
-    ole_system_sparse_forces(s, t, y, zdd, rv, rzd);
+    ole_system_catenary_forces(s, t, y, rv, fc);
+}
+
+void ole_system_force_rows(const ole_system *s, double t, const double *y, const double *a, const double *zdd,
+                           double *rv, double *rzd)
+{
+    double fc[OLE_MAX_PANTO];
+    ole_system_catenary_rows(s, t, y, a, rv, fc);
+    ole_system_panto_rows(s, fc, y, zdd, rzd);
 }
 
 void ole_system_residual(const ole_system *s, double t, const double *y, const double *yp, double *r)

@@ -21,6 +21,9 @@ typedef struct {
     double ext_N[OLE_MAX_PANTO * OLE_MAX_PMASS]; /* constant forces on pantograph masses */
     int moving_force;
     double line_m;
+    /* off the line (x < 0, x > line_m) the wire is rigid and level (0, a single section: the run's approach) or
+       absent (1: a route's tension section, whose wire another section's continues) */
+    int no_contact_before, no_contact_after;
     /* droppers in the dynamic model (not missing) */
     int nd;
     int *d_c, *d_m;            /* free DOF of the contact / messenger end (-1 if fixed) */
@@ -55,6 +58,12 @@ void ole_system_force_rows(const ole_system *s, double t, const double *y, const
  * (only at dropper and contact DOFs), pantograph rows set in rzd */
 void ole_system_sparse_forces(const ole_system *s, double t, const double *y, const double *zdd,
                               double *rv, double *rzd);
+/* its two halves: droppers and contacts into rv, each pantograph's contact force into fc (np);
+ * the pantograph rows rzd for given contact forces fc (the sum over the wires of a route) */
+void ole_system_catenary_forces(const ole_system *s, double t, const double *y, double *rv, double *fc);
+/* the catenary rows of ole_system_force_rows alone (fc: each pantograph's contact force) */
+void ole_system_catenary_rows(const ole_system *s, double t, const double *y, const double *a, double *rv, double *fc);
+void ole_system_panto_rows(const ole_system *s, const double *fc, const double *y, const double *zdd, double *rzd);
 void ole_system_jacobian(const ole_system *s, double t, double cj, const double *y, double *Jval);
 /* g[0..nd-1]: dropper tension (N); g[nd + p]: contact penetration (m) */
 void ole_system_roots(const ole_system *s, double t, const double *y, double *g);
