@@ -109,6 +109,7 @@ static void forces0(ole_nm *w, double t, int initial)
 {
     double fc[OLE_MAX_PANTO] = { 0 }, zero[OLE_MAX_PANTO * OLE_MAX_PMASS] = { 0 };
     const double *y = NULL;
+    const ole_system *sy = w->s0;
     for (int k = 0; k < w->ncat; k++) {
         nm_cat *c = w->cat[k];
         double f[OLE_MAX_PANTO];
@@ -116,9 +117,10 @@ static void forces0(ole_nm *w, double t, int initial)
         ole_system_catenary_rows(c->s, t, yc, c->az, c->F0 + c->n, f);
         for (int p = 0; p < w->np; p++) fc[p] += f[p];
         y = yc;
+        sy = c->s;
         w->res_evals++;
     }
-    if (y) ole_system_panto_rows(w->s0, fc, y, zero, w->zF0);
+    if (y) ole_system_panto_rows(sy, fc, y, zero, w->zF0);
     else memset(w->zF0, 0, sizeof w->zF0);
 }
 
@@ -285,6 +287,7 @@ int ole_nm_add(ole_nm *w, const ole_system *s, void *owner, char *err, size_t er
         ke[p] = w->sc * (K->val[p] + w->ga * w->bh * m->C.val[p]) + w->ca * m->M.val[p];
     ole_band_gather(&s->band, K, s->band_map, ke, c->Db);
     free(ke);
+    if (!w->ncat) w->s0 = s;    /* the pantographs' data: the first catenary's system (all have the same) */
     w->cat[w->ncat++] = c;
     mirror(w, c);
     /* its state: static (zero) catenary, the pantographs' as they are; the droppers' slack set from it */
@@ -297,7 +300,7 @@ int ole_nm_add(ole_nm *w, const ole_system *s, void *owner, char *err, size_t er
         w->res_evals++;
         rc = factor(w, c, 1, err, errlen);
     }
-    if (rc) { w->ncat--; cat_free(c); }
+    if (rc) ole_nm_remove(w, w->ncat - 1);
     return rc;
 }
 
@@ -331,6 +334,7 @@ void ole_nm_remove(ole_nm *w, int k)
     cat_free(w->cat[k]);
     for (int j = k + 1; j < w->ncat; j++) w->cat[j - 1] = w->cat[j];
     w->ncat--;
+    if (w->ncat) w->s0 = w->cat[0]->s;
 }
 
 /* ---- the two passes over the catenary that make a step (a band width W known at compile
@@ -606,7 +610,7 @@ int ole_nm_step(ole_nm *w, double t1, char *err, size_t errlen)
         }
         /* pantograph rows (HHT-combined as the catenary's) with the sum of the contact forces */
         for (int i = 0; i < P; i++) zdd[i] = w->za1[i] / w->sc;
-        ole_system_panto_rows(s0, fc, w->cat[0]->y1, zdd, w->Rz);
+        ole_system_panto_rows(w->cat[0]->s, fc, w->cat[0]->y1, zdd, w->Rz);
         w->res_evals++;
         for (int i = 0; i < P && w->al != 0.0; i++) w->Rz[i] = w->sc * w->Rz[i] - w->al * w->zF0[i];
         memset(w->D, 0, sizeof(double) * (size_t)(nq * nq));

@@ -8,7 +8,8 @@
 #include "system.h"
 
 typedef struct ole_nm ole_nm;
-/* the pantographs are s's (every catenary's system must have the same pantographs) */
+/* the pantographs are s's (every catenary's system must have the same pantographs: the same
+ * description's, at the same speed); s need only live until the first ole_nm_add */
 int ole_nm_create(ole_nm **w, const ole_system *s, const ole_run_opts *o, char *err, size_t errlen);
 void ole_nm_free(ole_nm *w);
 /* a catenary joins, at rest (its displacements zero); owner is the caller's tag */

@@ -30,17 +30,23 @@ static double d_end(const ole_model *m)
 
 int ole_results_alloc(const ole_model *m, const ole_run_opts *o, ole_results *r, char *err, size_t errlen)
 {
+    double ns_d = floor(ole_run_duration_s(m, o) * m->desc.sample_hz + 1e-9) + 1;
     memset(r, 0, sizeof *r);
-    r->n_panto = m->desc.n_panto;
-    r->n_masts = m->n_masts;
-    r->sample_hz = m->desc.sample_hz;
-    double ns_d = floor(ole_run_duration_s(m, o) * r->sample_hz + 1e-9) + 1;
     if (!(ns_d >= 1 && ns_d <= 1e12)) {   /* a speed near 0: the count would not fit (size_t) */
         snprintf(err, errlen, "the run would record %.3g output samples: check the speed (%g km/h) and simulation.sample_hz",
                  ns_d, o->speed_kmh);
         return OLE_EINPUT;
     }
-    r->n_samples = (size_t)ns_d;
+    return ole_results_alloc_n(m, o, (size_t)ns_d, r, err, errlen);
+}
+
+int ole_results_alloc_n(const ole_model *m, const ole_run_opts *o, size_t n_samples, ole_results *r, char *err, size_t errlen)
+{
+    memset(r, 0, sizeof *r);
+    r->n_panto = m->desc.n_panto;
+    r->n_masts = m->n_masts;
+    r->sample_hz = m->desc.sample_hz;
+    r->n_samples = n_samples ? n_samples : 1;
     r->simulated_s = (double)(r->n_samples - 1) / r->sample_hz;
     size_t ns = r->n_samples, np = (size_t)(r->n_panto ? r->n_panto : 1);
     r->cap_events = 4096 + 64 * (size_t)m->n_droppers;
@@ -103,7 +109,7 @@ int ole_record_sample(const ole_system *s, ole_results *r, size_t k, double t, c
         }
         /* the run ends with the leading pantograph at end_x_m <= the line's length: past the last
          * mast there is no wire (a trailing one may start before the first mast, on a rigid level approach) */
-        if (c.x_m > s->line_m + 1e-6) {
+        if (c.x_m > s->line_m + 1e-6 && !s->no_contact_after) {
             snprintf(err, errlen, "pantograph %d left the end of the line (%g m) at t = %.4f s, x = %.2f m",
                      p, s->line_m, t, c.x_m);
             return OLE_ENUM;

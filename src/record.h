@@ -6,6 +6,8 @@
 
 double ole_run_duration_s(const ole_model *m, const ole_run_opts *o);
 int ole_results_alloc(const ole_model *m, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
+/* the same for a given number of samples (a route's section: the samples while it is integrated) */
+int ole_results_alloc_n(const ole_model *m, const ole_run_opts *o, size_t n_samples, ole_results *r, char *err, size_t errlen);
 /* sample k at time t from the full-layout state y (system.h); OLE_ENUM with a message when the
  * state is not finite, has diverged or has left the line */
 int ole_record_sample(const ole_system *s, ole_results *r, size_t k, double t, const double *y,

@@ -1,0 +1,451 @@
+/* route.c: a route's run (olesim.h, "routes"): Newmark (newmark.h) over the tension sections that
+ * matter.  Sections are mechanically independent (each wire anchored at both ends, masts rigid),
+ * so a section at rest stays exactly at rest until a pantograph touches its wire: it joins the
+ * integration, at rest, when a pantograph comes within reach of it (one step's travel and two
+ * elements before its first mast), and leaves once every pantograph has passed its last mast.
+ * Each section is compiled (FE model, statics) when it joins and freed when it leaves, after its
+ * own record (ole_results of its model) has gone to the caller's section_done hook. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include "record.h"
+#include "newmark.h"
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
+
+typedef struct {
+    int active, done;
+    ole_model *m;
+    ole_system s;
+    ole_results r;
+    size_t k0, cap;           /* its first route sample; samples its record holds */
+    size_t nrec;              /* samples recorded */
+} rsec;
+
+typedef struct {
+    const ole_route *rt;
+    const ole_route_opts *o;
+    ole_route_results *res;
+    rsec *sec;
+    ole_nm *w;
+    double v, h, margin, x0[OLE_MAX_PANTO];  /* speed, step, reach beyond a section's masts, chainage at t = 0 */
+    double ys0[OLE_MAX_PANTO];               /* each pantograph's static wire height (its head's reference) */
+    int have_ys0;
+    size_t ns;
+    double bytes_now;
+} rrun;
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+void ole_route_opts_default(const ole_route *rt, ole_route_opts *o)
+{
+    memset(o, 0, sizeof *o);
+    ole_run_opts_default(&rt->d, &o->o);
+    o->o.integrator = OLE_INT_NEWMARK;
+}
+
+/* pantograph p's chainage at t */
+static double xp(const rrun *R, int p, double t) { return R->x0[p] + R->v * t; }
+
+/* 1 when some pantograph is within reach of section i at t (or was: a section is needed from its
+ * first contact on) */
+static int reached(const rrun *R, int i, double t)
+{
+    const ole_route_section *sc = &R->rt->sec[i];
+    for (int p = 0; p < R->rt->d.n_panto; p++) if (xp(R, p, t) >= sc->x0_m - R->margin) return 1;
+    return 0;
+}
+
+/* 1 when every pantograph has passed section i's last mast (by the reach) at t */
+static int passed(const rrun *R, int i, double t)
+{
+    const ole_route_section *sc = &R->rt->sec[i];
+    for (int p = 0; p < R->rt->d.n_panto; p++) if (xp(R, p, t) <= sc->x0_m + sc->length_m + R->margin) return 0;
+    return 1;
+}
+
+static double sec_bytes(const rsec *q)
+{
+    const ole_model *m = q->m;
+    double nnz = (double)m->K.nnz, n = m->n_dof, ds = (double)ole_band_dsize(&q->s.band);
+    double model = 3 * nnz * 16 + (double)m->n_nodes * 48 + (double)m->n_droppers * 96;
+    double sys = 2 * ds * 8 + (double)q->s.J.nnz * 16 + nnz * 24 + n * 8 * (4 + 2.0 * q->s.np);
+    double nm = (3 * ds + n * (10 + q->s.np)) * 8;
+    const ole_results *r = &q->r;
+    double rec = (double)r->n_samples * 8 * (1 + 5.0 * r->n_panto + 3.0 * r->n_masts + r->n_live + r->n_sloc + r->n_masts);
+    return model + sys + nm + rec;
+}
+
+/* section i joins at time t_on (its first sample k0): compile, system, record, stepper */
+static int join(rrun *R, int i, double t_on, size_t k0, char *err, size_t errlen)
+{
+    const ole_route *rt = R->rt;
+    const ole_route_section *sc = &rt->sec[i];
+    rsec *q = &R->sec[i];
+    ole_route_sec_result *out = &R->res->sec[i];
+    double t0 = now_s();
+    ole_desc d = sc->d;                     /* shallow: ole_model_compile copies it */
+    d.start_x_m = rt->d.start_x_m - sc->x0_m;
+    d.end_x_m = NAN;
+    d.window_m[0] = 0;
+    d.window_m[1] = sc->length_m;
+    d.integrator = OLE_INT_NEWMARK;
+    int rc = ole_model_compile(&d, &q->m, err, errlen);
+    ole_run_opts so = R->o->o;
+    so.n_snapshots = 0;
+    so.progress = NULL;
+    so.newmark_step_fn = NULL;
+    if (!rc) rc = ole_system_init(&q->s, q->m, &so, err, errlen);
+    if (!rc) {
+        q->s.no_contact_before = i > 0;
+        q->s.no_contact_after = i + 1 < rt->n_sec;
+        for (int p = 0; p < q->s.np && R->have_ys0; p++) q->s.ys0_m[p] = R->ys0[p];
+        /* samples until every pantograph has passed it (or the run's end) */
+        double last = INFINITY;
+        for (int p = 0; p < rt->d.n_panto; p++) last = fmin(last, R->x0[p]);
+        double t_off = (sc->x0_m + sc->length_m + R->margin - last) / R->v + 2 * R->h;
+        size_t cap = R->ns - k0;
+        if (!R->o->all_active) {
+            double c = ceil((t_off - t_on) * rt->d.sample_hz) + 4;
+            if (c > 0 && c < (double)cap) cap = (size_t)c;
+        }
+        q->k0 = k0; q->cap = cap; q->nrec = 0;
+        rc = ole_results_alloc_n(q->m, &so, cap, &q->r, err, errlen);
+    }
+    if (!rc && !R->w) rc = ole_nm_create(&R->w, &q->s, &so, err, errlen);
+    if (!rc) rc = ole_nm_add(R->w, &q->s, q, err, errlen);
+    if (rc) {
+        size_t len = strlen(err);
+        char tmp[OLE_ERRLEN];
+        snprintf(tmp, sizeof tmp, "%s", err);
+        (void)len;
+        snprintf(err, errlen, "section %s (route.sections.%d): %s", sc->name, i, tmp);
+        ole_results_free(&q->r); ole_system_free(&q->s); ole_model_free(q->m); q->m = NULL;
+        return rc;
+    }
+    q->active = 1;
+    out->t_on_s = t_on;
+    out->compile_s = now_s() - t0;
+    R->res->t_compile_s += out->compile_s;
+    out->n_masts = q->m->n_masts;
+    out->mast_x_m = malloc(sizeof(double) * (size_t)out->n_masts);
+    out->uplift_max_m = malloc(sizeof(double) * (size_t)out->n_masts);
+    if (!out->mast_x_m || !out->uplift_max_m) { snprintf(err, errlen, "out of memory (section %s)", sc->name); return OLE_ENUM; }
+    for (int j = 0; j < out->n_masts; j++) { out->mast_x_m[j] = q->m->mast_x_m[j] + sc->x0_m; out->uplift_max_m[j] = -INFINITY; }
+    out->bytes = sec_bytes(q);
+    R->bytes_now += out->bytes;
+    if (R->bytes_now > R->res->peak_bytes) R->res->peak_bytes = R->bytes_now;
+    if (ole_nm_count(R->w) > R->res->max_active) R->res->max_active = ole_nm_count(R->w);
+    return OLE_OK;
+}
+
+static int add_event(ole_route_results *res, const ole_route_event *e)
+{
+    if (res->n_events == res->cap_events) {
+        size_t cap = res->cap_events ? 2 * res->cap_events : 1024;
+        ole_route_event *ev = realloc(res->events, sizeof *ev * cap);
+        if (!ev) return -1;
+        res->events = ev; res->cap_events = cap;
+    }
+    res->events[res->n_events++] = *e;
+    return 0;
+}
+
+/* section i leaves at t_off: its numbers into the route's results, its record to the hook, freed */
+static int leave(rrun *R, int i, double t_off, char *err, size_t errlen)
+{
+    rsec *q = &R->sec[i];
+    const ole_route_section *sc = &R->rt->sec[i];
+    ole_route_sec_result *out = &R->res->sec[i];
+    ole_results *r = &q->r;
+    int rc = OLE_OK;
+    r->n_samples = q->nrec ? q->nrec : 1;
+    if (!q->nrec) r->t_s[0] = t_off;
+    r->simulated_s = r->t_s[r->n_samples - 1] - r->t_s[0];
+    out->t_off_s = t_off;
+    for (int j = 0; j < r->n_masts; j++) {
+        double mx = -INFINITY;
+        for (size_t k = 0; k < q->nrec; k++) mx = fmax(mx, r->uplift_m[(size_t)j * q->cap + k]);
+        out->uplift_max_m[j] = mx;
+        r->support_uplift_max_m[j] = mx;
+    }
+    for (int e = 0; e < OLE_EV_KINDS; e++) { out->ev_count[e] = r->ev_count[e]; R->res->ev_count[e] += r->ev_count[e]; }
+    for (size_t e = 0; e < r->n_events && !rc; e++) {
+        ole_route_event ev = { r->events[e].t_s, r->events[e].x_m + sc->x0_m, r->events[e].kind, r->events[e].index, i };
+        if (add_event(R->res, &ev)) { snprintf(err, errlen, "out of memory (events)"); rc = OLE_ENUM; }
+    }
+    for (int p = 0; p < r->n_panto; p++) {
+        size_t c = 0;
+        for (size_t k = 0; k < q->nrec; k++) c += r->force_N[(size_t)p * q->cap + k] > 0;
+        out->contact_s[p] = (double)c / R->rt->d.sample_hz;
+    }
+    /* the hook sees a record whose arrays hold n_samples rows: compact the strided ones */
+    if (q->nrec < q->cap && q->nrec > 0) {
+        double *a[] = { r->x_m, r->force_N, r->head_m, r->wire_m };
+        for (size_t j = 0; j < sizeof a / sizeof a[0]; j++)
+            for (int p = 1; p < r->n_panto; p++) memmove(a[j] + (size_t)p * q->nrec, a[j] + (size_t)p * q->cap, sizeof(double) * q->nrec);
+        double *b[] = { r->uplift_m, r->support_N, r->arm_N, r->msg_kappa };
+        for (size_t j = 0; j < sizeof b / sizeof b[0]; j++)
+            for (int p = 1; b[j] && p < r->n_masts; p++) memmove(b[j] + (size_t)p * q->nrec, b[j] + (size_t)p * q->cap, sizeof(double) * q->nrec);
+        for (int p = 1; r->dropper_N && p < r->n_live; p++)
+            memmove(r->dropper_N + (size_t)p * q->nrec, r->dropper_N + (size_t)p * q->cap, sizeof(double) * q->nrec);
+        for (int p = 1; r->cw_kappa && p < r->n_sloc; p++)
+            memmove(r->cw_kappa + (size_t)p * q->nrec, r->cw_kappa + (size_t)p * q->cap, sizeof(double) * q->nrec);
+    }
+    if (!rc && R->o->section_done && q->nrec) {
+        for (int p = 0; p < r->n_panto; p++)      /* the hook's force_filt_N: the model's low pass of the share */
+            if (ole_lowpass_desc(&q->m->desc, r->force_N + (size_t)p * q->nrec, q->nrec, r->sample_hz,
+                                 r->force_filt_N + (size_t)p * q->nrec)) {
+                snprintf(err, errlen, "section %s: low-pass filter failed", sc->name);
+                rc = OLE_ENUM;
+            }
+        if (!rc) rc = R->o->section_done(R->o->section_done_ctx, i, q->m, r, err, errlen);
+    }
+    for (int k = 0; k < ole_nm_count(R->w); k++)
+        if (ole_nm_owner(R->w, k) == q) { ole_nm_remove(R->w, k); break; }
+    R->bytes_now -= out->bytes;
+    ole_results_free(r); ole_system_free(&q->s); ole_model_free(q->m);
+    q->m = NULL; q->active = 0; q->done = 1;
+    return rc;
+}
+
+static void route_root(void *ctx, int k, double t, const double *y, int i, int dir)
+{
+    rrun *R = ctx;
+    rsec *q = ole_nm_owner(R->w, k);
+    ole_record_root(&q->s, &q->r, t, y, i, dir);
+}
+
+/* sample k at tk: every active section's record, then the route's: the sum of the shares */
+static int sample(rrun *R, size_t k, double tk, double th, char *err, size_t errlen)
+{
+    ole_route_results *res = R->res;
+    size_t ns = R->ns;
+    int np = R->rt->d.n_panto, rc = OLE_OK, head_done = 0;
+    res->t_s[k] = tk;
+    for (int p = 0; p < np; p++) {
+        size_t a = (size_t)p * ns + k;
+        res->x_m[a] = xp(R, p, tk);
+        res->force_N[a] = 0;
+        for (int j = 0; j < 2; j++) { res->wire_sec[2 * a + j] = -1; res->wire_force_N[2 * a + j] = 0; }
+    }
+    for (int c = 0; c < ole_nm_count(R->w) && !rc; c++) {
+        rsec *q = ole_nm_owner(R->w, c);
+        int i = (int)(q - R->sec);
+        if (k < q->k0 || q->nrec >= q->cap) continue;
+        size_t j = q->nrec;
+        rc = ole_record_sample(&q->s, &q->r, j, tk, ole_nm_state(R->w, c, th), err, errlen);
+        if (rc) {
+            char tmp[OLE_ERRLEN];
+            snprintf(tmp, sizeof tmp, "%s", err);
+            snprintf(err, errlen, "section %s: %s", R->rt->sec[i].name, tmp);
+            break;
+        }
+        q->nrec++;
+        const ole_route_section *sc = &R->rt->sec[i];
+        for (int p = 0; p < np; p++) {
+            size_t a = (size_t)p * ns + k;
+            double f = q->r.force_N[(size_t)p * q->cap + j], x = res->x_m[a] - sc->x0_m;
+            res->force_N[a] += f;
+            if (!head_done) res->head_m[a] = q->r.head_m[(size_t)p * q->cap + j];
+            if (x < 0 || x > sc->length_m) {
+                if (f > 0 && !(x < 0 && i == 0)) { snprintf(err, errlen, "internal: contact off section %s", sc->name); return OLE_ENUM; }
+                if (!(x < 0 && i == 0)) continue;
+            }
+            int slot = res->wire_sec[2 * a] < 0 ? 0 : 1;
+            if (slot == 1 && res->wire_sec[2 * a + 1] >= 0) continue;   /* a third wire: the loader forbids it */
+            res->wire_sec[2 * a + slot] = i;
+            res->wire_force_N[2 * a + slot] = f;
+        }
+        head_done = 1;
+        for (int m = 0; m < q->r.n_masts; m++) {
+            double u = q->r.uplift_m[(size_t)m * q->cap + j];
+            if (u > res->sec[i].uplift_max_m[m]) res->sec[i].uplift_max_m[m] = u;
+        }
+    }
+    return rc;
+}
+
+static int route_alloc(const ole_route *rt, ole_route_results *res, size_t ns, char *err, size_t errlen)
+{
+    size_t np = (size_t)rt->d.n_panto;
+    res->n_panto = rt->d.n_panto;
+    res->n_sec = rt->n_sec;
+    res->n_samples = ns;
+    res->sample_hz = rt->d.sample_hz;
+    res->t_s = calloc(ns, sizeof(double));
+    res->x_m = calloc(ns * np, sizeof(double));
+    res->force_N = calloc(ns * np, sizeof(double));
+    res->force_filt_N = calloc(ns * np, sizeof(double));
+    res->head_m = calloc(ns * np, sizeof(double));
+    res->wire_sec = calloc(2 * ns * np, sizeof(int));
+    res->wire_force_N = calloc(2 * ns * np, sizeof(double));
+    res->sec = calloc((size_t)rt->n_sec, sizeof *res->sec);
+    if (!res->t_s || !res->x_m || !res->force_N || !res->force_filt_N || !res->head_m || !res->wire_sec ||
+        !res->wire_force_N || !res->sec) {
+        snprintf(err, errlen, "out of memory for %zu output samples of the route", ns);
+        return OLE_ENUM;
+    }
+    for (int i = 0; i < rt->n_sec; i++) res->sec[i].t_on_s = res->sec[i].t_off_s = NAN;
+    return OLE_OK;
+}
+
+static int route_check(const ole_route *rt, const ole_route_opts *o, double *end, char *err, size_t errlen)
+{
+    const ole_desc *d = &rt->d;
+    if (rt->n_sec < 1 || d->n_panto < 1) {
+        snprintf(err, errlen, rt->n_sec < 1 ? "the route has no section" : "the model has no pantograph to run (pantographs: is empty)");
+        return OLE_EINPUT;
+    }
+    if (!(o->o.speed_kmh > 0)) { snprintf(err, errlen, "speed must be > 0 km/h (got %g)", o->o.speed_kmh); return OLE_EINPUT; }
+    if (o->o.reduction != OLE_RED_NONE || o->o.integrator != OLE_INT_NEWMARK || o->o.moving_force) {
+        snprintf(err, errlen, "a route is integrated with Newmark on the full FE sections (--integrator newmark, no "
+                 "--reduction): IDA, CVODE and modal reduction are not available for routes");
+        return OLE_EINPUT;
+    }
+    *end = isnan(d->end_x_m) ? rt->length_m : d->end_x_m;
+    if (!(*end > d->start_x_m) || *end > rt->length_m + 1e-9 || d->start_x_m < 0) {
+        snprintf(err, errlen, "the run must go forward inside the route [0, %g] m (simulation.start_x_m %g, end_x_m %g)",
+                 rt->length_m, d->start_x_m, *end);
+        return OLE_EINPUT;
+    }
+    return OLE_OK;
+}
+
+/* the static wire height under each pantograph at t = 0, from the sections active then (the
+ * lowest wire over its start: the one it rests against) */
+static void head_reference(rrun *R)
+{
+    for (int p = 0; p < R->rt->d.n_panto; p++) {
+        double y = INFINITY;
+        for (int c = 0; c < ole_nm_count(R->w); c++) {
+            rsec *q = ole_nm_owner(R->w, c);
+            int i = (int)(q - R->sec);
+            double x = R->x0[p] - R->rt->sec[i].x0_m;
+            if ((x >= 0 && x <= R->rt->sec[i].length_m) || (x < 0 && i == 0)) y = fmin(y, q->s.ys0_m[p]);
+        }
+        R->ys0[p] = isfinite(y) ? y : 0;
+    }
+    for (int c = 0; c < ole_nm_count(R->w); c++) {
+        rsec *q = ole_nm_owner(R->w, c);
+        for (int p = 0; p < q->s.np; p++) q->s.ys0_m[p] = R->ys0[p];
+    }
+    R->have_ys0 = 1;
+}
+
+static int route_run(rrun *R, char *err, size_t errlen)
+{
+    const ole_route *rt = R->rt;
+    ole_route_results *res = R->res;
+    const ole_run_opts *o = &R->o->o;
+    int rc = OLE_OK;
+    for (int i = 0; i < rt->n_sec && !rc; i++)
+        if (R->o->all_active || (reached(R, i, 0.0) && !passed(R, i, 0.0))) rc = join(R, i, 0.0, 0, err, errlen);
+    if (rc) return rc;
+    if (!ole_nm_count(R->w)) { snprintf(err, errlen, "no section lies under the pantographs at the start"); return OLE_EINPUT; }
+    head_reference(R);
+    if ((rc = ole_nm_start(R->w, err, errlen))) return rc;
+    R->h = ole_nm_step_s(R->w);
+    double t_int = now_s(), t_end = (double)(R->ns - 1) / res->sample_hz;
+    rc = sample(R, 0, 0.0, 1.0, err, errlen);
+    for (long st = 0, k = 1; !rc && (size_t)k < R->ns; st++) {
+        double t0 = (double)st * R->h, t1 = (double)(st + 1) * R->h;
+        for (int i = 0; i < rt->n_sec && !rc; i++)
+            if (!R->sec[i].active && !R->sec[i].done && reached(R, i, t1)) {
+                double tc = now_s();
+                rc = join(R, i, t0, (size_t)k, err, errlen);
+                t_int += now_s() - tc;     /* compile time is not integration time */
+            }
+        if (rc) break;
+        if ((rc = ole_nm_step(R->w, t1, err, errlen)) || (rc = ole_nm_check_finite(R->w, t1, err, errlen))) {
+            size_t len = strlen(err);
+            if (rc == OLE_ENUM && !strstr(err, "t = ") && len < errlen)
+                snprintf(err + len, errlen - len, " (at t = %.6f s, pantograph 0 at x = %.2f m)", t1, xp(R, 0, t1));
+            break;
+        }
+        res->steps++;
+        for (int c = 0; c < ole_nm_count(R->w); c++) ole_nm_events(R->w, c, t0, route_root, R);
+        for (; (size_t)k < R->ns && !rc; k++) {
+            double tk = (size_t)k + 1 == R->ns ? t_end : (double)k / res->sample_hz, th = (tk - t0) / R->h;
+            if (th > 1 + 1e-9) break;
+            rc = sample(R, (size_t)k, tk, th, err, errlen);
+            if (o->progress) o->progress((double)k / (double)(R->ns - 1), o->progress_ctx);
+        }
+        ole_nm_accept(R->w, t1);
+        for (int i = 0; i < rt->n_sec && !rc; i++)
+            if (R->sec[i].active && !R->o->all_active && passed(R, i, t1)) {
+                double tc = now_s();
+                rc = leave(R, i, t1, err, errlen);
+                t_int += now_s() - tc;
+            }
+    }
+    for (int i = 0; i < rt->n_sec && !rc; i++)
+        if (R->sec[i].active) rc = leave(R, i, t_end, err, errlen);
+    res->t_integration_s = now_s() - t_int;
+    res->simulated_s = t_end;
+    return rc;
+}
+
+static int ev_cmp(const void *a, const void *b)
+{
+    const ole_route_event *x = a, *y = b;
+    return x->t_s < y->t_s ? -1 : x->t_s > y->t_s ? 1 : x->section - y->section;
+}
+
+int ole_route_simulate(const ole_route *rt, const ole_route_opts *o, ole_route_results *res, char *err, size_t errlen)
+{
+    memset(res, 0, sizeof *res);
+    double end;
+    int rc = route_check(rt, o, &end, err, errlen);
+    if (rc) return rc;
+    rrun R = { .rt = rt, .o = o, .res = res };
+    R.v = o->o.speed_kmh / 3.6;
+    double ns_d = floor((end - rt->d.start_x_m) / R.v * rt->d.sample_hz + 1e-9) + 1;
+    if (!(ns_d >= 2 && ns_d <= 1e10)) {
+        snprintf(err, errlen, "the route's run would record %.3g output samples: check the speed and simulation.sample_hz", ns_d);
+        return OLE_EINPUT;
+    }
+    R.ns = (size_t)ns_d;
+    for (int p = 0; p < rt->d.n_panto; p++) R.x0[p] = rt->d.start_x_m - rt->d.panto[p].offset_m;
+    if ((rc = route_alloc(rt, res, R.ns, err, errlen))) return rc;
+    R.sec = calloc((size_t)rt->n_sec, sizeof *R.sec);
+    if (!R.sec) { snprintf(err, errlen, "out of memory (route of %d sections)", rt->n_sec); return OLE_ENUM; }
+#if defined(__SSE2__)
+    unsigned int csr = _mm_getcsr();     /* as ole_simulate: subnormals flushed during the time loop */
+    _mm_setcsr(csr | 0x8040u);
+#endif
+    R.h = o->o.newmark_dt_s > 0 ? o->o.newmark_dt_s : 1e-3;
+    R.margin = 2 * R.v * R.h + 2 * rt->d.element_max_m;
+    rc = route_run(&R, err, errlen);
+    if (R.w) {
+        long a, b, c;
+        ole_nm_counters(R.w, &a, &b, &c);
+        res->factorizations = c;
+    }
+    for (int i = 0; i < rt->n_sec; i++)
+        if (R.sec[i].m) { ole_results_free(&R.sec[i].r); ole_system_free(&R.sec[i].s); ole_model_free(R.sec[i].m); }
+    ole_nm_free(R.w);
+    free(R.sec);
+#if defined(__SSE2__)
+    _mm_setcsr(csr);
+#endif
+    if (res->n_events > 1) qsort(res->events, res->n_events, sizeof *res->events, ev_cmp);
+    return rc;
+}
+
+void ole_route_results_free(ole_route_results *r)
+{
+    if (!r) return;
+    free(r->t_s); free(r->x_m); free(r->force_N); free(r->force_filt_N); free(r->head_m);
+    free(r->wire_sec); free(r->wire_force_N); free(r->events);
+    for (int i = 0; r->sec && i < r->n_sec; i++) { free(r->sec[i].mast_x_m); free(r->sec[i].uplift_max_m); }
+    free(r->sec);
+    memset(r, 0, sizeof *r);
+}

@@ -1,0 +1,146 @@
+/* test_route.c: the route integrator (src/route.c) on routes built in code from the reference
+ * catenary: a one-section route is the model's own Newmark run; two identical wires over the
+ * same spans share the force exactly; activating sections as the pantographs reach them
+ * changes nothing against every section integrated throughout. */
+#include <stdlib.h>
+#include <string.h>
+#include "test.h"
+#include "fixtures.h"
+
+/* a section of n_spans reference spans with its first mast at chainage x0 */
+static void section(ole_route_section *s, int n_spans, double x0, const char *name)
+{
+    memset(s, 0, sizeof *s);
+    fx_reference_spans(&s->d, n_spans);
+    s->d.element_max_m = 0.5;
+    s->x0_m = x0;
+    s->length_m = ole_desc_line_length(&s->d);
+    snprintf(s->name, sizeof s->name, "%s", name);
+}
+
+/* a route of the given sections; pantographs and simulation those of the reference (offset
+ * of a second pantograph if offset2 > 0), run from 0 to end_m */
+static void route(ole_route *rt, ole_route_section *sec, int n, double end_m, double offset2)
+{
+    memset(rt, 0, sizeof *rt);
+    rt->n_sec = n;
+    rt->sec = sec;
+    rt->d = sec[0].d;
+    rt->d.start_x_m = 0;
+    rt->d.end_x_m = end_m;
+    rt->d.integrator = OLE_INT_NEWMARK;
+    if (offset2 > 0) {
+        rt->d.n_panto = 2;
+        rt->d.panto[1] = rt->d.panto[0];
+        rt->d.panto[1].offset_m = offset2;
+    }
+    for (int i = 0; i < n; i++) {
+        sec[i].d.n_panto = rt->d.n_panto;
+        sec[i].d.panto[1] = rt->d.panto[1];
+        double a = sec[i].x0_m + sec[i].length_m;
+        if (a > rt->length_m) rt->length_m = a;
+    }
+}
+
+static void free_sections(ole_route_section *s, int n)
+{
+    for (int i = 0; i < n; i++) ole_desc_free(&s[i].d);
+}
+
+static int run(const ole_route *rt, int all_active, ole_route_results *res)
+{
+    ole_route_opts o;
+    char err[OLE_ERRLEN];
+    ole_route_opts_default(rt, &o);
+    o.o.speed_kmh = 250;
+    o.all_active = all_active;
+    int rc = ole_route_simulate(rt, &o, res, err, sizeof err);
+    if (rc) printf("    route: %s\n", err);
+    return rc;
+}
+
+TEST(route_one_section_is_the_model)
+{
+    ole_route_section s;
+    section(&s, 10, 0.0, "S1");
+    ole_route rt;
+    route(&rt, &s, 1, NAN, 0);
+    ole_route_results res;
+    CHECK(run(&rt, 0, &res) == 0);
+    ole_model *m = fx_compile(&s.d);
+    ole_run_opts o;
+    ole_run_opts_default(&s.d, &o);
+    o.speed_kmh = 250;
+    o.integrator = OLE_INT_NEWMARK;
+    ole_results r;
+    char err[OLE_ERRLEN];
+    CHECK(ole_simulate(m, &o, &r, err, sizeof err) == 0);
+    CHECK(r.n_samples == res.n_samples);
+    double dmax = 0;
+    for (size_t k = 0; k < r.n_samples && k < res.n_samples; k++) {
+        dmax = fmax(dmax, fabs(r.force_N[k] - res.force_N[k]));
+        dmax = fmax(dmax, fabs(r.head_m[k] - res.head_m[k]));
+        CHECK(res.wire_sec[2 * k] == 0 && res.wire_sec[2 * k + 1] == -1);
+    }
+    CHECK(dmax == 0.0);
+    NOTE("one-section route against the model's Newmark run: largest difference %g", dmax);
+    CHECK(res.max_active == 1);
+    CHECK(res.ev_count[OLE_EV_DROPPER_SLACK] == r.ev_count[OLE_EV_DROPPER_SLACK]);
+    ole_results_free(&r);
+    ole_model_free(m);
+    ole_route_results_free(&res);
+    free_sections(&s, 1);
+}
+
+TEST(route_two_equal_wires_share_equally)
+{
+    ole_route_section s[2];
+    section(&s[0], 4, 0.0, "A");
+    section(&s[1], 4, 0.0, "B");          /* the same spans: two identical wires at the same height */
+    ole_route rt;
+    route(&rt, s, 2, 180.0, 0);
+    ole_route_results res;
+    CHECK(run(&rt, 0, &res) == 0);
+    double dmax = 0, fmin_ = INFINITY;
+    for (size_t k = 0; k < res.n_samples; k++) {
+        double a = res.wire_force_N[2 * k], b = res.wire_force_N[2 * k + 1];
+        CHECK(res.wire_sec[2 * k] == 0 && res.wire_sec[2 * k + 1] == 1);
+        dmax = fmax(dmax, fabs(a - b));
+        fmin_ = fmin(fmin_, res.force_N[k]);
+        if (fabs(a + b - res.force_N[k]) > 1e-9) { CHECK(fabs(a + b - res.force_N[k]) <= 1e-9); break; }
+    }
+    CHECK(dmax <= 1e-9);
+    CHECK(fmin_ > 0);
+    NOTE("two identical wires: largest difference of their shares %g N", dmax);
+    ole_route_results_free(&res);
+    free_sections(s, 2);
+}
+
+TEST(route_activation_changes_nothing)
+{
+    /* three sections of 6 spans, overlaps of 2 spans (masts at 240-360 m and 480-600 m shared), two pantographs 100 m apart */
+    ole_route_section s[3];
+    section(&s[0], 6, 0.0, "A");
+    section(&s[1], 6, 240.0, "B");
+    section(&s[2], 6, 480.0, "C");
+    ole_route rt;
+    route(&rt, s, 3, 840.0, 100.0);
+    ole_route_results a, b;
+    CHECK(run(&rt, 0, &a) == 0);
+    CHECK(run(&rt, 1, &b) == 0);
+    CHECK(a.n_samples == b.n_samples);
+    double dmax = 0;
+    size_t nn = a.n_samples * 2;
+    for (size_t k = 0; k < nn && a.n_samples == b.n_samples; k++) dmax = fmax(dmax, fabs(a.force_N[k] - b.force_N[k]));
+    CHECK(dmax <= 0.01);
+    NOTE("activation against every section active: largest force difference %g N; %d sections at most at once "
+         "(all active: %d)", dmax, a.max_active, b.max_active);
+    CHECK(a.max_active == 2);
+    CHECK(b.max_active == 3);
+    /* every section was reached and left */
+    for (int i = 0; i < 3; i++) CHECK(isfinite(a.sec[i].t_on_s) && isfinite(a.sec[i].t_off_s));
+    CHECK(a.sec[1].t_on_s > 0 && a.sec[0].t_off_s < a.sec[2].t_on_s + 10);
+    ole_route_results_free(&a);
+    ole_route_results_free(&b);
+    free_sections(s, 3);
+}
