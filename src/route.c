@@ -249,16 +249,13 @@ static int sample(rrun *R, size_t k, double tk, double th, char *err, size_t err
             break;
         }
         q->nrec++;
-        const ole_route_section *sc = &R->rt->sec[i];
         for (int p = 0; p < np; p++) {
             size_t a = (size_t)p * ns + k;
-            double f = q->r.force_N[(size_t)p * q->cap + j], x = res->x_m[a] - sc->x0_m;
+            /* the local position as the section's contact law computes it */
+            double f = q->r.force_N[(size_t)p * q->cap + j], x = q->s.x0_m[p] + q->s.v_m_s * tk;
             res->force_N[a] += f;
             if (!head_done) res->head_m[a] = q->r.head_m[(size_t)p * q->cap + j];
-            if (x < 0 || x > sc->length_m) {
-                if (f > 0 && !(x < 0 && i == 0)) { snprintf(err, errlen, "internal: contact off section %s", sc->name); return OLE_ENUM; }
-                if (!(x < 0 && i == 0)) continue;
-            }
+            if ((x < 0 && i > 0) || (x > q->s.line_m && i + 1 < R->rt->n_sec)) continue;   /* not over this section */
             int slot = res->wire_sec[2 * a] < 0 ? 0 : 1;
             if (slot == 1 && res->wire_sec[2 * a + 1] >= 0) continue;   /* a third wire: the loader forbids it */
             res->wire_sec[2 * a + slot] = i;

@@ -116,15 +116,27 @@ TEST(route_two_equal_wires_share_equally)
     free_sections(s, 2);
 }
 
+/* the reference's three-section route of route_activation_changes_nothing with the overlaps'
+ * heights designed: the leaving wire rises 0.3 m over the overlap's last span to its anchor, the
+ * arriving one descends from 0.3 m over the first: both at running height at the middle mast */
+static void lifted_route(ole_route *rt, ole_route_section *s, double offset2)
+{
+    section(&s[0], 6, 0.0, "A");
+    section(&s[1], 6, 240.0, "B");
+    section(&s[2], 6, 480.0, "C");
+    for (int i = 0; i < 3; i++) {
+        if (i > 0) s[i].d.spans[0].contact_lift_m = 0.3;
+        if (i < 2) s[i].d.last_contact_lift_m = 0.3;
+    }
+    route(rt, s, 3, 840.0, offset2);
+}
+
 TEST(route_activation_changes_nothing)
 {
     /* three sections of 6 spans, overlaps of 2 spans (masts at 240-360 m and 480-600 m shared), two pantographs 100 m apart */
     ole_route_section s[3];
-    section(&s[0], 6, 0.0, "A");
-    section(&s[1], 6, 240.0, "B");
-    section(&s[2], 6, 480.0, "C");
     ole_route rt;
-    route(&rt, s, 3, 840.0, 100.0);
+    lifted_route(&rt, s, 100.0);
     ole_route_results a, b;
     CHECK(run(&rt, 0, &a) == 0);
     CHECK(run(&rt, 1, &b) == 0);
@@ -133,6 +145,23 @@ TEST(route_activation_changes_nothing)
     size_t nn = a.n_samples * 2;
     for (size_t k = 0; k < nn && a.n_samples == b.n_samples; k++) dmax = fmax(dmax, fabs(a.force_N[k] - b.force_N[k]));
     CHECK(dmax <= 0.01);
+    double smax = 0;     /* every EN 50318 statistic of each pantograph over 240-600 m */
+    for (int p = 0; p < 2 && a.n_samples == b.n_samples; p++) {
+        size_t ns = a.n_samples;
+        double *fa = malloc(sizeof(double) * ns), *fb = malloc(sizeof(double) * ns);
+        ole_force_stats sa, sb;
+        CHECK(ole_lowpass_desc(&rt.d, a.force_N + p * ns, ns, a.sample_hz, fa) == 0);
+        CHECK(ole_lowpass_desc(&rt.d, b.force_N + p * ns, ns, b.sample_hz, fb) == 0);
+        CHECK(ole_force_stats_compute(a.x_m + p * ns, a.force_N + p * ns, fa, ns, 240, 600, &sa) == 0);
+        CHECK(ole_force_stats_compute(b.x_m + p * ns, b.force_N + p * ns, fb, ns, 240, 600, &sb) == 0);
+        double d[] = { sa.mean_N - sb.mean_N, sa.std_N - sb.std_N, sa.stat_max_N - sb.stat_max_N, sa.stat_min_N - sb.stat_min_N,
+                       sa.max_N - sb.max_N, sa.min_N - sb.min_N, sa.loss_pct - sb.loss_pct };
+        for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) smax = fmax(smax, fabs(d[i]));
+        if (p == 1) NOTE("trailing pantograph: sigma %.3f N, mean %.3f N", sa.std_N, sa.mean_N);
+        free(fa); free(fb);
+    }
+    CHECK(smax <= 0.01);
+    NOTE("largest difference of an EN 50318 statistic: %g", smax);
     NOTE("activation against every section active: largest force difference %g N; %d sections at most at once "
          "(all active: %d)", dmax, a.max_active, b.max_active);
     CHECK(a.max_active == 2);
@@ -142,5 +171,33 @@ TEST(route_activation_changes_nothing)
     CHECK(a.sec[1].t_on_s > 0 && a.sec[0].t_off_s < a.sec[2].t_on_s + 10);
     ole_route_results_free(&a);
     ole_route_results_free(&b);
+    free_sections(s, 3);
+}
+
+TEST(route_overlap_force_continuous)
+{
+    ole_route_section s[3];
+    ole_route rt;
+    lifted_route(&rt, s, 0);
+    ole_route_results a;
+    CHECK(run(&rt, 0, &a) == 0);
+    /* the largest sample-to-sample change of the total force over each overlap, and over the
+     * plain spans between them (180-240 m, 420-480 m) */
+    double jo = 0, jp = 0, both_s = 0, share_at_mast = NAN;
+    for (size_t k = 0; k + 1 < a.n_samples; k++) {
+        double x = a.x_m[k], dj = fabs(a.force_N[k + 1] - a.force_N[k]);
+        int over = (x >= 240 && x <= 360) || (x >= 480 && x <= 600);
+        int plain = (x >= 120 && x <= 240) || (x >= 360 && x <= 480) || (x >= 600 && x <= 720);
+        if (over) jo = fmax(jo, dj);
+        if (plain) jp = fmax(jp, dj);
+        if (a.wire_force_N[2 * k] > 0 && a.wire_force_N[2 * k + 1] > 0) both_s += 1.0 / a.sample_hz;
+        if (fabs(x - 300) < 0.05 && a.force_N[k] > 0) share_at_mast = a.wire_force_N[2 * k + 1] / a.force_N[k];
+    }
+    NOTE("largest change of the total force per sample: %.2f N in the overlaps, %.2f N in the plain spans; "
+         "double contact %.3f s; arriving wire's share at the middle mast %.2f", jo, jp, both_s, share_at_mast);
+    CHECK(jo > 0 && jp > 0);
+    CHECK(jo <= 2.0 * jp);
+    CHECK(both_s > 0);
+    ole_route_results_free(&a);
     free_sections(s, 3);
 }
