@@ -1,7 +1,7 @@
 /* route.c: cost of a route against its length (issue 14).  Routes of 1, 5 and 20 tension
  * sections of 20 reference spans (60 m, models/en50318_2002.yaml's catenary and pantograph,
- * 0.25 m elements) joined by 3-span overlaps, the out-of-running wire raised 0.3 m at its anchor
- * mast; run whole at 200 km/h with Newmark (1 ms), one pantograph, each case in its own child
+ * 0.25 m elements) joined by 3-span overlaps, the out-of-running wire raised 0.1 m and 0.3 m at
+ * the overlap's last two masts (mirrored for the arriving one); run whole at 200 km/h with Newmark (1 ms), one pantograph, each case in its own child
  * process (peak memory from wait4).  Beside them the same single section run as an ordinary
  * model (ole_simulate).  The cases run in turn, REPEATS rounds (the machine is shared: each
  * case's figure is its fastest round).  One CSV row per case: case, sections, route_m,
@@ -39,7 +39,10 @@ static int section_desc(ole_desc *d, int first, int last, char *err)
     const char *sets[] = { sp, "simulation.window_m=[0, 60]" };
     int rc = ole_desc_load("models/en50318_2002.yaml", sets, 2, d, err, OLE_ERRLEN);
     if (rc) return rc;
-    (void)first; (void)last;
+    /* 3-span overlap, masts a b c d: the leaving wire 0, 0, +0.1, +0.3 m (its anchor), the arriving one
+     * mirrored: the two cross at mid-span of b-c */
+    if (first) { d->spans[0].contact_lift_m = RISE_M; d->spans[1].contact_lift_m = RISE_M / 3; }
+    if (last) { d->spans[d->n_spans - 1].contact_lift_m = RISE_M / 3; d->last_contact_lift_m = RISE_M; }
     return 0;
 }
 
