@@ -32,13 +32,6 @@ typedef struct {
     double *band;              /* nroots: half-width of the band, in the event function's unit */
 } ida_ud;
 
-/* An event is logged when a dropper's tension or a contact's force passes the band
- * OLE_EVENT_BAND_N beyond zero.  Without it a dropper that hovers at zero tension (slack,
- * re-tensioned by its own wire's weight, slack again) has an event function touching zero
- * with zero rate, and IDA stops ("root found at and very near t": melton_like at 185 km/h,
- * t = 2.10 s) or crawls from one root to the next.  The laws themselves have no band. */
-#define OLE_EVENT_BAND_N 1e-3
-
 static int res_fn(realtype t, N_Vector y, N_Vector yp, N_Vector r, void *ud)
 {
     ole_system_residual(((ida_ud *)ud)->s, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), N_VGetArrayPointer(r));
@@ -65,16 +58,31 @@ static int jac_fn(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector r, 
     return 0;
 }
 
+void ole_ida_band_roots(double *g, const signed char *side, const double *band, int nr)
+{
+    for (int i = 0; i < nr; i++) {
+        g[i] += side[i] > 0 ? band[i] : -band[i];
+        if (g[i] == 0.0) g[i] = side[i] > 0 ? DBL_MIN : -DBL_MIN;   /* never exactly zero: no crossing */
+    }
+}
+
 static int root_fn(realtype t, N_Vector y, N_Vector yp, realtype *g, void *ud)
 {
     const ida_ud *u = ud;
     (void)yp;
     ole_system_roots(u->s, t, N_VGetArrayPointer(y), g);
-    for (int i = 0; i < ole_system_nroots(u->s); i++) {
-        g[i] += u->side[i] > 0 ? u->band[i] : -u->band[i];
-        if (g[i] == 0.0) g[i] = u->side[i] > 0 ? DBL_MIN : -DBL_MIN;   /* never exactly zero: no crossing */
-    }
+    ole_ida_band_roots(g, u->side, u->band, ole_system_nroots(u->s));
     return 0;
+}
+
+void ole_ida_root_bands(const ole_system *s, const double *y, signed char *side, double *band)
+{
+    int nr = ole_system_nroots(s);
+    ole_system_roots(s, 0.0, y, band);
+    for (int i = 0; i < nr; i++) {
+        side[i] = band[i] >= 0 ? 1 : -1;
+        band[i] = i < s->nd ? OLE_EVENT_BAND_N : OLE_EVENT_BAND_N / s->m->desc.panto[i - s->nd].contact_stiffness_N_m;
+    }
 }
 
 /* the bands (a force, as a penetration for the contacts) and the sides at the initial state y */
@@ -84,12 +92,7 @@ static int root_bands(ida_ud *u, const ole_system *s, const double *y)
     u->side = malloc((size_t)(nr > 0 ? nr : 1) * sizeof *u->side);
     u->band = malloc((size_t)(nr > 0 ? nr : 1) * sizeof *u->band);
     if (!u->side || !u->band) return -1;
-    ole_system_roots(s, 0.0, y, u->band);
-    for (int i = 0; i < nr; i++) {
-        u->side[i] = u->band[i] >= 0 ? 1 : -1;
-        u->band[i] = i < s->nd ? OLE_EVENT_BAND_N
-                               : OLE_EVENT_BAND_N / s->m->desc.panto[i - s->nd].contact_stiffness_N_m;
-    }
+    ole_ida_root_bands(s, y, u->side, u->band);
     return 0;
 }
 
@@ -110,16 +113,20 @@ static int root_bands(ida_ud *u, const ole_system *s, const double *y)
  * 1e9x gave the same steps.  Marking them algebraic for IDASetSuppressAlg instead
  * (error test only) took 17128 steps at rtol 1e-4 against 12304: the Newton test
  * then still iterates on them. */
-static void set_atol(const ole_system *s, const ole_run_opts *o, double *a)
+void ole_ida_atol(const ole_system *s, double atol_m, double *au, double *av, double *az)
 {
     const ole_model *m = s->m;
-    int n = s->n, P = s->P;
+    int P = s->P;
     for (int i = 0; i < m->n_nodes; i++) {
-        if (m->nodes[i].dof_u >= 0) { a[m->nodes[i].dof_u] = o->atol_m; a[n + m->nodes[i].dof_u] = 1000 * o->atol_m; }
-        a[m->nodes[i].dof_r] = 10 * o->atol_m;
-        a[n + m->nodes[i].dof_r] = 1e6 * o->atol_m;
+        if (m->nodes[i].dof_u >= 0) { au[m->nodes[i].dof_u] = atol_m; av[m->nodes[i].dof_u] = 1000 * atol_m; }
+        if (m->nodes[i].dof_r >= 0) { au[m->nodes[i].dof_r] = 10 * atol_m; av[m->nodes[i].dof_r] = 1e6 * atol_m; }
     }
-    for (int i = 0; i < P; i++) { a[2 * n + i] = o->atol_m; a[2 * n + P + i] = 1000 * o->atol_m; }
+    for (int i = 0; i < P && az; i++) { az[i] = atol_m; az[P + i] = 1000 * atol_m; }
+}
+
+static void set_atol(const ole_system *s, const ole_run_opts *o, double *a)
+{
+    ole_ida_atol(s, o->atol_m, a, a + s->n, a + 2 * s->n);
 }
 
 typedef struct {

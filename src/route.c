@@ -11,33 +11,12 @@
 #include <time.h>
 #include "record.h"
 #include "newmark.h"
+#include "route.h"
 #if defined(__SSE2__)
 #include <xmmintrin.h>
 #endif
 
-typedef struct {
-    int active, done;
-    ole_model *m;
-    ole_system s;
-    ole_results r;
-    size_t k0, cap;           /* its first route sample; samples its record holds */
-    size_t nrec;              /* samples recorded */
-} rsec;
-
-typedef struct {
-    const ole_route *rt;
-    const ole_route_opts *o;
-    ole_route_results *res;
-    rsec *sec;
-    ole_nm *w;
-    double v, h, margin, x0[OLE_MAX_PANTO];  /* speed, step, reach beyond a section's masts, chainage at t = 0 */
-    double ys0[OLE_MAX_PANTO];               /* each pantograph's static wire height (its head's reference) */
-    int have_ys0;
-    size_t ns;
-    double bytes_now;
-} rrun;
-
-static double now_s(void)
+double route_now_s(void)
 {
     struct timespec t;
     clock_gettime(CLOCK_MONOTONIC, &t);
@@ -56,7 +35,7 @@ static double xp(const rrun *R, int p, double t) { return R->x0[p] + R->v * t; }
 
 /* 1 when some pantograph is within reach of section i at t (or was: a section is needed from its
  * first contact on) */
-static int reached(const rrun *R, int i, double t)
+int route_reached(const rrun *R, int i, double t)
 {
     const ole_route_section *sc = &R->rt->sec[i];
     for (int p = 0; p < R->rt->d.n_panto; p++) if (xp(R, p, t) >= sc->x0_m - R->margin) return 1;
@@ -64,7 +43,7 @@ static int reached(const rrun *R, int i, double t)
 }
 
 /* 1 when every pantograph has passed section i's last mast (by the reach) at t */
-static int passed(const rrun *R, int i, double t)
+int route_passed(const rrun *R, int i, double t)
 {
     const ole_route_section *sc = &R->rt->sec[i];
     for (int p = 0; p < R->rt->d.n_panto; p++) if (xp(R, p, t) <= sc->x0_m + sc->length_m + R->margin) return 0;
@@ -84,19 +63,19 @@ static double sec_bytes(const rsec *q)
 }
 
 /* section i joins at time t_on (its first sample k0): compile, system, record, stepper */
-static int join(rrun *R, int i, double t_on, size_t k0, char *err, size_t errlen)
+int route_join(rrun *R, int i, double t_on, size_t k0, char *err, size_t errlen)
 {
     const ole_route *rt = R->rt;
     const ole_route_section *sc = &rt->sec[i];
     rsec *q = &R->sec[i];
     ole_route_sec_result *out = &R->res->sec[i];
-    double t0 = now_s();
+    double t0 = route_now_s();
     ole_desc d = sc->d;                     /* shallow: ole_model_compile copies it */
     d.start_x_m = rt->d.start_x_m - sc->x0_m;
     d.end_x_m = NAN;
     d.window_m[0] = 0;
     d.window_m[1] = sc->length_m;
-    d.integrator = OLE_INT_NEWMARK;
+    d.integrator = R->o->o.integrator;
     int rc = ole_model_compile(&d, &q->m, err, errlen);
     ole_run_opts so = R->o->o;
     so.n_snapshots = 0;
@@ -119,8 +98,10 @@ static int join(rrun *R, int i, double t_on, size_t k0, char *err, size_t errlen
         q->k0 = k0; q->cap = cap; q->nrec = 0;
         rc = ole_results_alloc_n(q->m, &so, cap, &q->r, err, errlen);
     }
-    if (!rc && !R->w) rc = ole_nm_create(&R->w, &q->s, &so, err, errlen);
-    if (!rc) rc = ole_nm_add(R->w, &q->s, q, err, errlen);
+    if (!rc && R->n_act == ROUTE_MAX_ACTIVE) {
+        snprintf(err, errlen, "more than %d sections under the pantographs at once", ROUTE_MAX_ACTIVE);
+        rc = OLE_EINPUT;
+    }
     if (rc) {
         size_t len = strlen(err);
         char tmp[OLE_ERRLEN];
@@ -131,8 +112,9 @@ static int join(rrun *R, int i, double t_on, size_t k0, char *err, size_t errlen
         return rc;
     }
     q->active = 1;
+    R->act[R->n_act++] = q;
     out->t_on_s = t_on;
-    out->compile_s = now_s() - t0;
+    out->compile_s = route_now_s() - t0;
     R->res->t_compile_s += out->compile_s;
     out->n_masts = q->m->n_masts;
     out->mast_x_m = malloc(sizeof(double) * (size_t)out->n_masts);
@@ -142,7 +124,7 @@ static int join(rrun *R, int i, double t_on, size_t k0, char *err, size_t errlen
     out->bytes = sec_bytes(q);
     R->bytes_now += out->bytes;
     if (R->bytes_now > R->res->peak_bytes) R->res->peak_bytes = R->bytes_now;
-    if (ole_nm_count(R->w) > R->res->max_active) R->res->max_active = ole_nm_count(R->w);
+    if (R->n_act > R->res->max_active) R->res->max_active = R->n_act;
     return OLE_OK;
 }
 
@@ -159,7 +141,7 @@ static int add_event(ole_route_results *res, const ole_route_event *e)
 }
 
 /* section i leaves at t_off: its numbers into the route's results, its record to the hook, freed */
-static int leave(rrun *R, int i, double t_off, char *err, size_t errlen)
+int route_leave(rrun *R, int i, double t_off, char *err, size_t errlen)
 {
     rsec *q = &R->sec[i];
     const ole_route_section *sc = &R->rt->sec[i];
@@ -208,23 +190,22 @@ static int leave(rrun *R, int i, double t_off, char *err, size_t errlen)
             }
         if (!rc) rc = R->o->section_done(R->o->section_done_ctx, i, q->m, r, err, errlen);
     }
-    for (int k = 0; k < ole_nm_count(R->w); k++)
-        if (ole_nm_owner(R->w, k) == q) { ole_nm_remove(R->w, k); break; }
+    for (int c = 0; c < R->n_act; c++)
+        if (R->act[c] == q) { for (int j = c + 1; j < R->n_act; j++) R->act[j - 1] = R->act[j]; R->n_act--; break; }
     R->bytes_now -= out->bytes;
     ole_results_free(r); ole_system_free(&q->s); ole_model_free(q->m);
     q->m = NULL; q->active = 0; q->done = 1;
     return rc;
 }
 
-static void route_root(void *ctx, int k, double t, const double *y, int i, int dir)
+static void nm_root(void *ctx, int k, double t, const double *y, int i, int dir)
 {
-    rrun *R = ctx;
-    rsec *q = ole_nm_owner(R->w, k);
+    rsec *q = ole_nm_owner(ctx, k);
     ole_record_root(&q->s, &q->r, t, y, i, dir);
 }
 
 /* sample k at tk: every active section's record, then the route's: the sum of the shares */
-static int sample(rrun *R, size_t k, double tk, double th, char *err, size_t errlen)
+int route_sample(rrun *R, size_t k, double tk, const double *const *y, char *err, size_t errlen)
 {
     ole_route_results *res = R->res;
     size_t ns = R->ns;
@@ -236,12 +217,12 @@ static int sample(rrun *R, size_t k, double tk, double th, char *err, size_t err
         res->force_N[a] = 0;
         for (int j = 0; j < 2; j++) { res->wire_sec[2 * a + j] = -1; res->wire_force_N[2 * a + j] = 0; }
     }
-    for (int c = 0; c < ole_nm_count(R->w) && !rc; c++) {
-        rsec *q = ole_nm_owner(R->w, c);
+    for (int c = 0; c < R->n_act && !rc; c++) {
+        rsec *q = R->act[c];
         int i = (int)(q - R->sec);
         if (k < q->k0 || q->nrec >= q->cap) continue;
         size_t j = q->nrec;
-        rc = ole_record_sample(&q->s, &q->r, j, tk, ole_nm_state(R->w, c, th), err, errlen);
+        rc = ole_record_sample(&q->s, &q->r, j, tk, y[c], err, errlen);
         if (rc) {
             char tmp[OLE_ERRLEN];
             snprintf(tmp, sizeof tmp, "%s", err);
@@ -302,9 +283,10 @@ static int route_check(const ole_route *rt, const ole_route_opts *o, double *end
         return OLE_EINPUT;
     }
     if (!(o->o.speed_kmh > 0)) { snprintf(err, errlen, "speed must be > 0 km/h (got %g)", o->o.speed_kmh); return OLE_EINPUT; }
-    if (o->o.reduction != OLE_RED_NONE || o->o.integrator != OLE_INT_NEWMARK || o->o.moving_force) {
-        snprintf(err, errlen, "a route is integrated with Newmark on the full FE sections (--integrator newmark, no "
-                 "--reduction): IDA, CVODE and modal reduction are not available for routes");
+    if (o->o.reduction != OLE_RED_NONE || (o->o.integrator != OLE_INT_NEWMARK && o->o.integrator != OLE_INT_IDA) ||
+        o->o.moving_force || o->o.ida_full_jacobian) {
+        snprintf(err, errlen, "a route is integrated on the full FE sections with Newmark or IDA (--integrator newmark or "
+                 "ida, no --reduction): CVODE and modal reduction are not available for routes");
         return OLE_EINPUT;
     }
     *end = isnan(d->end_x_m) ? rt->length_m : d->end_x_m;
@@ -318,74 +300,104 @@ static int route_check(const ole_route *rt, const ole_route_opts *o, double *end
 
 /* the static wire height under each pantograph at t = 0, from the sections active then (the
  * lowest wire over its start: the one it rests against) */
-static void head_reference(rrun *R)
+void route_head_reference(rrun *R)
 {
     for (int p = 0; p < R->rt->d.n_panto; p++) {
         double y = INFINITY;
-        for (int c = 0; c < ole_nm_count(R->w); c++) {
-            rsec *q = ole_nm_owner(R->w, c);
+        for (int c = 0; c < R->n_act; c++) {
+            rsec *q = R->act[c];
             int i = (int)(q - R->sec);
             double x = R->x0[p] - R->rt->sec[i].x0_m;
             if ((x >= 0 && x <= R->rt->sec[i].length_m) || (x < 0 && i == 0)) y = fmin(y, q->s.ys0_m[p]);
         }
         R->ys0[p] = isfinite(y) ? y : 0;
     }
-    for (int c = 0; c < ole_nm_count(R->w); c++) {
-        rsec *q = ole_nm_owner(R->w, c);
-        for (int p = 0; p < q->s.np; p++) q->s.ys0_m[p] = R->ys0[p];
-    }
+    for (int c = 0; c < R->n_act; c++)
+        for (int p = 0; p < R->act[c]->s.np; p++) R->act[c]->s.ys0_m[p] = R->ys0[p];
     R->have_ys0 = 1;
 }
 
-static int route_run(rrun *R, char *err, size_t errlen)
+/* the Newmark stepper's index of active section c */
+static int nm_index(const ole_nm *w, const rsec *q)
+{
+    for (int k = 0; k < ole_nm_count(w); k++) if (ole_nm_owner(w, k) == q) return k;
+    return -1;
+}
+
+static int nm_join(rrun *R, ole_nm **w, int i, double t_on, size_t k0, char *err, size_t errlen)
+{
+    int rc = route_join(R, i, t_on, k0, err, errlen);
+    rsec *q = &R->sec[i];
+    if (!rc && !*w) rc = ole_nm_create(w, &q->s, &R->o->o, err, errlen);
+    if (!rc) rc = ole_nm_add(*w, &q->s, q, err, errlen);
+    return rc;
+}
+
+static int nm_leave(rrun *R, ole_nm *w, int i, double t_off, char *err, size_t errlen)
+{
+    int k = nm_index(w, &R->sec[i]);
+    int rc = route_leave(R, i, t_off, err, errlen);
+    if (k >= 0) ole_nm_remove(w, k);
+    return rc;
+}
+
+static int nm_sample(rrun *R, ole_nm *w, size_t k, double tk, double th, char *err, size_t errlen)
+{
+    const double *y[ROUTE_MAX_ACTIVE];
+    for (int c = 0; c < R->n_act; c++) y[c] = ole_nm_state(w, nm_index(w, R->act[c]), th);
+    return route_sample(R, k, tk, y, err, errlen);
+}
+
+static int route_run(rrun *R, ole_nm **wp, char *err, size_t errlen)
 {
     const ole_route *rt = R->rt;
     ole_route_results *res = R->res;
     const ole_run_opts *o = &R->o->o;
     int rc = OLE_OK;
     for (int i = 0; i < rt->n_sec && !rc; i++)
-        if (R->o->all_active || (reached(R, i, 0.0) && !passed(R, i, 0.0))) rc = join(R, i, 0.0, 0, err, errlen);
+        if (R->o->all_active || (route_reached(R, i, 0.0) && !route_passed(R, i, 0.0))) rc = nm_join(R, wp, i, 0.0, 0, err, errlen);
     if (rc) return rc;
-    if (!ole_nm_count(R->w)) { snprintf(err, errlen, "no section lies under the pantographs at the start"); return OLE_EINPUT; }
-    head_reference(R);
-    if ((rc = ole_nm_start(R->w, err, errlen))) return rc;
-    R->h = ole_nm_step_s(R->w);
-    double t_int = now_s(), t_end = (double)(R->ns - 1) / res->sample_hz;
-    rc = sample(R, 0, 0.0, 1.0, err, errlen);
+    ole_nm *w = *wp;
+    if (!R->n_act) { snprintf(err, errlen, "no section lies under the pantographs at the start"); return OLE_EINPUT; }
+    route_head_reference(R);
+    if ((rc = ole_nm_start(w, err, errlen))) return rc;
+    R->h = ole_nm_step_s(w);
+    double t_int = route_now_s(), t_end = (double)(R->ns - 1) / res->sample_hz;
+    rc = nm_sample(R, w, 0, 0.0, 1.0, err, errlen);
     for (long st = 0, k = 1; !rc && (size_t)k < R->ns; st++) {
         double t0 = (double)st * R->h, t1 = (double)(st + 1) * R->h;
         for (int i = 0; i < rt->n_sec && !rc; i++)
-            if (!R->sec[i].active && !R->sec[i].done && reached(R, i, t1)) {
-                double tc = now_s();
-                rc = join(R, i, t0, (size_t)k, err, errlen);
-                t_int += now_s() - tc;     /* compile time is not integration time */
+            if (!R->sec[i].active && !R->sec[i].done && route_reached(R, i, t1)) {
+                double tc = route_now_s();
+                rc = nm_join(R, wp, i, t0, (size_t)k, err, errlen);
+                t_int += route_now_s() - tc;     /* compile time is not integration time */
             }
         if (rc) break;
-        if ((rc = ole_nm_step(R->w, t1, err, errlen)) || (rc = ole_nm_check_finite(R->w, t1, err, errlen))) {
+        if ((rc = ole_nm_step(w, t1, err, errlen)) || (rc = ole_nm_check_finite(w, t1, err, errlen))) {
             size_t len = strlen(err);
             if (rc == OLE_ENUM && !strstr(err, "t = ") && len < errlen)
                 snprintf(err + len, errlen - len, " (at t = %.6f s, pantograph 0 at x = %.2f m)", t1, xp(R, 0, t1));
             break;
         }
         res->steps++;
-        for (int c = 0; c < ole_nm_count(R->w); c++) ole_nm_events(R->w, c, t0, route_root, R);
+        for (int c = 0; c < ole_nm_count(w); c++) ole_nm_events(w, c, t0, nm_root, w);
         for (; (size_t)k < R->ns && !rc; k++) {
             double tk = (size_t)k + 1 == R->ns ? t_end : (double)k / res->sample_hz, th = (tk - t0) / R->h;
             if (th > 1 + 1e-9) break;
-            rc = sample(R, (size_t)k, tk, th, err, errlen);
+            rc = nm_sample(R, w, (size_t)k, tk, th, err, errlen);
             if (o->progress) o->progress((double)k / (double)(R->ns - 1), o->progress_ctx);
         }
-        ole_nm_accept(R->w, t1);
+        ole_nm_accept(w, t1);
         for (int i = 0; i < rt->n_sec && !rc; i++)
-            if (R->sec[i].active && !R->o->all_active && passed(R, i, t1)) {
-                double tc = now_s();
-                rc = leave(R, i, t1, err, errlen);
-                t_int += now_s() - tc;
+            if (R->sec[i].active && !R->o->all_active && route_passed(R, i, t1)) {
+                double tc = route_now_s();
+                rc = nm_leave(R, w, i, t1, err, errlen);
+                t_int += route_now_s() - tc;
             }
     }
     for (int i = 0; i < rt->n_sec && !rc; i++)
-        if (R->sec[i].active) rc = leave(R, i, t_end, err, errlen);
-    res->t_integration_s = now_s() - t_int;
+        if (R->sec[i].active) rc = nm_leave(R, w, i, t_end, err, errlen);
+    res->t_integration_s = route_now_s() - t_int;
     res->simulated_s = t_end;
     return rc;
 }
@@ -420,15 +432,16 @@ int ole_route_simulate(const ole_route *rt, const ole_route_opts *o, ole_route_r
 #endif
     R.h = o->o.newmark_dt_s > 0 ? o->o.newmark_dt_s : 1e-3;
     R.margin = 2 * R.v * R.h + 2 * rt->d.element_max_m;
-    rc = route_run(&R, err, errlen);
-    if (R.w) {
+    ole_nm *w = NULL;
+    rc = o->o.integrator == OLE_INT_IDA ? route_ida_run(&R, err, errlen) : route_run(&R, &w, err, errlen);
+    if (w) {
         long a, b, c;
-        ole_nm_counters(R.w, &a, &b, &c);
+        ole_nm_counters(w, &a, &b, &c);
         res->factorizations = c;
     }
     for (int i = 0; i < rt->n_sec; i++)
         if (R.sec[i].m) { ole_results_free(&R.sec[i].r); ole_system_free(&R.sec[i].s); ole_model_free(R.sec[i].m); }
-    ole_nm_free(R.w);
+    ole_nm_free(w);
     free(R.sec);
 #if defined(__SSE2__)
     _mm_setcsr(csr);

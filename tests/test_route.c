@@ -201,3 +201,84 @@ TEST(route_overlap_force_continuous)
     ole_route_results_free(&a);
     free_sections(s, 3);
 }
+
+/* the same routes with IDA: the one-section route against the model's IDA run, and the
+ * activation test (restarts of IDA at every join and leave against one IDA run throughout) */
+static int run_ida(const ole_route *rt, int all_active, ole_route_results *res)
+{
+    ole_route_opts o;
+    char err[OLE_ERRLEN];
+    ole_route_opts_default(rt, &o);
+    o.o.speed_kmh = 250;
+    o.o.integrator = OLE_INT_IDA;
+    o.o.rtol = 1e-5;
+    o.o.atol_m = 1e-7;
+    o.all_active = all_active;
+    int rc = ole_route_simulate(rt, &o, res, err, sizeof err);
+    if (rc) printf("    route: %s\n", err);
+    return rc;
+}
+
+TEST(route_ida_one_section_is_the_model)
+{
+    ole_route_section s;
+    section(&s, 10, 0.0, "S1");
+    ole_route rt;
+    route(&rt, &s, 1, NAN, 0);
+    ole_route_results res;
+    CHECK(run_ida(&rt, 0, &res) == 0);
+    ole_model *m = fx_compile(&s.d);
+    ole_run_opts o;
+    ole_run_opts_default(&s.d, &o);
+    o.speed_kmh = 250;
+    o.integrator = OLE_INT_IDA;
+    o.rtol = 1e-5;
+    o.atol_m = 1e-7;
+    ole_results r;
+    char err[OLE_ERRLEN];
+    CHECK(ole_simulate(m, &o, &r, err, sizeof err) == 0);
+    CHECK(r.n_samples == res.n_samples);
+    double dmax = 0;
+    for (size_t k = 0; k < r.n_samples && k < res.n_samples; k++) dmax = fmax(dmax, fabs(r.force_N[k] - res.force_N[k]));
+    NOTE("one-section route against the model's IDA run: largest difference %g N (%ld steps against %ld)", dmax, res.steps, r.steps);
+    CHECK(dmax <= 1e-9);
+    ole_results_free(&r);
+    ole_model_free(m);
+    ole_route_results_free(&res);
+    free_sections(&s, 1);
+}
+
+TEST(route_ida_activation_and_newmark)
+{
+    ole_route_section s[3];
+    ole_route rt;
+    lifted_route(&rt, s, 100.0);
+    ole_route_results a, b, c;
+    CHECK(run_ida(&rt, 0, &a) == 0);
+    CHECK(run_ida(&rt, 1, &b) == 0);
+    CHECK(run(&rt, 0, &c) == 0);
+    double smax = 0, nmax = 0;
+    for (int p = 0; p < 2 && a.n_samples == b.n_samples && a.n_samples == c.n_samples; p++) {
+        size_t ns = a.n_samples;
+        double *f[3] = { malloc(sizeof(double) * ns), malloc(sizeof(double) * ns), malloc(sizeof(double) * ns) };
+        const ole_route_results *rr[3] = { &a, &b, &c };
+        ole_force_stats st[3];
+        for (int j = 0; j < 3; j++) {
+            CHECK(ole_lowpass_desc(&rt.d, rr[j]->force_N + p * ns, ns, a.sample_hz, f[j]) == 0);
+            CHECK(ole_force_stats_compute(rr[j]->x_m + p * ns, rr[j]->force_N + p * ns, f[j], ns, 240, 600, &st[j]) == 0);
+        }
+        double d[] = { st[0].mean_N - st[1].mean_N, st[0].std_N - st[1].std_N, st[0].stat_max_N - st[1].stat_max_N,
+                       st[0].stat_min_N - st[1].stat_min_N, st[0].max_N - st[1].max_N, st[0].min_N - st[1].min_N };
+        for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) smax = fmax(smax, fabs(d[i]));
+        nmax = fmax(nmax, fabs(st[0].std_N - st[2].std_N));
+        NOTE("pantograph %d: sigma IDA %.3f N (all active %.3f), Newmark %.3f N", p, st[0].std_N, st[1].std_N, st[2].std_N);
+        for (int j = 0; j < 3; j++) free(f[j]);
+    }
+    NOTE("IDA, activation against all active: largest difference of a statistic %.4g N; %ld against %ld steps", smax, a.steps, b.steps);
+    CHECK(smax <= 0.01);
+    CHECK(nmax <= 0.5);      /* two integrators of the same model: sigma within 0.5 N */
+    ole_route_results_free(&a);
+    ole_route_results_free(&b);
+    ole_route_results_free(&c);
+    free_sections(s, 3);
+}
