@@ -1,13 +1,15 @@
 /* route.c: cost of a route against its length (issue 14).  Routes of 1, 5 and 20 tension
  * sections of 20 reference spans (60 m, models/en50318_2002.yaml's catenary and pantograph,
- * 0.25 m elements) joined by 3-span overlaps, the out-of-running wire raised 0.1 m and 0.3 m at
- * the overlap's last two masts (mirrored for the arriving one); run whole at 200 km/h with Newmark (1 ms), one pantograph, each case in its own child
- * process (peak memory from wait4).  Beside them the same single section run as an ordinary
- * model (ole_simulate).  The cases run in turn, REPEATS rounds (the machine is shared: each
- * case's figure is its fastest round).  One CSV row per case: case, sections, route_m,
- * simulated_s, wall_s (integration, compile apart), wall_per_simulated_s, ratio (to the
- * one-section route), max_active, peak_MB (the process's), compile_s.
- * usage: bench_route OUT.csv [MAX_SECTIONS [REPEATS]] */
+ * 0.25 m elements) joined by 3-span overlaps (the out-of-running wire raised 0.1 m and 0.3 m
+ * at the overlap's last two masts, mirrored for the arriving one), run whole at 200 km/h with
+ * one pantograph, with Newmark (1 ms) and with IDA (the model's tolerances); beside them the
+ * same single section run as an ordinary model (ole_simulate).  Each case in its own child
+ * process (peak memory from wait4); the cases run in turn, REPEATS rounds (the machine is
+ * shared: each case's figure is its fastest round).  One CSV row per case: case, integrator,
+ * sections, route_m, simulated_s, wall_s (integration; compile apart), wall_per_simulated_s,
+ * ratio (to the one-section route of the same integrator), max_active, peak_MB (the
+ * process's), compile_s.
+ * usage: bench_route OUT.csv [MAX_SECTIONS [REPEATS [newmark|ida]]] */
 #define _DEFAULT_SOURCE 1
 #include <math.h>
 #include <stdio.h>
@@ -48,7 +50,7 @@ static int section_desc(ole_desc *d, int first, int last, char *err)
 
 typedef struct { double wall, simulated, compile, route_m; int max_active; } outcome;
 
-static int run_route(int n_sec, outcome *out, char *err)
+static int run_route(int n_sec, int integrator, outcome *out, char *err)
 {
     ole_route rt;
     memset(&rt, 0, sizeof rt);
@@ -78,6 +80,7 @@ static int run_route(int n_sec, outcome *out, char *err)
         ole_route_opts_default(&rt, &o);
         o.o.speed_kmh = 200;
         o.o.newmark_dt_s = 1e-3;
+        o.o.integrator = integrator;
         ole_route_results res;
         double t0 = now_s();
         rc = ole_route_simulate(&rt, &o, &res, err, OLE_ERRLEN);
@@ -93,7 +96,7 @@ static int run_route(int n_sec, outcome *out, char *err)
     return rc;
 }
 
-static int run_model(outcome *out, char *err)
+static int run_model(int integrator, outcome *out, char *err)
 {
     ole_desc d;
     int rc = section_desc(&d, 0, 0, err);
@@ -105,7 +108,7 @@ static int run_model(outcome *out, char *err)
     ole_run_opts o;
     ole_run_opts_default(&d, &o);
     o.speed_kmh = 200;
-    o.integrator = OLE_INT_NEWMARK;
+    o.integrator = integrator;
     o.newmark_dt_s = 1e-3;
     ole_results r;
     memset(&r, 0, sizeof r);
@@ -129,17 +132,21 @@ int main(int argc, char **argv)
     int max_sec = argc > 2 ? atoi(argv[2]) : 20;
     FILE *f = fopen(argv[1], "w");
     if (!f) { perror(argv[1]); return 4; }
-    fprintf(f, "case,sections,route_m,simulated_s,wall_s,wall_per_simulated_s,ratio,max_active,peak_MB,compile_s\n");
-    const int counts[] = { 0, 1, 5, 20 };
+    fprintf(f, "case,integrator,sections,route_m,simulated_s,wall_s,wall_per_simulated_s,ratio,max_active,peak_MB,compile_s\n");
+    const int counts[] = { 0, 1, 5, 20, 0, 1, 5, 20 };
+    const int integ[] = { OLE_INT_NEWMARK, OLE_INT_NEWMARK, OLE_INT_NEWMARK, OLE_INT_NEWMARK,
+                          OLE_INT_IDA, OLE_INT_IDA, OLE_INT_IDA, OLE_INT_IDA };
     enum { NC = sizeof counts / sizeof counts[0] };
     int repeats = argc > 3 ? atoi(argv[3]) : 2;
+    const char *only = argc > 4 ? argv[4] : "";     /* "newmark" or "ida": that integrator alone */
     outcome best[NC];
     double peak[NC];
     int ok[NC] = { 0 };
     for (int rep = 0; rep < (repeats > 0 ? repeats : 1); rep++)
         for (int c = 0; c < NC; c++) {
             int n = counts[c];
-            if (n > max_sec) continue;
+            const char *iname = integ[c] == OLE_INT_IDA ? "ida" : "newmark";
+            if (n > max_sec || (*only && strcmp(only, iname))) continue;
             int pfd[2];
             if (pipe(pfd)) { perror("pipe"); return 4; }
             pid_t pid = fork();
@@ -147,7 +154,7 @@ int main(int argc, char **argv)
                 close(pfd[0]);
                 char err[OLE_ERRLEN] = "";
                 outcome o = { 0 };
-                int rc = n ? run_route(n, &o, err) : run_model(&o, err);
+                int rc = n ? run_route(n, integ[c], &o, err) : run_model(integ[c], &o, err);
                 if (rc) fprintf(stderr, "bench_route: %s\n", err);
                 if (write(pfd[1], &o, sizeof o) != (ssize_t)sizeof o) rc = 4;
                 _exit(rc);
@@ -160,21 +167,22 @@ int main(int argc, char **argv)
             struct rusage ru;
             wait4(pid, &st, 0, &ru);
             if (got != (ssize_t)sizeof o || !WIFEXITED(st) || WEXITSTATUS(st)) { fprintf(stderr, "bench_route: case %d failed\n", n); continue; }
-            printf("round %d: %-6s %2d sections %8.0f m: %7.2f s simulated, %7.2f s wall (%.4f s per simulated s), %d active "
-                   "at most, peak %.0f MB\n", rep + 1, n ? "route" : "model", n ? n : 1, o.route_m, o.simulated, o.wall,
-                   o.wall / o.simulated, o.max_active, (double)ru.ru_maxrss / 1024.0);
+            printf("round %d: %-7s %-6s %2d sections %8.0f m: %7.2f s simulated, %7.2f s wall (%.4f s per simulated s), "
+                   "%d active at most, peak %.0f MB\n", rep + 1, iname, n ? "route" : "model", n ? n : 1, o.route_m,
+                   o.simulated, o.wall, o.wall / o.simulated, o.max_active, (double)ru.ru_maxrss / 1024.0);
             fflush(stdout);
             if (!ok[c] || o.wall < best[c].wall) best[c] = o;
             peak[c] = (double)ru.ru_maxrss / 1024.0;
             ok[c] = 1;
         }
-    double base = ok[1] ? best[1].wall / best[1].simulated : NAN;
     for (int c = 0; c < NC; c++) {
         if (!ok[c]) continue;
-        int n = counts[c];
+        int n = counts[c], b = c < 4 ? 1 : 5;      /* the one-section route of the same integrator */
         double per = best[c].wall / best[c].simulated;
-        fprintf(f, "%s,%d,%.1f,%.3f,%.3f,%.5f,%.3f,%d,%.1f,%.3f\n", n ? "route" : "model", n ? n : 1, best[c].route_m,
-                best[c].simulated, best[c].wall, per, per / base, best[c].max_active, peak[c], best[c].compile);
+        double base = ok[b] ? best[b].wall / best[b].simulated : NAN;
+        fprintf(f, "%s,%s,%d,%.1f,%.3f,%.3f,%.5f,%.3f,%d,%.1f,%.3f\n", n ? "route" : "model",
+                integ[c] == OLE_INT_IDA ? "ida" : "newmark", n ? n : 1, best[c].route_m, best[c].simulated, best[c].wall,
+                per, per / base, best[c].max_active, peak[c], best[c].compile);
     }
     fclose(f);
     return 0;
