@@ -88,6 +88,9 @@ typedef struct {
 typedef struct {
     double length_m;                          /* > 0 */
     double mast_height_m;                     /* messenger support height at the span's first mast */
+    double contact_lift_m;                    /* designed contact-wire height at the span's first mast above
+                                                 mast_height_m - encumbrance_m (m, up +; 0: that height; the
+                                                 model file's contact_height_m; ole_desc_contact_height_m) */
     int n_droppers;
     double dropper_x_m[OLE_MAX_DROPPERS];     /* from the span's first mast, strictly inside, increasing */
     double presag_m[OLE_MAX_DROPPERS];        /* designed contact-wire sag below the chord at each dropper (down +) */
@@ -133,6 +136,7 @@ typedef struct {
     int n_spans;
     ole_span_def *spans;
     double last_mast_height_m;        /* messenger support height at the last mast */
+    double last_contact_lift_m;       /* the last mast's, as ole_span_def.contact_lift_m (0: last_mast_height_m - encumbrance_m) */
     double encumbrance_m;             /* messenger above contact wire at masts */
     ole_wire_def contact, messenger;
     double dropper_stiffness_N_m;     /* tension only */
@@ -187,6 +191,9 @@ const ole_key_group *ole_model_file_keys(int *n_groups);
 int ole_desc_load(const char *path, const char *const *sets, int n_sets, ole_desc *d, char *err, size_t errlen);
 void ole_desc_free(ole_desc *d);
 double ole_desc_line_length(const ole_desc *d);
+/* designed contact-wire height (m) at mast s (0 .. n_spans; the irregularity not included):
+ * its mast_height_m - encumbrance_m + contact_lift_m */
+double ole_desc_contact_height_m(const ole_desc *d, int s);
 /* contact-wire height error at x (m, up +): the irregularity table linearly
  * interpolated, 0 outside it (and when there is none) */
 double ole_desc_irregularity_m(const ole_desc *d, double x_m);

@@ -298,11 +298,11 @@ static const char *const section_keys[] = { "area_m2", "fibre_m", "youngs_modulu
 static const char *const dropper_sn_keys[] = { "range_N", "cycles", "slope", "knee_N", "slope2", NULL };
 static const char *const cw_sn_keys[] = { "range_MPa", "cycles", "slope", "knee_MPa", "slope2", NULL };
 static const char *const wear_keys[] = { "bin_m", "archard_k", "hardness_Pa", "arc_coeff_m3_As", "arc_current_A", NULL };
-static const char *const catenary_keys[] = { "encumbrance_m", "mast_height_m", "last_mast_height_m", "spans",
-    "contact_wire", "messenger_wire", "droppers", "steady_arm", "messenger_support", "masses", "damping",
-    "gravity_m_s2", "irregularities", NULL };
-static const char *const span_keys[] = { "repeat", "length_m", "mast_height_m", "droppers_m", "presag_mm",
-                                         "presag_ratio", NULL };
+static const char *const catenary_keys[] = { "encumbrance_m", "mast_height_m", "last_mast_height_m",
+    "last_contact_height_m", "spans", "contact_wire", "messenger_wire", "droppers", "steady_arm", "messenger_support",
+    "masses", "damping", "gravity_m_s2", "irregularities", NULL };
+static const char *const span_keys[] = { "repeat", "length_m", "mast_height_m", "contact_height_m", "droppers_m",
+                                         "presag_mm", "presag_ratio", NULL };
 static const char *const wire_keys[] = { "tension_N", "mass_kg_m", "EI_Nm2", "youngs_modulus_Pa", "area_m2", NULL };
 static const char *const dropper_keys[] = { "stiffness_N_m", "axial_stiffness_N", "mass_kg_m", "clamp_contact_kg",
                                             "clamp_messenger_kg", NULL };
@@ -317,13 +317,27 @@ static const char *const panto_keys[] = { "masses_kg", "stiffness_N_m", "damping
 static const char *const simulation_keys[] = { "speed_kmh", "start_x_m", "end_x_m", "sample_hz", "window_m",
     "filter", "cutoff_hz", "element_max_m", "rtol", "atol_m", "integrator", "newmark_dt_s", "hht_alpha", NULL };
 
-static int span_item(const ctx *c, const ole_ynode *it, const char *f, double mast_h, ole_span_def *s)
+/* a mast's designed contact-wire height (key `key`, default mast_h - enc, below the messenger's support
+ * mast_h) as its lift above mast_h - enc: exactly 0 when the height given is the default */
+static int contact_lift(const ctx *c, const ole_ynode *m, const char *pf, const char *key, double mast_h, double enc,
+                        double *lift)
+{
+    double h0 = mast_h - enc, h;
+    char why[96];
+    snprintf(why, sizeof why, "(below the messenger's support height, %g m at this mast)", mast_h);
+    if (num(c, m, pf, key, 0, h0, (rng){ -HUGE_VAL, mast_h, 0, 1, why }, &h)) return 1;
+    *lift = h - h0;
+    return 0;
+}
+
+static int span_item(const ctx *c, const ole_ynode *it, const char *f, double mast_h, double enc, ole_span_def *s)
 {
     const char *const *keys = span_keys;
     memset(s, 0, sizeof *s);
     if (check_keys(c, it, f, keys)
         || num(c, it, f, "length_m", 1, 0.0, UPTO(1000), &s->length_m)
         || num(c, it, f, "mast_height_m", 0, mast_h, ANY, &s->mast_height_m)
+        || contact_lift(c, it, f, "contact_height_m", s->mast_height_m, enc, &s->contact_lift_m)
         || num_list(c, it, f, "droppers_m", 1, 0, OLE_MAX_DROPPERS,
                     (rng){ 0, s->length_m, 1, 1, "(strictly inside the span, 0 to length_m)" },
                     s->dropper_x_m, &s->n_droppers))
@@ -360,7 +374,7 @@ static int spans(const ctx *c, const ole_ynode *cat, const char *pf, double mast
         ole_span_def s;
         int rep = 1;
         fpath fi = idx_path(f.s, i);
-        if (span_item(c, l->items[i], fi.s, mast_h, &s)) return 1;
+        if (span_item(c, l->items[i], fi.s, mast_h, d->encumbrance_m, &s)) return 1;
         integer(c, l->items[i], fi.s, "repeat", 0, 1, rep_r, &rep);
         while (rep--) d->spans[d->n_spans++] = s;
     }
@@ -507,6 +521,8 @@ static int catenary(const ctx *c, const ole_ynode *root, ole_desc *d)
         || num(c, cat, f, "encumbrance_m", 1, 0.0, POS, &d->encumbrance_m)
         || num(c, cat, f, "mast_height_m", 0, 6.5, ANY, &mast_h)
         || num(c, cat, f, "last_mast_height_m", 0, mast_h, ANY, &d->last_mast_height_m)
+        || contact_lift(c, cat, f, "last_contact_height_m", d->last_mast_height_m, d->encumbrance_m,
+                        &d->last_contact_lift_m)
         || spans(c, cat, f, mast_h, d)
         || wire(c, cat, f, "contact_wire", &d->contact) || wire(c, cat, f, "messenger_wire", &d->messenger)
         || num_map(c, cat, f, "droppers", 1, dropper_keys, drop) || dropper_stiffness(c, cat, f, d)
@@ -736,6 +752,12 @@ double ole_desc_line_length(const ole_desc *d)
     double L_m = 0.0;
     for (int i = 0; i < d->n_spans; i++) L_m += d->spans[i].length_m;
     return L_m;
+}
+
+double ole_desc_contact_height_m(const ole_desc *d, int s)
+{
+    if (s < d->n_spans) return d->spans[s].mast_height_m - d->encumbrance_m + d->spans[s].contact_lift_m;
+    return d->last_mast_height_m - d->encumbrance_m + d->last_contact_lift_m;
 }
 
 double ole_desc_irregularity_m(const ole_desc *d, double x_m)

@@ -1,6 +1,7 @@
 /* static.c: static equilibrium of the catenary under gravity and tension.
  * Design stage (all droppers, intact line): the contact wire is held at its
- * designed height at every dropper and steady arm; the reactions there are the
+ * designed height at every dropper and steady arm (linear between the masts'
+ * designed contact heights, minus pre-sag); the reactions there are the
  * dropper forces and steady-arm forces; those forces hang on the messenger,
  * whose shape gives the dropper lengths L0 = (y_m - y_c) - F/k.  Actual stage:
  * with those lengths (and any faults) the full structure is solved with
@@ -28,17 +29,18 @@ static double mast_height(const ole_desc *d, int s)
     return s < d->n_spans ? d->spans[s].mast_height_m : d->last_mast_height_m;
 }
 
-/* designed contact-wire height at x of span s (chord between masts minus pre-sag) */
+/* designed contact-wire height at x of span s: the chord between the masts' designed contact
+ * heights (ole_desc_contact_height_m) minus pre-sag */
 static double contact_design_height(const ole_desc *d, int s, double x_in_span, double presag)
 {
     double L = d->spans[s].length_m, a = x_in_span / L;
-    return (1 - a) * (mast_height(d, s) - d->encumbrance_m) + a * (mast_height(d, s + 1) - d->encumbrance_m) - presag;
+    return (1 - a) * ole_desc_contact_height_m(d, s) + a * ole_desc_contact_height_m(d, s + 1) - presag;
 }
 
 /* designed contact-wire height at mast s, with the height irregularity there */
 static double contact_mast_height(const ole_model *m, int s)
 {
-    return mast_height(&m->desc, s) - m->desc.encumbrance_m + ole_desc_irregularity_m(&m->desc, m->mast_x_m[s]);
+    return ole_desc_contact_height_m(&m->desc, s) + ole_desc_irregularity_m(&m->desc, m->mast_x_m[s]);
 }
 
 /* y = solution with y[p] given at prescribed DOFs; R = K y - f */
@@ -169,15 +171,14 @@ static int design(ole_model *m, char *err, size_t errlen)
         double L0 = EA > 0 ? dr->static_len_m / (1.0 + dr->static_force_N / EA)
                            : dr->static_len_m - dr->static_force_N / dr->stiffness_N_m;
         if (isnan(d->spans[dr->span].dropper_len_m[dr->k])) dr->length_m = L0;
-        if (EA > 0) {
-            if (!(dr->length_m > 0)) {
-                OLE_ERR(err, errlen, "static equilibrium: dropper %d of span %d gets an unstretched length of %g m: "
-                        "the messenger is not above the contact wire there", dr->k + 1, dr->span + 1, dr->length_m);
-                rc = OLE_EINPUT;
-                goto done;
-            }
-            dr->stiffness_N_m = EA / dr->length_m;
+        if (!(dr->length_m > 0)) {
+            OLE_ERR(err, errlen, "static equilibrium: dropper %d of span %d (x = %.3f m) gets an unstretched length "
+                    "of %g m: the messenger is not above the contact wire there (check the heights: mast_height_m, "
+                    "encumbrance_m, contact_height_m, pre-sag)", dr->k + 1, dr->span + 1, dr->x_m, dr->length_m);
+            rc = OLE_EINPUT;
+            goto done;
         }
+        if (EA > 0) dr->stiffness_N_m = EA / dr->length_m;
     }
 done:
     sys_free(&S);

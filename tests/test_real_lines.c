@@ -338,3 +338,91 @@ TEST(real_three_mass_pantograph_frequencies)
     ole_model_free(m);
     ole_desc_free(&d);
 }
+
+/* ---------------------------------------------------------------- designed contact heights */
+/* The designed contact-wire height at a mast (catenary.spans[].contact_height_m,
+ * catenary.last_contact_height_m): the reference spans with the last mast's contact height
+ * raised by 0.5 m (a wire rising to its anchor, as in an overlap) and mast 5's by 0.2 m (an
+ * inner mast: its steady arm holds it there).  Closed form of the design: between masts s and
+ * s + 1 the height is the chord (1 - a) h_s + a h_{s+1}, a = x / L, with h_s = 5.3 m (6.5 m
+ * mast - 1.2 m encumbrance) except h_5 = 5.5 m and h_10 = 5.8 m; no pre-sag.  The actual
+ * stage (tension-only droppers with the computed lengths) must put the wire there. */
+static double design_height(int mast)
+{
+    return 6.5 - 1.2 + (mast == 10 ? 0.5 : mast == 5 ? 0.2 : 0.0);
+}
+
+TEST(real_contact_height_profile)
+{
+    ole_desc d;
+    char err[OLE_ERRLEN];
+    const char *sets[] = { "catenary.last_contact_height_m=5.8", "simulation.element_max_m=0.5" };
+    if (ole_desc_load("models/en50318_2002.yaml", sets, 2, &d, err, sizeof err)) { printf("    %s\n", err); CHECK(0); return; }
+    CHECK_CLOSE(d.last_contact_lift_m, 0.5, 1e-15);
+    d.spans[5].contact_lift_m = 0.2;   /* the file's spans are one item repeated: set mast 5 on the description */
+    ole_model *m = fx_compile(&d);
+    if (!m) { CHECK(0); ole_desc_free(&d); return; }
+    double e = 0, em = 0;
+    int taut = 0;
+    for (int i = 0; i < m->n_droppers; i++) {
+        const ole_dropper *dr = &m->droppers[i];
+        double a = d.spans[dr->span].dropper_x_m[dr->k] / d.spans[dr->span].length_m;
+        double design = (1 - a) * design_height(dr->span) + a * design_height(dr->span + 1);
+        e = fmax(e, fabs(contact_height(m, dr) - design));
+        taut += dr->static_force_N > 0;
+    }
+    for (int s = 0; s < m->n_masts; s++)
+        em = fmax(em, fabs(m->y_static[2 * m->mast_node_c[s]] - design_height(s)));
+    CHECK(e < 1e-3 && em < 1e-3);
+    CHECK(taut == m->n_droppers);
+    CHECK_CLOSE(ole_desc_contact_height_m(&d, 10), 5.8, 1e-15);
+    CHECK_CLOSE(ole_desc_contact_height_m(&d, 5), 5.5, 1e-15);
+    CHECK(ole_desc_contact_height_m(&d, 4) == 6.5 - 1.2);
+    NOTE("last mast +0.5 m, mast 5 +0.2 m: max |contact height - design| = %.2e mm at %d droppers, %.2e mm at %d masts",
+         e * 1e3, m->n_droppers, em * 1e3, m->n_masts);
+    ole_model_free(m);
+    ole_desc_free(&d);
+    /* a contact height 5 cm below the messenger's support: the messenger sags below the wire in the
+     * span (droppers of length <= 0): bad input, named */
+    const char *high[] = { "catenary.last_contact_height_m=6.45", "simulation.element_max_m=0.5" };
+    CHECK(ole_desc_load("models/en50318_2002.yaml", high, 2, &d, err, sizeof err) == OLE_OK);
+    m = NULL;
+    CHECK(ole_model_compile(&d, &m, err, sizeof err) == OLE_EINPUT && m == NULL);
+    CHECK(strstr(err, "of span 10") && strstr(err, "the messenger is not above the contact wire"));
+    ole_desc_free(&d);
+}
+
+/* the keys given explicitly with their default values (mast_height_m - encumbrance_m) change
+ * nothing, bit for bit: dropper lengths and the whole static state */
+TEST(real_contact_height_default_bit_for_bit)
+{
+    ole_desc d0, d1;
+    char err[OLE_ERRLEN];
+    const char *fine[] = { "simulation.element_max_m=0.5" };
+    const char *sets[] = { "simulation.element_max_m=0.5", "catenary.last_contact_height_m=5.3",
+                           "catenary.spans.0.contact_height_m=5.3" };
+    CHECK(6.5 - 1.2 == 5.3);   /* the decimal literal is the default exactly */
+    if (ole_desc_load("models/en50318_2002.yaml", fine, 1, &d0, err, sizeof err)
+        || ole_desc_load("models/en50318_2002.yaml", sets, 3, &d1, err, sizeof err)) {
+        printf("    %s\n", err);
+        CHECK(0);
+        return;
+    }
+    for (int s = 0; s < d1.n_spans; s++) CHECK(d1.spans[s].contact_lift_m == 0.0);
+    CHECK(d1.last_contact_lift_m == 0.0);
+    ole_model *m0 = fx_compile(&d0), *m1 = fx_compile(&d1);
+    CHECK(m0 && m1);
+    if (m0 && m1) {
+        CHECK(m0->n_nodes == m1->n_nodes && m0->n_droppers == m1->n_droppers);
+        CHECK(!memcmp(m0->y_static, m1->y_static, sizeof *m0->y_static * 2 * (size_t)m0->n_nodes));
+        int same = 1;
+        for (int i = 0; i < m0->n_droppers; i++)
+            same &= m0->droppers[i].length_m == m1->droppers[i].length_m
+                 && m0->droppers[i].static_force_N == m1->droppers[i].static_force_N;
+        CHECK(same);
+    }
+    ole_model_free(m0);
+    ole_model_free(m1);
+    ole_desc_free(&d0);
+    ole_desc_free(&d1);
+}
