@@ -109,7 +109,7 @@ fuzz: build-fuzz/fuzz_model
 
 # ---------------------------------------------------------------- install, dist
 # what goes under DATADIR: the plot scripts, the shipped models, the validation cases
-DATA_FILES := $(wildcard scripts/plot-*.sh) $(wildcard scripts/plots/*.gp) $(wildcard models/*.yaml) \
+DATA_FILES := $(wildcard scripts/plot-*.sh) $(wildcard scripts/plots/*.gp) $(wildcard models/*.yaml) $(wildcard models/route/*.yaml) \
               $(wildcard validation/en50318/*.yaml) validation/en50318/answers.csv \
               $(wildcard validation/measured/*.yaml) $(wildcard validation/measured/*.csv) $(wildcard validation/measured/*.sh)
 MAN_PAGE := $(wildcard docs/olesim.1)
@@ -130,7 +130,7 @@ uninstall:
 	    $(D)$(LIBDIR)/libolesim.so.$(SOMAJOR) $(D)$(LIBDIR)/libolesim.so $(D)$(INCLUDEDIR)/olesim.h \
 	    $(D)$(PKGCONFIGDIR)/olesim.pc $(D)$(MANDIR)/olesim.1
 	rm -f $(addprefix $(D)$(DATADIR)/,$(DATA_FILES))
-	-rmdir $(D)$(DATADIR)/scripts/plots $(D)$(DATADIR)/scripts $(D)$(DATADIR)/models \
+	-rmdir $(D)$(DATADIR)/scripts/plots $(D)$(DATADIR)/scripts $(D)$(DATADIR)/models/route $(D)$(DATADIR)/models \
 	    $(D)$(DATADIR)/validation/en50318 $(D)$(DATADIR)/validation/measured $(D)$(DATADIR)/validation $(D)$(DATADIR) 2> /dev/null
 # the source tarball: every file git tracks, from the working tree
 dist:

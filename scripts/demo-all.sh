@@ -10,8 +10,10 @@ mkdir -p out
 failed=0
 for model in models/*.yaml; do
     echo "== $model"
+    cmd=run
+    grep -q '^route:' "$model" && cmd=check   # a route file (tension sections): read, described, compiled
     # shellcheck disable=SC2086
-    if ! ./build/olesim run "$model" ${OLESIM_DEMO_ARGS:-}; then
+    if ! ./build/olesim $cmd "$model" ${OLESIM_DEMO_ARGS:-}; then
         echo "demo-all: $model FAILED" >&2
         failed=$((failed + 1))
     fi

@@ -12,12 +12,20 @@
 #include <string.h>
 #include <strings.h>
 #include "olesim.h"
+#include "model_file.h"
 
 #define MAX_SPANS 100000
 #define MAX_ITEMS 100000      /* extra masses, faults */
 #define PI 3.14159265358979323846
 
-typedef struct { const char *file; char *err; size_t errlen; } ctx;
+/* travel_m > 0: the length the travel keys (simulation.start_x_m, end_x_m, window_m,
+ * pantographs[].offset_m) are checked against instead of the catenary's (a route's length) */
+typedef struct { const char *file; char *err; size_t errlen; double travel_m; } ctx;
+
+static double travel_length(const ctx *c, const ole_desc *d)
+{
+    return c->travel_m > 0 ? c->travel_m : ole_desc_line_length(d);
+}
 
 /* allowed interval lo <(=) v <(=) hi; why explains a bound taken from elsewhere */
 typedef struct { double lo, hi; int lo_open, hi_open; const char *why; } rng;
@@ -292,7 +300,10 @@ static int presag(const ctx *c, const ole_ynode *it, const char *f, ole_span_def
  * ole_model_file_keys() (end of file) enumerates them, so docs/model-file.md can be
  * checked against the parser (tests/test_docs.c). */
 static const char *const root_keys[] = { "name", "catenary", "faults", "pantographs", "simulation", "fatigue", "wear",
-                                         NULL };
+                                         "route", NULL };
+/* a route file (src/route_file.c): route.sections[], each a tension section */
+static const char *const route_keys[] = { "sections", NULL };
+static const char *const route_section_keys[] = { "name", "include", "catenary", "faults", "overlap_spans", NULL };
 static const char *const fatigue_keys[] = { "contact_wire", "messenger_wire", "dropper_sn", "contact_wire_sn", NULL };
 static const char *const section_keys[] = { "area_m2", "fibre_m", "youngs_modulus_Pa", NULL };
 static const char *const dropper_sn_keys[] = { "range_N", "cycles", "slope", "knee_N", "slope2", NULL };
@@ -592,7 +603,7 @@ static int panto_item(const ctx *c, const ole_ynode *it, const char *f, double L
 static int pantographs(const ctx *c, const ole_ynode *root, ole_desc *d)
 {
     const ole_ynode *l;
-    double L = ole_desc_line_length(d);
+    double L = travel_length(c, d);
     if (seq(c, root, "", "pantographs", OLE_MAX_PANTO, &l)) return 1;
     for (int i = 0; l && i < l->n; i++)
         if (panto_item(c, l->items[i], idx_path("pantographs", i).s, L, &d->panto[i])) return 1;
@@ -616,7 +627,7 @@ static int simulation(const ctx *c, const ole_ynode *root, ole_desc *d)
     const char *const *keys = simulation_keys;
     const char *f = "simulation";
     const ole_ynode *m;
-    double L = ole_desc_line_length(d);
+    double L = travel_length(c, d);
     int nw = 0, filter = 0, integ = 0;
     d->window_m[0] = 0.0;
     d->window_m[1] = L;
@@ -699,21 +710,48 @@ static int wear(const ctx *c, const ole_ynode *root, ole_desc *d)
     return num_map(c, root, "", "wear", 0, wear_keys, f);
 }
 
-int ole_desc_from_yaml(const ole_ynode *root, const char *path, ole_desc *d, char *err, size_t errlen)
+/* a route file (top-level route:) is read by ole_route_load (route_file.c), not here */
+static int not_a_route(const ctx *c, const ole_ynode *root)
+{
+    const ole_ynode *r = ole_ymap_get(root, "route");
+    if (!r) return 0;
+    return fail(c, r, "route", "a route of tension sections: this reads one catenary (routes: ole_route_load, "
+                "olesim check)");
+}
+
+int ole_desc_from_yaml_travel(const ole_ynode *root, const char *path, double travel_m, ole_desc *d, char *err,
+                              size_t errlen)
 {
     const char *const *keys = root_keys;
-    ctx c = { path && *path ? path : "(model)", err, errlen };
+    ctx c = { path && *path ? path : "(model)", err, errlen, travel_m };
     memset(d, 0, sizeof *d);
     snprintf(d->path, sizeof d->path, "%s", path ? path : "");
     if (!root || root->kind != OLE_YMAP) {
         if (err && errlen) snprintf(err, errlen, "%s:%d: the model must be a YAML mapping", c.file, root ? root->line : 1);
         return OLE_EINPUT;
     }
-    int bad = check_keys(&c, root, "", keys) || model_name(&c, root, d->path, d) || catenary(&c, root, d)
-           || faults(&c, root, d) || pantographs(&c, root, d) || simulation(&c, root, d)
+    int bad = check_keys(&c, root, "", keys) || not_a_route(&c, root) || model_name(&c, root, d->path, d)
+           || catenary(&c, root, d) || faults(&c, root, d) || pantographs(&c, root, d) || simulation(&c, root, d)
            || fatigue(&c, root, d) || wear(&c, root, d);
     if (bad) ole_desc_free(d);
     return bad ? OLE_EINPUT : OLE_OK;
+}
+
+int ole_desc_from_yaml(const ole_ynode *root, const char *path, ole_desc *d, char *err, size_t errlen)
+{
+    return ole_desc_from_yaml_travel(root, path, 0.0, d, err, errlen);
+}
+
+int ole_model_check_keys(const ole_ynode *m, const char *path, const char *field, const char *group, char *err,
+                         size_t errlen)
+{
+    ctx c = { path && *path ? path : "(model)", err, errlen, 0.0 };
+    int ng;
+    const ole_key_group *g = ole_model_file_keys(&ng);
+    for (int i = 0; i < ng; i++)
+        if (!strcmp(g[i].parent, group)) return check_keys(&c, m, field, g[i].keys) ? OLE_EINPUT : OLE_OK;
+    if (err && errlen) snprintf(err, errlen, "%s: internal: no key group '%s'", c.file, group);
+    return OLE_EINPUT;
 }
 
 int ole_desc_load(const char *path, const char *const *sets, int n_sets, ole_desc *d, char *err, size_t errlen)
@@ -796,6 +834,8 @@ static const ole_key_group key_groups[] = {
     GROUP("fatigue.dropper_sn", dropper_sn_keys),
     GROUP("fatigue.contact_wire_sn", cw_sn_keys),
     GROUP("wear", wear_keys),
+    GROUP("route", route_keys),
+    GROUP("route.sections[]", route_section_keys),
 };
 
 const ole_key_group *ole_model_file_keys(int *n_groups)

@@ -152,6 +152,15 @@ TEST(docs_model_keys_reach_the_parser)
     CHECK(doc.n > 0);
 }
 
+/* a route's section holds a catenary and faults as the top level does: its keys are those */
+static const char *as_documented(const char *p)
+{
+    static const char sec[] = "route.sections[].";
+    size_t n = strlen(sec);
+    if (!strncmp(p, sec, n) && (!strncmp(p + n, "catenary.", 9) || !strncmp(p + n, "faults[].", 9))) return p + n;
+    return p;
+}
+
 /* the dotted keys of every mapping in tree n (items of a sequence as "[]") not in doc;
  * prints each, returns their number */
 static int undocumented(const ole_ynode *n, const char *path, const key_set *doc, const char *file)
@@ -161,7 +170,7 @@ static int undocumented(const ole_ynode *n, const char *path, const key_set *doc
     for (int i = 0; n && i < n->n; i++) {
         if (n->kind == OLE_YMAP) {
             snprintf(p, sizeof p, "%s%s%s", path, *path ? "." : "", n->keys[i]);
-            if (find(doc, p) < 0) {
+            if (find(doc, as_documented(p)) < 0) {
                 bad++;
                 printf("    %s:%d: key `%s` is used but has no row in %s\n", file, n->key_lines[i], p, DOC);
             }
@@ -200,5 +209,6 @@ static int folder_documented(const char *dir, const char *which)
 TEST(docs_shipped_files_use_documented_keys)
 {
     CHECK(folder_documented("models", "model") == 0);
+    CHECK(folder_documented("models/route", "model") == 0);   /* a route's section files */
     CHECK(folder_documented("validation/en50318", "case") == 0);
 }
