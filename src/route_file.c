@@ -295,18 +295,20 @@ done:
 static int check_overlaps(ole_route *rt, const sec_src *src, const char *path, char *err, size_t errlen)
 {
     char f[96];
+    for (int j = 0; j < rt->n_sec; j++) {   /* named at the later of the two overlaps (the next section's key) */
+        int before = rt->sec[j].overlap_spans, after = j + 1 < rt->n_sec ? rt->sec[j + 1].overlap_spans : 0;
+        int at = j + 1 < rt->n_sec ? j + 1 : j;
+        snprintf(f, sizeof f, "route.sections[%d].overlap_spans", at);
+        if (before + after >= rt->sec[j].d.n_spans)
+            return bad(err, errlen, path, src[at].overlap, f, "%d: section %s has %d spans, %d shared with the "
+                       "previous section and %d with the next: overlaps must not meet (each section keeps at least "
+                       "one span its own, so that at most two contact wires lie over any point)",
+                       rt->sec[at].overlap_spans, rt->sec[j].name, rt->sec[j].d.n_spans, before, after);
+    }
     for (int i = 1; i < rt->n_sec; i++) {
         const ole_desc *a = &rt->sec[i - 1].d, *b = &rt->sec[i].d;
         int K = rt->sec[i].overlap_spans;
         snprintf(f, sizeof f, "route.sections[%d].overlap_spans", i);
-        for (int j = i - 1; j <= i; j++) {
-            int before = rt->sec[j].overlap_spans, after = j + 1 < rt->n_sec ? rt->sec[j + 1].overlap_spans : 0;
-            if (before + after >= rt->sec[j].d.n_spans)
-                return bad(err, errlen, path, src[i].overlap, f, "%d: section %s has %d spans, %d shared with the "
-                           "previous section and %d with the next: overlaps must not meet (each section keeps at least "
-                           "one span its own, so that at most two contact wires lie over any point)", K,
-                           rt->sec[j].name, rt->sec[j].d.n_spans, before, after);
-        }
         for (int j = 0; j < K; j++) {
             int ja = a->n_spans - K + j;
             double la = a->spans[ja].length_m, lb = b->spans[j].length_m;

@@ -231,7 +231,8 @@ TEST(route_file_bad_inputs)
         { "2", "", NULL, NULL, 0, NULL, NULL },   /* valid: row 0 checked separately */
         { "3", "", NULL, "route.yaml", 17, "route.sections[1].overlap_spans",
           "span 1 of S2 (65.0000 m" },                                            /* 60 65 70 against 65 70 60 */
-        { "4", "", NULL, "route.yaml", 17, "route.sections[1].overlap_spans", "overlaps must not meet" },
+        { "4", "", NULL, "route.yaml", 18, "route.sections[2].overlap_spans",   /* named at the later overlap */
+          "section S2 has 5 spans, 4 shared with the previous section and 1 with the next: overlaps must not meet" },
         { "2", "    overlap_spans_x: 1\n", NULL, "route.yaml", 19, "route.sections[2].overlap_spans_x",
           "unknown key (did you mean 'overlap_spans'?)" },
         { "2", "    include: s2.yaml\n", NULL, "route.yaml", 20, "route.sections[2]",
@@ -321,7 +322,7 @@ TEST(route_file_set_reaches_sections)
     rm_tmp();
 }
 
-/* ---------------------------------------------------------------- truncated files */
+/* ---------------------------------------------------------------- truncated and mutated files */
 /* every prefix of the route file (cut every 37 bytes) and of the shipped test route: a clean
  * answer, never a crash (the sanitizer builds and valgrind run this too) */
 static int truncations(const char *src_path, const char *name)
@@ -345,6 +346,32 @@ static int truncations(const char *src_path, const char *name)
     return tried;
 }
 
+/* one character of a route file replaced, at every 53rd byte, by each of a few YAML-significant
+ * ones: the same clean answer */
+static int mutations(const char *src_path, const char *name)
+{
+    static const char subst[] = ":-[]{} 0\n#9,";
+    FILE *f = fopen(src_path, "rb");
+    static char text[1 << 16];
+    size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
+    int tried = 0;
+    if (f) fclose(f);
+    text[n] = '\0';
+    for (size_t at = 0; at < n; at += 53)
+        for (size_t k = (at / 53) % 3; k < sizeof subst - 1; k += 3) {
+            char c = text[at], err[OLE_ERRLEN] = "";
+            ole_route r;
+            text[at] = subst[k];
+            put(name, text);
+            text[at] = c;
+            int rc = load(name, NULL, 0, &r, err);
+            CHECK(rc == OLE_OK || (rc == OLE_EINPUT && err[0] && r.sec == NULL && r.d.spans == NULL));
+            if (rc == OLE_OK) ole_route_free(&r);
+            tried++;
+        }
+    return tried;
+}
+
 TEST(route_file_truncated_no_crash)
 {
     if (mkdir_tmp()) { CHECK(0); return; }
@@ -353,8 +380,9 @@ TEST(route_file_truncated_no_crash)
     snprintf(p, sizeof p, "%s/route.yaml", dir);
     int n = truncations(p, "cut.yaml");
     n += truncations("models/route_3sections.yaml", "cut3.yaml");
-    NOTE("%d truncated route files: each loads or is refused with a message", n);
-    CHECK(n > 100);
+    int m = mutations(p, "mut.yaml") + mutations("models/route_3sections.yaml", "mut3.yaml");
+    NOTE("%d truncated and %d mutated route files: each loads or is refused with a message", n, m);
+    CHECK(n > 100 && m > 100);
     rm_tmp();
 }
 

@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# route.sh: command-line tests of route files (docs/model-file.md, Routes; docs/commands.md,
+# check): `olesim check` on the shipped routes prints their chainage, length and masts and
+# compiles every section; on a one-section model file it prints that one section; bad route
+# input (an included file's bad value through --set, a missing included file, overlaps that
+# meet) exits 2 naming the file and line; the other commands refuse a route file with exit 2.
+# Writes only into a temporary directory.  The last line is "route: N passed, M failed".
+set -u
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+cd "$ROOT" || exit 1
+OLESIM="$ROOT/${OLESIM_BUILD:-build}/olesim"
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/olesim-route.XXXXXX") || exit 1
+trap 'rm -rf "$TMP"' EXIT
+passed=0; failed=0
+ok()   { passed=$((passed + 1)); echo "ok - $1"; }
+fail() { failed=$((failed + 1)); echo "FAIL - $1: $2"; }
+check() { if [ -z "$2" ]; then ok "$1"; else fail "$1" "${2%; }"; fi; }
+x() { "$OLESIM" "$@" >"$TMP/out" 2>"$TMP/err"; RC=$?; }
+has() { grep -qF -- "$2" "$1"; }
+errtxt() { head -n 3 "$TMP/err" | tr '\n' ' ' | cut -c 1-300; }
+if [ ! -x "$OLESIM" ]; then fail "build/olesim exists" "run make"; echo "route: $passed passed, $failed failed"; exit 1; fi
+
+# the test route: 3 x 480 m with 2-span overlaps -> 1200 m, first masts 0, 360, 720, 21 masts
+x check models/route_3sections.yaml
+p=""
+[ $RC -eq 0 ] || p+="exit $RC ($(errtxt)); "
+has "$TMP/out" "3 tension sections, 1200.000 m, 21 masts" || p+="no '3 tension sections, 1200.000 m, 21 masts'; "
+grep -qE '^  S2 +360\.000 +480\.000 +8 +2 +420\.000 - +780\.000' "$TMP/out" || p+="S2's row is not x0 360, L 480, 8 spans, overlap 2, own 420-780; "
+has "$TMP/out" "overlap      S2 / S3: 720.000 - 840.000 m (2 spans)" || p+="no overlap S2 / S3 720-840; "
+has "$TMP/out" "ok           every section compiles" || p+="no 'every section compiles'; "
+[ -s "$TMP/err" ] && p+="stderr not empty: $(errtxt); "
+check "check route_3sections.yaml: chainage, overlaps, masts, every section compiled" "$p"
+
+x check models/route_20km_like.yaml
+p=""
+[ $RC -eq 0 ] || p+="exit $RC ($(errtxt)); "
+has "$TMP/out" "18 tension sections, 20728.000 m, 356 masts" || p+="no '18 tension sections, 20728.000 m, 356 masts'; "
+has "$TMP/out" "2 pantographs" || p+="no '2 pantographs'; "
+check "check route_20km_like.yaml: 18 sections, 20728 m, 356 masts, compiled" "$p"
+
+x check models/en50318_2002.yaml
+p=""
+[ $RC -eq 0 ] || p+="exit $RC ($(errtxt)); "
+has "$TMP/out" "1 tension section, 600.000 m, 11 masts" || p+="no '1 tension section, 600.000 m, 11 masts'; "
+check "check on a model file: a one-section route" "$p"
+
+# --set into an included section: the included file is named, as a --set value
+x check models/route_20km_like.yaml --set route.sections.1.catenary.contact_wire.tension_N=-1
+p=""
+[ $RC -eq 2 ] || p+="exit $RC, want 2; "
+has "$TMP/err" "models/route/s02.yaml: --set: catenary.contact_wire.tension_N: must be > 0" || p+="message: $(errtxt); "
+check "check --set route.sections.1.catenary...: bad value named in the included file, exit 2" "$p"
+
+# overlaps that meet; a missing included file
+x check models/route_3sections.yaml --set route.sections.2.overlap_spans=7
+p=""
+[ $RC -eq 2 ] || p+="exit $RC, want 2; "
+has "$TMP/err" "route.sections[2].overlap_spans: 7: section S2 has 8 spans, 2 shared with the previous section and 7 with the next: overlaps must not meet" || p+="message: $(errtxt); "
+check "check: overlaps that meet, exit 2" "$p"
+mkdir -p "$TMP/r"
+printf 'route:\n  sections:\n    - include: nowhere.yaml\nsimulation: {speed_kmh: 100}\n' >"$TMP/r/route.yaml"
+x check "$TMP/r/route.yaml"
+p=""
+[ $RC -eq 2 ] || p+="exit $RC, want 2; "
+has "$TMP/err" "$TMP/r/route.yaml:3: route.sections[0].include: cannot read the included file" || p+="message: $(errtxt); "
+has "$TMP/err" "$TMP/r/nowhere.yaml" || p+="the included path is not named: $(errtxt); "
+check "check: a missing included file named with the route file's line, exit 2" "$p"
+
+# other commands read one catenary: a route file is bad input for them
+x run models/route_3sections.yaml --out "$TMP/run" --no-plots --quiet
+p=""
+[ $RC -eq 2 ] || p+="exit $RC, want 2; "
+has "$TMP/err" "models/route_3sections.yaml:25: route: a route of tension sections" || p+="message: $(errtxt); "
+[ -e "$TMP/run/summary.json" ] && p+="wrote summary.json; "
+check "run on a route file: exit 2, the route: key named, nothing written" "$p"
+
+x check --help
+p=""
+[ $RC -eq 0 ] || p+="exit $RC; "
+has "$TMP/out" "olesim check MODEL" || p+="no synopsis; "
+check "check --help" "$p"
+
+echo "route: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
