@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# sanitize.sh [BUILD]: the unit tests, tests/cli.sh and tests/hardening.sh on the
+# sanitize.sh [BUILD]: the unit tests, tests/cli.sh, tests/hardening.sh and tests/route.sh on the
 # AddressSanitizer + UndefinedBehaviorSanitizer build (make sanitize builds it in
 # build-san/).  Leak detection on.  An ASan or LeakSanitizer report makes the
 # program exit 86 and is also written to a file (log_path), each counted as one
@@ -23,7 +23,7 @@ export ASAN_OPTIONS="detect_leaks=1:exitcode=86:detect_stack_use_after_return=1:
 export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitize.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=87:suppressions=$PWD/scripts/sanitize.supp"
 passed=0; failed=0
-for suite in "$B/unit_tests" "bash tests/cli.sh" "bash tests/hardening.sh"; do
+for suite in "$B/unit_tests" "bash tests/cli.sh" "bash tests/hardening.sh" "bash tests/route.sh"; do
     name=$(basename "${suite##* }")
     echo "== $suite (sanitizers)"
     $suite > "$log/$name.out" 2>&1

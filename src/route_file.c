@@ -443,6 +443,7 @@ int ole_route_load(const char *path, const char *const *sets, int n_sets, ole_ro
 {
     memset(r, 0, sizeof *r);
     if (err && errlen) err[0] = '\0';
+    if (!path || !*path) return bad(err, errlen, "(route)", NULL, "path", "no file name given");
     snprintf(r->path, sizeof r->path, "%s", path ? path : "");
     ole_ynode *root = ole_yaml_load(path, err, errlen);
     int rc = root ? OLE_OK : OLE_EINPUT;

@@ -294,6 +294,7 @@ TEST(route_file_bad_inputs)
     CHECK(load("r2.yaml", NULL, 0, &r, err) == OLE_EINPUT && strstr(err, "r2.yaml:1: route.sections: missing required key"));
     put("r2.yaml", "route: {sections: [{name: a}]}\nsimulation: {speed_kmh: 100}\n");
     CHECK(load("r2.yaml", NULL, 0, &r, err) == OLE_EINPUT && strstr(err, "r2.yaml:1: route.sections[0]: missing its catenary"));
+    CHECK(ole_route_load(NULL, NULL, 0, &r, err, sizeof err) == OLE_EINPUT && err[0] && r.sec == NULL);
     NOTE("%d bad route inputs named by file, line and field", n - 2 + 6);
     rm_tmp();
 }
