@@ -566,6 +566,7 @@ typedef struct {
     int all_active;           /* 1: integrate every section over the whole run (tests of the activation) */
     ole_section_done_fn section_done;
     void *section_done_ctx;
+    int no_plots;             /* 1: ole_route_write_outputs draws no plots (0, the default: scripts/plot-route.sh) */
 } ole_route_opts;
 void ole_route_opts_default(const ole_route *rt, ole_route_opts *o);
 /* Newmark over the sections that matter: a section joins when a pantograph comes within reach of
@@ -576,5 +577,27 @@ void ole_route_results_free(ole_route_results *r);
 /* output folder of a route run (docs/commands.md) */
 int ole_route_write_outputs(const ole_route *rt, const ole_route_opts *o, const ole_route_results *r,
                             const char *dir, char *err, size_t errlen);
+/* the per-section outputs (src/route_output.c): an ole_section_done_fn writing DIR/sections/NN-NAME/
+ * (droppers.csv, damage.csv, support_forces.csv, wear.csv, cw_stress.csv with fatigue.contact_wire) from
+ * the section's model and record, keeping only the few numbers below for summary.json.  Set rt and dir,
+ * the rest zero, and pass it as section_done_ctx with section_done = ole_route_section_writer:
+ * ole_route_write_outputs then finds it in the options. */
+typedef struct {
+    int done;                 /* 1 once its files are written */
+    int unknowns;             /* its model's free DOFs */
+    double dropper_force_max_N, dropper_force_range_max_N;   /* over its droppers and its record (N) */
+    double cw_stress_range_max_MPa;                          /* NAN without fatigue.contact_wire */
+    double damage_max;                                       /* largest Miner damage of a dropper or contact-wire
+                                                                location (NAN without an S-N curve) */
+    double wear_index_max, wear_index_max_x_m;               /* its wear bins: the largest, its centre (chainage) */
+} ole_route_sec_summary;
+typedef struct {
+    const ole_route *rt;
+    char dir[4096];
+    ole_route_sec_summary sec[OLE_MAX_SECTIONS];
+} ole_route_writer;
+int ole_route_section_writer(void *ctx, int sec, const ole_model *m, const ole_results *r, char *err, size_t errlen);
+/* DATADIR/scripts/plot-route.sh DIR (ole_datadir); OLE_EIO with the script's message when a plot is not written */
+int ole_route_plot(const char *dir, char *err, size_t errlen);
 
 #endif

@@ -11,7 +11,8 @@
 #include "wear.h"
 
 /* a description built in code (tests) leaves them 0: the model file's defaults */
-static double bin_m(const ole_desc *d) { return d->wear_bin_m > 0 ? d->wear_bin_m : 0.5; }
+double ole_wear_bin_m(const ole_desc *d) { return d->wear_bin_m > 0 ? d->wear_bin_m : 0.5; }
+#define bin_m ole_wear_bin_m
 
 int ole_wear_nbins(const ole_model *m)
 {

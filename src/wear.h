@@ -4,6 +4,8 @@
 #include <stdio.h>
 #include "olesim.h"
 
+/* the bin width (m): wear.bin_m, 0.5 when not given */
+double ole_wear_bin_m(const ole_desc *d);
 /* number of position bins of desc.wear_bin_m over the line */
 int ole_wear_nbins(const ole_model *m);
 /* per bin b ([b w, (b + 1) w) from x = 0): mechanical (Archard) and electrical (arcing) terms */
