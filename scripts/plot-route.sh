@@ -2,12 +2,13 @@
 # plot-route.sh OUTDIR: plots a route run's folder (docs/commands.md "Output folder of a route run",
 # src/route_output.c) with gnuplot, pantograph 0, each plot as OUTDIR/NAME.png and OUTDIR/NAME.svg
 # (scripts/plot-lib.sh: written under a temporary name, checked whole, renamed): route_force (the
-# filtered total force along the whole route as its envelope per bin, min to max, and the bin's mean,
-# so 20 km stay readable and the SVG small; section boundaries dashed, overlaps shaded),
-# route_sections (sigma and Fm - 3 sigma per section as bars over its own chainage), route_uplift
-# (largest uplift at every mast) and route_panels_K (four sections a page: the total force and each
-# wire's share).  Silent on success; a message and exit 1 when an input or gnuplot is missing or a
-# plot cannot be written: then no partial file is left and no route plot of an earlier run either.
+# filtered total force along the whole route as its envelope, min to max and the mean, per span on
+# a route of 100 spans or more, else per bin: 20 km stay readable and the SVG small; section
+# boundaries dashed, overlaps shaded), route_sections (sigma and Fm - 3 sigma per section as bars
+# over its own chainage), route_uplift (largest uplift at every mast) and route_panels_K (four
+# sections a page: the total force and each wire's share; every k-th sample, at most about 5000
+# points a panel).  Silent on success; a message and exit 1 when an input or gnuplot is missing or
+# a plot cannot be written: then no partial file is left and no route plot of an earlier run either.
 # OLESIM_GNUPLOT names the gnuplot program (tests).  Needs bash, awk, gnuplot.
 set -eu
 
@@ -25,7 +26,6 @@ done
 for f in common.gp route_force.gp route_sections.gp route_uplift.gp route_panels.gp; do
     [ -r "$plotdir/$f" ] || die "missing gnuplot script: $plotdir/$f"
 done
-plot_init || die "cannot plot"
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/plot-route.XXXXXX") || die "cannot create a temporary folder"
 cleanup() {   # on failure: no route plot left that this call did not write whole
@@ -40,6 +40,7 @@ cleanup() {   # on failure: no route plot left that this call did not write whol
     fi
 }
 trap cleanup EXIT
+plot_init || die "cannot plot"
 
 # 1-based index of the header column NAME in CSV FILE
 need_col() {
@@ -80,24 +81,39 @@ awk -v n="$n_sec" '
     { if (FNR > 1) printf "set arrow from %.10g, graph 0 to %.10g, graph 1 nohead back dt 2 lw 1 lc rgb \"#555555\"\n", $4, $4
       if (n <= 40) printf "set label \"%d\" at %.10g, graph 0.97 center front font \",9\" tc rgb \"#333333\"\n", $1, ($4 + $5) / 2 }' \
     "$tmp/ovl.txt" "$tmp/sec.txt" > "$tmp/marks.gp"
-# the envelope of the filtered force per bin: about 3000 bins along the route, at least 0.5 m
-awk -F, -v cx="$c_x" -v cf="$c_ff" -v L="$length" 'BEGIN { w = L / 3000; if (w < 0.5) w = 0.5 }
-    NR > 1 && NF { b = int($cx / w); f = $cf + 0; if (!(b in n)) { lo[b] = f; hi[b] = f; o[++m] = b }
+# the envelope of the filtered force per bin: per span (between consecutive masts) on a route of 100 spans
+# or more, else about 3000 bins of at least 0.5 m; x of the contact point increases sample by sample
+awk -F, 'NR > 1 { print $3 + 0 }' "$out/masts.csv" | sort -g -u > "$tmp/edges.txt"
+n_edges=$(wc -l < "$tmp/edges.txt")
+bin_note="per span"
+[ "$n_edges" -gt 100 ] || bin_note=$(awk -v L="$length" 'BEGIN { w = L / 3000; if (w < 0.5) w = 0.5; printf "per %.3g m", w }')
+awk -F, -v cx="$c_x" -v cf="$c_ff" -v L="$length" -v spans=$([ "$n_edges" -gt 100 ] && echo 1 || echo 0) '
+    BEGIN { w = L / 3000; if (w < 0.5) w = 0.5 }
+    FILENAME == ARGV[1] { e[ne++] = $1 + 0; next }
+    FNR > 1 && NF { x = $cx + 0; f = $cf + 0
+      if (spans) { while (j + 1 < ne && x > e[j + 1]) j++; b = j; c = j + 1 < ne ? (e[j] + e[j + 1]) / 2 : e[j] }
+      else { b = int(x / w); c = (b + 0.5) * w }
+      if (!(b in n)) { lo[b] = f; hi[b] = f; o[++m] = b; mid[b] = c }
       if (f < lo[b]) lo[b] = f; if (f > hi[b]) hi[b] = f; s[b] += f; n[b]++ }
-    END { for (i = 1; i <= m; i++) { b = o[i]; printf "%.6f,%.6f,%.6f,%.6f\n", (b + 0.5) * w, lo[b], hi[b], s[b] / n[b] } }' \
-    "$contact" > "$tmp/envelope.csv"
+    END { for (i = 1; i <= m; i++) { b = o[i]; printf "%.6f,%.6f,%.6f,%.6f\n", mid[b], lo[b], hi[b], s[b] / n[b] } }' \
+    "$tmp/edges.txt" "$contact" > "$tmp/envelope.csv"
 read -r xmin xmax < <(awk -F, 'NR == 1 { a = $1 } { b = $1 } END { print a, b }' "$tmp/envelope.csv")
 # each section's samples (pantograph 0): x, filtered total, its wire's force, the other wires' force
-awk -F, -v cx="$c_x" -v cf="$c_ff" -v w1="$c_w1" -v f1="$c_f1" -v w2="$c_w2" -v f2="$c_f2" -v dir="$tmp" '
-    FILENAME == ARGV[1] { split($0, s, " "); a[s[1]] = s[2]; b[s[1]] = s[3]; ns++; next }
+# (every k-th sample: at most about 5000 points a panel, from the leading contact point's sample spacing)
+dx=$(awk -F, -v cx="$c_x" 'NR == 2 { a = $cx } NR == 3 { print ($cx - a > 0 ? $cx - a : 1); exit }' "$contact")
+awk -F, -v dx="$dx" -v cx="$c_x" -v cf="$c_ff" -v w1="$c_w1" -v f1="$c_f1" -v w2="$c_w2" -v f2="$c_f2" -v dir="$tmp" '
+    FILENAME == ARGV[1] { split($0, s, " "); a[s[1]] = s[2]; b[s[1]] = s[3]; ns++
+        stride[s[1]] = int((s[3] - s[2]) / dx / 5000) + 1; next }
     FNR > 1 && NF { x = $cx + 0; for (i = 0; i < ns; i++) if (x >= a[i] && x <= b[i]) {
         own = ($w1 == i ? $f1 : 0) + ($w2 == i ? $f2 : 0); tot = $f1 + $f2
+        if (seen[i]++ % stride[i]) continue
         printf "%s,%s,%.6f,%.6f\n", x, $cf, own, tot - own > (dir "/sec_" i ".csv") } }' "$tmp/sec.txt" "$contact"
 awk -F, 'NR > 1 { print $3 "," $4 "," ($1 % 2) }' "$out/masts.csv" > "$tmp/masts.csv"
 
 cat > "$tmp/params.gp" <<EOP
 plotdir = $(gp_quote "$plotdir")
 tag = $(gp_quote "$tag")
+bin_note = $(gp_quote "$bin_note")
 envelope = $(gp_quote "$tmp/envelope.csv")
 marks = $(gp_quote "$tmp/marks.gp")
 sections = $(gp_quote "$tmp/sections.csv")

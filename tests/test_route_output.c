@@ -481,6 +481,10 @@ TEST(route_output_plots)
     CHECK(strstr(err, "plots not written") != NULL);
     snprintf(cmd, sizeof cmd, "ls -a '%s' | grep -q 'tmp\\|plot-route.log'", dir);
     CHECK(system(cmd) != 0);
+    snprintf(cmd, sizeof cmd, "%s/route_force.png", dir);
+    CHECK(access(cmd, F_OK) != 0);   /* the earlier run's plots are not left beside a failed call */
+    snprintf(cmd, sizeof cmd, "%s/summary.json", dir);
+    CHECK(access(cmd, R_OK) == 0);   /* the data stay */
     remove_tree(dir);
     fixture_free(&fx);
 }
