@@ -26,6 +26,11 @@ int ole_route_postprocess(const ole_route *rt, ole_route_results *res, char *err
     size_t ns = res->n_samples;
     int np = res->n_panto;
     if (ns == 0 || np <= 0 || !res->force_N || !res->x_m) { snprintf(err, errlen, "route run: no samples to process"); return OLE_EINPUT; }
+    if (np > OLE_MAX_PANTO || res->n_sec != rt->n_sec || rt->n_sec > OLE_MAX_SECTIONS || (rt->n_sec > 0 && (!res->sec || !rt->sec))) {
+        snprintf(err, errlen, "route run: %d pantographs (at most %d), %d section results for %d sections (at most %d)",
+                 np, OLE_MAX_PANTO, res->n_sec, rt->n_sec, OLE_MAX_SECTIONS);
+        return OLE_EINPUT;
+    }
     if (!res->force_filt_N && !(res->force_filt_N = malloc(sizeof *res->force_filt_N * ns * (size_t)np))) {
         snprintf(err, errlen, "route run: out of memory for the filtered force");
         return OLE_ENUM;
@@ -39,7 +44,7 @@ int ole_route_postprocess(const ole_route *rt, ole_route_results *res, char *err
                      rt->d.window_m[0], rt->d.window_m[1]);
             return OLE_EINPUT;
         }
-        for (int i = 0; i < res->n_sec && res->sec; i++)   /* a section never reached: n = 0, the rest NAN */
+        for (int i = 0; i < res->n_sec; i++)   /* a section never reached: n = 0, the rest NAN */
             ole_force_stats_compute(x, f, ff, ns, rt->sec[i].own_m[0], rt->sec[i].own_m[1], &res->sec[i].stats[p]);
     }
     return OLE_OK;
@@ -86,7 +91,7 @@ static double wire_force(const ole_route_results *r, int p, size_t k, int s)
 static void overlap_clear(ole_route_overlap *o)
 {
     o->n = 0;
-    o->mean_N = o->max_N = o->min_N = o->raw_max_N = o->raw_min_N = o->jump_max_N = o->jump_x_m = NAN;
+    o->mean_N = o->max_N = o->min_N = o->raw_max_N = o->raw_min_N = o->jump_max_N = o->jump_x_m = o->jump_ref_N = NAN;
     o->double_s = o->double_m = 0.0;
     o->cross_x_m = o->share_leaving = o->share_arriving = NAN;
 }
@@ -107,7 +112,19 @@ static void overlap_wires(const ole_route_results *r, ole_route_overlap *o, size
     }
 }
 
-static void overlap_compute(const ole_route_results *r, ole_route_overlap *o)
+/* the largest step of f between samples both in [a, b] and not both in the overlap */
+static double jump_outside(const ole_route_overlap *o, const double *x, const double *f, size_t ns, double a, double b)
+{
+    double j = NAN;
+    for (size_t k = 0; k + 1 < ns; k++) {
+        if (x[k] < a || x[k] > b || x[k + 1] < a || x[k + 1] > b) continue;
+        if (x[k] >= o->x0_m && x[k] <= o->x1_m && x[k + 1] >= o->x0_m && x[k + 1] <= o->x1_m) continue;
+        if (!(fabs(f[k + 1] - f[k]) <= j)) j = fabs(f[k + 1] - f[k]);
+    }
+    return j;
+}
+
+static void overlap_compute(const ole_route *rt, const ole_route_results *r, ole_route_overlap *o)
 {
     size_t ns = r->n_samples, p0 = (size_t)o->panto * ns;
     const double *x = r->x_m + p0, *f = r->force_N + p0, *ff = r->force_filt_N + p0;
@@ -127,6 +144,7 @@ static void overlap_compute(const ole_route_results *r, ole_route_overlap *o)
     }
     if (o->n) o->mean_N = sum / (double)o->n;
     else o->jump_max_N = NAN;
+    o->jump_ref_N = jump_outside(o, x, f, ns, rt->sec[o->sec - 1].x0_m, rt->sec[o->sec].x0_m + rt->sec[o->sec].length_m);
 }
 
 int ole_route_overlaps(const ole_route *rt, const ole_route_results *r, ole_route_overlap **out, int *n)
@@ -140,7 +158,7 @@ int ole_route_overlaps(const ole_route *rt, const ole_route_results *r, ole_rout
         for (int p = 0; p < r->n_panto; p++) {
             ole_route_overlap *o = &(*out)[(*n)++];
             o->sec = i; o->panto = p; o->x0_m = x0; o->x1_m = x1;
-            overlap_compute(r, o);
+            overlap_compute(rt, r, o);
         }
     }
     return OLE_OK;
@@ -260,14 +278,14 @@ static int write_overlaps(const route_out *c, FILE *f)
     int n;
     if (ole_route_overlaps(c->rt, c->r, &v, &n)) return OLE_ENUM;
     fputs("overlap,leaving,arriving,pantograph,x0_m,x1_m,samples,mean_N,max_N,min_N,raw_max_N,raw_min_N,jump_max_N,"
-          "jump_x_m,double_contact_s,double_contact_m,handover_x_m,share_leaving,share_arriving\n", f);
+          "jump_x_m,jump_ref_N,double_contact_s,double_contact_m,handover_x_m,share_leaving,share_arriving\n", f);
     for (int i = 0, k = 0; i < n; i++) {
         const ole_route_overlap *o = &v[i];
         if (o->panto == 0) k++;
         fprintf(f, "%d,%d,%d,%d,%.6f,%.6f,%zu", k, o->sec - 1, o->sec, o->panto, o->x0_m, o->x1_m, o->n);
-        double x[12] = { o->mean_N, o->max_N, o->min_N, o->raw_max_N, o->raw_min_N, o->jump_max_N, o->jump_x_m,
-                         o->double_s, o->double_m, o->cross_x_m, o->share_leaving, o->share_arriving };
-        for (int j = 0; j < 12; j++) { fputc(',', f); cnum(f, "%.6f", x[j]); }
+        double x[13] = { o->mean_N, o->max_N, o->min_N, o->raw_max_N, o->raw_min_N, o->jump_max_N, o->jump_x_m,
+                         o->jump_ref_N, o->double_s, o->double_m, o->cross_x_m, o->share_leaving, o->share_arriving };
+        for (int j = 0; j < 13; j++) { fputc(',', f); cnum(f, "%.6f", x[j]); }
         fputc('\n', f);
     }
     free(v);
@@ -500,6 +518,7 @@ static void summary_overlaps(const ole_route_overlap *v, int n, FILE *f)
         jnum(f, o->mean_N); fputs(", \"max_N\": ", f); jnum(f, o->max_N); fputs(", \"min_N\": ", f); jnum(f, o->min_N);
         fputs(", \"raw_max_N\": ", f); jnum(f, o->raw_max_N); fputs(", \"raw_min_N\": ", f); jnum(f, o->raw_min_N);
         fputs(", \"jump_max_N\": ", f); jnum(f, o->jump_max_N); fputs(", \"jump_x_m\": ", f); jnum(f, o->jump_x_m);
+        fputs(", \"jump_ref_N\": ", f); jnum(f, o->jump_ref_N);
         fputs(", \"double_contact_s\": ", f); jnum(f, o->double_s); fputs(", \"double_contact_m\": ", f); jnum(f, o->double_m);
         fputs(", \"handover_x_m\": ", f); jnum(f, o->cross_x_m);
         fputs(", \"share_leaving\": ", f); jnum(f, o->share_leaving); fputs(", \"share_arriving\": ", f); jnum(f, o->share_arriving);
@@ -547,9 +566,11 @@ static int write_atomic(const char *dir, const char *name, route_writer_fn fn, c
 
 static int check_results(const ole_route *rt, const ole_route_results *r, char *err, size_t errlen)
 {
-    if (r->n_sec != rt->n_sec || (rt->n_sec && !r->sec) || !r->n_samples || !r->t_s || !r->x_m || !r->force_N || !r->force_filt_N) {
-        snprintf(err, errlen, "route outputs: results incomplete (%d of %d sections, %zu samples; post-processed?)",
-                 r->n_sec, rt->n_sec, r->n_samples);
+    if (r->n_panto < 1 || r->n_panto > OLE_MAX_PANTO || rt->n_sec > OLE_MAX_SECTIONS || (rt->n_sec && !rt->sec) ||
+        (rt->n_masts && !rt->mast_x_m) || r->n_sec != rt->n_sec || (rt->n_sec && !r->sec) || !r->n_samples || !r->t_s ||
+        !r->x_m || !r->force_N || !r->force_filt_N || (r->n_events && !r->events)) {
+        snprintf(err, errlen, "route outputs: results incomplete (%d pantographs, %d of %d sections, %zu samples; post-processed?)",
+                 r->n_panto, r->n_sec, rt->n_sec, r->n_samples);
         return OLE_EINPUT;
     }
     return OLE_OK;

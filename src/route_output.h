@@ -17,6 +17,8 @@ typedef struct {
     double raw_max_N, raw_min_N;          /* the unfiltered total force there */
     double jump_max_N, jump_x_m;          /* largest |F(k+1) - F(k)| of the unfiltered total force, both samples
                                              there, and the chainage of sample k */
+    double jump_ref_N;                    /* the same outside the overlap, from the leaving section's first mast to
+                                             the arriving section's last (what the wires do away from the switch) */
     double double_s, double_m;            /* samples with both wires' force > 0: their time (count / sample_hz)
                                              and the travel over them (each sample's step to the next) */
     double cross_x_m;                     /* handover: the first sample where the arriving wire carries at least

@@ -253,12 +253,24 @@ TEST(route_output_overlap_figures)
         CHECK_CLOSE(o->share_leaving, 0.5, 1e-12);
         CHECK_CLOSE(o->share_arriving, 0.5, 1e-12);
         CHECK_CLOSE(o->jump_max_N, FA * sin(2 * OLE_PI * H / SPAN), 1e-9);   /* the sine's steepest step */
+        CHECK_CLOSE(o->jump_ref_N, FA * sin(2 * OLE_PI * H / SPAN), 1e-9);   /* the same away from the overlap */
         CHECK_CLOSE(o->max_N, F0 + FA, 1e-9);
         CHECK_CLOSE(o->min_N, F0 - FA, 1e-9);
         CHECK_CLOSE(o->mean_N, F0, 1e-9);
         if (i == 0) NOTE("overlap 1: double contact %.4f s (30 m / 62.5 m/s = 0.48 s), %.4f m; handover at %.4f m, shares %.3f / %.3f",
                          o->double_s, o->double_m, o->cross_x_m, o->share_leaving, o->share_arriving);
     }
+    free(v);
+    /* a 20 N spike of one sample at 230 m (the switch of wires badly done): the jump through the
+     * overlap is 20 N and the sine's step on the steeper side, where it is; away from it unchanged */
+    size_t k = (size_t)(230 / H);
+    fx.r.force_N[k] += 20;
+    CHECK(ole_route_overlaps(&fx.rt, &fx.r, &v, &n) == OLE_OK);
+    double up = fabs(20 + force_at(230) - force_at(230 - H)), down = fabs(force_at(230 + H) - force_at(230) - 20);
+    CHECK_CLOSE(v[0].jump_max_N, fmax(up, down), 1e-9);
+    CHECK_CLOSE(v[0].jump_x_m, up > down ? 230 - H : 230, 0);
+    NOTE("spike: jump through the overlap %.4f N, away from it %.4f N", v[0].jump_max_N, v[0].jump_ref_N);
+    CHECK_CLOSE(v[0].jump_ref_N, FA * sin(2 * OLE_PI * H / SPAN), 1e-9);
     free(v);
     fixture_free(&fx);
 }
@@ -441,6 +453,20 @@ TEST(route_output_bad_results_refused)
     fx.rt.d.window_m[0] = 700; fx.rt.d.window_m[1] = 800;
     CHECK(ole_route_postprocess(&fx.rt, &fx.r, err, sizeof err) == OLE_EINPUT);
     CHECK(strstr(err, "never crosses the analysis window") != NULL);
+    /* results that do not fit the route: refused, not read */
+    fx.rt.d.window_m[0] = 50; fx.rt.d.window_m[1] = 550;
+    fx.r.n_sec = 3;
+    CHECK(ole_route_postprocess(&fx.rt, &fx.r, err, sizeof err) == OLE_EINPUT);
+    CHECK(ole_route_write_outputs(&fx.rt, &o, &fx.r, dir, err, sizeof err) == OLE_EINPUT);
+    fx.r.n_sec = 4;
+    fx.r.n_panto = OLE_MAX_PANTO + 1;
+    CHECK(ole_route_postprocess(&fx.rt, &fx.r, err, sizeof err) == OLE_EINPUT);
+    fx.r.n_panto = 2;
+    CHECK(ole_route_postprocess(&fx.rt, &fx.r, err, sizeof err) == OLE_OK);
+    fx.r.n_panto = 0;
+    CHECK(ole_route_write_outputs(&fx.rt, &o, &fx.r, dir, err, sizeof err) == OLE_EINPUT);
+    fx.r.n_panto = 2;
+    CHECK(access(path, F_OK) != 0);
     ole_route_results z;
     memset(&z, 0, sizeof z);
     ole_route_results_free(&z);   /* safe on zeros */
