@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # run.sh: `make bench`: runs the benchmark cases (bench/bench.c), the one-core
 # streaming rate (bench/membw.c) and the accuracy-against-cost curve
-# (bench/accuracy.c); writes bench/results/<date>.csv, -membw.csv, -accuracy.csv
+# (bench/accuracy.c) and the cost of a route's outputs (bench/route_output.c); writes
+# bench/results/<date>.csv, -membw.csv, -accuracy.csv, -route-output.csv
 # and .png, and a .md with the machine described.  Quote ratios from one run:
 # the machine is shared.  (The no-allocation-in-the-loop check is tests/valgrind.sh.)
 set -eu
@@ -31,5 +32,9 @@ bash bench/plot-accuracy.sh "$out-accuracy.csv" "$out-accuracy"
 { echo; echo "accuracy against wall time (EN 50318, 300 km/h): $(basename "$out")-accuracy.csv, .png"; echo;
   awk -F, 'NR == 1 { print "| integrator | rtol | step s | wall s | largest error |"; print "|---|---|---|---|---|"; next }
            { printf "| %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5 }' "$out-accuracy.csv"; } >> "$out.md"
+./build/bench_route_output "$out-route-output.csv"
+{ echo; echo "a route run's outputs (post-processing, files, plots) on synthetic routes of 1300 m sections, two pantographs, 200 km/h, 1 kHz: $(basename "$out")-route-output.csv"; echo;
+  awk -F, 'NR == 1 { print "| sections | length m | samples | postprocess s | write s | plot s | folder MB |"; print "|---|---|---|---|---|---|---|"; next }
+           { printf "| %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7 }' "$out-route-output.csv"; } >> "$out.md"
 cat "$out.md"
-echo "bench: wrote $out.csv, $out-membw.csv, $out-accuracy.csv and $out.md"
+echo "bench: wrote $out.csv, $out-membw.csv, $out-accuracy.csv, $out-route-output.csv and $out.md"
