@@ -248,7 +248,7 @@ static void sections_row(const route_out *c, FILE *f, int i, int p)
     const ole_force_stats *st = &q->stats[p];
     fprintf(f, "%d,", i);
     cstr(f, s->name);
-    fprintf(f, ",%d,%.6f,%.6f,%d,%.6f,%.6f,%d", p, s->x0_m, s->length_m, s->overlap_spans, s->own_m[0], s->own_m[1], sec_reached(c->r, i));
+    fprintf(f, ",%d,%.6f,%.6f,%d,%.6f,%.6f,%d", p, s->x0_m, s->length_m, s->overlap_spans, s->own_m[0], s->own_m[1], st->n > 0);
     double v[7] = { st->mean_N, st->std_N, st->stat_max_N, st->stat_min_N, st->max_N, st->min_N, st->loss_pct };
     for (int j = 0; j < 7; j++) { fputc(',', f); cnum(f, "%.6f", v[j]); }
     fprintf(f, ",%zu,", st->n);

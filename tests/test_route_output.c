@@ -4,7 +4,8 @@
  * then returns it to rounding).  Per-section and per-span statistics against the closed-form sums of
  * the sampled sine; overlap figures on a linear handover (double contact from +10 to +40 m into each
  * overlap); summary.json parsed and checked against docs/summary.schema.json; every CSV column and
- * JSON key documented in docs/commands.md; the plots whole; the section writer on a real small run. */
+ * JSON key documented in docs/commands.md; the plots whole; the section writer on a real small run.
+ * OLESIM_TEST_KEEP=1 keeps the output folders (their names printed) to look at. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -6,6 +6,7 @@ set title sprintf('Contact force along the route (pantograph 0, filtered; min - 
 set xlabel 'chainage (m); dashed: section boundaries, shaded: overlaps'
 set ylabel 'contact force (N)'
 set key outside below center horizontal
+set bmargin 6
 set xrange [xmin:xmax]
 set offsets 0, 0, graph 0.08, graph 0.05
 load marks
