@@ -25,9 +25,8 @@ double route_now_s(void)
 
 void ole_route_opts_default(const ole_route *rt, ole_route_opts *o)
 {
-    memset(o, 0, sizeof *o);
+    memset(o, 0, sizeof *o);    /* all_active, section_done, no_plots: 0 */
     ole_run_opts_default(&rt->d, &o->o);
-    o->o.integrator = OLE_INT_NEWMARK;
 }
 
 /* pantograph p's chainage at t */
@@ -450,12 +449,3 @@ int ole_route_simulate(const ole_route *rt, const ole_route_opts *o, ole_route_r
     return rc;
 }
 
-void ole_route_results_free(ole_route_results *r)
-{
-    if (!r) return;
-    free(r->t_s); free(r->x_m); free(r->force_N); free(r->force_filt_N); free(r->head_m);
-    free(r->wire_sec); free(r->wire_force_N); free(r->events);
-    for (int i = 0; r->sec && i < r->n_sec; i++) { free(r->sec[i].mast_x_m); free(r->sec[i].uplift_max_m); }
-    free(r->sec);
-    memset(r, 0, sizeof *r);
-}
