@@ -29,7 +29,7 @@ TEST_SRC := $(wildcard tests/*.c)
 TEST_OBJ := $(TEST_SRC:tests/%.c=$(BUILD)/tobj/%.o)
 BENCH_SRC := $(wildcard bench/*.c)
 
-.PHONY: all test demo demo-all validate bench clean deps sanitize fuzz shared install uninstall dist FORCE
+.PHONY: all test demo demo-all validate route-example bench clean deps sanitize fuzz shared install uninstall dist FORCE
 all: $(BUILD)/olesim
 
 deps:
@@ -83,6 +83,10 @@ demo: deps $(BUILD)/olesim
 demo-all: deps $(BUILD)/olesim
 	@bash scripts/demo-all.sh
 
+
+# the 20 km imitation route with one and with two pantographs (scripts/route-example.sh)
+route-example: $(BUILD)/olesim
+	bash scripts/route-example.sh
 
 validate: $(BUILD)/olesim
 	$(BUILD)/olesim validate --json $(BUILD)/validate.json

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # demo-all.sh: runs every model shipped in models/ (`make demo-all`), each into
 # out/<model>-<speed>kmh/ with its plots (scripts/plot-run.sh: pantograph 0),
-# and prints one summary line per model.  Extra run options may be given in
+# and prints one summary line per model; a route file (models/route_*.yaml) gets the
+# route's run and plots (scripts/plot-route.sh).  Extra run options may be given in
 # OLESIM_DEMO_ARGS, e.g. OLESIM_DEMO_ARGS="--integrator newmark" for a quick look.
 set -eu
 cd "$(dirname "$0")/.."
@@ -10,10 +11,8 @@ mkdir -p out
 failed=0
 for model in models/*.yaml; do
     echo "== $model"
-    cmd=run
-    grep -q '^route:' "$model" && cmd=check   # a route file (tension sections): read, described, compiled
     # shellcheck disable=SC2086
-    if ! ./build/olesim $cmd "$model" ${OLESIM_DEMO_ARGS:-}; then
+    if ! ./build/olesim run "$model" ${OLESIM_DEMO_ARGS:-}; then   # a route file: the route's run and plots
         echo "demo-all: $model FAILED" >&2
         failed=$((failed + 1))
     fi

@@ -4,6 +4,7 @@
  * to the terminal or exits; exit codes 0 ok, 1 validation failed, 2 bad input,
  * 3 numerical failure, 4 I/O error. */
 #include <errno.h>
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -43,6 +44,7 @@ typedef struct {
     int n_cases;
     int n_snapshots;            /* --snapshot X[,X...] */
     double snapshot_x_m[OLE_MAX_SNAP];
+    int n_panto;                /* --pantographs N: the first N of the file's (0: all) */
 } args_t;
 
 static double now_s(void)
@@ -83,8 +85,10 @@ static const cmd_help COMMANDS[] = {
     { "run",
       "  olesim run MODEL [--speed KMH] [--set KEY=VALUE]... [--integrator ida|newmark|cvode] [--out DIR]\n"
       "                   [--rtol R] [--atol M] [--snapshot X[,X...]] [--allow-short-window] [--all-forces] [--quiet] [--json]\n"
-      "                   [--no-plots]\n"
-      "  olesim run MODEL --reduction modal (--modes N | --fmax HZ) [--static-correction STEP_M | --no-static-correction] ...\n",
+      "                   [--no-plots] [--pantographs N]\n"
+      "  olesim run MODEL --reduction modal (--modes N | --fmax HZ) [--static-correction STEP_M | --no-static-correction] ...\n"
+      "  olesim run ROUTE [--speed KMH] [--set KEY=VALUE]... [--integrator newmark|ida] [--out DIR] [--rtol R] [--atol M]\n"
+      "                   [--pantographs N] [--quiet] [--json] [--no-plots]\n",
       "  --speed KMH           train speed (default simulation.speed_kmh)\n"
       O_SET O_INTEGRATOR O_TOL O_MODAL
       "  --out DIR             output folder (default out/MODEL-SPEEDkmh, MODEL the file's base name)\n"
@@ -92,6 +96,9 @@ static const cmd_help COMMANDS[] = {
       "  --snapshot X[,X...]   wire shapes around the leading pantograph when it reaches each X (m):\n"
       "                        snapshots.csv and its plot (at most 16 positions)\n"
       "  --all-forces          line_forces.csv for every dropper and mast (default: those inside the window)\n"
+      "  --pantographs N       run with the first N of the file's pantographs (default all)\n"
+      "  ROUTE                 a route file (top-level route:): its tension sections integrated as the train\n"
+      "                        reaches them, Newmark or IDA, the route's output folder (docs/commands.md)\n"
       O_SHORTWIN O_QUIET O_NOPLOTS },
     { "validate",
       "  olesim validate [CASE ...] [--json FILE] [--set KEY=VALUE]... [--integrator ida|newmark|cvode]\n"
@@ -268,6 +275,11 @@ static int parse_args(int argc, char **argv, int first, args_t *a, int want_mode
         } else if (!strcmp(o, "--quiet")) a->quiet = 1;
         else if (!strcmp(o, "--no-plots")) a->plots = 0;
         else if (!strcmp(o, "--all-forces")) a->forces_all = 1;
+        else if (!strcmp(o, "--pantographs")) {
+            if (!need(i, argc, argv) || !parse_num(o, argv[++i], &v)) return 0;
+            if (v < 1 || v > OLE_MAX_PANTO || v != floor(v)) return usage_error("%s must be a whole number from 1 to 8", o), 0;
+            a->n_panto = (int)v;
+        }
         else if (!strcmp(o, "--count") || !strcmp(o, "--span")) {
             if (!need(i, argc, argv) || !parse_num(o, argv[++i], &v)) return 0;
             if (v < 1 || v > 100000 || v != floor(v)) return usage_error("%s must be a whole number >= 1", o), 0;
@@ -292,6 +304,20 @@ static int parse_args(int argc, char **argv, int first, args_t *a, int want_mode
     return 1;
 }
 
+/* --pantographs N: the first N of the file's */
+static int panto_limit = 0;
+static int limit_pantographs(const char *path, int *n_panto)
+{
+    if (!panto_limit) return OLE_OK;
+    if (panto_limit > *n_panto) {
+        fprintf(stderr, "olesim: %s: --pantographs %d: the file has %d pantograph%s\n", path, panto_limit, *n_panto,
+                *n_panto == 1 ? "" : "s");
+        return OLE_EINPUT;
+    }
+    *n_panto = panto_limit;
+    return OLE_OK;
+}
+
 /* load, override, validate, compile */
 static const char *load_context = "";   /* "CASE: " while a validation case loads its model */
 
@@ -302,6 +328,7 @@ static int load(const char *path, const char *const *sets, int n_sets, ole_desc 
     double t0 = now_s();
     int rc = ole_desc_load(path, sets, n_sets, d, err, sizeof err);
     if (rc) { fprintf(stderr, "olesim: %s%s\n", load_context, err); return rc; }
+    if ((rc = limit_pantographs(path, &d->n_panto))) { ole_desc_free(d); return rc; }
     double t1 = now_s();
     rc = ole_check_memory(d, 0.0, err, sizeof err);   /* the model alone: before building it */
     if (!rc) rc = ole_model_compile(d, m, err, sizeof err);
@@ -482,6 +509,121 @@ static void json_num(FILE *f, double v)
     if (isfinite(v)) fprintf(f, "%.6g", v); else fputs("null", f);
 }
 
+/* ---------------------------------------------------------------- run of a route */
+static int is_route_file(const char *path)
+{
+    char err[OLE_ERRLEN];
+    ole_ynode *root = ole_yaml_load(path, err, sizeof err);
+    int r = root && root->kind == OLE_YMAP && ole_ymap_get(root, "route");
+    ole_yaml_free(root);
+    return r;
+}
+
+static int cat_file(const char *path, FILE *to)
+{
+    FILE *f = fopen(path, "r");
+    char buf[65536];
+    size_t n;
+    if (!f) return OLE_EIO;
+    while ((n = fread(buf, 1, sizeof buf, f)) > 0) fwrite(buf, 1, n, to);
+    fclose(f);
+    return OLE_OK;
+}
+
+static void route_summary_line(const ole_route *rt, const ole_route_results *res, double speed, double wall, const char *dir)
+{
+    const ole_force_stats *s = &res->stats[0];
+    int worst = -1;
+    for (int i = 0; i < res->n_sec; i++)
+        if (res->sec[i].stats[0].n && (worst < 0 || res->sec[i].stats[0].std_N > res->sec[worst].stats[0].std_N)) worst = i;
+    fprintf(stderr, "%s at %g km/h: %d tension sections, %.0f m; window %.0f-%.0f m: mean %.2f N, sigma %.2f N, max %.2f N, "
+            "min %.2f N, loss %.2f %%", rt->name, speed, rt->n_sec, rt->length_m, rt->d.window_m[0], rt->d.window_m[1],
+            s->mean_N, s->std_N, s->max_N, s->min_N, s->loss_pct);
+    if (worst >= 0) fprintf(stderr, "; largest sigma in section %s (%.2f N)", rt->sec[worst].name, res->sec[worst].stats[0].std_N);
+    fprintf(stderr, "; %d sections at most at once; %.1f s wall for %.1f s of travel; output in %s\n", res->max_active, wall,
+            res->simulated_s, dir);
+    for (int p = 1; p < res->n_panto; p++)
+        fprintf(stderr, "  pantograph %d (%g m behind): mean %.2f N, sigma %.2f N, max %.2f N, min %.2f N, loss %.2f %%\n", p,
+                rt->d.panto[p].offset_m, res->stats[p].mean_N, res->stats[p].std_N, res->stats[p].max_N, res->stats[p].min_N,
+                res->stats[p].loss_pct);
+}
+
+/* DIR/sections/NN-NAME/ of an earlier route run: its files and folders removed (one level) */
+static void clear_sections(const char *dir)
+{
+    char top[4200], sub[4600], f[5000];
+    snprintf(top, sizeof top, "%s/sections", dir);
+    DIR *dp = opendir(top);
+    struct dirent *e;
+    while (dp && (e = readdir(dp))) {
+        if (!isdigit((unsigned char)e->d_name[0]) || !isdigit((unsigned char)e->d_name[1]) || e->d_name[2] != '-') continue;
+        snprintf(sub, sizeof sub, "%s/%s", top, e->d_name);
+        DIR *ds = opendir(sub);
+        struct dirent *g;
+        while (ds && (g = readdir(ds)))
+            if (g->d_name[0] != '.') { snprintf(f, sizeof f, "%s/%s", sub, g->d_name); unlink(f); }
+        if (ds) closedir(ds);
+        rmdir(sub);
+    }
+    if (dp) closedir(dp);
+}
+
+static int cmd_run_route(const args_t *a)
+{
+    char err[OLE_ERRLEN], dir[4096];
+    ole_route rt;
+    double t0 = now_s();
+    int rc = ole_route_load(a->model, a->sets, a->n_sets, &rt, err, sizeof err);
+    if (rc) { fprintf(stderr, "olesim: %s\n", err); return rc; }
+    if (a->reduction || a->n_snapshots || a->forces_all || a->short_window || a->integrator == OLE_INT_CVODE) {
+        fprintf(stderr, "olesim: %s: a route runs on its full FE sections with --integrator newmark or ida; --reduction, "
+                "--snapshot, --all-forces, --allow-short-window and cvode are for single models\n", a->model);
+        ole_route_free(&rt);
+        return OLE_EINPUT;
+    }
+    rc = limit_pantographs(a->model, &rt.d.n_panto);
+    for (int i = 0; !rc && i < rt.n_sec; i++) rt.sec[i].d.n_panto = rt.d.n_panto;
+    ole_route_opts o;
+    ole_route_opts_default(&rt, &o);
+    double speed = isnan(a->speed_kmh) ? rt.d.speed_kmh : a->speed_kmh;
+    o.o.speed_kmh = speed;
+    if (a->integrator >= 0) o.o.integrator = a->integrator;
+    if (!isnan(a->rtol)) o.o.rtol = a->rtol;
+    if (!isnan(a->atol_m)) o.o.atol_m = a->atol_m;
+    o.no_plots = !a->plots;
+    if (a->out) snprintf(dir, sizeof dir, "%s", a->out); else default_out(dir, sizeof dir, &rt.d, speed);
+    ole_route_writer wr;
+    memset(&wr, 0, sizeof wr);
+    wr.rt = &rt;
+    snprintf(wr.dir, sizeof wr.dir, "%s", dir);
+    o.section_done = ole_route_section_writer;
+    o.section_done_ctx = &wr;
+    progress_t pr = { now_s(), 0, "route", 0 };
+    if (!a->quiet && isatty(2)) { o.o.progress = progress_cb; o.o.progress_ctx = &pr; }
+    ole_route_results res;
+    memset(&res, 0, sizeof res);
+    if (!rc) rc = ole_output_prepare(dir, err, sizeof err);
+    if (!rc) clear_sections(dir);
+    if (!rc) rc = ole_route_simulate(&rt, &o, &res, err, sizeof err);
+    progress_end(&pr);
+    if (!rc) {
+        double tp = now_s();
+        rc = ole_route_postprocess(&rt, &res, err, sizeof err);
+        res.t_post_s = now_s() - tp;
+    }
+    if (!rc) rc = ole_route_write_outputs(&rt, &o, &res, dir, err, sizeof err);
+    if (rc) fprintf(stderr, "olesim: %s: %s\n", a->model, err);
+    if (!rc && !a->quiet) route_summary_line(&rt, &res, speed, now_s() - t0, dir);
+    if (!rc && a->json) {
+        char js[4200];
+        snprintf(js, sizeof js, "%s/summary.json", dir);
+        rc = cat_file(js, stdout);
+    }
+    ole_route_results_free(&res);
+    ole_route_free(&rt);
+    return rc;
+}
+
 static int cmd_run(int argc, char **argv)
 {
     args_t a;
@@ -492,6 +634,8 @@ static int cmd_run(int argc, char **argv)
     double ts, tst;
     char dir[4096];
     if (!parse_args(argc, argv, 2, &a, 1)) return OLE_EINPUT;
+    panto_limit = a.n_panto;
+    if (is_route_file(a.model)) return cmd_run_route(&a);
     int rc = load(a.model, a.sets, a.n_sets, &d, &m, &ts, &tst);
     if (rc) return rc;
     double speed = isnan(a.speed_kmh) ? d.speed_kmh : a.speed_kmh;

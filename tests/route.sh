@@ -3,7 +3,8 @@
 # check): `olesim check` on the shipped routes prints their chainage, length and masts and
 # compiles every section; on a one-section model file it prints that one section; bad route
 # input (an included file's bad value through --set, a missing included file, overlaps that
-# meet) exits 2 naming the file and line; the other commands refuse a route file with exit 2.
+# meet) exits 2 naming the file and line; `run` on a route writes the route's folder, and a
+# one-section route gives the model's statistics.
 # Writes only into a temporary directory.  The last line is "route: N passed, M failed".
 set -u
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -66,13 +67,37 @@ has "$TMP/err" "$TMP/r/route.yaml:3: route.sections[0].include: cannot read the 
 has "$TMP/err" "$TMP/r/nowhere.yaml" || p+="the included path is not named: $(errtxt); "
 check "check: a missing included file named with the route file's line, exit 2" "$p"
 
-# other commands read one catenary: a route file is bad input for them
+# run on a route file: the route's output folder, every section reached and written
 x run models/route_3sections.yaml --out "$TMP/run" --no-plots --quiet
 p=""
+[ $RC -eq 0 ] || p+="exit $RC: $(errtxt); "
+for f in contact.csv sections.csv overlaps.csv spans.csv masts.csv events.csv summary.json; do
+    [ -s "$TMP/run/$f" ] || p+="no $f; "
+done
+for k in 00-S1 01-S2 02-S3; do [ -s "$TMP/run/sections/$k/droppers.csv" ] || p+="no sections/$k/droppers.csv; "; done
+head -1 "$TMP/run/contact.csv" | grep -q "wire1_0,force1_N_0,wire2_0,force2_N_0" || p+="contact.csv lacks the wires' columns; "
+check "run on a route file: the route's files and each section's folder" "$p"
+
+# a one-section route of the reference model gives the model's statistics to the printed digits
+awk '/^catenary:/ { skip = 1; next } /^[a-z]/ { skip = 0 } !skip' models/en50318_2002.yaml >"$TMP/one.yaml"
+printf 'route:\n  sections:\n    - include: %s\n' "$PWD/models/en50318_2002.yaml" >>"$TMP/one.yaml"
+x run "$TMP/one.yaml" --integrator newmark --out "$TMP/one" --no-plots --quiet
+r1=$RC
+x run models/en50318_2002.yaml --integrator newmark --out "$TMP/model" --no-plots --quiet
+p=""
+[ $r1 -eq 0 ] && [ $RC -eq 0 ] || p+="exit $r1 / $RC: $(errtxt); "
+stats() { grep -o '"\(mean_N\|std_N\|stat_max_N\|stat_min_N\|max_N\|min_N\|loss_pct\)": [-0-9.e]*' "$1" | head -7; }
+a=$(stats "$TMP/one/summary.json"); b=$(stats "$TMP/model/summary.json")
+[ -n "$a" ] && [ "$a" = "$b" ] || p+="route: $(echo $a) / model: $(echo $b); "
+check "a one-section route: the model's EN 50318 statistics, digit for digit" "$p"
+
+# options for single models only
+x run models/route_3sections.yaml --reduction modal --modes 10 --out "$TMP/bad" --quiet
+p=""
 [ $RC -eq 2 ] || p+="exit $RC, want 2; "
-has "$TMP/err" "models/route_3sections.yaml:25: route: a route of tension sections" || p+="message: $(errtxt); "
-[ -e "$TMP/run/summary.json" ] && p+="wrote summary.json; "
-check "run on a route file: exit 2, the route: key named, nothing written" "$p"
+has "$TMP/err" "a route runs on its full FE sections" || p+="message: $(errtxt); "
+[ -e "$TMP/bad/summary.json" ] && p+="wrote summary.json; "
+check "run ROUTE --reduction modal: exit 2, nothing written" "$p"
 
 x check --help
 p=""
