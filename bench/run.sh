@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # run.sh: `make bench`: runs the benchmark cases (bench/bench.c), the one-core
 # streaming rate (bench/membw.c) and the accuracy-against-cost curve
-# (bench/accuracy.c) and the cost of a route's outputs (bench/route_output.c); writes
-# bench/results/<date>.csv, -membw.csv, -accuracy.csv, -route-output.csv
+# (bench/accuracy.c), the cost of a route's outputs (bench/route_output.c) and of a route
+# against its length (bench/route.c, Newmark and IDA); writes
+# bench/results/<date>.csv, -membw.csv, -accuracy.csv, -route-output.csv, -route.csv
 # and .png, and a .md with the machine described.  Quote ratios from one run:
 # the machine is shared.  (The no-allocation-in-the-loop check is tests/valgrind.sh.)
 set -eu
@@ -36,5 +37,9 @@ bash bench/plot-accuracy.sh "$out-accuracy.csv" "$out-accuracy"
 { echo; echo "a route run's outputs (post-processing, files, plots) on synthetic routes of 1300 m sections, two pantographs, 200 km/h, 1 kHz: $(basename "$out")-route-output.csv"; echo;
   awk -F, 'NR == 1 { print "| sections | length m | samples | postprocess s | write s | plot s | folder MB |"; print "|---|---|---|---|---|---|---|"; next }
            { printf "| %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7 }' "$out-route-output.csv"; } >> "$out.md"
+./build/bench_route "$out-route.csv" 20 1
+{ echo; echo "route length against cost (tension sections of 20 x 60 m, 3-span overlaps, 200 km/h, one pantograph; ratio: cost per simulated second against the one-section route of the same integrator): $(basename "$out")-route.csv"; echo;
+  awk -F, 'NR == 1 { print "| case | integrator | sections | route m | simulated s | wall s | wall / simulated | ratio | most active | peak MB |"; print "|---|---|---|---|---|---|---|---|---|---|"; next }
+           { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10 }' "$out-route.csv"; } >> "$out.md"
 cat "$out.md"
-echo "bench: wrote $out.csv, $out-membw.csv, $out-accuracy.csv, $out-route-output.csv and $out.md"
+echo "bench: wrote $out.csv, $out-membw.csv, $out-accuracy.csv, $out-route-output.csv, $out-route.csv and $out.md"
