@@ -5,7 +5,8 @@
 # runs of different length (20 m and 40 m) must be equal for each integrator:
 # nothing is allocated inside the time loop.  Those runs use the Butterworth
 # filter, as FFTW's planner allocates according to the record length, once,
-# after the time loop.  Runs ${OLESIM_BUILD:-build}/olesim from the repository
+# after the time loop.  Then a short route run with each integrator (a section joining).
+# Runs ${OLESIM_BUILD:-build}/olesim from the repository
 # root; the last line is "valgrind: N passed, M failed".
 set -u
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -51,6 +52,21 @@ for integ in ida newmark; do
     a=$(cat "$TMP/$integ-20.allocs"); b=$(cat "$TMP/$integ-40.allocs")
     if [ -n "$a" ] && [ "$a" = "$b" ]; then ok "$integ: $a allocations for 20 m and for 40 m of travel: none in the time loop"
     else fail "$integ: allocations in the time loop" "$a allocations for 20 m, $b for 40 m"; fi
+done
+# a route: 60 m across the first overlap of models/route_3sections.yaml, so that a section joins
+# (and, with IDA, the integrator restarts) and the first section's record goes to the writer
+for integ in newmark ida; do
+    "${VG[@]}" "$OLESIM" run models/route_3sections.yaml --set simulation.start_x_m=340 --set simulation.end_x_m=400 \
+        --set 'simulation.window_m=[350,390]' --set simulation.element_max_m=0.5 --integrator "$integ" \
+        --no-plots --quiet --out "$TMP/out-route-$integ" > "$TMP/route-$integ.log" 2>&1
+    rc=$?
+    errs=$(sed -nE 's/.*ERROR SUMMARY: ([0-9]+) errors.*/\1/p' "$TMP/route-$integ.log")
+    if [ $rc -eq 0 ] && [ "$errs" = 0 ] && [ -f "$TMP/out-route-$integ/summary.json" ] && [ -d "$TMP/out-route-$integ/sections/01-S2" ]; then
+        ok "memcheck route-$integ: exit 0, 0 errors, a section joined and written"
+    else
+        fail "memcheck route-$integ" "exit $rc, ${errs:-?} errors; $(grep -E '^==[0-9]+== (Invalid|Conditional|Use of|[0-9,]+ bytes in)' "$TMP/route-$integ.log" | head -n 5 | tr '\n' ' ')"
+        grep -E '^==[0-9]+==' "$TMP/route-$integ.log" | head -n 60
+    fi
 done
 echo "valgrind: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
