@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run.sh: `make bench`: runs the benchmark cases (bench/bench.c), the one-core
 # streaming rate (bench/membw.c) and the accuracy-against-cost curve
-# (bench/accuracy.c); writes bench/results/<date>.csv, -membw.csv, -accuracy.csv
+# (bench/accuracy.c); writes bench/results/<date>.csv, -membw.csv, -eigen.csv, -cache.csv, -accuracy.csv
 # and .png, and a .md with the machine described.  Quote ratios from one run:
 # the machine is shared.  (The no-allocation-in-the-loop check is tests/valgrind.sh.)
 set -eu
@@ -22,10 +22,13 @@ out=bench/results/$stamp
 { echo; echo "one-core streaming rate (STREAM triad) at each catenary's working set, and the step it allows (288 bytes per unknown): $(basename "$out")-membw.csv"; echo;
   awk -F, 'NR == 1 { print "| unknowns | working set MB | GB/s | floor us / step |"; print "|---|---|---|---|"; next }
            { printf "| %s | %s | %s | %s |\n", $1, $2, $3, $4 }' "$out-membw.csv"; } >> "$out.md"
-./build/bench_eigen "$out-eigen.csv"
+./build/bench_eigen "$out-eigen.csv" "$out-cache.csv"
 { echo; echo "eigen-solve of the reference catenary (one core): $(basename "$out")-eigen.csv"; echo;
   awk -F, 'NR == 1 { print "| solver | modes | f_max Hz | CPU s | wall s | slices | max residual | max abs(PhiT M Phi - I) |"; print "|---|---|---|---|---|---|---|---|"; next }
            { printf "| %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $8, $9 }' "$out-eigen.csv"; } >> "$out.md"
+{ echo; echo "basis cache (1800 modes, Newmark 1 ms, 300 km/h; first run a miss): $(basename "$out")-cache.csv"; echo;
+  awk -F, 'NR == 1 { print "| run | modes_cache | eigen s | rest of the run s | whole run s | entry MB |"; print "|---|---|---|---|---|---|"; next }
+           { printf "| %s | %s | %s | %s | %s | %s |\n", $1, $3, $4, $5, $6, $7 }' "$out-cache.csv"; } >> "$out.md"
 ./build/bench_accuracy "$out-accuracy.csv"
 bash bench/plot-accuracy.sh "$out-accuracy.csv" "$out-accuracy"
 { echo; echo "accuracy against wall time (EN 50318, 300 km/h): $(basename "$out")-accuracy.csv, .png"; echo;

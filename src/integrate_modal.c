@@ -363,39 +363,25 @@ static double since(const struct timespec *t0)
     return (double)(t1.tv_sec - t0->tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0->tv_nsec);
 }
 
-/* the basis and its static correction vectors: from the cache (with the residual flexibility
- * blocks, *fel), or computed (*save: the caller saves the entry once it has them all) */
+/* the basis and its static correction vectors, computed (or given: o->modes) */
 typedef struct {
     ole_modes own;
     const ole_modes *b;
-    int N, ns, save;
-    double *phi_s, *w2_s, *fel;
-    size_t nfel;
-    uint64_t key;
+    int N, ns;
+    double *phi_s, *w2_s;
 } basis_t;
 
 static void basis_free(basis_t *B)
 {
-    free(B->phi_s); free(B->w2_s); free(B->fel);
+    free(B->phi_s); free(B->w2_s);
     ole_modes_free(&B->own);
+    memset(B, 0, sizeof *B);
 }
 
-static int modal_basis(const ole_model *m, const ole_run_opts *o, ole_results *r, basis_t *B, char *err, size_t errlen)
+static int modal_basis(const ole_model *m, const ole_run_opts *o, basis_t *B, char *err, size_t errlen)
 {
-    r->modes_cache = OLE_MODES_CACHE_OFF;
-    if (!B->b && o->modes_cache_dir) {
-        B->key = ole_modes_cache_key(m, o->n_modes, o->fmax_hz, o->modal_static, o->modal_contact_step_m);
-        int c = ole_modes_cache_load(o->modes_cache_dir, B->key, m, &B->own, &B->phi_s, &B->w2_s, &B->ns, &B->fel,
-                                     &B->nfel);
-        r->modes_cache = c == OLE_CACHE_HIT ? OLE_MODES_CACHE_HIT : c == OLE_CACHE_INVALID ? OLE_MODES_CACHE_STALE
-                                                                                           : OLE_MODES_CACHE_MISS;
-        if (c == OLE_CACHE_HIT) {
-            B->b = &B->own;
-            B->N = B->own.n_modes;
-            return OLE_OK;
-        }
-    }
     int rc = OLE_OK;
+    B->b = o->modes;
     if (!B->b) {
         ole_slice_opts so = { .progress = o->eigen_progress, .progress_ctx = o->eigen_progress_ctx };
         rc = ole_modes_compute_opts(m, o->n_modes, o->fmax_hz, &so, &B->own, err, errlen);
@@ -410,32 +396,39 @@ static int modal_basis(const ole_model *m, const ole_run_opts *o, ole_results *r
         return OLE_EINPUT;
     }
     if (o->modal_static) rc = ole_modes_static(m, b, B->N, o->modal_contact_step_m, &B->phi_s, &B->w2_s, &B->ns, err, errlen);
-    B->save = !rc && r->modes_cache != OLE_MODES_CACHE_OFF;
     return rc;
 }
 
-/* the basis, the modal system and its residual flexibility (cached or computed); r->t_eigen_s */
-static int modal_setup(const ole_system *s, const ole_run_opts *o, ole_results *r, basis_t *B, ole_msys *ms,
-                       char *err, size_t errlen)
+/* the modal system and its residual flexibility: from the cache (a hit reads only the rows the
+ * system uses), or from the basis computed here (then saved); r->t_eigen_s, r->modes_cache */
+static int modal_setup(const ole_system *s, const ole_run_opts *o, ole_results *r, ole_msys *ms, char *err,
+                       size_t errlen)
 {
     const ole_model *m = s->m;
     struct timespec t0;
     clock_gettime(CLOCK_MONOTONIC, &t0);
-    B->b = o->modes;
-    int rc = modal_basis(m, o, r, B, err, errlen);
-    if (!rc) rc = ole_msys_init(ms, s, B->b, B->N, B->phi_s, B->w2_s, B->ns, err, errlen);
-    if (rc) { r->t_eigen_s = since(&t0); return rc; }
-    size_t nfel = ole_msys_resflex_size(ms);
-    if (o->modal_static && B->fel && B->nfel == nfel) {
-        if ((rc = ole_msys_resflex_set(ms, B->fel)))   /* from the cache: ms owns it now */
-            snprintf(err, errlen, "residual flexibility: out of memory");
-        B->fel = NULL;
-    } else if (o->modal_static) {
-        rc = ole_msys_resflex(ms, err, errlen);
+    r->modes_cache = OLE_MODES_CACHE_OFF;
+    uint64_t key = 0;
+    int rc = OLE_OK;
+    if (!o->modes && o->modes_cache_dir) {
+        key = ole_modes_cache_key(m, o->n_modes, o->fmax_hz, o->modal_static, o->modal_contact_step_m);
+        int c = ole_modes_cache_load(o->modes_cache_dir, key, s, ms);
+        r->modes_cache = c == OLE_CACHE_HIT ? OLE_MODES_CACHE_HIT : c == OLE_CACHE_INVALID ? OLE_MODES_CACHE_STALE
+                                                                                           : OLE_MODES_CACHE_MISS;
+        if (c == OLE_CACHE_HIT) {
+            if (o->modal_static && !ms->Fel && (rc = ole_msys_resflex(ms, err, errlen))) ole_msys_free(ms);
+            r->t_eigen_s = since(&t0);
+            return rc;
+        }
     }
-    if (!rc && B->save)   /* best effort */
-        (void)ole_modes_cache_save(o->modes_cache_dir, B->key, B->b, B->N, B->phi_s, B->w2_s, B->ns, ms->Fel,
-                                   ms->Fel ? nfel : 0);
+    basis_t B = { 0 };
+    rc = modal_basis(m, o, &B, err, errlen);
+    if (!rc) rc = ole_msys_init(ms, s, B.b, B.N, B.phi_s, B.w2_s, B.ns, err, errlen);
+    basis_free(&B);   /* the system holds the rows it reads */
+    if (rc) { r->t_eigen_s = since(&t0); return rc; }
+    if (o->modal_static) rc = ole_msys_resflex(ms, err, errlen);
+    if (!rc && r->modes_cache != OLE_MODES_CACHE_OFF)   /* best effort */
+        (void)ole_modes_cache_save(o->modes_cache_dir, key, ms);
     if (rc) ole_msys_free(ms);
     r->t_eigen_s = since(&t0);
     return rc;
@@ -443,15 +436,12 @@ static int modal_setup(const ole_system *s, const ole_run_opts *o, ole_results *
 
 int ole_integrate_modal(const ole_system *s, const ole_run_opts *o, ole_results *r, char *err, size_t errlen)
 {
-    basis_t B = { 0 };
     ole_msys ms;
-    int rc = modal_setup(s, o, r, &B, &ms, err, errlen);
-    int N = B.N, ns = B.ns;
-    const ole_modes *b = B.b;
+    int rc = modal_setup(s, o, r, &ms, err, errlen);
     if (!rc) {
-        r->n_static = ns;
-        r->n_modes = N;
-        r->modes_fmax_hz = sqrt(fmax(b->omega2[N - 1], 0)) / (2 * OLE_PI);
+        r->n_static = ms.n_static;
+        r->n_modes = ms.n_eig;
+        r->modes_fmax_hz = sqrt(fmax(ms.w2[ms.n_eig - 1], 0)) / (2 * OLE_PI);
         /* one thread for BLAS in the time loop: its products (nd x N) are too small to share,
          * and a thread hand-over stalls when the cores are busy */
         int nthreads = openblas_get_num_threads();
@@ -465,6 +455,5 @@ int ole_integrate_modal(const ole_system *s, const ole_run_opts *o, ole_results 
         openblas_set_num_threads(nthreads);
         ole_msys_free(&ms);
     }
-    basis_free(&B);
     return rc;
 }

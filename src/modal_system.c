@@ -19,6 +19,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <cblas.h>
 #include "modal_system.h"
 #include "record.h"
@@ -60,7 +61,9 @@ static int unique_dofs(int *dof, int n, int n_dof)
 
 void ole_msys_free(ole_msys *ms)
 {
-    free(ms->w2); free(ms->cd); free(ms->phic); free(ms->B); free(ms->rec_dof); free(ms->phirec); free(ms->umax);
+    if (ms->rows_own) { free(ms->w2); free(ms->phic); free(ms->B); free(ms->phirec); free(ms->umax); }
+    if (ms->map) munmap(ms->map, ms->map_len);
+    free(ms->cd); free(ms->rec_dof);
     free(ms->yfull); free(ms->du); free(ms->a); free(ms->wkind); free(ms->W); free(ms->Y);
     free(ms->sig); free(ms->Dinv); free(ms->S); free(ms->piv); free(ms->rhs); free(ms->r);
     free(ms->Fel); free(ms->inv_w2); free(ms->act); free(ms->act_setup); free(ms->g_last);
@@ -68,14 +71,12 @@ void ole_msys_free(ole_msys *ms)
     memset(ms, 0, sizeof *ms);
 }
 
-int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_modes, const double *phi_s,
-                  const double *w2_s, int ns, char *err, size_t errlen)
+int ole_msys_alloc(ole_msys *ms, const ole_system *s, int n_modes, int ns, int own_rows, char *err, size_t errlen)
 {
     const ole_model *m = s->m;
     memset(ms, 0, sizeof *ms);
-    if (n_modes < 1 || n_modes > b->n_modes || b->n_dof != m->n_dof || ns < 0) {
-        snprintf(err, errlen, "modal reduction: %d modes asked of a basis of %d (%d DOFs, model %d)", n_modes,
-                 b->n_modes, b->n_dof, m->n_dof);
+    if (n_modes < 1 || ns < 0) {
+        snprintf(err, errlen, "modal reduction: %d modes and %d static vectors asked", n_modes, ns);
         return OLE_EINPUT;
     }
     int N = n_modes + ns, n = m->n_dof, nc = m->n_nodes_c;
@@ -85,20 +86,23 @@ int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_m
     ms->ny = 2 * N + 2 * s->P;
     ms->cap_w = s->np + s->nd;
     size_t Nz = (size_t)N, cw = (size_t)ms->cap_w + 1, nsm = cw + 2 * (size_t)s->P;
-    ms->w2 = malloc(sizeof(double) * Nz);
     ms->cd = malloc(sizeof(double) * Nz);
-    ms->phic = calloc(2 * (size_t)nc * Nz, sizeof(double));
-    ms->B = calloc((size_t)(s->nd + 1) * Nz, sizeof(double));
     ms->n_rec = ole_record_dofs(m, NULL);
     ms->rec_dof = calloc((size_t)ms->n_rec + 1, sizeof(int));
     if (ms->rec_dof) { ole_record_dofs(m, ms->rec_dof); ms->n_rec = unique_dofs(ms->rec_dof, ms->n_rec, n); }
-    ms->phirec = calloc(((size_t)ms->n_rec + 1) * Nz, sizeof(double));
+    ms->rows_own = own_rows;
+    if (own_rows) {
+        ms->w2 = malloc(sizeof(double) * Nz);
+        ms->phic = calloc(2 * (size_t)nc * Nz, sizeof(double));
+        ms->B = calloc((size_t)(s->nd + 1) * Nz, sizeof(double));
+        ms->phirec = calloc(((size_t)ms->n_rec + 1) * Nz, sizeof(double));
+        ms->umax = calloc(Nz, sizeof(double));
+    }
     ms->qcap = QCAP;
     ms->qy = malloc(sizeof(double) * (size_t)QCAP * (size_t)ms->ny);
     ms->qt = malloc(sizeof(double) * QCAP);
     ms->qk = malloc(sizeof(size_t) * QCAP);
     ms->qu = malloc(sizeof(double) * QCAP * ((size_t)ms->n_rec + 1));
-    ms->umax = calloc(Nz, sizeof(double));
     ms->yfull = calloc(2 * (size_t)n + 2 * (size_t)s->P, sizeof(double));
     ms->du = calloc((size_t)s->nd + 1, sizeof(double));
     ms->du_q = malloc(sizeof(double) * Nz);
@@ -116,20 +120,30 @@ int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_m
     ms->act = calloc(cw, 1);
     ms->act_setup = calloc(cw, 1);
     ms->g_last = calloc(cw, sizeof(double));
-    if (!ms->w2 || !ms->cd || !ms->phic || !ms->B || !ms->rec_dof || !ms->phirec || !ms->umax || !ms->yfull || !ms->du ||
+    if ((own_rows && (!ms->w2 || !ms->phic || !ms->B || !ms->phirec || !ms->umax)) || !ms->cd || !ms->rec_dof || !ms->yfull || !ms->du ||
         !ms->a || !ms->wkind || !ms->W || !ms->Y || !ms->sig || !ms->Dinv || !ms->S || !ms->piv || !ms->rhs || !ms->r ||
         !ms->act || !ms->act_setup || !ms->g_last || !ms->du_q || !ms->qy || !ms->qt || !ms->qk || !ms->qu) {
         snprintf(err, errlen, "modal reduction: out of memory (%d modes)", N);
         ole_msys_free(ms);
         return OLE_ENUM;
     }
-    const double al = m->desc.rayleigh_alpha_1_s, be = m->desc.rayleigh_beta_s;
-    for (int k = 0; k < N; k++) {
-        ms->w2[k] = k < n_modes ? b->omega2[k] : w2_s[k - n_modes];
-        ms->cd[k] = al + be * ms->w2[k];   /* Phi^T (alpha M + beta K) Phi = alpha I + beta diag(w^2) */
-    }
-    /* the rows of Phi the time loop reads, gathered in blocks of KB modes: Phi is stored by
-     * columns (modes), the rows are N long, so a block writes whole cache lines */
+    return OLE_OK;
+}
+
+void ole_msys_damping(ole_msys *ms)
+{
+    const double al = ms->m->desc.rayleigh_alpha_1_s, be = ms->m->desc.rayleigh_beta_s;
+    for (int k = 0; k < ms->N; k++) ms->cd[k] = al + be * ms->w2[k];   /* Phi^T (alpha M + beta K) Phi = alpha I + beta diag(w^2) */
+}
+
+/* the rows of Phi the time loop reads, gathered in blocks of KB modes: Phi is stored by
+ * columns (modes), the rows are N long, so a block writes whole cache lines */
+static void gather_rows(ole_msys *ms, const ole_modes *b, const double *phi_s)
+{
+    const ole_model *m = ms->m;
+    const ole_system *s = ms->s;
+    int N = ms->N, n = ms->n, nc = m->n_nodes_c, n_modes = ms->n_eig;
+    size_t Nz = (size_t)N;
     enum { KB = 16 };
     const double *ph[KB];
     for (int k0 = 0; k0 < N; k0 += KB) {
@@ -158,6 +172,23 @@ int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_m
             ms->umax[k0 + j] = mx;
         }
     }
+}
+
+int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_modes, const double *phi_s,
+                  const double *w2_s, int ns, char *err, size_t errlen)
+{
+    const ole_model *m = s->m;
+    memset(ms, 0, sizeof *ms);
+    if (n_modes < 1 || n_modes > b->n_modes || b->n_dof != m->n_dof || ns < 0) {
+        snprintf(err, errlen, "modal reduction: %d modes asked of a basis of %d (%d DOFs, model %d)", n_modes,
+                 b->n_modes, b->n_dof, m->n_dof);
+        return OLE_EINPUT;
+    }
+    int rc = ole_msys_alloc(ms, s, n_modes, ns, 1, err, errlen);
+    if (rc) return rc;
+    for (int k = 0; k < ms->N; k++) ms->w2[k] = k < n_modes ? b->omega2[k] : w2_s[k - n_modes];
+    ole_msys_damping(ms);
+    gather_rows(ms, b, phi_s);
     return OLE_OK;
 }
 

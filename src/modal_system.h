@@ -37,6 +37,9 @@ typedef struct {
     double *qy, *qt, *qu;      /* qcap x ny states, qcap times, n_rec x qcap recovered DOFs */
     size_t *qk;                /* qcap sample indices */
     double *umax;              /* N: largest |Phi| over the translational DOFs (tolerance scaling) */
+    int rows_own;              /* w2, umax, phic, B, phirec allocated here (1) or inside map (0) */
+    void *map;                 /* the read-only mapping of a cache entry they point into (modes_cache.c), or NULL */
+    size_t map_len;
     double *yfull;             /* 2n + 2P: full-layout scratch state for system.c / run.c helpers */
     double *du;                /* nd: B q at q = du_q (the last ole_msys_rhs or setup) */
     double *du_q;              /* N */
@@ -66,6 +69,12 @@ typedef struct {
 /* basis: the first n_modes modes of b, then ns static correction vectors (phi_s n x ns, w2_s; may be 0) */
 int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_modes, const double *phi_s,
                   const double *w2_s, int ns, char *err, size_t errlen);
+/* the arrays of a system of n_modes + ns basis vectors; own_rows: w2, umax and the rows phic,
+ * B, phirec too, zero, for ole_msys_init to gather; 0: the caller points them into a mapped
+ * cache entry (modes_cache.c, ms->map) */
+int ole_msys_alloc(ole_msys *ms, const ole_system *s, int n_modes, int ns, int own_rows, char *err, size_t errlen);
+/* cd from w2 (Rayleigh damping, diagonal in the M-orthonormal basis) */
+void ole_msys_damping(ole_msys *ms);
 /* residual flexibility of the contact point: K^-1 blocks of every contact-wire element */
 int ole_msys_resflex(ole_msys *ms, char *err, size_t errlen);
 /* its size (entries of ms->Fel), and setting it from saved blocks (ms takes Fel) */

@@ -1,23 +1,31 @@
-/* modes_cache.c: the modal basis (modes, frequencies, static correction vectors) saved once
- * and reused.  Key: a 64-bit FNV-1a hash of everything that determines the basis -- the
- * program version, the assembled catenary K and M (mesh, wires, droppers taut, supports),
- * the droppers' end DOFs and the line length (the static corrections), the request (N or
- * f_max), the static-correction choice and step -- and of nothing else (speed, pantograph,
- * window, integrator).  A file: header (magic, format, version, key, sizes), payload (with
- * the contact wire's K^-1 element blocks of the residual flexibility), and a checksum of it; anything that does not match is a miss and is recomputed.
+/* modes_cache.c: the modal system's basis saved once and reused.  Key: a 64-bit FNV-1a hash
+ * of everything that determines the basis -- the program version, the assembled catenary K
+ * and M (mesh, wires, droppers taut, supports), the droppers' end DOFs and the line length
+ * (the static corrections), the request (N or f_max), the static-correction choice and step
+ * -- and of nothing else (speed, pantograph, window, integrator).  An entry (format 3) holds
+ * what the modal system (modal_system.h) reads of the basis, not the whole basis: the
+ * frequencies (modes and static vectors), the rows of Phi at the contact wire's DOFs, the
+ * droppers' ends and the recorder's DOFs, the tolerance scales, the residual flexibility's
+ * K^-1 blocks, and the DOF numbers of those rows (checked against the model).  Header (magic,
+ * version, key, sizes, its own checksum), payload, payload checksum: a hit reads every byte
+ * it uses once and checks it; anything that does not match is a miss and is recomputed.
  * Written to a temporary file and renamed: concurrent writers of one entry cannot corrupt
  * it (the last rename wins, each file whole).  Host byte order: a cache is per machine. */
 #include <errno.h>
+#include <stddef.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include "olesim.h"
 #include "modes_cache.h"
+#include "modal_system.h"
 
-#define MAGIC "OLEMODE2"   /* 2: the residual flexibility blocks too, 4-lane checksum */
+#define MAGIC "OLEMODE3"   /* 3: the modal system's rows of the basis, not the whole basis */
 #define FNV_OFF 0xcbf29ce484222325ull
 #define FNV_PRIME 0x100000001b3ull
 
@@ -25,8 +33,10 @@ typedef struct {
     char magic[8];
     char version[24];
     uint64_t key;
-    int64_t n_dof, n_modes, ns, nfel;
-    uint64_t checksum;
+    int64_t n_dof, n_eig, ns, nc, nd, n_rec, nfel;   /* FE DOFs, modes, static vectors, contact-wire nodes, droppers,
+                                                        recorded DOFs, residual-flexibility entries */
+    uint64_t checksum;                               /* of the payload */
+    uint64_t head_sum;                               /* of everything above */
 } cache_head;
 
 static uint64_t fnv_bytes(uint64_t h, const void *p, size_t n)
@@ -73,38 +83,68 @@ uint64_t ole_modes_cache_key(const ole_model *m, int n_modes, double fmax_hz, in
     return fnv_bytes(h, req, sizeof req);
 }
 
-/* the payload's checksum: FNV-1a on four interleaved lanes of 64-bit words (one lane's
- * multiply chain is latency-bound; four keep pace with the read), lanes folded at the end */
-static void sum4(uint64_t l[4], const double *p, size_t n)
+/* checksum: FNV-1a on four interleaved lanes of 64-bit words (one lane's multiply chain is
+ * latency-bound; four keep pace with the read), lane i mod 4 from each section's start, a
+ * section's last n mod 4 words on lane 0; folded at the end */
+static void sum4(uint64_t l[4], const void *p, size_t n)
 {
+    const unsigned char *c = p;
+    uint64_t l0 = l[0], l1 = l[1], l2 = l[2], l3 = l[3], w[4];
     size_t i = 0;
     for (; i + 4 <= n; i += 4) {
-        uint64_t w[4];
-        memcpy(w, p + i, sizeof w);
-        for (int j = 0; j < 4; j++) l[j] = (l[j] ^ w[j]) * FNV_PRIME;
+        memcpy(w, c + 8 * i, sizeof w);
+        l0 = (l0 ^ w[0]) * FNV_PRIME;
+        l1 = (l1 ^ w[1]) * FNV_PRIME;
+        l2 = (l2 ^ w[2]) * FNV_PRIME;
+        l3 = (l3 ^ w[3]) * FNV_PRIME;
     }
     for (; i < n; i++) {
-        uint64_t w;
-        memcpy(&w, p + i, sizeof w);
-        l[0] = (l[0] ^ w) * FNV_PRIME;
+        memcpy(w, c + 8 * i, sizeof w[0]);
+        l0 = (l0 ^ w[0]) * FNV_PRIME;
     }
+    l[0] = l0; l[1] = l1; l[2] = l2; l[3] = l3;
 }
 
-static uint64_t payload_sum(const ole_modes *b, const double *phi_s, const double *w2_s, int ns, const double *fel,
-                            size_t nfel)
+static uint64_t fold(const uint64_t l[4])
 {
-    size_t n = (size_t)b->n_dof;
-    uint64_t l[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
-    sum4(l, b->omega2, (size_t)b->n_modes);
-    sum4(l, b->phi, n * (size_t)b->n_modes);
-    if (ns > 0) {
-        sum4(l, w2_s, (size_t)ns);
-        sum4(l, phi_s, n * (size_t)ns);
-    }
-    if (nfel) sum4(l, fel, nfel);
     uint64_t h = FNV_OFF;
     for (int j = 0; j < 4; j++) h = fnv_bytes(h, &l[j], sizeof l[j]);
     return h;
+}
+
+static uint64_t head_sum(const cache_head *h)
+{
+    return fnv_bytes(FNV_OFF, h, offsetof(cache_head, head_sum));
+}
+
+/* the payload's sections in file order: (pointer, 8-byte words) */
+enum { NSEC = 7 };
+typedef struct { void *p[NSEC]; size_t n[NSEC]; } sections;
+
+static void msys_sections(const ole_msys *ms, int64_t *ids, size_t nids, sections *sc)
+{
+    size_t N = (size_t)ms->N;
+    void *p[NSEC] = { ids, ms->w2, ms->umax, ms->phic, ms->B, ms->phirec, ms->Fel };
+    size_t n[NSEC] = { nids, N, N, 2 * (size_t)ms->m->n_nodes_c * N, (size_t)ms->nd * N, (size_t)ms->n_rec * N,
+                       ms->Fel ? ole_msys_resflex_size(ms) : 0 };
+    memcpy(sc->p, p, sizeof p);
+    memcpy(sc->n, n, sizeof n);
+}
+
+/* the DOF numbers of the saved rows (contact-wire u, r per node; droppers' messenger and
+ * contact-wire ends; the recorder's DOFs): an entry is for these rows or for none */
+static int64_t *row_ids(const ole_msys *ms, size_t *nids)
+{
+    const ole_model *m = ms->m;
+    const ole_system *s = ms->s;
+    int nc = m->n_nodes_c;
+    *nids = 2 * (size_t)nc + 2 * (size_t)ms->nd + (size_t)ms->n_rec;
+    int64_t *id = malloc(sizeof *id * (*nids + 1)), *o = id;
+    if (!id) return NULL;
+    for (int i = 0; i < nc; i++) { *o++ = m->nodes[i].dof_u; *o++ = m->nodes[i].dof_r; }
+    for (int d = 0; d < ms->nd; d++) { *o++ = s->d_m[d]; *o++ = s->d_c[d]; }
+    for (int i = 0; i < ms->n_rec; i++) *o++ = ms->rec_dof[i];
+    return id;
 }
 
 static void entry_path(char *buf, size_t len, const char *dir, uint64_t key)
@@ -112,61 +152,87 @@ static void entry_path(char *buf, size_t len, const char *dir, uint64_t key)
     snprintf(buf, len, "%s/%016llx.modes", dir, (unsigned long long)key);
 }
 
-static int read_all(FILE *f, void *p, size_t n)
+/* the header against the model: magic, version, key, its checksum, sizes */
+static int head_ok(const cache_head *h, uint64_t key, const ole_system *s)
 {
-    return n == 0 || fread(p, 1, n, f) == n;
+    const ole_model *m = s->m;
+    int64_t nfel = m->n_nodes_c > 1 ? 16 * (int64_t)(m->n_nodes_c - 1) : 16;
+    return !memcmp(h->magic, MAGIC, 8) && !strncmp(h->version, OLESIM_VERSION, sizeof h->version)
+           && h->key == key && h->head_sum == head_sum(h) && h->n_dof == m->n_dof && h->nc == m->n_nodes_c
+           && h->nd == s->nd && h->n_eig >= 1 && h->n_eig <= h->n_dof && h->ns >= 0 && h->ns <= h->n_dof
+           && (h->nfel == 0 || h->nfel == nfel);
 }
 
-int ole_modes_cache_load(const char *dir, uint64_t key, const ole_model *m, ole_modes *b,
-                         double **phi_s, double **w2_s, int *ns, double **fel, size_t *nfel)
+/* the payload in the mapping (len bytes) against the header and the system ms allocated for it
+ * (rows not owned): size, checksum, the rows' DOF numbers, the frequencies; then ms points into it */
+static int use_payload(void *map, size_t len, const cache_head *h, ole_msys *ms)
 {
-    char path[4200];
+    size_t nids;
+    int64_t *want = row_ids(ms, &nids);
+    int ok = want && h->n_rec == ms->n_rec;
+    sections sc;
+    msys_sections(ms, NULL, nids, &sc);
+    sc.n[NSEC - 1] = (size_t)h->nfel;
+    size_t words = 0;
+    for (int k = 0; k < NSEC; k++) words += sc.n[k];
+    ok = ok && len == sizeof *h + 8 * words;   /* truncated or too long */
+    uint64_t l[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
+    unsigned char *p = (unsigned char *)map + sizeof *h;
+    for (int k = 0; ok && k < NSEC; k++) {
+        uint64_t lk[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
+        sc.p[k] = p;
+        sum4(lk, p, sc.n[k]);
+        for (int j = 0; j < 4; j++) l[j] = (l[j] ^ fold(lk)) * FNV_PRIME;
+        p += 8 * sc.n[k];
+    }
+    ok = ok && fold(l) == h->checksum && !memcmp(sc.p[0], want, sizeof *want * nids);
+    free(want);
+    const double *w2 = ok ? sc.p[1] : NULL;
+    for (int j = 1; ok && j < ms->n_eig; j++) ok = w2[j] >= w2[j - 1];
+    for (int j = 0; ok && j < ms->N; j++) ok = isfinite(w2[j]) && w2[j] > 0;
+    double *fel = ok && h->nfel ? malloc(sizeof *fel * (size_t)h->nfel) : NULL;
+    if (!ok || (h->nfel && !fel)) return 0;
+    ms->w2 = sc.p[1];
+    ms->umax = sc.p[2];
+    ms->phic = sc.p[3];
+    ms->B = sc.p[4];
+    ms->phirec = sc.p[5];
+    ms->map = map;
+    ms->map_len = len;
+    ole_msys_damping(ms);
+    if (!fel) return 1;
+    memcpy(fel, sc.p[6], sizeof *fel * (size_t)h->nfel);
+    return ole_msys_resflex_set(ms, fel) == OLE_OK;   /* ms owns fel */
+}
+
+/* the entry mapped read-only (MAP_PRIVATE): a hit reads each page it uses once, for the
+ * checksum, and the time loop reads the rows in place (no copy) */
+int ole_modes_cache_load(const char *dir, uint64_t key, const ole_system *s, ole_msys *ms)
+{
+    char path[4200], err[OLE_ERRLEN];
     entry_path(path, sizeof path, dir, key);
-    memset(b, 0, sizeof *b);
-    *phi_s = *w2_s = *fel = NULL;
-    *ns = 0;
-    *nfel = 0;
-    FILE *f = fopen(path, "rb");
-    if (!f) return errno == ENOENT ? OLE_CACHE_ABSENT : OLE_CACHE_INVALID;
-    cache_head h;
+    memset(ms, 0, sizeof *ms);
+    int fd = open(path, O_RDONLY);
+    if (fd < 0) return errno == ENOENT ? OLE_CACHE_ABSENT : OLE_CACHE_INVALID;
     struct stat st;
-    int ok = fread(&h, sizeof h, 1, f) == 1 && fstat(fileno(f), &st) == 0 && !memcmp(h.magic, MAGIC, 8)
-             && !strncmp(h.version, OLESIM_VERSION, sizeof h.version) && h.key == key && h.n_dof == m->n_dof
-             && h.n_modes >= 1 && h.n_modes <= h.n_dof && h.ns >= 0 && h.ns <= h.n_dof
-             && h.nfel >= 0 && h.nfel <= 16 * h.n_dof;
-    size_t n = (size_t)m->n_dof;
-    if (ok) ok = (uint64_t)st.st_size == sizeof h + sizeof(double) * ((size_t)(h.n_modes + h.ns) * (n + 1) + (size_t)h.nfel);
-    if (ok) {
-        b->n_dof = m->n_dof;
-        b->n_modes = (int)h.n_modes;
-        b->omega2 = malloc(sizeof *b->omega2 * (size_t)h.n_modes);
-        b->phi = malloc(sizeof *b->phi * n * (size_t)h.n_modes);
-        *ns = (int)h.ns;
-        if (h.ns > 0) {
-            *w2_s = malloc(sizeof **w2_s * (size_t)h.ns);
-            *phi_s = malloc(sizeof **phi_s * n * (size_t)h.ns);
-        }
-        *nfel = (size_t)h.nfel;
-        if (h.nfel > 0) *fel = malloc(sizeof **fel * *nfel);
-        ok = b->omega2 && b->phi && (h.ns == 0 || (*w2_s && *phi_s)) && (h.nfel == 0 || *fel)
-             && read_all(f, b->omega2, sizeof *b->omega2 * (size_t)h.n_modes)
-             && read_all(f, b->phi, sizeof *b->phi * n * (size_t)h.n_modes)
-             && (h.ns == 0 || (read_all(f, *w2_s, sizeof **w2_s * (size_t)h.ns)
-                               && read_all(f, *phi_s, sizeof **phi_s * n * (size_t)h.ns)))
-             && read_all(f, *fel, sizeof **fel * *nfel);
-        if (ok) ok = payload_sum(b, *phi_s, *w2_s, *ns, *fel, *nfel) == h.checksum;
-        for (int j = 1; ok && j < b->n_modes; j++) ok = b->omega2[j] >= b->omega2[j - 1];
+    void *map = MAP_FAILED;
+    size_t len = 0;
+    if (fstat(fd, &st) == 0 && st.st_size >= (off_t)sizeof(cache_head)) {
+        len = (size_t)st.st_size;
+        map = mmap(NULL, len, PROT_READ, MAP_PRIVATE, fd, 0);
     }
-    fclose(f);
-    if (!ok) {
-        ole_modes_free(b);
-        free(*phi_s); free(*w2_s); free(*fel);
-        *phi_s = *w2_s = *fel = NULL;
-        *ns = 0;
-        *nfel = 0;
-        return OLE_CACHE_INVALID;
+    close(fd);
+    if (map == MAP_FAILED) return OLE_CACHE_INVALID;
+    cache_head h;
+    memcpy(&h, map, sizeof h);
+    int ok = head_ok(&h, key, s) && ole_msys_alloc(ms, s, (int)h.n_eig, (int)h.ns, 0, err, sizeof err) == OLE_OK;
+    if (ok && !use_payload(map, len, &h, ms)) {
+        if (ms->map) ms->map = NULL;   /* unmapped below, once */
+        ole_msys_free(ms);
+        ok = 0;
     }
-    return OLE_CACHE_HIT;
+    if (!ok) munmap(map, len);
+    return ok ? OLE_CACHE_HIT : OLE_CACHE_INVALID;
 }
 
 /* mkdir -p */
@@ -183,35 +249,41 @@ static int make_dirs(const char *dir)
     return mkdir(p, 0777) != 0 && errno != EEXIST ? -1 : 0;
 }
 
-int ole_modes_cache_save(const char *dir, uint64_t key, const ole_modes *b, int N,
-                         const double *phi_s, const double *w2_s, int ns, const double *fel, size_t nfel)
+int ole_modes_cache_save(const char *dir, uint64_t key, const ole_msys *ms)
 {
-    if (make_dirs(dir) != 0) return -1;
+    size_t nids;
+    int64_t *ids = row_ids(ms, &nids);
+    if (!ids || make_dirs(dir) != 0) { free(ids); return -1; }
+    sections sc;
+    msys_sections(ms, ids, nids, &sc);
     char path[4200], tmp[4300];
     entry_path(path, sizeof path, dir, key);
     snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid());
-    ole_modes head = *b;
-    head.n_modes = N;                           /* the modes the run uses: the request */
     cache_head h;
     memset(&h, 0, sizeof h);
     memcpy(h.magic, MAGIC, 8);
     snprintf(h.version, sizeof h.version, "%s", OLESIM_VERSION);
     h.key = key;
-    h.n_dof = b->n_dof;
-    h.n_modes = N;
-    h.ns = ns;
-    h.nfel = (int64_t)nfel;
-    h.checksum = payload_sum(&head, phi_s, w2_s, ns, fel, nfel);
-    size_t n = (size_t)b->n_dof;
+    h.n_dof = ms->n;
+    h.n_eig = ms->n_eig;
+    h.ns = ms->n_static;
+    h.nc = ms->m->n_nodes_c;
+    h.nd = ms->nd;
+    h.n_rec = ms->n_rec;
+    h.nfel = (int64_t)sc.n[NSEC - 1];
+    uint64_t l[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
+    for (int k = 0; k < NSEC; k++) {
+        uint64_t lk[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
+        sum4(lk, sc.p[k], sc.n[k]);
+        for (int j = 0; j < 4; j++) l[j] = (l[j] ^ fold(lk)) * FNV_PRIME;
+    }
+    h.checksum = fold(l);
+    h.head_sum = head_sum(&h);
     FILE *f = fopen(tmp, "wb");
-    if (!f) return -1;
-    int ok = fwrite(&h, sizeof h, 1, f) == 1
-             && fwrite(b->omega2, sizeof(double), (size_t)N, f) == (size_t)N
-             && fwrite(b->phi, sizeof(double), n * (size_t)N, f) == n * (size_t)N
-             && (ns == 0 || (fwrite(w2_s, sizeof(double), (size_t)ns, f) == (size_t)ns
-                             && fwrite(phi_s, sizeof(double), n * (size_t)ns, f) == n * (size_t)ns))
-             && (nfel == 0 || fwrite(fel, sizeof(double), nfel, f) == nfel);
-    ok = fclose(f) == 0 && ok;
+    int ok = f && fwrite(&h, sizeof h, 1, f) == 1;
+    for (int k = 0; ok && k < NSEC; k++) ok = sc.n[k] == 0 || fwrite(sc.p[k], 8, sc.n[k], f) == sc.n[k];
+    if (f) ok = fclose(f) == 0 && ok;
+    free(ids);
     if (!ok || rename(tmp, path) != 0) {
         unlink(tmp);
         return -1;
