@@ -7,7 +7,12 @@
  * Targets of the modal issue, marked in the table: 0.5 N on the mean and the
  * extremes, 1 % on sigma, 1 mm on the uplift.
  * By default each N gets its own eigen-solve (so its eigen time is the cost of
- * that basis); --shared-basis solves once for the largest N and reuses it. */
+ * that basis); --shared-basis solves once for the largest N and reuses it.
+ * Wall-time columns: the full model and every N run with Newmark and with IDA (the
+ * statistics are those of the chosen integrator); each N's first run computes its basis
+ * into a private cache (DIR/.modes-XXXXXX, removed after) -- eigen first time -- and the
+ * next run of it reads it back -- eigen from the cache. */
+#define _DEFAULT_SOURCE 1
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -15,6 +20,7 @@
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
+#include <dirent.h>
 #include <sys/stat.h>
 #include "olesim.h"
 #include "cli_files.h"
@@ -40,8 +46,9 @@ typedef struct {
 typedef struct {
     int N;
     double fmax_hz, v[OLE_NQ], t_eigen, t_int, t_static;
+    double t_first, t_cached, t_nm, t_ida;   /* eigen first time / from the cache; Newmark, IDA integration (NAN: not run) */
     long steps;
-    int rc, n_static;
+    int rc, n_static, cache;                 /* cache: the last run's OLE_MODES_CACHE_* */
 } row_t;
 
 static int usage(const char *msg, const char *arg)
@@ -136,7 +143,8 @@ static int run_one(const ole_model *m, const ole_run_opts *o, row_t *row, char *
     if (!rc) {
         ole_case_values(&r, row->v);
         row->t_int = t1 - t0 - r.t_eigen_s;
-        row->t_static = r.t_eigen_s;   /* the static correction vectors (the modes were given) */
+        row->t_static = r.t_eigen_s;   /* the modal set-up: eigen-solve or cache, static correction vectors */
+        row->cache = r.modes_cache;
         row->steps = r.steps;
         if (r.n_modes) { row->N = r.n_modes; row->fmax_hz = r.modes_fmax_hz; row->n_static = r.n_static; }
     }
@@ -156,21 +164,43 @@ static int within(const row_t *full, const row_t *r)
     return 1;
 }
 
+/* a wall time, or an empty field when not measured */
+static void csv_time(FILE *f, double t)
+{
+    if (isfinite(t)) fprintf(f, ",%.4f", t);
+    else fputs(",", f);
+}
+
+static void md_time(FILE *f, double t)
+{
+    if (isfinite(t)) fprintf(f, " %.3f |", t);
+    else fputs(" – |", f);
+}
+
 static void write_csv(FILE *f, const row_t *full, const row_t *rows, int n, double t_full)
 {
     fputs("modes,fmax_hz", f);
     for (int q = 0; q < OLE_NQ; q++) fprintf(f, ",%s,d_%s", ole_quantity_names[q], ole_quantity_names[q]);
-    fputs(",d_std_pct,within_target,eigen_s,integration_s,steps,static_vectors\n", f);
+    fputs(",d_std_pct,within_target,eigen_s,integration_s,steps,static_vectors,eigen_first_s,eigen_cached_s,"
+          "newmark_integration_s,ida_integration_s\n", f);
     fputs("full,", f);
     for (int q = 0; q < OLE_NQ; q++) fprintf(f, ",%.6f,0", full->v[q]);
-    fprintf(f, ",0,,0,%.3f,%ld,0\n", t_full, full->steps);
+    fprintf(f, ",0,,0,%.3f,%ld,0,,", t_full, full->steps);
+    csv_time(f, full->t_nm);
+    csv_time(f, full->t_ida);
+    fputc('\n', f);
     for (int i = 0; i < n; i++) {
         const row_t *r = &rows[i];
         if (r->rc) { fprintf(f, "%d,,failed\n", r->N); continue; }
         fprintf(f, "%d,%.4f", r->N, r->fmax_hz);
         for (int q = 0; q < OLE_NQ; q++) fprintf(f, ",%.6f,%.6f", r->v[q], r->v[q] - full->v[q]);
-        fprintf(f, ",%.4f,%s,%.3f,%.3f,%ld,%d\n", 100 * (r->v[1] - full->v[1]) / full->v[1], within(full, r) ? "yes" : "no",
+        fprintf(f, ",%.4f,%s,%.3f,%.3f,%ld,%d", 100 * (r->v[1] - full->v[1]) / full->v[1], within(full, r) ? "yes" : "no",
                 r->t_eigen, r->t_int, r->steps, r->n_static);
+        csv_time(f, r->t_first);
+        csv_time(f, r->t_cached);
+        csv_time(f, r->t_nm);
+        csv_time(f, r->t_ida);
+        fputc('\n', f);
     }
 }
 
@@ -179,39 +209,53 @@ static void write_md(FILE *f, const char *title, const row_t *full, const row_t 
     static const char *hdr[OLE_NQ] = { "mean N", "σ N", "max stat N", "min stat N", "max N", "min N", "uplift mm", "loss %" };
     fprintf(f, "%s\n\n| modes | f_max Hz |", title);
     for (int q = 0; q < OLE_NQ; q++) fprintf(f, " %s |", hdr[q]);
-    fputs(" Δσ % | targets | eigen s | integration s | static vectors |\n|---:|---:|", f);
-    for (int q = 0; q < OLE_NQ + 5; q++) fputs("---:|", f);
+    fputs(" Δσ % | targets | eigen first s | eigen cached s | integration s | Newmark s | IDA s | static vectors |\n"
+          "|---:|---:|", f);
+    for (int q = 0; q < OLE_NQ + 8; q++) fputs("---:|", f);
     fputs("\n| full | – |", f);
     for (int q = 0; q < OLE_NQ; q++) fprintf(f, " %.2f |", full->v[q]);
-    fprintf(f, " – | – | – | %.2f | – |\n", t_full);
+    fprintf(f, " – | – | – | – | %.2f |", t_full);
+    md_time(f, full->t_nm);
+    md_time(f, full->t_ida);
+    fputs(" – |\n", f);
     for (int i = 0; i < n; i++) {
         const row_t *r = &rows[i];
         if (r->rc) { fprintf(f, "| %d | failed |\n", r->N); continue; }
         fprintf(f, "| %d | %.1f |", r->N, r->fmax_hz);
         for (int q = 0; q < OLE_NQ; q++) fprintf(f, " %.2f (%+.2f) |", r->v[q], r->v[q] - full->v[q]);
-        fprintf(f, " %+.2f | %s | %.2f | %.2f | %d |\n", 100 * (r->v[1] - full->v[1]) / full->v[1],
-                within(full, r) ? "yes" : "no", r->t_eigen, r->t_int, r->n_static);
+        fprintf(f, " %+.2f | %s |", 100 * (r->v[1] - full->v[1]) / full->v[1], within(full, r) ? "yes" : "no");
+        md_time(f, r->t_first);
+        md_time(f, r->t_cached);
+        fprintf(f, " %.2f |", r->t_int);
+        md_time(f, r->t_nm);
+        md_time(f, r->t_ida);
+        fprintf(f, " %d |\n", r->n_static);
     }
+    fputs("\n(wall s: eigen first time = the basis computed and stored; cached = read back from the cache; "
+          "integration = the chosen integrator's; Newmark, IDA = the integration with each)\n", f);
 }
 
 static void print_table(const char *title, const row_t *full, const row_t *rows, int n, double t_full)
 {
     printf("%s\n", title);
-    printf("  %6s %8s %9s %9s %9s %9s %9s %9s %9s %7s %7s %4s %8s %8s %6s\n", "modes", "fmax_Hz", "mean", "sigma", "maxstat",
-           "minstat", "max", "min", "uplift", "loss%", "dsig%", "ok", "eigen_s", "int_s", "static");
+    printf("  %6s %8s %9s %9s %9s %9s %9s %9s %9s %7s %7s %4s %8s %8s %8s %8s %8s %6s\n", "modes", "fmax_Hz", "mean", "sigma",
+           "maxstat", "minstat", "max", "min", "uplift", "loss%", "dsig%", "ok", "eig1_s", "eigc_s", "int_s", "nm_s", "ida_s",
+           "static");
     printf("  %6s %8s", "full", "-");
     for (int q = 0; q < OLE_NQ; q++) printf(q == 7 ? " %7.2f" : " %9.2f", full->v[q]);
-    printf(" %7s %4s %8s %8.2f\n", "-", "-", "-", t_full);
+    printf(" %7s %4s %8s %8s %8.2f %8.2f %8.2f\n", "-", "-", "-", "-", t_full, full->t_nm, full->t_ida);
     for (int i = 0; i < n; i++) {
         const row_t *r = &rows[i];
         if (r->rc) { printf("  %6d failed\n", r->N); continue; }
         printf("  %6d %8.2f", r->N, r->fmax_hz);
         for (int q = 0; q < OLE_NQ; q++) printf(q == 7 ? " %+7.2f" : " %+9.3f", r->v[q] - full->v[q]);
-        printf(" %+7.2f %4s %8.2f %8.2f %6d\n", 100 * (r->v[1] - full->v[1]) / full->v[1], within(full, r) ? "yes" : "no",
-               r->t_eigen, r->t_int, r->n_static);
+        printf(" %+7.2f %4s %8.2f %8.3f %8.2f %8.2f %8.2f %6d\n", 100 * (r->v[1] - full->v[1]) / full->v[1],
+               within(full, r) ? "yes" : "no", r->t_first, r->t_cached, r->t_int, r->t_nm, r->t_ida, r->n_static);
     }
     printf("  (modal rows: differences from the full run; targets 0.5 N mean/extremes, 1 %% sigma, 1 mm uplift;\n"
-           "   eigen_s includes the static correction vectors; int_s is the integration alone)\n");
+           "   wall s: eig1 = eigen-solve first time (with the static correction vectors, stored), eigc = the basis read\n"
+           "   back from the cache (nan: not cached), int = the chosen integrator's integration alone; nm, ida = the\n"
+           "   integration with Newmark and with IDA)\n");
 }
 
 /* compare.png and compare.svg, each whole or not at all: a plot not written is an I/O error */
@@ -255,6 +299,21 @@ static int plot(const char *dir, const char *title)
     return rc;
 }
 
+/* the files of the private cache directory (empty path: none) */
+static void remove_entries(const char *dir)
+{
+    if (!*dir) return;
+    DIR *dp = opendir(dir);
+    struct dirent *e;
+    char p[4500];
+    while (dp && (e = readdir(dp))) {
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
+        snprintf(p, sizeof p, "%s/%s", dir, e->d_name);
+        remove(p);
+    }
+    if (dp) closedir(dp);
+}
+
 int ole_cmd_compare(int argc, char **argv)
 {
     cargs a;
@@ -286,16 +345,24 @@ int ole_cmd_compare(int argc, char **argv)
     row_t full = { 0 }, rows[MAX_N];
     memset(rows, 0, sizeof rows);
     opts_for(m, &a, speed, &o);
-    const char *iname = o.integrator == OLE_INT_CVODE ? "cvode" : o.integrator == OLE_INT_NEWMARK ? "newmark" : "ida";
+    const int main_int = o.integrator;
+    const char *iname = main_int == OLE_INT_CVODE ? "cvode" : main_int == OLE_INT_NEWMARK ? "newmark" : "ida";
     if (!a.quiet) fprintf(stderr, "compare: full model (%d DOFs), %s, %g km/h ...\n", m->n_dof, iname, speed);
     double t_full = 0;
-    if (o.integrator == OLE_INT_CVODE) {   /* no full-model CVODE in this build: the full reference runs IDA */
-        ole_run_opts of = o;
-        of.integrator = OLE_INT_IDA;
-        rc = run_one(m, &of, &full, err, sizeof err);
-    } else rc = run_one(m, &o, &full, err, sizeof err);
+    /* no full-model CVODE in this build: the full reference runs IDA */
+    o.integrator = main_int == OLE_INT_CVODE ? OLE_INT_IDA : main_int;
+    rc = run_one(m, &o, &full, err, sizeof err);
     t_full = full.t_int;
     if (rc) { fprintf(stderr, "olesim: %s: full run: %s\n", a.model, err); ole_model_free(m); ole_desc_free(&d); return rc; }
+    full.t_nm = o.integrator == OLE_INT_NEWMARK ? full.t_int : NAN;
+    full.t_ida = o.integrator == OLE_INT_IDA ? full.t_int : NAN;
+    {   /* the full model with the other integrator: its wall time */
+        row_t other = { 0 };
+        o.integrator = o.integrator == OLE_INT_IDA ? OLE_INT_NEWMARK : OLE_INT_IDA;
+        if (!a.quiet) fprintf(stderr, "compare: full model, %s (wall time) ...\n", o.integrator == OLE_INT_IDA ? "ida" : "newmark");
+        if (run_one(m, &o, &other, err, sizeof err)) fprintf(stderr, "olesim: %s: full run: %s\n", a.model, err);
+        else *(o.integrator == OLE_INT_IDA ? &full.t_ida : &full.t_nm) = other.t_int;
+    }
     ole_modes shared = { 0 };
     if (a.shared) {
         if (!a.quiet) fprintf(stderr, "compare: eigen-solve, %d modes ...\n", nmax);
@@ -305,29 +372,50 @@ int ole_cmd_compare(int argc, char **argv)
             return rc;
         }
     }
-    for (int i = 0; i < a.n_list; i++) {
-        ole_modes own = { 0 };
-        const ole_modes *b = &shared;
-        rows[i].N = a.modes[i];
-        if (!a.shared) {
-            if (!a.quiet) fprintf(stderr, "compare: eigen-solve, %d modes ...\n", a.modes[i]);
-            if ((rc = ole_modes_compute(m, a.modes[i], 0, &own, err, sizeof err))) {
-                fprintf(stderr, "olesim: %s: %s\n", a.model, err);
-                rows[i].rc = rc;
-                continue;
-            }
-            b = &own;
+    char cdir[4200] = "";   /* the private cache of the modal runs (not with --shared-basis: the basis is given) */
+    if (!a.shared) {
+        snprintf(cdir, sizeof cdir, "%s/.modes-XXXXXX", dir);
+        if (ole_mkdir_p(dir) || !mkdtemp(cdir)) {
+            fprintf(stderr, "olesim: compare: %s: cannot create: %s\n", dir, strerror(errno));
+            ole_model_free(m); ole_desc_free(&d);
+            return OLE_EIO;
         }
-        rows[i].t_eigen = b->t_eigen_s;
+    }
+    for (int i = 0; i < a.n_list; i++) {
+        row_t *ri = &rows[i];
+        ri->N = a.modes[i];
+        ri->t_first = ri->t_cached = ri->t_nm = ri->t_ida = NAN;
         opts_for(m, &a, speed, &o);
         o.reduction = OLE_RED_MODAL;
         o.n_modes = a.modes[i];
-        o.modes = b;
-        if (!a.quiet) fprintf(stderr, "compare: modal, %d modes, %s ...\n", a.modes[i], iname);
-        if (run_one(m, &o, &rows[i], err, sizeof err)) fprintf(stderr, "olesim: %s: %d modes: %s\n", a.model, a.modes[i], err);
-        rows[i].t_eigen += rows[i].t_static;
-        ole_modes_free(&own);
+        o.modes = a.shared ? &shared : NULL;
+        o.modes_cache_dir = a.shared ? NULL : cdir;
+        if (!a.quiet) fprintf(stderr, "compare: modal, %d modes, %s (basis computed) ...\n", a.modes[i], iname);
+        if (run_one(m, &o, ri, err, sizeof err)) {
+            fprintf(stderr, "olesim: %s: %d modes: %s\n", a.model, a.modes[i], err);
+            remove_entries(cdir);
+            continue;
+        }
+        ri->t_eigen = ri->t_first = ri->t_static + (a.shared ? shared.t_eigen_s : 0);
+        if (main_int == OLE_INT_NEWMARK) ri->t_nm = ri->t_int;
+        if (main_int == OLE_INT_IDA) ri->t_ida = ri->t_int;
+        for (int k = 0; k < 2; k++) {   /* the integrators not run yet, each on the cached basis */
+            int ti = k ? OLE_INT_IDA : OLE_INT_NEWMARK;
+            if (ti == main_int) continue;
+            row_t other = { 0 };
+            o.integrator = ti;
+            if (!a.quiet) fprintf(stderr, "compare: modal, %d modes, %s (basis %s) ...\n", a.modes[i], k ? "ida" : "newmark",
+                                  a.shared ? "given" : "from the cache");
+            if (run_one(m, &o, &other, err, sizeof err)) {
+                fprintf(stderr, "olesim: %s: %d modes, %s: %s\n", a.model, a.modes[i], k ? "ida" : "newmark", err);
+                continue;
+            }
+            *(k ? &ri->t_ida : &ri->t_nm) = other.t_int;
+            if (other.cache == OLE_MODES_CACHE_HIT && !isfinite(ri->t_cached)) ri->t_cached = other.t_static;
+        }
+        remove_entries(cdir);
     }
+    if (!a.shared) rmdir(cdir);
     ole_modes_free(&shared);
     snprintf(title, sizeof title, "%s at %g km/h: modal (%s) versus full (%s, %d DOFs, %.4g m elements)%s", d.name, speed,
              iname, o.integrator == OLE_INT_CVODE ? "ida" : iname, m->n_dof, d.element_max_m,

@@ -141,11 +141,15 @@ static const cmd_help COMMANDS[] = {
       "  --modes N1,N2,...     the numbers of modes to compare with the full model (up to 64)\n"
       "  --speed KMH           train speed (default simulation.speed_kmh)\n"
       O_INTEGRATOR O_TOL O_SET
+      "                        (the statistics are the chosen integrator's; the full model and every N\n"
+      "                        also run with the other of Newmark and IDA for the wall-time columns)\n"
       "  --out DIR             output folder (default out/compare-MODEL-SPEEDkmh)\n"
       "  --shared-basis        one eigen-solve for the largest N, reused for the others\n"
       "  --static-correction STEP_M, --no-static-correction  as for run\n"
       "  --no-plots            no compare.png / compare.svg\n"
-      "  --quiet               no progress lines\n" },
+      "  --quiet               no progress lines\n"
+      "wall-time columns: eigen first time (basis computed, stored in a private cache DIR/.modes-*,\n"
+      "removed after), eigen from the cache (the next run of that N), integration with Newmark and IDA\n" },
     { "rainflow",
       "  olesim rainflow FILE.csv --column NAME\n",
       "  --column NAME         the CSV column to count (header name)\n"

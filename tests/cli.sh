@@ -625,6 +625,41 @@ mask() { tr '\n' ' ' <"$1" | sed -E 's/"wall_s": *[-+0-9.eE]+/"wall_s": T/; s/"t
 [ "$(mask "$A/summary.json")" = "$(mask "$B/summary.json")" ] || p+="summary.json differs beyond wall_s and timing_s; "
 check "determinism: two identical runs give identical CSV files and summaries (timings aside)" "$p"
 
+# compare: the wall-time columns (eigen first time, from the private cache, Newmark and IDA integration)
+# col FILE ROW NAME: the value of column NAME in the row whose first field is ROW
+col() { awk -F, -v r="$2" -v n="$3" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } $1 == r { print $(c[n]); exit }' "$1"; }
+pos() { awk -v v="$1" 'BEGIN { exit !(v != "" && v + 0 > 0) }'; }
+same_t() { awk -v a="$1" -v b="$2" 'BEGIN { d = a - b; exit !(a != "" && d < 6e-4 && d > -6e-4) }'; }   # 4 and 3 decimals
+CMP="$TMP/cmp"
+x compare "$SMALL" --set simulation.element_max_m=0.5 --modes 10,30 --integrator newmark --no-plots --quiet --out "$CMP"
+p=""; [ "$RC" -eq 0 ] || p+="exit $RC: $(head -c 300 "$TMP/err"); "
+C="$CMP/compare.csv"
+for n in eigen_first_s eigen_cached_s newmark_integration_s ida_integration_s; do
+    head -n 1 "$C" 2>/dev/null | tr ',' '\n' | grep -qx "$n" || p+="no column $n; "
+done
+for k in newmark_integration_s ida_integration_s; do pos "$(col "$C" full $k)" || p+="full: $k '$(col "$C" full $k)'; "; done
+[ -z "$(col "$C" full eigen_first_s)$(col "$C" full eigen_cached_s)" ] || p+="full row: eigen columns not empty; "
+for N in 10 30; do
+    for k in eigen_first_s eigen_cached_s newmark_integration_s ida_integration_s; do
+        pos "$(col "$C" $N $k)" || p+="$N modes: $k '$(col "$C" $N $k)'; "
+    done
+    awk -v a="$(col "$C" $N eigen_cached_s)" -v b="$(col "$C" $N eigen_first_s)" 'BEGIN { exit !(a < b) }' \
+        || p+="$N modes: eigen from the cache $(col "$C" $N eigen_cached_s) s not below the first $(col "$C" $N eigen_first_s) s; "
+    same_t "$(col "$C" $N newmark_integration_s)" "$(col "$C" $N integration_s)" || p+="$N modes: integration_s is not Newmark's; "
+done
+grep -q 'eigen first s | eigen cached s | integration s | Newmark s | IDA s' "$CMP/compare.md" || p+="compare.md lacks the time columns; "
+[ -z "$(ls -A "$CMP" | grep -v -x -e compare.csv -e compare.md)" ] || p+="left in DIR: $(ls -A "$CMP" | tr '\n' ' '); "
+check "compare: eigen first / from the cache, Newmark and IDA wall times, positive, for the full run and each N; no cache left" "$p"
+x compare "$SMALL" --set simulation.element_max_m=0.5 --modes 10,30 --integrator ida --shared-basis --no-plots --quiet --out "$CMP-s"
+p=""; [ "$RC" -eq 0 ] || p+="exit $RC: $(head -c 300 "$TMP/err"); "
+C="$CMP-s/compare.csv"
+for N in 10 30; do
+    for k in eigen_first_s newmark_integration_s ida_integration_s; do pos "$(col "$C" $N $k)" || p+="$N modes: $k '$(col "$C" $N $k)'; "; done
+    [ -z "$(col "$C" $N eigen_cached_s)" ] || p+="$N modes: eigen_cached_s with a given basis; "
+    same_t "$(col "$C" $N ida_integration_s)" "$(col "$C" $N integration_s)" || p+="$N modes: integration_s is not IDA's; "
+done
+check "compare --shared-basis --integrator ida: no cached column (the basis is given), both integrators timed" "$p"
+
 # ------------------------------------------------------------------ end
 T_END=$(date +%s.%N)
 echo "# run time $(awk -v a="$T_START" -v b="$T_END" 'BEGIN { printf "%.1f", b - a }') s (reference runs: $(jget "$FLAT" wall_s) s wall each)"
