@@ -1,25 +1,45 @@
-/* accuracy.c: accuracy against wall time of both integrators on the EN 50318
- * reference at 300 km/h.  The reference answer is IDA at rtol 1e-6, atol 1e-8 m
- * (the setting rtol 1e-7 says how far it is from converged); every
- * setting reports its wall time and its largest statistic error (N; mm for
- * uplift).  usage: bench_accuracy OUT.csv */
+/* accuracy.c: accuracy against wall time on the EN 50318 reference at 300 km/h: the full
+ * model with IDA (tolerance swept) and Newmark (time step swept) at the shipped 0.25 m
+ * elements and at 0.5 m (element length), and the modal reduction with N swept (Newmark
+ * 1 ms and IDA at the model's tolerances), each N's basis cached: its first run computes and
+ * stores it (eigen_first_s), the timed runs read it back.  The reference answer is IDA at
+ * rtol 1e-6, atol 1e-8 m, 0.25 m (rtol 1e-7 says how far it is from converged); every run
+ * reports its wall time, the error of sigma and the largest error of the 7 statistics (N;
+ * mm for uplift).  CROSSING.csv: for each metric (std_N, max) the cheapest modal run within
+ * 0.5 N of the reference against the fastest full run within 0.5 N.
+ * usage: bench_accuracy OUT.csv [CROSSING.csv] */
 #define _DEFAULT_SOURCE 1
+#include <dirent.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 #include "olesim.h"
 
-typedef struct { int integrator; double rtol, atol_m, dt_s; } setting;
+typedef struct { int integrator; double rtol, atol_m, dt_s, element_m; int modes; } setting;
 
 static const setting settings[] = {
-    { OLE_INT_IDA, 1e-4, 1e-6, 0 }, { OLE_INT_IDA, 5e-5, 5e-7, 0 }, { OLE_INT_IDA, 3e-5, 3e-7, 0 },
-    { OLE_INT_IDA, 2e-5, 2e-7, 0 }, { OLE_INT_IDA, 1e-5, 1e-7, 0 }, { OLE_INT_IDA, 3e-6, 3e-8, 0 },
-    { OLE_INT_IDA, 1e-7, 1e-9, 0 },    /* the reference tightened 10x: is it converged? */
-    { OLE_INT_NEWMARK, 0, 0, 2e-3 }, { OLE_INT_NEWMARK, 0, 0, 1e-3 }, { OLE_INT_NEWMARK, 0, 0, 7e-4 },
-    { OLE_INT_NEWMARK, 0, 0, 5e-4 }, { OLE_INT_NEWMARK, 0, 0, 3.5e-4 }, { OLE_INT_NEWMARK, 0, 0, 2.5e-4 },
-    { OLE_INT_NEWMARK, 0, 0, 1.25e-4 },
+    { OLE_INT_IDA, 1e-4, 1e-6, 0, 0.25, 0 }, { OLE_INT_IDA, 5e-5, 5e-7, 0, 0.25, 0 }, { OLE_INT_IDA, 3e-5, 3e-7, 0, 0.25, 0 },
+    { OLE_INT_IDA, 2e-5, 2e-7, 0, 0.25, 0 }, { OLE_INT_IDA, 1e-5, 1e-7, 0, 0.25, 0 }, { OLE_INT_IDA, 3e-6, 3e-8, 0, 0.25, 0 },
+    { OLE_INT_IDA, 1e-7, 1e-9, 0, 0.25, 0 },    /* the reference tightened 10x: is it converged? */
+    { OLE_INT_NEWMARK, 0, 0, 2e-3, 0.25, 0 }, { OLE_INT_NEWMARK, 0, 0, 1e-3, 0.25, 0 }, { OLE_INT_NEWMARK, 0, 0, 7e-4, 0.25, 0 },
+    { OLE_INT_NEWMARK, 0, 0, 5e-4, 0.25, 0 }, { OLE_INT_NEWMARK, 0, 0, 3.5e-4, 0.25, 0 }, { OLE_INT_NEWMARK, 0, 0, 2.5e-4, 0.25, 0 },
+    { OLE_INT_NEWMARK, 0, 0, 1.25e-4, 0.25, 0 },
+    /* element length: 0.5 m */
+    { OLE_INT_IDA, 1e-4, 1e-6, 0, 0.5, 0 }, { OLE_INT_IDA, 1e-5, 1e-7, 0, 0.5, 0 },
+    { OLE_INT_NEWMARK, 0, 0, 2e-3, 0.5, 0 }, { OLE_INT_NEWMARK, 0, 0, 1e-3, 0.5, 0 }, { OLE_INT_NEWMARK, 0, 0, 5e-4, 0.5, 0 },
+    /* modal, the basis cached (0.25 m elements; IDA at the model's tolerances) */
+    { OLE_INT_NEWMARK, 0, 0, 1e-3, 0.25, 200 }, { OLE_INT_IDA, 0, 0, 0, 0.25, 200 },
+    { OLE_INT_NEWMARK, 0, 0, 1e-3, 0.25, 400 }, { OLE_INT_IDA, 0, 0, 0, 0.25, 400 },
+    { OLE_INT_NEWMARK, 0, 0, 1e-3, 0.25, 800 }, { OLE_INT_IDA, 0, 0, 0, 0.25, 800 },
+    { OLE_INT_NEWMARK, 0, 0, 1e-3, 0.25, 1200 }, { OLE_INT_IDA, 0, 0, 0, 0.25, 1200 },
+    { OLE_INT_NEWMARK, 0, 0, 1e-3, 0.25, 1800 }, { OLE_INT_IDA, 0, 0, 0, 0.25, 1800 },
+    { OLE_INT_NEWMARK, 0, 0, 1e-3, 0.25, 2400 }, { OLE_INT_IDA, 0, 0, 0, 0.25, 2400 },
 };
+#define NSET (sizeof settings / sizeof settings[0])
+#define TOL_N 0.5   /* the accuracy of the crossing point (N; mm for uplift) */
 
 static double now_s(void)
 {
@@ -28,8 +48,9 @@ static double now_s(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-/* the 8 statistics of one run, and its wall time */
-static int run(const ole_model *m, const setting *s, double v[OLE_NQ], double *wall_s)
+/* the 8 statistics of one run, its wall time, its eigen time and cache state */
+static int run(const ole_model *m, const setting *s, const char *cache, double v[OLE_NQ], double *wall_s,
+               double *eigen_s, int *cache_state)
 {
     ole_run_opts o;
     ole_results r = { 0 };
@@ -39,9 +60,12 @@ static int run(const ole_model *m, const setting *s, double v[OLE_NQ], double *w
     o.integrator = s->integrator;
     if (s->rtol > 0) { o.rtol = s->rtol; o.atol_m = s->atol_m; }
     if (s->dt_s > 0) o.newmark_dt_s = s->dt_s;
+    if (s->modes) { o.reduction = OLE_RED_MODAL; o.n_modes = s->modes; o.modes_cache_dir = cache; }
     double t0 = now_s();
     int rc = ole_simulate(m, &o, &r, err, sizeof err);
     *wall_s = now_s() - t0;
+    *eigen_s = r.t_eigen_s;
+    *cache_state = r.modes_cache;
     if (!rc) rc = ole_postprocess(m, &r, err, sizeof err);
     if (!rc) ole_case_values(&r, v);
     else fprintf(stderr, "bench_accuracy: %s\n", err);
@@ -49,39 +73,120 @@ static int run(const ole_model *m, const setting *s, double v[OLE_NQ], double *w
     return rc;
 }
 
+static const char *kind(const setting *s)
+{
+    if (s->modes) return s->integrator == OLE_INT_IDA ? "modal-ida" : "modal-newmark";
+    if (s->element_m != 0.25) return s->integrator == OLE_INT_IDA ? "ida-h0.5m" : "newmark-h0.5m";
+    return s->integrator == OLE_INT_IDA ? "ida" : "newmark";
+}
+
+static void remove_dir(const char *dir)
+{
+    DIR *dp = opendir(dir);
+    struct dirent *e;
+    char p[4200];
+    while (dp && (e = readdir(dp))) {
+        if (e->d_name[0] == '.') continue;
+        snprintf(p, sizeof p, "%s/%s", dir, e->d_name);
+        unlink(p);
+    }
+    if (dp) closedir(dp);
+    rmdir(dir);
+}
+
+typedef struct { int ok; double wall, err_std, err_max, eigen_first; } result;
+
+/* the cheapest modal run and the fastest full run whose error (metric: 0 sigma, 1 largest) is within TOL_N */
+static void crossing(FILE *f, const result *res, int metric)
+{
+    int bm = -1, bf = -1;
+    for (size_t i = 0; i < NSET; i++) {
+        double e = metric ? res[i].err_max : res[i].err_std;
+        if (!res[i].ok || !(e <= TOL_N)) continue;
+        int *b = settings[i].modes ? &bm : &bf;
+        if (*b < 0 || res[i].wall < res[*b].wall) *b = (int)i;
+    }
+    const char *name = metric ? "max" : "std_N";
+    fprintf(f, "%s,%.2f,", name, TOL_N);
+    if (bm >= 0)
+        fprintf(f, "%s,%d,%.3f,%.3f,%.4f,", kind(&settings[bm]), settings[bm].modes, res[bm].wall, res[bm].eigen_first,
+                metric ? res[bm].err_max : res[bm].err_std);
+    else fputs("none,,,,,", f);
+    if (bf >= 0) {
+        const setting *s = &settings[bf];
+        fprintf(f, "%s,%g,%.3f,%.4f,", kind(s), s->integrator == OLE_INT_IDA ? s->rtol : s->dt_s, res[bf].wall,
+                metric ? res[bf].err_max : res[bf].err_std);
+    } else fputs("none,,,,", f);
+    if (bm >= 0 && bf >= 0) fprintf(f, "%.3f,%s\n", res[bm].wall / res[bf].wall, res[bm].wall < res[bf].wall ? "modal" : "full");
+    else fputs(",\n", f);
+    printf("crossing (%s within %.1f): modal %s %d modes %.3f s (basis first %.2f s) against full %s %.3f s\n", name, TOL_N,
+           bm >= 0 ? kind(&settings[bm]) : "none", bm >= 0 ? settings[bm].modes : 0, bm >= 0 ? res[bm].wall : NAN,
+           bm >= 0 ? res[bm].eigen_first : NAN, bf >= 0 ? kind(&settings[bf]) : "none", bf >= 0 ? res[bf].wall : NAN);
+}
+
+static int load(const char *set, ole_desc *d, ole_model **m)
+{
+    char err[OLE_ERRLEN];
+    const char *sets[1] = { set };
+    if (ole_desc_load("models/en50318_2002.yaml", sets, set ? 1 : 0, d, err, sizeof err) ||
+        ole_model_compile(d, m, err, sizeof err)) { fprintf(stderr, "%s\n", err); return 2; }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
-    ole_desc d;
-    ole_model *m;
-    char err[OLE_ERRLEN];
-    double ref[OLE_NQ], v[OLE_NQ], wall;
-    if (argc < 2) { fprintf(stderr, "usage: %s OUT.csv\n", argv[0]); return 2; }
-    if (ole_desc_load("models/en50318_2002.yaml", NULL, 0, &d, err, sizeof err) ||
-        ole_model_compile(&d, &m, err, sizeof err)) { fprintf(stderr, "%s\n", err); return 2; }
-    const setting refs = { OLE_INT_IDA, 1e-6, 1e-8, 0 };
+    ole_desc d, dh;
+    ole_model *m, *mh;
+    double ref[OLE_NQ], v[OLE_NQ], wall, eig;
+    int cs;
+    static result res[NSET];
+    if (argc < 2) { fprintf(stderr, "usage: %s OUT.csv [CROSSING.csv]\n", argv[0]); return 2; }
+    if (load(NULL, &d, &m) || load("simulation.element_max_m=0.5", &dh, &mh)) return 2;
+    char cache[] = "/tmp/olesim-bench-accuracy.XXXXXX";
+    if (!mkdtemp(cache)) { perror("mkdtemp"); return 4; }
+    const setting refs = { OLE_INT_IDA, 1e-6, 1e-8, 0, 0.25, 0 };
     fprintf(stderr, "bench_accuracy: reference (IDA rtol 1e-6) ...\n");
-    if (run(m, &refs, ref, &wall)) return 3;
+    if (run(m, &refs, NULL, ref, &wall, &eig, &cs)) return 3;
     FILE *f = fopen(argv[1], "w");
     if (!f) { perror(argv[1]); return 4; }
     fprintf(f, "integrator,rtol,dt_s,wall_s,max_error");
     for (int q = 0; q < OLE_NQ - 1; q++) fprintf(f, ",err_%s", ole_quantity_names[q]);
+    fprintf(f, ",element_m,modes,eigen_first_s,eigen_s,modes_cache");
     fprintf(f, "\nreference-ida,1e-06,,%.3f,0", wall);
     for (int q = 0; q < OLE_NQ - 1; q++) fprintf(f, ",%.6g", ref[q]);
-    fputc('\n', f);
-    for (size_t i = 0; i < sizeof settings / sizeof settings[0]; i++) {
+    fprintf(f, ",0.25,0,,,\n");
+    static const char *state[] = { "off", "miss", "hit", "stale" };
+    for (size_t i = 0; i < NSET; i++) {
         const setting *s = &settings[i];
-        fprintf(stderr, "bench_accuracy: %s %g ...\n", s->integrator == OLE_INT_IDA ? "ida rtol" : "newmark dt",
-                s->integrator == OLE_INT_IDA ? s->rtol : s->dt_s);
-        if (run(m, s, v, &wall)) continue;
+        const ole_model *mi = s->element_m == 0.25 ? m : mh;
+        double first = NAN;
+        if (s->modes && (i == 0 || settings[i - 1].modes != s->modes)) {   /* this N's first run: the basis computed, stored */
+            fprintf(stderr, "bench_accuracy: %d modes, computing the basis ...\n", s->modes);
+            if (run(mi, s, cache, v, &wall, &first, &cs)) continue;
+        } else if (s->modes) first = res[i - 1].eigen_first;
+        fprintf(stderr, "bench_accuracy: %s %g%s ...\n", kind(s), s->modes ? (double)s->modes : s->integrator == OLE_INT_IDA ? s->rtol : s->dt_s,
+                s->modes ? " modes" : "");
+        if (run(mi, s, s->modes ? cache : NULL, v, &wall, &eig, &cs)) continue;
         double worst = 0;
         for (int q = 0; q < OLE_NQ - 1; q++) worst = fmax(worst, fabs(v[q] - ref[q]));
-        fprintf(f, "%s,%g,%g,%.3f,%.4f", s->integrator == OLE_INT_IDA ? "ida" : "newmark", s->rtol, s->dt_s, wall, worst);
+        res[i] = (result){ 1, wall, fabs(v[1] - ref[1]), worst, first };
+        fprintf(f, "%s,%g,%g,%.3f,%.4f", kind(s), s->rtol, s->dt_s, wall, worst);
         for (int q = 0; q < OLE_NQ - 1; q++) fprintf(f, ",%.4f", v[q] - ref[q]);
-        fputc('\n', f);
+        fprintf(f, ",%g,%d,", s->element_m, s->modes);
+        if (s->modes) fprintf(f, "%.3f,%.4f,%s\n", first, eig, cs >= 0 && cs < 4 ? state[cs] : "?");
+        else fputs(",,\n", f);
         fflush(f);
     }
     fclose(f);
-    ole_model_free(m);
-    ole_desc_free(&d);
+    remove_dir(cache);
+    FILE *c = argc > 2 ? fopen(argv[2], "w") : NULL;
+    if (argc > 2 && !c) { perror(argv[2]); return 4; }
+    FILE *out = c ? c : stdout;
+    fprintf(out, "metric,tolerance,modal_run,modal_modes,modal_wall_s,modal_eigen_first_s,modal_error,full_run,full_setting,"
+                 "full_wall_s,full_error,modal_over_full_wall,cheaper\n");
+    for (int k = 0; k < 2; k++) crossing(out, res, k);
+    if (c) fclose(c);
+    ole_model_free(m); ole_model_free(mh);
+    ole_desc_free(&d); ole_desc_free(&dh);
     return 0;
 }

@@ -1,34 +1,49 @@
 #!/usr/bin/env bash
-# plot-accuracy.sh CSV OUTBASE: largest statistic error against wall time for
-# IDA (labelled by rtol) and Newmark (labelled by step), from bench_accuracy.
+# plot-accuracy.sh CSV OUTBASE: error against wall time, from bench_accuracy: the full model
+# with IDA (labelled by rtol) and Newmark (labelled by step) at 0.25 m and 0.5 m elements, and
+# the modal reduction (labelled by N, basis cached) with Newmark 1 ms and IDA.  OUTBASE.png/svg:
+# the largest error of the 7 statistics; OUTBASE-sigma.png/svg: the error of sigma.
 set -eu
 csv=$1; out=$2
 command -v gnuplot > /dev/null || { echo "plot-accuracy: gnuplot is missing" >&2; exit 1; }
 gp=$(mktemp)
 trap 'rm -f "$gp"' EXIT
-for term in png svg; do
-    if [ $term = png ]; then t="pngcairo size 900,600"; else t="svg size 900,600"; fi
-    cat > "$gp" <<GP
+# plot_one OUTFILE-BASE COLUMN YLABEL TITLE
+plot_one() {
+    local base=$1 c=$2 ylabel=$3 title=$4 term t
+    for term in png svg; do
+        if [ $term = png ]; then t="pngcairo size 1000,650"; else t="svg size 1000,650"; fi
+        cat > "$gp" <<GP
 set terminal $t
-set output '$out.$term.tmp'
+set output '$base.$term.tmp'
 set datafile separator ','
 set logscale xy
 set grid
-set key top right
-set xlabel 'wall time of the run (s), EN 50318 reference at 300 km/h, one core'
-set ylabel 'largest error of the 7 statistics (N, mm) against IDA rtol 1e-6'
-set title 'Accuracy against cost: IDA (tolerance) and Newmark (time step)'
-set arrow from graph 0, first 0.2 to graph 1, first 0.2 nohead dt 2 lc rgb 'gray40'
+set key outside right
+set xlabel 'wall time of the run (s), EN 50318 reference at 300 km/h, one core (modal: basis from the cache)'
+set ylabel '$ylabel'
+set title '$title'
+set arrow from graph 0, first 0.5 to graph 1, first 0.5 nohead dt 2 lc rgb 'gray40'
 set arrow from graph 0, first 0.05 to graph 1, first 0.05 nohead dt 3 lc rgb 'gray40'
-set label '0.2 N' at graph 0.01, first 0.23 tc rgb 'gray40'
+set label '0.5 N' at graph 0.01, first 0.57 tc rgb 'gray40'
 set label '0.05 N' at graph 0.01, first 0.058 tc rgb 'gray40'
-ida(c) = strcol(1) eq 'ida' ? column(c) : NaN
-nm(c) = strcol(1) eq 'newmark' ? column(c) : NaN
-plot '$csv' using (ida(4)):(ida(5)) with linespoints pt 7 lw 2 title 'IDA', \
-     '$csv' using (ida(4)):(ida(5)):(sprintf('rtol %.0e', column(2))) with labels left offset 1,0 font ',9' notitle, \
-     '$csv' using (nm(4)):(nm(5)) with linespoints pt 5 lw 2 title 'Newmark', \
-     '$csv' using (nm(4)):(nm(5)):(sprintf('%g ms', 1000 * column(3))) with labels offset 0,-1 notitle
+e(c) = abs(column(c)) < 1e-4 ? 1e-4 : abs(column(c))
+plot "< grep '^ida,' '$csv'" using 4:(e($c)) with linespoints pt 7 lw 2 title 'full IDA, 0.25 m', \\
+     "< grep '^ida,' '$csv'" using 4:(e($c)):(sprintf('%.0e', column(2))) with labels left offset 1,0 font ',8' notitle, \\
+     "< grep '^newmark,' '$csv'" using 4:(e($c)) with linespoints pt 5 lw 2 title 'full Newmark, 0.25 m', \\
+     "< grep '^newmark,' '$csv'" using 4:(e($c)):(sprintf('%g ms', 1000 * column(3))) with labels offset 0,-1 font ',8' notitle, \\
+     "< grep '^ida-h0.5m,' '$csv'" using 4:(e($c)) with linespoints pt 6 dt 2 lc rgb 'dark-violet' title 'full IDA, 0.5 m', \\
+     "< grep '^newmark-h0.5m,' '$csv'" using 4:(e($c)) with linespoints pt 4 dt 2 lc rgb 'steelblue' title 'full Newmark, 0.5 m', \\
+     "< grep '^modal-newmark,' '$csv'" using 4:(e($c)) with linespoints pt 9 lw 2 lc rgb 'red' title 'modal Newmark 1 ms', \\
+     "< grep '^modal-newmark,' '$csv'" using 4:(e($c)):(sprintf('%d', column(14))) with labels offset 0,1 font ',8' tc rgb 'red' notitle, \\
+     "< grep '^modal-ida,' '$csv'" using 4:(e($c)) with linespoints pt 11 lw 2 lc rgb 'dark-orange' title 'modal IDA', \\
+     "< grep '^modal-ida,' '$csv'" using 4:(e($c)):(sprintf('%d', column(14))) with labels offset 0,-1 font ',8' tc rgb 'dark-orange' notitle
 GP
-    gnuplot "$gp"
-    mv "$out.$term.tmp" "$out.$term"
-done
+        gnuplot "$gp"
+        mv "$base.$term.tmp" "$base.$term"
+    done
+}
+plot_one "$out" 5 'largest error of the 7 statistics (N, mm) against IDA rtol 1e-6' \
+    'Accuracy against cost: full (tolerance, step, element) and modal (N modes, labelled)'
+plot_one "$out-sigma" 7 'error of sigma (N) against IDA rtol 1e-6' \
+    'Accuracy of sigma against cost: full (tolerance, step, element) and modal (N modes, labelled)'

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run.sh: `make bench`: runs the benchmark cases (bench/bench.c), the one-core
 # streaming rate (bench/membw.c) and the accuracy-against-cost curve
-# (bench/accuracy.c); writes bench/results/<date>.csv, -membw.csv, -eigen.csv, -cache.csv, -accuracy.csv
+# (bench/accuracy.c); writes bench/results/<date>.csv, -membw.csv, -eigen.csv, -cache.csv, -accuracy.csv, -crossing.csv
 # and .png, and a .md with the machine described.  Quote ratios from one run:
 # the machine is shared.  (The no-allocation-in-the-loop check is tests/valgrind.sh.)
 set -eu
@@ -29,10 +29,13 @@ out=bench/results/$stamp
 { echo; echo "basis cache (1800 modes, Newmark 1 ms, 300 km/h; first run a miss): $(basename "$out")-cache.csv"; echo;
   awk -F, 'NR == 1 { print "| run | modes_cache | eigen s | rest of the run s | whole run s | entry MB |"; print "|---|---|---|---|---|---|"; next }
            { printf "| %s | %s | %s | %s | %s | %s |\n", $1, $3, $4, $5, $6, $7 }' "$out-cache.csv"; } >> "$out.md"
-./build/bench_accuracy "$out-accuracy.csv"
+./build/bench_accuracy "$out-accuracy.csv" "$out-crossing.csv"
 bash bench/plot-accuracy.sh "$out-accuracy.csv" "$out-accuracy"
-{ echo; echo "accuracy against wall time (EN 50318, 300 km/h): $(basename "$out")-accuracy.csv, .png"; echo;
-  awk -F, 'NR == 1 { print "| integrator | rtol | step s | wall s | largest error |"; print "|---|---|---|---|---|"; next }
-           { printf "| %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5 }' "$out-accuracy.csv"; } >> "$out.md"
+{ echo; echo "accuracy against wall time (EN 50318, 300 km/h): $(basename "$out")-accuracy.csv, .png, -sigma.png"; echo;
+  awk -F, 'NR == 1 { print "| run | rtol | step s | element m | modes | wall s | error of sigma | largest error | basis first s |"; print "|---|---|---|---|---|---|---|---|---|"; next }
+           { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $13, $14, $4, $7, $5, $15 }' "$out-accuracy.csv"
+  echo; echo "crossing point (cheapest modal run against fastest full run, each within 0.5 N): $(basename "$out")-crossing.csv"; echo;
+  awk -F, 'NR == 1 { print "| metric | modal run | N | wall s | basis first s | error | full run | setting | wall s | error | modal / full |"; print "|---|---|---|---|---|---|---|---|---|---|---|"; next }
+           { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12 }' "$out-crossing.csv"; } >> "$out.md"
 cat "$out.md"
 echo "bench: wrote $out.csv, $out-membw.csv, $out-accuracy.csv and $out.md"
