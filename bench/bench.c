@@ -2,7 +2,10 @@
  * (so peak memory is the case's own, from wait4's rusage); one CSV row per
  * case: case, integrator, reduction, spans, unknowns, simulated and wall
  * seconds, steps, residual and Jacobian evaluations, factorizations, events,
- * peak memory.  usage: bench_bench OUT.csv [CASE-SUBSTRING ...] */
+ * peak memory.  The modal cases (1800 modes + the static vectors) share a basis cache in a
+ * temporary directory: the first is the miss that computes it, the others hit it (the
+ * reduction column says which: modal-1800-miss / -hit).
+ * usage: bench_bench OUT.csv [CASE-SUBSTRING ...] */
 #define _DEFAULT_SOURCE 1
 #include <math.h>
 #include <stdio.h>
@@ -23,28 +26,35 @@ typedef struct {
     double dt_s;           /* Newmark step, 0 = default */
     double rtol, atol_m;   /* IDA, 0 = the model's */
     int two_pantographs;
+    int modes;             /* modal reduction with this many modes (0: full model) */
 } bench_case;
 
 static const bench_case cases[] = {
-    { "en50318-250", OLE_INT_IDA, 250, 0, 0, 0, 0, 0, 0 },
-    { "en50318-300", OLE_INT_IDA, 300, 0, 0, 0, 0, 0, 0 },
-    { "en50318-250", OLE_INT_NEWMARK, 250, 0, 0, 1e-3, 0, 0, 0 },
-    { "en50318-300", OLE_INT_NEWMARK, 300, 0, 0, 1e-3, 0, 0, 0 },
-    { "en50318-300-dt0.5ms", OLE_INT_NEWMARK, 300, 0, 0, 5e-4, 0, 0, 0 },
-    { "en50318-300-rtol1e-4", OLE_INT_IDA, 300, 0, 0, 0, 1e-4, 1e-6, 0 },
-    { "spans10-300", OLE_INT_NEWMARK, 300, 10, 120, 1e-3, 0, 0, 0 },
-    { "spans100-300", OLE_INT_NEWMARK, 300, 100, 120, 1e-3, 0, 0, 0 },
-    { "spans1000-300", OLE_INT_NEWMARK, 300, 1000, 120, 1e-3, 0, 0, 0 },
-    { "spans10-300", OLE_INT_IDA, 300, 10, 60, 0, 0, 0, 0 },
-    { "spans100-300", OLE_INT_IDA, 300, 100, 60, 0, 0, 0, 0 },
-    { "spans1000-300", OLE_INT_IDA, 300, 1000, 30, 0, 0, 0, 0 },
-    { "two-pantographs-300", OLE_INT_NEWMARK, 300, 20, 0, 1e-3, 0, 0, 1 },
-    { "two-pantographs-300", OLE_INT_IDA, 300, 20, 0, 0, 0, 0, 1 },
+    { "en50318-250", OLE_INT_IDA, 250, 0, 0, 0, 0, 0, 0, 0 },
+    { "en50318-300", OLE_INT_IDA, 300, 0, 0, 0, 0, 0, 0, 0 },
+    { "en50318-250", OLE_INT_NEWMARK, 250, 0, 0, 1e-3, 0, 0, 0, 0 },
+    { "en50318-300", OLE_INT_NEWMARK, 300, 0, 0, 1e-3, 0, 0, 0, 0 },
+    { "en50318-300-dt0.5ms", OLE_INT_NEWMARK, 300, 0, 0, 5e-4, 0, 0, 0, 0 },
+    { "en50318-300-rtol1e-4", OLE_INT_IDA, 300, 0, 0, 0, 1e-4, 1e-6, 0, 0 },
+    { "spans10-300", OLE_INT_NEWMARK, 300, 10, 120, 1e-3, 0, 0, 0, 0 },
+    { "spans100-300", OLE_INT_NEWMARK, 300, 100, 120, 1e-3, 0, 0, 0, 0 },
+    { "spans1000-300", OLE_INT_NEWMARK, 300, 1000, 120, 1e-3, 0, 0, 0, 0 },
+    { "spans10-300", OLE_INT_IDA, 300, 10, 60, 0, 0, 0, 0, 0 },
+    { "spans100-300", OLE_INT_IDA, 300, 100, 60, 0, 0, 0, 0, 0 },
+    { "spans1000-300", OLE_INT_IDA, 300, 1000, 30, 0, 0, 0, 0, 0 },
+    { "two-pantographs-300", OLE_INT_NEWMARK, 300, 20, 0, 1e-3, 0, 0, 1, 0 },
+    { "two-pantographs-300", OLE_INT_IDA, 300, 20, 0, 0, 0, 0, 1, 0 },
+    { "en50318-300-modal1800", OLE_INT_NEWMARK, 300, 0, 0, 1e-3, 0, 0, 0, 1800 },   /* the miss: computes the basis */
+    { "en50318-300-modal1800", OLE_INT_NEWMARK, 300, 0, 0, 1e-3, 0, 0, 0, 1800 },
+    { "en50318-300-modal1800", OLE_INT_IDA, 300, 0, 0, 0, 0, 0, 0, 1800 },
+    { "en50318-300", OLE_INT_NEWMARK, 300, 0, 0, 1e-3, 0, 0, 0, 0 },   /* full again, right beside the modal cases */
+    { "en50318-300", OLE_INT_IDA, 300, 0, 0, 0, 0, 0, 0, 0 },
 };
+static char cache_dir[] = "/tmp/olesim-bench-modes.XXXXXX";
 
 typedef struct {
-    int ok, spans, unknowns;
-    double simulated_s, wall_s;
+    int ok, spans, unknowns, modes_cache;
+    double simulated_s, wall_s, eigen_s;
     long steps, res, jac, fact, events;
     char err[OLE_ERRLEN];
 } bench_row;
@@ -84,9 +94,12 @@ static void run_case(const bench_case *c, bench_row *row)
     o.speed_kmh = c->speed_kmh;
     if (c->dt_s > 0) o.newmark_dt_s = c->dt_s;
     if (c->rtol > 0) { o.rtol = c->rtol; o.atol_m = c->atol_m; }
+    if (c->modes) { o.reduction = OLE_RED_MODAL; o.n_modes = c->modes; o.modes_cache_dir = cache_dir; }
     double t0 = now_s();
     int rc = ole_simulate(m, &o, &r, err, sizeof err);
     row->wall_s = now_s() - t0;
+    row->eigen_s = r.t_eigen_s;
+    row->modes_cache = r.modes_cache;
     if (rc) snprintf(row->err, sizeof row->err, "%s", err);
     row->ok = rc == 0;
     row->spans = d.n_spans;
@@ -127,7 +140,8 @@ int main(int argc, char **argv)
     FILE *f = fopen(argv[1], "w");
     if (!f) { perror(argv[1]); return 4; }
     fprintf(f, "case,integrator,reduction,spans,unknowns,simulated_s,wall_s,wall_per_simulated_s,steps,"
-               "residual_evals,jacobian_evals,factorizations,events,peak_mem_mb,status\n");
+               "residual_evals,jacobian_evals,factorizations,events,peak_mem_mb,status,eigen_s\n");
+    if (!mkdtemp(cache_dir)) { perror("mkdtemp"); return 4; }
     int failed = 0;
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         const bench_case *c = &cases[i];
@@ -137,17 +151,26 @@ int main(int argc, char **argv)
         bench_row row;
         long rss = 0;
         const char *integ = c->integrator == OLE_INT_NEWMARK ? "newmark" : "ida";
+        char red[64] = "none";
         fprintf(stderr, "bench: %s (%s) ...\n", c->name, integ);
         if (run_child(c, &row, &rss) || !row.ok) {
             failed++;
-            fprintf(f, "%s,%s,none,,,,,,,,,,,,\"failed: %s\"\n", c->name, integ, row.err);
+            fprintf(f, "%s,%s,%s,,,,,,,,,,,,\"failed: %s\",\n", c->name, integ, c->modes ? "modal" : "none", row.err);
             continue;
         }
-        fprintf(f, "%s,%s,none,%d,%d,%.4f,%.4f,%.4f,%ld,%ld,%ld,%ld,%ld,%.1f,ok\n", c->name, integ, row.spans,
+        if (c->modes)
+            snprintf(red, sizeof red, "modal-%d-%s", c->modes, row.modes_cache == OLE_MODES_CACHE_HIT ? "hit"
+                                                             : row.modes_cache == OLE_MODES_CACHE_MISS ? "miss" : "other");
+        fprintf(f, "%s,%s,%s,%d,%d,%.4f,%.4f,%.4f,%ld,%ld,%ld,%ld,%ld,%.1f,ok,", c->name, integ, red, row.spans,
                 row.unknowns, row.simulated_s, row.wall_s, row.wall_s / row.simulated_s, row.steps, row.res,
                 row.jac, row.fact, row.events, rss / 1024.0);
+        if (c->modes) fprintf(f, "%.4f", row.eigen_s);
+        fputc('\n', f);
         fflush(f);
     }
     fclose(f);
+    char cmd[128];   /* the cache's entries */
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", cache_dir);
+    if (system(cmd) != 0) fprintf(stderr, "bench: could not remove %s\n", cache_dir);
     return failed ? 3 : 0;
 }

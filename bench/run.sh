@@ -14,8 +14,8 @@ out=bench/results/$stamp
     echo
     echo "machine: $(nproc) cores, $(awk '/MemTotal/ { printf "%.0f GiB", $2 / 1048576 }' /proc/meminfo), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); $(. /etc/os-release; echo "$PRETTY_NAME"); one core per case"
     echo
-    awk -F, 'NR == 1 { print "| case | integrator | spans | unknowns | simulated s | wall s | wall / simulated | steps | factorizations | events | peak MB |"; print "|---|---|---|---|---|---|---|---|---|---|---|"; next }
-             { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $4, $5, $6, $7, $8, $9, $12, $13, $14 }' "$out.csv"
+    awk -F, 'NR == 1 { print "| case | integrator | reduction | spans | unknowns | simulated s | wall s | wall / simulated | steps | factorizations | events | peak MB | eigen s |"; print "|---|---|---|---|---|---|---|---|---|---|---|---|---|"; next }
+             { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $12, $13, $14, $16 }' "$out.csv"
 } > "$out.md"
 # the streaming rate at the working sets of the span cases just run (their unknowns)
 ./build/bench_membw "$out-membw.csv" $(awk -F, '$1 ~ /^spans/ && $2 == "newmark" && $5 != "" { print $5 }' "$out.csv")

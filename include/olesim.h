@@ -421,6 +421,8 @@ typedef struct {
     double *cw_kappa;           /* n_sloc x n_samples: contact-wire curvature w'' there (1/m, static + dynamic) */
     int *msg_node;              /* n_masts: the messenger's node at each support (-1: none) */
     double *msg_kappa;          /* n_masts x n_samples: the messenger's curvature there (1/m, static + dynamic) */
+    double *kappa0;             /* n_sloc + n_masts: the static curvature at the stress locations, then at the messenger's
+                                   supports (1/m; line_forces.c, once before the time loop) */
     int *sup_dof;               /* n_masts x OLE_SUP_ROW: free DOFs of a fixed support's row of K (-1: unused) */
     double *sup_k;              /* n_masts x OLE_SUP_ROW: their stiffness entries */
     int modes_cache;            /* modal run: OLE_MODES_CACHE_OFF / _MISS / _HIT / _STALE (an invalid entry recomputed) */

@@ -234,7 +234,7 @@ static int integrate_sundials(ole_msys *ms, const ole_run_opts *o, ole_results *
         int f = cvode ? CVode(w.mem, tout, w.y, &t, CV_NORMAL) : IDASolve(w.mem, tout, &t, w.y, w.yp, IDA_NORMAL);
         if (f == (cvode ? CV_ROOT_RETURN : IDA_ROOT_RETURN)) {
             if (cvode) CVodeGetRootInfo(w.mem, roots); else IDAGetRootInfo(w.mem, roots);
-            const double *yf = ole_msys_full(ms, t, y);
+            const double *yf = ole_msys_contact_state(ms, t, y);   /* all ole_record_root reads */
             for (int i = 0; i < nr; i++)
                 if (roots[i]) ole_record_root(s, r, t, yf, i, roots[i]);
             continue;
@@ -331,7 +331,7 @@ static int integrate_newmark(ole_msys *ms, const ole_run_opts *o, ole_results *r
             if ((g0[i] > 0) == (g1[i] > 0)) continue;
             double th = g0[i] / (g0[i] - g1[i]);
             for (int j = 0; j < ny; j++) yi[j] = (1 - th) * y0[j] + th * y1[j];
-            ole_record_root(s, r, t0 + th * h, ole_msys_full(ms, t0 + th * h, yi), i, g1[i] > 0 ? 1 : -1);
+            ole_record_root(s, r, t0 + th * h, ole_msys_contact_state(ms, t0 + th * h, yi), i, g1[i] > 0 ? 1 : -1);
         }
         for (; (size_t)k < r->n_samples && !rc; k++) {
             double tk = (size_t)k + 1 == r->n_samples ? t_end : (double)k / r->sample_hz, th = (tk - t0) / h;

@@ -66,11 +66,15 @@ int ole_line_forces_alloc(const ole_model *m, ole_results *r)
     r->cw_kappa = malloc(sizeof *r->cw_kappa * ns * (size_t)(r->n_sloc + 1));
     r->msg_node = malloc(sizeof *r->msg_node * nm);
     r->msg_kappa = malloc(sizeof *r->msg_kappa * ns * nm);
+    r->kappa0 = malloc(sizeof *r->kappa0 * ((size_t)r->n_sloc + nm + 1));
     if (!r->dropper_N || !r->support_N || !r->arm_N || !r->sup_dof || !r->sup_k || !r->sloc_node || !r->cw_kappa ||
-        !r->msg_node || !r->msg_kappa)
+        !r->msg_node || !r->msg_kappa || !r->kappa0)
         return OLE_ENUM;
     for (int s = 0; s < m->n_masts; s++) r->msg_node[s] = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[s]);
     ole_stress_nodes(m, r->sloc_node);
+    for (int i = 0; i < r->n_sloc; i++) r->kappa0[i] = ole_node_curvature_recovered(m, r->sloc_node[i], NULL);
+    for (int s = 0; s < m->n_masts; s++)
+        r->kappa0[r->n_sloc + s] = r->msg_node[s] < 0 ? 0.0 : ole_node_curvature_recovered(m, r->msg_node[s], NULL);
     return support_rows(m, r);
 }
 
@@ -78,7 +82,7 @@ void ole_line_forces_free(ole_results *r)
 {
     free(r->live_dropper); free(r->dropper_N); free(r->support_N); free(r->arm_N);
     free(r->sup_dof); free(r->sup_k); free(r->sloc_node); free(r->cw_kappa);
-    free(r->msg_node); free(r->msg_kappa);
+    free(r->msg_node); free(r->msg_kappa); free(r->kappa0);
 }
 
 static double dofv(const double *y, int dof) { return dof >= 0 ? y[dof] : 0.0; }
@@ -104,12 +108,11 @@ void ole_line_forces_sample(const ole_system *s, ole_results *r, size_t k, const
         }
         r->support_N[(size_t)i * ns + k] = R;
         int mn = r->msg_node[i];
-        r->msg_kappa[(size_t)i * ns + k] = mn < 0 ? 0.0 : ole_node_curvature_recovered(m, mn, NULL) + ole_node_curvature_recovered(m, mn, y);
+        r->msg_kappa[(size_t)i * ns + k] = mn < 0 ? 0.0 : r->kappa0[r->n_sloc + i] + ole_node_curvature_recovered(m, mn, y);
     }
     double px[OLE_MAX_PANTO], pf[OLE_MAX_PANTO];   /* the contact forces of this sample (record.c sets them first) */
     int np = r->force_N && r->x_m ? (r->n_panto < OLE_MAX_PANTO ? r->n_panto : OLE_MAX_PANTO) : 0;
     for (int p = 0; p < np; p++) { px[p] = r->x_m[(size_t)p * ns + k]; pf[p] = r->force_N[(size_t)p * ns + k]; }
     for (int i = 0; i < r->n_sloc; i++)   /* the static curvature plus the motion's */
-        r->cw_kappa[(size_t)i * ns + k] = ole_node_curvature_recovered(m, r->sloc_node[i], NULL)
-                                        + ole_node_curvature_loaded(m, r->sloc_node[i], y, px, pf, np);
+        r->cw_kappa[(size_t)i * ns + k] = r->kappa0[i] + ole_node_curvature_loaded(m, r->sloc_node[i], y, px, pf, np);
 }

@@ -44,8 +44,9 @@ static void axpy(int n, double a, const double *x, double *y)
     cblas_daxpy(n, a, x, 1, y, 1);
 }
 
-/* output samples per batched recovery: Phi_rec is read once per QCAP samples */
-#define QCAP 32
+/* output samples per batched recovery: Phi_rec is read (and packed by the dgemm) once per QCAP
+ * samples; 128 against 32: the modal Newmark run 6 % faster (bench/results/20261215T1820Z-qcap.csv) */
+#define QCAP 128
 
 /* the recorder lists a DOF more than once (a dropper's clamp is also a curvature DOF): keep each once */
 static int unique_dofs(int *dof, int n, int n_dof)
@@ -365,6 +366,16 @@ const double *ole_msys_full(ole_msys *ms, double t, const double *y)
         contact(ms, p, t, y, &c, NULL);
     }
     memcpy(ms->yfull + 2 * ms->n, y + 2 * N, sizeof(double) * 2 * (size_t)ms->P);
+    return ms->yfull;
+}
+
+const double *ole_msys_contact_state(ole_msys *ms, double t, const double *y)
+{
+    for (int p = 0; p < ms->np; p++) {
+        mcontact c;
+        contact(ms, p, t, y, &c, NULL);   /* writes the contact element's DOFs and the pantograph state */
+    }
+    memcpy(ms->yfull + 2 * ms->n, y + 2 * ms->N, sizeof(double) * 2 * (size_t)ms->P);
     return ms->yfull;
 }
 

@@ -92,8 +92,11 @@ void ole_msys_roots_last(const ole_msys *ms, double *g);
 int ole_msys_active_changed(const ole_msys *ms);
 /* fill ms->yfull from y: u at the contact elements' DOFs and at those the recorder reads
  * (ole_record_dofs: masts, droppers, supports), the pantograph state;
- * returns ms->yfull, the state ole_record_sample / ole_record_root read */
+ * returns ms->yfull, the state ole_record_sample reads */
 const double *ole_msys_full(ole_msys *ms, double t, const double *y);
+/* the scratch state with only what ole_system_contact reads (each pantograph's contact element
+ * and the pantograph states): all ole_record_root reads, without the n_rec x N recovery */
+const double *ole_msys_contact_state(ole_msys *ms, double t, const double *y);
 /* record output sample k at (t, y) through ole_record_sample, queued: the queue is recovered
  * and recorded in order when full and by ole_msys_flush (call it before reading r) */
 int ole_msys_sample(ole_msys *ms, ole_results *r, size_t k, double t, const double *y, char *err, size_t errlen);
