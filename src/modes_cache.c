@@ -212,12 +212,12 @@ int ole_modes_cache_load(const char *dir, uint64_t key, const ole_system *s, ole
     char path[4200], err[OLE_ERRLEN];
     entry_path(path, sizeof path, dir, key);
     memset(ms, 0, sizeof *ms);
-    int fd = open(path, O_RDONLY);
+    int fd = open(path, O_RDONLY | O_NONBLOCK);   /* a FIFO in its place must not block the run */
     if (fd < 0) return errno == ENOENT ? OLE_CACHE_ABSENT : OLE_CACHE_INVALID;
     struct stat st;
     void *map = MAP_FAILED;
     size_t len = 0;
-    if (fstat(fd, &st) == 0 && st.st_size >= (off_t)sizeof(cache_head)) {
+    if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size >= (off_t)sizeof(cache_head)) {
         len = (size_t)st.st_size;
         map = mmap(NULL, len, PROT_READ, MAP_PRIVATE, fd, 0);
     }

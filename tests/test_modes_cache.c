@@ -2,7 +2,8 @@
  * modal system (modes + static correction vectors + residual flexibility) loads back, mapped,
  * as the same system bit for bit; a byte changed anywhere in the file (header or any section),
  * a truncated or extended file, another key's file under this key's name are refused (nothing
- * allocated, no mapping left); ole_msys_free on a loaded system unmaps it. */
+ * allocated, no mapping left), and so are a FIFO (without blocking) and a directory in its place;
+ * ole_msys_free on a loaded system unmaps it. */
 #define _DEFAULT_SOURCE 1
 #include <stdio.h>
 #include <stdlib.h>
@@ -118,6 +119,15 @@ TEST(modes_cache_roundtrip_and_damage)
     CHECK(rename(other, path) == 0);
     CHECK(ole_modes_cache_load(dir, key, &s, &ld) == OLE_CACHE_INVALID);
     unlink(path);
+
+    /* a FIFO (must not block) or a directory in the entry's place: refused; saving over a directory fails cleanly */
+    CHECK(mkfifo(path, 0600) == 0);
+    CHECK(ole_modes_cache_load(dir, key, &s, &ld) == OLE_CACHE_INVALID);
+    unlink(path);
+    CHECK(mkdir(path, 0700) == 0);
+    CHECK(ole_modes_cache_load(dir, key, &s, &ld) == OLE_CACHE_INVALID);
+    CHECK(ole_modes_cache_save(dir, key, &ms) == -1);
+    rmdir(path);
     rmdir(dir);
 
     ole_msys_free(&ms);
