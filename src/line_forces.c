@@ -89,6 +89,11 @@ static double dofv(const double *y, int dof) { return dof >= 0 ? y[dof] : 0.0; }
 
 void ole_line_forces_sample(const ole_system *s, ole_results *r, size_t k, const double *y)
 {
+    ole_line_forces_sample_kd(s, r, k, y, NULL);
+}
+
+void ole_line_forces_sample_kd(const ole_system *s, ole_results *r, size_t k, const double *y, const double *kdyn)
+{
     const ole_model *m = s->m;
     size_t ns = r->n_samples;
     for (int d = 0; d < s->nd; d++)
@@ -114,5 +119,6 @@ void ole_line_forces_sample(const ole_system *s, ole_results *r, size_t k, const
     int np = r->force_N && r->x_m ? (r->n_panto < OLE_MAX_PANTO ? r->n_panto : OLE_MAX_PANTO) : 0;
     for (int p = 0; p < np; p++) { px[p] = r->x_m[(size_t)p * ns + k]; pf[p] = r->force_N[(size_t)p * ns + k]; }
     for (int i = 0; i < r->n_sloc; i++)   /* the static curvature plus the motion's */
-        r->cw_kappa[(size_t)i * ns + k] = r->kappa0[i] + ole_node_curvature_loaded(m, r->sloc_node[i], y, px, pf, np);
+        r->cw_kappa[(size_t)i * ns + k] = r->kappa0[i] + (kdyn ? kdyn[i] + ole_node_curvature_of_loads(m, r->sloc_node[i], px, pf, np)
+                                                              : ole_node_curvature_loaded(m, r->sloc_node[i], y, px, pf, np));
 }

@@ -10,6 +10,10 @@ void ole_line_forces_free(ole_results *r);
 /* sample k from the full-layout state y: reads y at both ends of every dropper, at the
  * contact wire's node at every mast and at the free DOFs of each fixed support's row */
 void ole_line_forces_sample(const ole_system *s, ole_results *r, size_t k, const double *y);
+/* the same with the contact wire's dynamic curvature at the stress locations given (kdyn, n_sloc:
+ * sum_c coef u over ole_curvature_functional, without the loads; a reduced model's), so y need
+ * not hold the curvature DOFs; kdyn NULL: from y */
+void ole_line_forces_sample_kd(const ole_system *s, ole_results *r, size_t k, const double *y, const double *kdyn);
 /* the static values: dropper tension, support reaction, steady-arm force */
 double ole_dropper_static_N(const ole_model *m, int i);
 double ole_support_static_N(const ole_model *m, int mast);

@@ -23,6 +23,7 @@
 #include <cblas.h>
 #include "modal_system.h"
 #include "record.h"
+#include "stress.h"
 #include "linsolve.h"
 
 static double clampx(double x, double L) { return x < 0 ? 0 : (x > L ? L : x); }
@@ -64,12 +65,33 @@ void ole_msys_free(ole_msys *ms)
 {
     if (ms->rows_own) { free(ms->w2); free(ms->phic); free(ms->B); free(ms->phirec); free(ms->umax); }
     if (ms->map) munmap(ms->map, ms->map_len);
-    free(ms->cd); free(ms->rec_dof);
+    free(ms->cd); free(ms->rec_dof); free(ms->fun_nc); free(ms->fun_dof); free(ms->fun_coef); free(ms->kd);
     free(ms->yfull); free(ms->du); free(ms->a); free(ms->wkind); free(ms->W); free(ms->Y);
     free(ms->sig); free(ms->Dinv); free(ms->S); free(ms->piv); free(ms->rhs); free(ms->r);
     free(ms->Fel); free(ms->inv_w2); free(ms->act); free(ms->act_setup); free(ms->g_last);
     free(ms->du_q); free(ms->qy); free(ms->qt); free(ms->qu); free(ms->qk);
     memset(ms, 0, sizeof *ms);
+}
+
+/* the stress locations' curvature as linear functionals of the free DOFs (stress.c) */
+static int curvature_rows(ole_msys *ms)
+{
+    const ole_model *m = ms->m;
+    ms->n_fun = ole_stress_nodes(m, NULL);
+    int *node = malloc(sizeof *node * ((size_t)ms->n_fun + 1));
+    double *scratch = calloc((size_t)m->n_dof + 1, sizeof *scratch);
+    ms->fun_nc = calloc((size_t)ms->n_fun + 1, sizeof *ms->fun_nc);
+    ms->fun_dof = calloc(6 * (size_t)ms->n_fun + 1, sizeof *ms->fun_dof);
+    ms->fun_coef = calloc(6 * (size_t)ms->n_fun + 1, sizeof *ms->fun_coef);
+    ms->kd = calloc((size_t)ms->n_fun + 1, sizeof *ms->kd);
+    int ok = node && scratch && ms->fun_nc && ms->fun_dof && ms->fun_coef && ms->kd;
+    if (ok) {
+        ole_stress_nodes(m, node);
+        for (int i = 0; i < ms->n_fun; i++)
+            ms->fun_nc[i] = ole_curvature_functional(m, node[i], scratch, ms->fun_dof + 6 * i, ms->fun_coef + 6 * i);
+    }
+    free(node); free(scratch);
+    return ok ? OLE_OK : OLE_ENUM;
 }
 
 int ole_msys_alloc(ole_msys *ms, const ole_system *s, int n_modes, int ns, int own_rows, char *err, size_t errlen)
@@ -88,22 +110,24 @@ int ole_msys_alloc(ole_msys *ms, const ole_system *s, int n_modes, int ns, int o
     ms->cap_w = s->np + s->nd;
     size_t Nz = (size_t)N, cw = (size_t)ms->cap_w + 1, nsm = cw + 2 * (size_t)s->P;
     ms->cd = malloc(sizeof(double) * Nz);
-    ms->n_rec = ole_record_dofs(m, NULL);
+    ms->n_rec = ole_record_dofs_nocurv(m, NULL);
     ms->rec_dof = calloc((size_t)ms->n_rec + 1, sizeof(int));
-    if (ms->rec_dof) { ole_record_dofs(m, ms->rec_dof); ms->n_rec = unique_dofs(ms->rec_dof, ms->n_rec, n); }
+    if (ms->rec_dof) { ole_record_dofs_nocurv(m, ms->rec_dof); ms->n_rec = unique_dofs(ms->rec_dof, ms->n_rec, n); }
+    if (curvature_rows(ms) != OLE_OK) { ole_msys_free(ms); snprintf(err, errlen, "modal reduction: out of memory"); return OLE_ENUM; }
+    size_t nrf = (size_t)ms->n_rec + (size_t)ms->n_fun;
     ms->rows_own = own_rows;
     if (own_rows) {
         ms->w2 = malloc(sizeof(double) * Nz);
         ms->phic = calloc(2 * (size_t)nc * Nz, sizeof(double));
         ms->B = calloc((size_t)(s->nd + 1) * Nz, sizeof(double));
-        ms->phirec = calloc(((size_t)ms->n_rec + 1) * Nz, sizeof(double));
+        ms->phirec = calloc((nrf + 1) * Nz, sizeof(double));
         ms->umax = calloc(Nz, sizeof(double));
     }
     ms->qcap = QCAP;
     ms->qy = malloc(sizeof(double) * (size_t)QCAP * (size_t)ms->ny);
     ms->qt = malloc(sizeof(double) * QCAP);
     ms->qk = malloc(sizeof(size_t) * QCAP);
-    ms->qu = malloc(sizeof(double) * QCAP * ((size_t)ms->n_rec + 1));
+    ms->qu = malloc(sizeof(double) * QCAP * (nrf + 1));
     ms->yfull = calloc(2 * (size_t)n + 2 * (size_t)s->P, sizeof(double));
     ms->du = calloc((size_t)s->nd + 1, sizeof(double));
     ms->du_q = malloc(sizeof(double) * Nz);
@@ -166,6 +190,16 @@ static void gather_rows(ole_msys *ms, const ole_modes *b, const double *phi_s)
         }
         for (int i = 0; i < ms->n_rec; i++) GATHER(ms->phirec + (size_t)i * Nz, ms->rec_dof[i]);
 #undef GATHER
+        for (int i = 0; i < ms->n_fun; i++) {   /* the curvature rows */
+            double *o = ms->phirec + ((size_t)ms->n_rec + (size_t)i) * Nz + k0;
+            const int *dof = ms->fun_dof + 6 * i;
+            const double *cf = ms->fun_coef + 6 * i;
+            for (int j = 0; j < kb; j++) {
+                double v = 0;
+                for (int c = 0; c < ms->fun_nc[i]; c++) v += cf[c] * ph[j][dof[c]];
+                o[j] = v;
+            }
+        }
         for (int j = 0; j < kb; j++) {
             double mx = 0;
             for (int i = 0; i < m->n_nodes; i++)
@@ -195,7 +229,12 @@ int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_m
 
 /* contact of pantograph p at (t, y) by ole_system_contact on the scratch state;
  * av (N, or NULL): a_p = Phi^T N^T over the element's free DOFs (0 off the line) */
-typedef struct { ole_contact c; double kc_scale; } mcontact;   /* kc_scale: 1 / (1 + kc r) */
+typedef struct {
+    ole_contact c;
+    double kc_scale;   /* 1 / (1 + kc r) */
+    int lift_dof[2];   /* the DOFs the residual flexibility's uplift was added to in ms->yfull (-1: none) */
+    double lift;       /* that uplift (m) */
+} mcontact;
 
 static void contact(ole_msys *ms, int p, double t, const double *y, mcontact *mc, double *av)
 {
@@ -218,6 +257,8 @@ static void contact(ole_msys *ms, int p, double t, const double *y, mcontact *mc
     for (int k = 0; k < 4; k++) if (dof[k] >= 0) ms->yfull[dof[k]] = u[k];
     memcpy(ms->yfull + 2 * ms->n, y + 2 * N, sizeof(double) * 2 * (size_t)ms->P);
     mc->kc_scale = 1.0;
+    mc->lift_dof[0] = mc->lift_dof[1] = -1;
+    mc->lift = 0.0;
     ole_system_contact(s, p, t, ms->yfull, c);
     int rf = ms->Fel && c->on_line && !s->moving_force;
     if (!av && !rf) return;
@@ -240,7 +281,9 @@ static void contact(ole_msys *ms, int p, double t, const double *y, mcontact *mc
     double fc = c->force_N * sc, dl = rx * fc;
     mc->kc_scale = sc;
     if (dl == 0.0) return;
-    for (int k = 0; k < 4; k += 2) if (dof[k] >= 0 && c->dof[k] >= 0) ms->yfull[dof[k]] += dl / wu;
+    for (int k = 0; k < 4; k += 2)
+        if (dof[k] >= 0 && c->dof[k] >= 0) { ms->yfull[dof[k]] += dl / wu; mc->lift_dof[k / 2] = dof[k]; }
+    mc->lift = dl / wu;
     c->force_N = fc;
     c->wire_m += dl;
     c->pen_m -= dl;
@@ -379,23 +422,37 @@ const double *ole_msys_contact_state(ole_msys *ms, double t, const double *y)
     return ms->yfull;
 }
 
+/* the residual flexibility's uplift at the contact element's u DOFs (contact()) enters the
+ * curvature rows as it enters ms->yfull: through the functionals' coefficients there */
+static void lift_curvature(ole_msys *ms, const mcontact *c)
+{
+    for (int i = 0; i < ms->n_fun; i++)
+        for (int k = 0; k < ms->fun_nc[i]; k++) {
+            int d = ms->fun_dof[6 * i + k];
+            if (d == c->lift_dof[0] || d == c->lift_dof[1]) ms->kd[i] += ms->fun_coef[6 * i + k] * c->lift;
+        }
+}
+
 int ole_msys_flush(ole_msys *ms, ole_results *r, char *err, size_t errlen)
 {
     int N = ms->N, nq = ms->nq, ny = ms->ny, rc = OLE_OK;
     ms->nq = 0;
     if (!nq) return OLE_OK;
-    /* U (n_rec x nq) = Phi_rec (n_rec x N) Q^T, Q's rows the queued states' first N entries */
-    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, ms->n_rec, nq, N, 1.0, ms->phirec, N, ms->qy, ny, 0.0,
-                ms->qu, nq);
+    /* U ((n_rec + n_fun) x nq) = Phi_rec Q^T, Q's rows the queued states' first N entries: the recorded
+     * DOFs, then the stress locations' dynamic curvature */
+    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, ms->n_rec + ms->n_fun, nq, N, 1.0, ms->phirec, N, ms->qy, ny,
+                0.0, ms->qu, nq);
     for (int j = 0; j < nq && !rc; j++) {
         const double *y = ms->qy + (size_t)j * ny;
         for (int i = 0; i < ms->n_rec; i++) ms->yfull[ms->rec_dof[i]] = ms->qu[(size_t)i * nq + j];
+        for (int i = 0; i < ms->n_fun; i++) ms->kd[i] = ms->qu[((size_t)ms->n_rec + (size_t)i) * nq + j];
         for (int p = 0; p < ms->np; p++) {   /* after the recorder's DOFs: a contact element's sees its own value */
             mcontact c;
             contact(ms, p, ms->qt[j], y, &c, NULL);
+            if (c.lift != 0.0) lift_curvature(ms, &c);
         }
         memcpy(ms->yfull + 2 * ms->n, y + 2 * N, sizeof(double) * 2 * (size_t)ms->P);
-        rc = ole_record_sample(ms->s, r, ms->qk[j], ms->qt[j], ms->yfull, err, errlen);
+        rc = ole_record_sample_kd(ms->s, r, ms->qk[j], ms->qt[j], ms->yfull, ms->kd, err, errlen);
     }
     return rc;
 }

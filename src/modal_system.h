@@ -29,8 +29,12 @@ typedef struct {
     double *w2, *cd;           /* w^2, modal damping alpha + beta w^2 */
     double *phic;              /* (2 n_nodes_c) x N row-major: rows of Phi at contact-wire node i's u (2i) and r (2i+1); 0 if fixed */
     double *B;                 /* nd x N row-major: b_d */
-    int n_rec, *rec_dof;       /* the DOFs the recorder reads (ole_record_dofs) */
-    double *phirec;            /* n_rec x N row-major: Phi's rows there (each DOF once) */
+    int n_rec, *rec_dof;       /* the DOFs the recorder reads (ole_record_dofs_nocurv) */
+    int n_fun;                 /* the contact wire's stress locations (ole_stress_nodes): their dynamic curvature is
+                                  recovered as one row each, sum_c coef_c Phi[dof_c, :] (ole_curvature_functional) */
+    int *fun_nc, *fun_dof;     /* n_fun; n_fun x 6 */
+    double *fun_coef, *kd;     /* n_fun x 6; n_fun: one sample's curvatures (ole_record_sample_kd) */
+    double *phirec;            /* (n_rec + n_fun) x N row-major: Phi's rows at the DOFs (each once), then the curvature rows */
     /* output samples queued for one batched recovery (ole_msys_sample): Phi_rec [q_1 .. q_nq]
      * is one dgemm, so Phi_rec (n_rec x N, larger than the caches) is read once per batch */
     int qcap, nq;

@@ -5,8 +5,9 @@
  * -- and of nothing else (speed, pantograph, window, integrator).  An entry (format 3) holds
  * what the modal system (modal_system.h) reads of the basis, not the whole basis: the
  * frequencies (modes and static vectors), the rows of Phi at the contact wire's DOFs, the
- * droppers' ends and the recorder's DOFs, the tolerance scales, the residual flexibility's
- * K^-1 blocks, and the DOF numbers of those rows (checked against the model).  Header (magic,
+ * droppers' ends and the recorder's DOFs, the stress locations' curvature rows, the tolerance
+ * scales, the residual flexibility's K^-1 blocks, and the DOF numbers of those rows (checked
+ * against the model).  Header (magic,
  * version, key, sizes, its own checksum), payload, payload checksum: a hit reads every byte
  * it uses once and checks it; anything that does not match is a miss and is recomputed.
  * Written to a temporary file and renamed: concurrent writers of one entry cannot corrupt
@@ -33,8 +34,8 @@ typedef struct {
     char magic[8];
     char version[24];
     uint64_t key;
-    int64_t n_dof, n_eig, ns, nc, nd, n_rec, nfel;   /* FE DOFs, modes, static vectors, contact-wire nodes, droppers,
-                                                        recorded DOFs, residual-flexibility entries */
+    int64_t n_dof, n_eig, ns, nc, nd, n_rec, n_fun, nfel;   /* FE DOFs, modes, static vectors, contact-wire nodes,
+                                                        droppers, recorded DOFs, curvature rows, residual-flexibility entries */
     uint64_t checksum;                               /* of the payload */
     uint64_t head_sum;                               /* of everything above */
 } cache_head;
@@ -125,7 +126,8 @@ static void msys_sections(const ole_msys *ms, int64_t *ids, size_t nids, section
 {
     size_t N = (size_t)ms->N;
     void *p[NSEC] = { ids, ms->w2, ms->umax, ms->phic, ms->B, ms->phirec, ms->Fel };
-    size_t n[NSEC] = { nids, N, N, 2 * (size_t)ms->m->n_nodes_c * N, (size_t)ms->nd * N, (size_t)ms->n_rec * N,
+    size_t n[NSEC] = { nids, N, N, 2 * (size_t)ms->m->n_nodes_c * N, (size_t)ms->nd * N,
+                       ((size_t)ms->n_rec + (size_t)ms->n_fun) * N,
                        ms->Fel ? ole_msys_resflex_size(ms) : 0 };
     memcpy(sc->p, p, sizeof p);
     memcpy(sc->n, n, sizeof n);
@@ -138,12 +140,16 @@ static int64_t *row_ids(const ole_msys *ms, size_t *nids)
     const ole_model *m = ms->m;
     const ole_system *s = ms->s;
     int nc = m->n_nodes_c;
-    *nids = 2 * (size_t)nc + 2 * (size_t)ms->nd + (size_t)ms->n_rec;
+    *nids = 2 * (size_t)nc + 2 * (size_t)ms->nd + (size_t)ms->n_rec + 7 * (size_t)ms->n_fun;
     int64_t *id = malloc(sizeof *id * (*nids + 1)), *o = id;
     if (!id) return NULL;
     for (int i = 0; i < nc; i++) { *o++ = m->nodes[i].dof_u; *o++ = m->nodes[i].dof_r; }
     for (int d = 0; d < ms->nd; d++) { *o++ = s->d_m[d]; *o++ = s->d_c[d]; }
     for (int i = 0; i < ms->n_rec; i++) *o++ = ms->rec_dof[i];
+    for (int i = 0; i < ms->n_fun; i++) {   /* each curvature row's DOFs */
+        *o++ = ms->fun_nc[i];
+        for (int c = 0; c < 6; c++) *o++ = c < ms->fun_nc[i] ? ms->fun_dof[6 * i + c] : -1;
+    }
     return id;
 }
 
@@ -169,7 +175,7 @@ static int use_payload(void *map, size_t len, const cache_head *h, ole_msys *ms)
 {
     size_t nids;
     int64_t *want = row_ids(ms, &nids);
-    int ok = want && h->n_rec == ms->n_rec;
+    int ok = want && h->n_rec == ms->n_rec && h->n_fun == ms->n_fun;
     sections sc;
     msys_sections(ms, NULL, nids, &sc);
     sc.n[NSEC - 1] = (size_t)h->nfel;
@@ -270,6 +276,7 @@ int ole_modes_cache_save(const char *dir, uint64_t key, const ole_msys *ms)
     h.nc = ms->m->n_nodes_c;
     h.nd = ms->nd;
     h.n_rec = ms->n_rec;
+    h.n_fun = ms->n_fun;
     h.nfel = (int64_t)sc.n[NSEC - 1];
     uint64_t l[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
     for (int k = 0; k < NSEC; k++) {

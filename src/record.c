@@ -79,6 +79,12 @@ void ole_results_free(ole_results *r)
 int ole_record_sample(const ole_system *s, ole_results *r, size_t k, double t, const double *y,
                       char *err, size_t errlen)
 {
+    return ole_record_sample_kd(s, r, k, t, y, NULL, err, errlen);
+}
+
+int ole_record_sample_kd(const ole_system *s, ole_results *r, size_t k, double t, const double *y, const double *kdyn,
+                         char *err, size_t errlen)
+{
     const ole_model *m = s->m;
     size_t ns = r->n_samples;
     r->t_s[k] = t;
@@ -114,11 +120,11 @@ int ole_record_sample(const ole_system *s, ole_results *r, size_t k, double t, c
         r->uplift_m[(size_t)i * ns + k] = dof >= 0 ? y[dof] : 0.0;
     }
     ole_snapshot_take(s, r, k, y);
-    ole_line_forces_sample(s, r, k, y);
+    ole_line_forces_sample_kd(s, r, k, y, kdyn);
     return OLE_OK;
 }
 
-int ole_record_dofs(const ole_model *m, int *dofs)
+static int record_dofs(const ole_model *m, int *dofs, int curvature)
 {
     int n = 0;
 #define PUT(d) do { int d_ = (d); if (d_ >= 0) { if (dofs) dofs[n] = d_; n++; } } while (0)
@@ -138,7 +144,7 @@ int ole_record_dofs(const ole_model *m, int *dofs)
         for (int j = nm - 1; j <= nm + 1; j += 2)
             if (j >= first && j < end) { PUT(m->nodes[j].dof_u); PUT(m->nodes[j].dof_r); }
     }
-    for (int i = 0; i < m->n_droppers + m->n_masts; i++) {   /* the stress locations' curvature (ole_stress_nodes) */
+    for (int i = 0; curvature && i < m->n_droppers + m->n_masts; i++) {   /* the stress locations' curvature (ole_stress_nodes) */
         int node = i < m->n_droppers ? (m->droppers[i].missing ? -1 : m->droppers[i].node_c)
                  : (i > m->n_droppers && i + 1 < m->n_droppers + m->n_masts ? m->mast_node_c[i - m->n_droppers] : -1);
         int cd[6], nc = node >= 0 ? ole_curvature_dofs(m, node, cd) : 0;
@@ -147,6 +153,9 @@ int ole_record_dofs(const ole_model *m, int *dofs)
 #undef PUT
     return n;
 }
+
+int ole_record_dofs(const ole_model *m, int *dofs) { return record_dofs(m, dofs, 1); }
+int ole_record_dofs_nocurv(const ole_model *m, int *dofs) { return record_dofs(m, dofs, 0); }
 
 void ole_record_event(ole_results *r, double t, double x, int kind, int index)
 {

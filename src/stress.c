@@ -145,3 +145,46 @@ double ole_node_curvature_recovered(const ole_model *m, int i, const double *u)
 {
     return ole_node_curvature_loaded(m, i, u, NULL, NULL, 0);
 }
+
+double ole_node_curvature_of_loads(const ole_model *m, int i, const double *load_x, const double *load_N, int n_loads)
+{
+    const ole_wire_def *w = m->nodes[i].wire == OLE_WIRE_CONTACT ? &m->desc.contact : &m->desc.messenger;
+    if (!(w->EI_Nm2 > 0) || !(w->tension_N > 0) || n_loads <= 0) return 0.0;
+    double lam = sqrt(w->EI_Nm2 / w->tension_N), beta = 0.5 / sqrt(w->tension_N * w->EI_Nm2);
+    int first, end, n = 0;
+    ole_mesh_wire_range(m, m->nodes[i].wire, &first, &end);
+    double sum = 0;
+    for (int side = -1; side <= 1; side += 2) {   /* ole_node_curvature_loaded's sides, with zero end values */
+        int j = i + side;
+        if (j < first || j >= end) continue;
+        n++;
+        int a = side < 0 ? j : i, b = side < 0 ? i : j;
+        double xa = m->nodes[a].x_m, xb = m->nodes[b].x_m, h = xb - xa, xi = side < 0 ? 1.0 : 0.0;
+        if (h < 1e-2 * lam) continue;   /* the cubic there: no load term */
+        double q[4] = { 0, 0, 0, 0 }, extra = 0;
+        int any = 0;
+        for (int l = 0; l < n_loads; l++) {
+            if (!(load_x[l] >= xa && load_x[l] <= xb) || load_N[l] == 0.0) continue;
+            double ga[3], gb[3];
+            point_load(xa - load_x[l], lam, beta, ga);
+            point_load(xb - load_x[l], lam, beta, gb);
+            q[0] -= load_N[l] * ga[0]; q[1] -= load_N[l] * ga[1];
+            q[2] -= load_N[l] * gb[0]; q[3] -= load_N[l] * gb[1];
+            extra += load_N[l] * (side < 0 ? gb[2] : ga[2]);
+            any = 1;
+        }
+        if (any) sum += tension_curv(h, lam, 0.0, xi, q) + extra;
+    }
+    return n ? sum / n : 0.0;
+}
+
+int ole_curvature_functional(const ole_model *m, int i, double *scratch, int *dofs, double *coef)
+{
+    int nc = ole_curvature_dofs(m, i, dofs);
+    for (int c = 0; c < nc; c++) {
+        scratch[dofs[c]] = 1.0;
+        coef[c] = ole_node_curvature_loaded(m, i, scratch, NULL, NULL, 0);
+        scratch[dofs[c]] = 0.0;
+    }
+    return nc;
+}

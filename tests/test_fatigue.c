@@ -181,9 +181,55 @@ TEST(static_forces_carry_the_weight)
     ole_desc_free(&d);
 }
 
-/* a modal run's recovery (ole_msys_full) fills every DOF the recorder reads with
- * u = Phi q exactly, so dropper, steady-arm and support forces are the model's; and a
- * fixed support's stiffness row (line_forces.c) uses only DOFs of that list */
+/* the recovered curvature is linear in u and in the loads: ole_node_curvature_loaded(u, loads)
+ * = sum coef u (ole_curvature_functional) + ole_node_curvature_of_loads(loads), at every stress
+ * location, with a contact force on the element to the left, to the right, on the node, none */
+TEST(curvature_functional_and_loads)
+{
+    ole_desc d;
+    fx_reference_spans(&d, 2);
+    ole_model *m = fx_compile(&d);
+    CHECK(m != NULL);
+    if (!m) { ole_desc_free(&d); return; }
+    int ns = ole_stress_nodes(m, NULL), n = m->n_dof;
+    int *node = malloc(sizeof *node * (size_t)ns);
+    double *u = calloc((size_t)n, sizeof *u), *scratch = calloc((size_t)n, sizeof *scratch), worst = 0, scale = 0;
+    ole_stress_nodes(m, node);
+    srand(11);
+    for (int i = 0; i < n; i++) u[i] = 1e-2 * ((double)rand() / RAND_MAX - 0.5);
+    int loaded = 0;
+    for (int i = 0; i < ns; i++) {
+        int dof[6];
+        double coef[6], x = m->nodes[node[i]].x_m;
+        int nc = ole_curvature_functional(m, node[i], scratch, dof, coef);
+        double lin = 0;
+        for (int c = 0; c < nc; c++) lin += coef[c] * u[dof[c]];
+        const double where[4] = { x - 0.07, x + 0.11, x, -1e9 };   /* left, right, on the node, off the wire */
+        for (int w = 0; w < 4; w++) {
+            double px = where[w], pf = 150.0;
+            double a = ole_node_curvature_loaded(m, node[i], u, &px, &pf, 1);
+            double lp = ole_node_curvature_of_loads(m, node[i], &px, &pf, 1);
+            loaded += lp != 0.0;
+            worst = fmax(worst, fabs(a - (lin + lp)));
+            scale = fmax(scale, fabs(a));
+        }
+        double z = 0;
+        for (int k = 0; k < n; k++) z += scratch[k] != 0.0;
+        CHECK(z == 0);   /* the scratch is left zero */
+    }
+    NOTE("%d stress locations, 4 load positions each (%d with a load term): max |loaded - (functional + loads)| = %.2e "
+         "(largest curvature %.3g 1/m)", ns, loaded, worst, scale);
+    CHECK(loaded >= 3 * ns);
+    CHECK(worst <= 1e-12 * scale);
+    free(node); free(u); free(scratch);
+    ole_model_free(m);
+    ole_desc_free(&d);
+}
+
+/* a modal run's recovery (ole_msys_full) fills every DOF the recorder reads besides the
+ * curvature DOFs (ole_record_dofs_nocurv) with u = Phi q exactly, so dropper, steady-arm and
+ * support forces are the model's; the curvature rows give the stress locations' curvature;
+ * and a fixed support's stiffness row (line_forces.c) uses only DOFs of that list */
 TEST(modal_recovery_fills_recorder_dofs)
 {
     ole_desc d;
@@ -199,9 +245,9 @@ TEST(modal_recovery_fills_recorder_dofs)
     CHECK(ole_system_init(&s, m, &o, err, sizeof err) == 0);
     ole_msys ms;
     CHECK(ole_msys_init(&ms, &s, &b, 30, NULL, NULL, 0, err, sizeof err) == 0);
-    int nrec = ole_record_dofs(m, NULL), N = ms.N, n = m->n_dof;
+    int nrec = ole_record_dofs_nocurv(m, NULL), N = ms.N, n = m->n_dof;
     int *dofs = malloc(sizeof *dofs * (size_t)nrec);
-    ole_record_dofs(m, dofs);
+    ole_record_dofs_nocurv(m, dofs);
     CHECK(nrec > 2 * s.nd);
     double *y = calloc((size_t)ms.ny, sizeof *y), *u = calloc((size_t)n, sizeof *u);
     srand(3);
@@ -224,8 +270,13 @@ TEST(modal_recovery_fills_recorder_dofs)
         missing += !found;
     }
     CHECK(missing == 0);
-    /* the forces recorded from the recovered state: droppers by their law, on the modes' u */
-    ole_line_forces_sample(&s, &r, 0, yf);
+    /* the forces recorded from the recovered state: droppers by their law, on the modes' u; the
+     * contact wire's curvature from the system's curvature rows (one per stress location) */
+    CHECK(ms.n_fun == r.n_sloc);
+    double *kd = calloc((size_t)ms.n_fun + 1, sizeof *kd);
+    for (int i = 0; i < ms.n_fun; i++)
+        for (int k = 0; k < N; k++) kd[i] += ms.phirec[((size_t)ms.n_rec + (size_t)i) * N + k] * y[k];
+    ole_line_forces_sample_kd(&s, &r, 0, yf, kd);
     double dmax = 0;
     for (int dd = 0; dd < s.nd; dd++) {
         double du = (s.d_m[dd] >= 0 ? u[s.d_m[dd]] : 0) - (s.d_c[dd] >= 0 ? u[s.d_c[dd]] : 0);
@@ -242,7 +293,7 @@ TEST(modal_recovery_fills_recorder_dofs)
     CHECK(r.n_sloc == s.nd + m->n_masts - 2);
     CHECK(kerr <= 1e-12);
     ole_line_forces_free(&r);
-    free(y); free(u); free(dofs);
+    free(y); free(u); free(dofs); free(kd);
     ole_msys_free(&ms);
     ole_system_free(&s);
     ole_modes_free(&b);

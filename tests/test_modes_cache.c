@@ -27,7 +27,7 @@ static int same_system(const ole_msys *a, const ole_msys *b)
     return a->N == b->N && a->n_eig == b->n_eig && a->n_static == b->n_static && a->n_rec == b->n_rec
            && same(a->w2, b->w2, N) && same(a->cd, b->cd, N) && same(a->umax, b->umax, N)
            && same(a->phic, b->phic, 2 * nc * N) && same(a->B, b->B, (size_t)a->nd * N)
-           && same(a->phirec, b->phirec, (size_t)a->n_rec * N) && !memcmp(a->rec_dof, b->rec_dof, sizeof(int) * (size_t)a->n_rec)
+           && same(a->phirec, b->phirec, ((size_t)a->n_rec + (size_t)a->n_fun) * N) && a->n_fun == b->n_fun && !memcmp(a->rec_dof, b->rec_dof, sizeof(int) * (size_t)a->n_rec)
            && same(a->Fel, b->Fel, ole_msys_resflex_size(a)) && same(a->inv_w2, b->inv_w2, N);
 }
 
@@ -72,10 +72,11 @@ TEST(modes_cache_roundtrip_and_damage)
     snprintf(path, sizeof path, "%s/%016llx.modes", dir, (unsigned long long)key);
     snprintf(other, sizeof other, "%s/%016llx.modes", dir, (unsigned long long)(key + 1));
     long size = file_size(path);
-    size_t words = (size_t)(2 * m->n_nodes_c + 2 * ms.nd + ms.n_rec) + 2 * (size_t)ms.N
-                   + (size_t)ms.N * (size_t)(2 * m->n_nodes_c + ms.nd + ms.n_rec) + ole_msys_resflex_size(&ms);
+    size_t words = (size_t)(2 * m->n_nodes_c + 2 * ms.nd + ms.n_rec + 7 * ms.n_fun) + 2 * (size_t)ms.N
+                   + (size_t)ms.N * (size_t)(2 * m->n_nodes_c + ms.nd + ms.n_rec + ms.n_fun) + ole_msys_resflex_size(&ms);
     NOTE("entry of %d modes + %d static vectors: %ld bytes (%zu payload words: rows at %d contact-wire nodes, %d droppers, "
-         "%d recorded DOFs of %d)", ms.n_eig, ms.n_static, size, words, m->n_nodes_c, ms.nd, ms.n_rec, m->n_dof);
+         "%d recorded DOFs of %d, %d curvature rows)", ms.n_eig, ms.n_static, size, words, m->n_nodes_c, ms.nd, ms.n_rec, m->n_dof,
+         ms.n_fun);
     CHECK(size > (long)(8 * words) && size < (long)(8 * words) + 256);   /* header + payload, nothing else */
 
     CHECK(ole_modes_cache_load(dir, key, &s, &ld) == OLE_CACHE_HIT);
@@ -86,9 +87,9 @@ TEST(modes_cache_roundtrip_and_damage)
     CHECK(ole_modes_cache_load(dir, key + 1, &s, &ld) == OLE_CACHE_ABSENT);
 
     /* one byte changed: in the header (magic, version, key, sizes, checksums) and across the payload */
-    long offs[24];
+    long offs[32];
     int no = 0;
-    const long head[] = { 0, 9, 33, 41, 49, 57, 65, 73, 81, 89, 97, 105 };
+    const long head[] = { 0, 9, 33, 41, 49, 57, 65, 73, 81, 89, 97, 105, 113 };
     for (size_t i = 0; i < sizeof head / sizeof head[0]; i++) offs[no++] = head[i];
     for (int i = 1; i < 12; i++) offs[no++] = size * i / 12 + 3;
     offs[no++] = size - 1;
