@@ -19,9 +19,11 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <cblas.h>
 #include "modal_system.h"
 #include "record.h"
+#include "stress.h"
 #include "linsolve.h"
 
 static double clampx(double x, double L) { return x < 0 ? 0 : (x > L ? L : x); }
@@ -43,8 +45,9 @@ static void axpy(int n, double a, const double *x, double *y)
     cblas_daxpy(n, a, x, 1, y, 1);
 }
 
-/* output samples per batched recovery: Phi_rec is read once per QCAP samples */
-#define QCAP 32
+/* output samples per batched recovery: Phi_rec is read (and packed by the dgemm) once per QCAP
+ * samples; 128 against 32: the modal Newmark run 6 % faster (bench/results/20261215T1820Z-qcap.csv) */
+#define QCAP 128
 
 /* the recorder lists a DOF more than once (a dropper's clamp is also a curvature DOF): keep each once */
 static int unique_dofs(int *dof, int n, int n_dof)
@@ -60,7 +63,9 @@ static int unique_dofs(int *dof, int n, int n_dof)
 
 void ole_msys_free(ole_msys *ms)
 {
-    free(ms->w2); free(ms->cd); free(ms->phic); free(ms->B); free(ms->rec_dof); free(ms->phirec); free(ms->umax);
+    if (ms->rows_own) { free(ms->w2); free(ms->phic); free(ms->B); free(ms->phirec); free(ms->umax); }
+    if (ms->map) munmap(ms->map, ms->map_len);
+    free(ms->cd); free(ms->rec_dof); free(ms->fun_nc); free(ms->fun_dof); free(ms->fun_coef); free(ms->kd);
     free(ms->yfull); free(ms->du); free(ms->a); free(ms->wkind); free(ms->W); free(ms->Y);
     free(ms->sig); free(ms->Dinv); free(ms->S); free(ms->piv); free(ms->rhs); free(ms->r);
     free(ms->Fel); free(ms->inv_w2); free(ms->act); free(ms->act_setup); free(ms->g_last);
@@ -68,14 +73,33 @@ void ole_msys_free(ole_msys *ms)
     memset(ms, 0, sizeof *ms);
 }
 
-int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_modes, const double *phi_s,
-                  const double *w2_s, int ns, char *err, size_t errlen)
+/* the stress locations' curvature as linear functionals of the free DOFs (stress.c) */
+static int curvature_rows(ole_msys *ms)
+{
+    const ole_model *m = ms->m;
+    ms->n_fun = ole_stress_nodes(m, NULL);
+    int *node = malloc(sizeof *node * ((size_t)ms->n_fun + 1));
+    double *scratch = calloc((size_t)m->n_dof + 1, sizeof *scratch);
+    ms->fun_nc = calloc((size_t)ms->n_fun + 1, sizeof *ms->fun_nc);
+    ms->fun_dof = calloc(6 * (size_t)ms->n_fun + 1, sizeof *ms->fun_dof);
+    ms->fun_coef = calloc(6 * (size_t)ms->n_fun + 1, sizeof *ms->fun_coef);
+    ms->kd = calloc((size_t)ms->n_fun + 1, sizeof *ms->kd);
+    int ok = node && scratch && ms->fun_nc && ms->fun_dof && ms->fun_coef && ms->kd;
+    if (ok) {
+        ole_stress_nodes(m, node);
+        for (int i = 0; i < ms->n_fun; i++)
+            ms->fun_nc[i] = ole_curvature_functional(m, node[i], scratch, ms->fun_dof + 6 * i, ms->fun_coef + 6 * i);
+    }
+    free(node); free(scratch);
+    return ok ? OLE_OK : OLE_ENUM;
+}
+
+int ole_msys_alloc(ole_msys *ms, const ole_system *s, int n_modes, int ns, int own_rows, char *err, size_t errlen)
 {
     const ole_model *m = s->m;
     memset(ms, 0, sizeof *ms);
-    if (n_modes < 1 || n_modes > b->n_modes || b->n_dof != m->n_dof || ns < 0) {
-        snprintf(err, errlen, "modal reduction: %d modes asked of a basis of %d (%d DOFs, model %d)", n_modes,
-                 b->n_modes, b->n_dof, m->n_dof);
+    if (n_modes < 1 || ns < 0) {
+        snprintf(err, errlen, "modal reduction: %d modes and %d static vectors asked", n_modes, ns);
         return OLE_EINPUT;
     }
     int N = n_modes + ns, n = m->n_dof, nc = m->n_nodes_c;
@@ -85,20 +109,25 @@ int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_m
     ms->ny = 2 * N + 2 * s->P;
     ms->cap_w = s->np + s->nd;
     size_t Nz = (size_t)N, cw = (size_t)ms->cap_w + 1, nsm = cw + 2 * (size_t)s->P;
-    ms->w2 = malloc(sizeof(double) * Nz);
     ms->cd = malloc(sizeof(double) * Nz);
-    ms->phic = calloc(2 * (size_t)nc * Nz, sizeof(double));
-    ms->B = calloc((size_t)(s->nd + 1) * Nz, sizeof(double));
-    ms->n_rec = ole_record_dofs(m, NULL);
+    ms->n_rec = ole_record_dofs_nocurv(m, NULL);
     ms->rec_dof = calloc((size_t)ms->n_rec + 1, sizeof(int));
-    if (ms->rec_dof) { ole_record_dofs(m, ms->rec_dof); ms->n_rec = unique_dofs(ms->rec_dof, ms->n_rec, n); }
-    ms->phirec = calloc(((size_t)ms->n_rec + 1) * Nz, sizeof(double));
+    if (ms->rec_dof) { ole_record_dofs_nocurv(m, ms->rec_dof); ms->n_rec = unique_dofs(ms->rec_dof, ms->n_rec, n); }
+    if (curvature_rows(ms) != OLE_OK) { ole_msys_free(ms); snprintf(err, errlen, "modal reduction: out of memory"); return OLE_ENUM; }
+    size_t nrf = (size_t)ms->n_rec + (size_t)ms->n_fun;
+    ms->rows_own = own_rows;
+    if (own_rows) {
+        ms->w2 = malloc(sizeof(double) * Nz);
+        ms->phic = calloc(2 * (size_t)nc * Nz, sizeof(double));
+        ms->B = calloc((size_t)(s->nd + 1) * Nz, sizeof(double));
+        ms->phirec = calloc((nrf + 1) * Nz, sizeof(double));
+        ms->umax = calloc(Nz, sizeof(double));
+    }
     ms->qcap = QCAP;
     ms->qy = malloc(sizeof(double) * (size_t)QCAP * (size_t)ms->ny);
     ms->qt = malloc(sizeof(double) * QCAP);
     ms->qk = malloc(sizeof(size_t) * QCAP);
-    ms->qu = malloc(sizeof(double) * QCAP * ((size_t)ms->n_rec + 1));
-    ms->umax = calloc(Nz, sizeof(double));
+    ms->qu = malloc(sizeof(double) * QCAP * (nrf + 1));
     ms->yfull = calloc(2 * (size_t)n + 2 * (size_t)s->P, sizeof(double));
     ms->du = calloc((size_t)s->nd + 1, sizeof(double));
     ms->du_q = malloc(sizeof(double) * Nz);
@@ -116,20 +145,30 @@ int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_m
     ms->act = calloc(cw, 1);
     ms->act_setup = calloc(cw, 1);
     ms->g_last = calloc(cw, sizeof(double));
-    if (!ms->w2 || !ms->cd || !ms->phic || !ms->B || !ms->rec_dof || !ms->phirec || !ms->umax || !ms->yfull || !ms->du ||
+    if ((own_rows && (!ms->w2 || !ms->phic || !ms->B || !ms->phirec || !ms->umax)) || !ms->cd || !ms->rec_dof || !ms->yfull || !ms->du ||
         !ms->a || !ms->wkind || !ms->W || !ms->Y || !ms->sig || !ms->Dinv || !ms->S || !ms->piv || !ms->rhs || !ms->r ||
         !ms->act || !ms->act_setup || !ms->g_last || !ms->du_q || !ms->qy || !ms->qt || !ms->qk || !ms->qu) {
         snprintf(err, errlen, "modal reduction: out of memory (%d modes)", N);
         ole_msys_free(ms);
         return OLE_ENUM;
     }
-    const double al = m->desc.rayleigh_alpha_1_s, be = m->desc.rayleigh_beta_s;
-    for (int k = 0; k < N; k++) {
-        ms->w2[k] = k < n_modes ? b->omega2[k] : w2_s[k - n_modes];
-        ms->cd[k] = al + be * ms->w2[k];   /* Phi^T (alpha M + beta K) Phi = alpha I + beta diag(w^2) */
-    }
-    /* the rows of Phi the time loop reads, gathered in blocks of KB modes: Phi is stored by
-     * columns (modes), the rows are N long, so a block writes whole cache lines */
+    return OLE_OK;
+}
+
+void ole_msys_damping(ole_msys *ms)
+{
+    const double al = ms->m->desc.rayleigh_alpha_1_s, be = ms->m->desc.rayleigh_beta_s;
+    for (int k = 0; k < ms->N; k++) ms->cd[k] = al + be * ms->w2[k];   /* Phi^T (alpha M + beta K) Phi = alpha I + beta diag(w^2) */
+}
+
+/* the rows of Phi the time loop reads, gathered in blocks of KB modes: Phi is stored by
+ * columns (modes), the rows are N long, so a block writes whole cache lines */
+static void gather_rows(ole_msys *ms, const ole_modes *b, const double *phi_s)
+{
+    const ole_model *m = ms->m;
+    const ole_system *s = ms->s;
+    int N = ms->N, n = ms->n, nc = m->n_nodes_c, n_modes = ms->n_eig;
+    size_t Nz = (size_t)N;
     enum { KB = 16 };
     const double *ph[KB];
     for (int k0 = 0; k0 < N; k0 += KB) {
@@ -151,6 +190,16 @@ int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_m
         }
         for (int i = 0; i < ms->n_rec; i++) GATHER(ms->phirec + (size_t)i * Nz, ms->rec_dof[i]);
 #undef GATHER
+        for (int i = 0; i < ms->n_fun; i++) {   /* the curvature rows */
+            double *o = ms->phirec + ((size_t)ms->n_rec + (size_t)i) * Nz + k0;
+            const int *dof = ms->fun_dof + 6 * i;
+            const double *cf = ms->fun_coef + 6 * i;
+            for (int j = 0; j < kb; j++) {
+                double v = 0;
+                for (int c = 0; c < ms->fun_nc[i]; c++) v += cf[c] * ph[j][dof[c]];
+                o[j] = v;
+            }
+        }
         for (int j = 0; j < kb; j++) {
             double mx = 0;
             for (int i = 0; i < m->n_nodes; i++)
@@ -158,12 +207,34 @@ int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_m
             ms->umax[k0 + j] = mx;
         }
     }
+}
+
+int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_modes, const double *phi_s,
+                  const double *w2_s, int ns, char *err, size_t errlen)
+{
+    const ole_model *m = s->m;
+    memset(ms, 0, sizeof *ms);
+    if (n_modes < 1 || n_modes > b->n_modes || b->n_dof != m->n_dof || ns < 0) {
+        snprintf(err, errlen, "modal reduction: %d modes asked of a basis of %d (%d DOFs, model %d)", n_modes,
+                 b->n_modes, b->n_dof, m->n_dof);
+        return OLE_EINPUT;
+    }
+    int rc = ole_msys_alloc(ms, s, n_modes, ns, 1, err, errlen);
+    if (rc) return rc;
+    for (int k = 0; k < ms->N; k++) ms->w2[k] = k < n_modes ? b->omega2[k] : w2_s[k - n_modes];
+    ole_msys_damping(ms);
+    gather_rows(ms, b, phi_s);
     return OLE_OK;
 }
 
 /* contact of pantograph p at (t, y) by ole_system_contact on the scratch state;
  * av (N, or NULL): a_p = Phi^T N^T over the element's free DOFs (0 off the line) */
-typedef struct { ole_contact c; double kc_scale; } mcontact;   /* kc_scale: 1 / (1 + kc r) */
+typedef struct {
+    ole_contact c;
+    double kc_scale;   /* 1 / (1 + kc r) */
+    int lift_dof[2];   /* the DOFs the residual flexibility's uplift was added to in ms->yfull (-1: none) */
+    double lift;       /* that uplift (m) */
+} mcontact;
 
 static void contact(ole_msys *ms, int p, double t, const double *y, mcontact *mc, double *av)
 {
@@ -186,6 +257,8 @@ static void contact(ole_msys *ms, int p, double t, const double *y, mcontact *mc
     for (int k = 0; k < 4; k++) if (dof[k] >= 0) ms->yfull[dof[k]] = u[k];
     memcpy(ms->yfull + 2 * ms->n, y + 2 * N, sizeof(double) * 2 * (size_t)ms->P);
     mc->kc_scale = 1.0;
+    mc->lift_dof[0] = mc->lift_dof[1] = -1;
+    mc->lift = 0.0;
     ole_system_contact(s, p, t, ms->yfull, c);
     int rf = ms->Fel && c->on_line && !s->moving_force;
     if (!av && !rf) return;
@@ -208,7 +281,9 @@ static void contact(ole_msys *ms, int p, double t, const double *y, mcontact *mc
     double fc = c->force_N * sc, dl = rx * fc;
     mc->kc_scale = sc;
     if (dl == 0.0) return;
-    for (int k = 0; k < 4; k += 2) if (dof[k] >= 0 && c->dof[k] >= 0) ms->yfull[dof[k]] += dl / wu;
+    for (int k = 0; k < 4; k += 2)
+        if (dof[k] >= 0 && c->dof[k] >= 0) { ms->yfull[dof[k]] += dl / wu; mc->lift_dof[k / 2] = dof[k]; }
+    mc->lift = dl / wu;
     c->force_N = fc;
     c->wire_m += dl;
     c->pen_m -= dl;
@@ -337,23 +412,47 @@ const double *ole_msys_full(ole_msys *ms, double t, const double *y)
     return ms->yfull;
 }
 
+const double *ole_msys_contact_state(ole_msys *ms, double t, const double *y)
+{
+    for (int p = 0; p < ms->np; p++) {
+        mcontact c;
+        contact(ms, p, t, y, &c, NULL);   /* writes the contact element's DOFs and the pantograph state */
+    }
+    memcpy(ms->yfull + 2 * ms->n, y + 2 * ms->N, sizeof(double) * 2 * (size_t)ms->P);
+    return ms->yfull;
+}
+
+/* the residual flexibility's uplift at the contact element's u DOFs (contact()) enters the
+ * curvature rows as it enters ms->yfull: through the functionals' coefficients there */
+static void lift_curvature(ole_msys *ms, const mcontact *c)
+{
+    for (int i = 0; i < ms->n_fun; i++)
+        for (int k = 0; k < ms->fun_nc[i]; k++) {
+            int d = ms->fun_dof[6 * i + k];
+            if (d == c->lift_dof[0] || d == c->lift_dof[1]) ms->kd[i] += ms->fun_coef[6 * i + k] * c->lift;
+        }
+}
+
 int ole_msys_flush(ole_msys *ms, ole_results *r, char *err, size_t errlen)
 {
     int N = ms->N, nq = ms->nq, ny = ms->ny, rc = OLE_OK;
     ms->nq = 0;
     if (!nq) return OLE_OK;
-    /* U (n_rec x nq) = Phi_rec (n_rec x N) Q^T, Q's rows the queued states' first N entries */
-    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, ms->n_rec, nq, N, 1.0, ms->phirec, N, ms->qy, ny, 0.0,
-                ms->qu, nq);
+    /* U ((n_rec + n_fun) x nq) = Phi_rec Q^T, Q's rows the queued states' first N entries: the recorded
+     * DOFs, then the stress locations' dynamic curvature */
+    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, ms->n_rec + ms->n_fun, nq, N, 1.0, ms->phirec, N, ms->qy, ny,
+                0.0, ms->qu, nq);
     for (int j = 0; j < nq && !rc; j++) {
         const double *y = ms->qy + (size_t)j * ny;
         for (int i = 0; i < ms->n_rec; i++) ms->yfull[ms->rec_dof[i]] = ms->qu[(size_t)i * nq + j];
+        for (int i = 0; i < ms->n_fun; i++) ms->kd[i] = ms->qu[((size_t)ms->n_rec + (size_t)i) * nq + j];
         for (int p = 0; p < ms->np; p++) {   /* after the recorder's DOFs: a contact element's sees its own value */
             mcontact c;
             contact(ms, p, ms->qt[j], y, &c, NULL);
+            if (c.lift != 0.0) lift_curvature(ms, &c);
         }
         memcpy(ms->yfull + 2 * ms->n, y + 2 * N, sizeof(double) * 2 * (size_t)ms->P);
-        rc = ole_record_sample(ms->s, r, ms->qk[j], ms->qt[j], ms->yfull, err, errlen);
+        rc = ole_record_sample_kd(ms->s, r, ms->qk[j], ms->qt[j], ms->yfull, ms->kd, err, errlen);
     }
     return rc;
 }

@@ -29,14 +29,21 @@ typedef struct {
     double *w2, *cd;           /* w^2, modal damping alpha + beta w^2 */
     double *phic;              /* (2 n_nodes_c) x N row-major: rows of Phi at contact-wire node i's u (2i) and r (2i+1); 0 if fixed */
     double *B;                 /* nd x N row-major: b_d */
-    int n_rec, *rec_dof;       /* the DOFs the recorder reads (ole_record_dofs) */
-    double *phirec;            /* n_rec x N row-major: Phi's rows there (each DOF once) */
+    int n_rec, *rec_dof;       /* the DOFs the recorder reads (ole_record_dofs_nocurv) */
+    int n_fun;                 /* the contact wire's stress locations (ole_stress_nodes): their dynamic curvature is
+                                  recovered as one row each, sum_c coef_c Phi[dof_c, :] (ole_curvature_functional) */
+    int *fun_nc, *fun_dof;     /* n_fun; n_fun x 6 */
+    double *fun_coef, *kd;     /* n_fun x 6; n_fun: one sample's curvatures (ole_record_sample_kd) */
+    double *phirec;            /* (n_rec + n_fun) x N row-major: Phi's rows at the DOFs (each once), then the curvature rows */
     /* output samples queued for one batched recovery (ole_msys_sample): Phi_rec [q_1 .. q_nq]
      * is one dgemm, so Phi_rec (n_rec x N, larger than the caches) is read once per batch */
     int qcap, nq;
     double *qy, *qt, *qu;      /* qcap x ny states, qcap times, n_rec x qcap recovered DOFs */
     size_t *qk;                /* qcap sample indices */
     double *umax;              /* N: largest |Phi| over the translational DOFs (tolerance scaling) */
+    int rows_own;              /* w2, umax, phic, B, phirec allocated here (1) or inside map (0) */
+    void *map;                 /* the read-only mapping of a cache entry they point into (modes_cache.c), or NULL */
+    size_t map_len;
     double *yfull;             /* 2n + 2P: full-layout scratch state for system.c / run.c helpers */
     double *du;                /* nd: B q at q = du_q (the last ole_msys_rhs or setup) */
     double *du_q;              /* N */
@@ -66,6 +73,12 @@ typedef struct {
 /* basis: the first n_modes modes of b, then ns static correction vectors (phi_s n x ns, w2_s; may be 0) */
 int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_modes, const double *phi_s,
                   const double *w2_s, int ns, char *err, size_t errlen);
+/* the arrays of a system of n_modes + ns basis vectors; own_rows: w2, umax and the rows phic,
+ * B, phirec too, zero, for ole_msys_init to gather; 0: the caller points them into a mapped
+ * cache entry (modes_cache.c, ms->map) */
+int ole_msys_alloc(ole_msys *ms, const ole_system *s, int n_modes, int ns, int own_rows, char *err, size_t errlen);
+/* cd from w2 (Rayleigh damping, diagonal in the M-orthonormal basis) */
+void ole_msys_damping(ole_msys *ms);
 /* residual flexibility of the contact point: K^-1 blocks of every contact-wire element */
 int ole_msys_resflex(ole_msys *ms, char *err, size_t errlen);
 /* its size (entries of ms->Fel), and setting it from saved blocks (ms takes Fel) */
@@ -83,8 +96,11 @@ void ole_msys_roots_last(const ole_msys *ms, double *g);
 int ole_msys_active_changed(const ole_msys *ms);
 /* fill ms->yfull from y: u at the contact elements' DOFs and at those the recorder reads
  * (ole_record_dofs: masts, droppers, supports), the pantograph state;
- * returns ms->yfull, the state ole_record_sample / ole_record_root read */
+ * returns ms->yfull, the state ole_record_sample reads */
 const double *ole_msys_full(ole_msys *ms, double t, const double *y);
+/* the scratch state with only what ole_system_contact reads (each pantograph's contact element
+ * and the pantograph states): all ole_record_root reads, without the n_rec x N recovery */
+const double *ole_msys_contact_state(ole_msys *ms, double t, const double *y);
 /* record output sample k at (t, y) through ole_record_sample, queued: the queue is recovered
  * and recorded in order when full and by ole_msys_flush (call it before reading r) */
 int ole_msys_sample(ole_msys *ms, ole_results *r, size_t k, double t, const double *y, char *err, size_t errlen);
