@@ -39,8 +39,7 @@ typedef struct {
 
 #define RD(S) ((reduced_t *)(S)->content)
 
-/* LU with partial pivoting of the P x P row-major A in place; -1 if singular */
-static int lu_factor(int n, double *A, int *piv)
+int ole_lu_factor(int n, double *A, int *piv)
 {
     for (int k = 0; k < n; k++) {
         int p = k;
@@ -57,7 +56,7 @@ static int lu_factor(int n, double *A, int *piv)
     return 0;
 }
 
-static void lu_solve(int n, const double *A, const int *piv, double *b)
+void ole_lu_solve(int n, const double *A, const int *piv, double *b)
 {
     for (int k = 0; k < n; k++) {
         if (piv[k] != k) { double t = b[k]; b[k] = b[piv[k]]; b[piv[k]] = t; }
@@ -71,6 +70,21 @@ static void lu_solve(int n, const double *A, const int *piv, double *b)
 
 /* IDA's Jacobian callback: the full Jacobian's values, then the catenary block by
  * diagonals, the head couplings at the contact elements and the pantograph block */
+void ole_ida_coupling(const ole_band *b, const double *L, const int cdof[4], const double c[4], double *x, int64_t rg[2])
+{
+    int64_t n = b->n, lo = n, hi = -1;
+    memset(x, 0, sizeof *x * (size_t)n);
+    for (int a = 0; a < 4; a++) {
+        int dof = cdof[a];
+        if (dof < 0 || c[a] == 0.0) continue;
+        x[dof] += c[a];
+        if (dof < lo) lo = dof;
+        if (dof > hi) hi = dof;
+    }
+    rg[0] = rg[1] = 0;                               /* not in contact: no coupling */
+    if (hi >= 0) { rg[0] = lo; rg[1] = ole_band_forward(b, L, x, lo, hi); }
+}
+
 int ole_ida_reduced_jac(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector res, SUNMatrix J,
                         void *ud, N_Vector t1, N_Vector t2, N_Vector t3)
 {
@@ -111,22 +125,10 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
     r->ok = 0;
     if (ole_band_factor(&s->band, r->D, r->L, 0)) return 1;   /* recoverable: IDA retries, smaller step */
     memcpy(r->Sf, r->S, sizeof *r->Sf * (size_t)(P * P));
-    for (int p = 0; p < s->np; p++)                          /* Z_p, W_p */
-        for (int k = 0; k < 2; k++) {
-            double *x = (k ? r->W : r->Z) + (size_t)p * n;
-            const double *c = k ? r->azc[p] : r->acz[p];
-            int64_t *rg = k ? r->wr[p] : r->zr[p], lo = n, hi = -1;
-            memset(x, 0, sizeof *x * (size_t)n);
-            for (int a = 0; a < 4; a++) {
-                int dof = r->cdof[p][a];
-                if (dof < 0 || c[a] == 0.0) continue;
-                x[dof] += c[a];
-                if (dof < lo) lo = dof;
-                if (dof > hi) hi = dof;
-            }
-            rg[0] = rg[1] = 0;                               /* not in contact: no coupling */
-            if (hi >= 0) { rg[0] = lo; rg[1] = ole_band_forward(&s->band, r->L, x, lo, hi); }
-        }
+    for (int p = 0; p < s->np; p++) {                        /* Z_p, W_p */
+        ole_ida_coupling(&s->band, r->L, r->cdof[p], r->acz[p], r->Z + (size_t)p * n, r->zr[p]);
+        ole_ida_coupling(&s->band, r->L, r->cdof[p], r->azc[p], r->W + (size_t)p * n, r->wr[p]);
+    }
     for (int p = 0; p < s->np; p++)                          /* S -= W^T D^-1 Z */
         for (int q = 0; q < s->np; q++) {
             const double *zp = r->Z + (size_t)p * n, *wq = r->W + (size_t)q * n;
@@ -134,7 +136,7 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
             int64_t hi = r->zr[p][1] < r->wr[q][1] ? r->zr[p][1] : r->wr[q][1];
             r->Sf[s->zoff[q] * P + s->zoff[p]] -= ole_band_dot_dinv(&s->band, r->L, wq, zp, lo, hi);
         }
-    if (P && lu_factor(P, r->Sf, r->piv)) return 1;
+    if (P && ole_lu_factor(P, r->Sf, r->piv)) return 1;
     r->ok = 1;
     return 0;
 }
@@ -165,7 +167,7 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector xv, N_Vector bv, re
     for (int p = 0; p < s->np; p++) {                          /* r_z - A_zc A_cc^-1 r_c = r_z - W^T D^-1 y */
         rz[s->zoff[p]] -= ole_band_dot_dinv(&s->band, r->L, r->W + (size_t)p * n, rr, r->wr[p][0], r->wr[p][1]);
     }
-    if (P) lu_solve(P, r->Sf, r->piv, rz);
+    if (P) ole_lu_solve(P, r->Sf, r->piv, rz);
     for (int p = 0; p < s->np; p++) {                          /* y -= Z z_head */
         const double *zp = r->Z + (size_t)p * n;
         double zh = rz[s->zoff[p]];

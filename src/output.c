@@ -8,6 +8,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include "json_write.h"
 #include "olesim.h"
 #include "atomic_file.h"
 #include "contact_loss.h"
@@ -19,31 +20,16 @@
 
 static const char *integrator_name(int k) { return k == OLE_INT_NEWMARK ? "newmark" : k == OLE_INT_CVODE ? "cvode" : "ida"; }
 
-static void jnum(FILE *f, double v)
-{
-    if (isfinite(v)) fprintf(f, "%.10g", v); else fputs("null", f);
-}
-
-static void jstr(FILE *f, const char *s)
-{
-    fputc('"', f);
-    for (; *s; s++) {
-        if (*s == '"' || *s == '\\') fprintf(f, "\\%c", *s);
-        else if ((unsigned char)*s < 0x20) fprintf(f, "\\u%04x", *s);
-        else fputc(*s, f);
-    }
-    fputc('"', f);
-}
 
 int ole_write_summary_json(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f)
 {
     const ole_desc *d = &m->desc;
     double wall = r->t_setup_s + r->t_static_s + r->t_eigen_s + r->t_integration_s + r->t_post_s;
     fprintf(f, "{ \"schema_version\": \"1\", \"olesim_version\": \"%s\", \"model\": ", OLESIM_VERSION);
-    jstr(f, d->path);
+    ole_jstr(f, d->path);
     fprintf(f, ", \"name\": ");
-    jstr(f, d->name);
-    fprintf(f, ", \"speed_kmh\": "); jnum(f, o->speed_kmh);
+    ole_jstr(f, d->name);
+    fprintf(f, ", \"speed_kmh\": "); ole_jnum(f, o->speed_kmh);
     fprintf(f, ",\n  \"integrator\": \"%s\", \"reduction\": \"%s\", \"modes\": ", integrator_name(o->integrator),
             o->reduction == OLE_RED_MODAL ? "modal" : "none");
     if (o->reduction == OLE_RED_MODAL)
@@ -63,23 +49,23 @@ int ole_write_summary_json(const ole_model *m, const ole_run_opts *o, const ole_
     for (int p = 0; p < r->n_panto; p++) {
         const ole_force_stats *s = &r->stats[p];
         fprintf(f, "%s\n    { \"index\": %d, \"offset_m\": %.10g, \"mean_N\": ", p ? "," : "", p, d->panto[p].offset_m);
-        jnum(f, s->mean_N); fputs(", \"std_N\": ", f); jnum(f, s->std_N);
-        fputs(", \"stat_max_N\": ", f); jnum(f, s->stat_max_N); fputs(", \"stat_min_N\": ", f); jnum(f, s->stat_min_N);
-        fputs(", \"max_N\": ", f); jnum(f, s->max_N); fputs(", \"min_N\": ", f); jnum(f, s->min_N);
-        fputs(", \"loss_pct\": ", f); jnum(f, s->loss_pct);
-        fputs(", \"contact_range_mm\": ", f); jnum(f, r->head[p].range * 1e3);   /* filtered head height, max - min */
-        fputs(", \"head_mean_m\": ", f); jnum(f, r->head[p].mean);
-        fputs(", \"wire_uplift_max_mm\": ", f); jnum(f, r->wire_uplift_max_m[p] * 1e3);
+        ole_jnum(f, s->mean_N); fputs(", \"std_N\": ", f); ole_jnum(f, s->std_N);
+        fputs(", \"stat_max_N\": ", f); ole_jnum(f, s->stat_max_N); fputs(", \"stat_min_N\": ", f); ole_jnum(f, s->stat_min_N);
+        fputs(", \"max_N\": ", f); ole_jnum(f, s->max_N); fputs(", \"min_N\": ", f); ole_jnum(f, s->min_N);
+        fputs(", \"loss_pct\": ", f); ole_jnum(f, s->loss_pct);
+        fputs(", \"contact_range_mm\": ", f); ole_jnum(f, r->head[p].range * 1e3);   /* filtered head height, max - min */
+        fputs(", \"head_mean_m\": ", f); ole_jnum(f, r->head[p].mean);
+        fputs(", \"wire_uplift_max_mm\": ", f); ole_jnum(f, r->wire_uplift_max_m[p] * 1e3);
         fprintf(f, ", \"samples\": %zu }", s->n);
     }
     fputs(" ],\n  \"uplift_max_mm\": ", f);
-    jnum(f, r->uplift_max_m * 1e3);
+    ole_jnum(f, r->uplift_max_m * 1e3);
     fputs(",\n  \"supports\": [", f);
     int first = 1;
     for (int i = 0; i < m->n_masts; i++) {
         if (m->mast_x_m[i] < d->window_m[0] - 1e-9 || m->mast_x_m[i] > d->window_m[1] + 1e-9) continue;
         fprintf(f, "%s { \"x_m\": %.10g, \"uplift_max_mm\": ", first ? "" : ",", m->mast_x_m[i]);
-        jnum(f, r->support_uplift_max_m[i] * 1e3);
+        ole_jnum(f, r->support_uplift_max_m[i] * 1e3);
         fputs(" }", f);
         first = 0;
     }

@@ -18,6 +18,7 @@
 #include "integrate.h"
 #include "nvector_ops.h"
 #include "route.h"
+#include "ida_reduced.h"
 
 #define RI_MAXP (OLE_MAX_PANTO * OLE_MAX_PMASS)
 
@@ -139,35 +140,6 @@ static int jac_fn(realtype t, realtype cj, N_Vector yv, N_Vector ypv, N_Vector r
     return 0;
 }
 
-static int lu_factor(int n, double *A, int *piv)
-{
-    for (int k = 0; k < n; k++) {
-        int p = k;
-        for (int i = k + 1; i < n; i++) if (fabs(A[i * n + k]) > fabs(A[p * n + k])) p = i;
-        piv[k] = p;
-        if (!(A[p * n + k] != 0.0) || !isfinite(A[p * n + k])) return -1;
-        if (p != k)
-            for (int j = 0; j < n; j++) { double t = A[k * n + j]; A[k * n + j] = A[p * n + j]; A[p * n + j] = t; }
-        for (int i = k + 1; i < n; i++) {
-            double f = A[i * n + k] /= A[k * n + k];
-            for (int j = k + 1; j < n; j++) A[i * n + j] -= f * A[k * n + j];
-        }
-    }
-    return 0;
-}
-
-static void lu_solve(int n, const double *A, const int *piv, double *b)
-{
-    for (int k = 0; k < n; k++) {
-        if (piv[k] != k) { double t = b[k]; b[k] = b[piv[k]]; b[piv[k]] = t; }
-        for (int i = k + 1; i < n; i++) b[i] -= A[i * n + k] * b[k];
-    }
-    for (int k = n - 1; k >= 0; k--) {
-        for (int j = k + 1; j < n; j++) b[k] -= A[k * n + j] * b[j];
-        b[k] /= A[k * n + k];
-    }
-}
-
 #define RI(S) ((ri_t *)(S)->content)
 
 static int ls_setup(SUNLinearSolver S, SUNMatrix A)
@@ -183,22 +155,10 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
         const ole_system *s = c->s;
         int n = c->n;
         if (ole_band_factor(&s->band, c->D, c->L, 0)) return 1;   /* recoverable: IDA retries, smaller step */
-        for (int p = 0; p < s->np; p++)                          /* Z_p, W_p */
-            for (int j = 0; j < 2; j++) {
-                double *x = (j ? c->W : c->Z) + (size_t)p * n;
-                const double *cc = j ? c->azc[p] : c->acz[p];
-                int64_t *rg = j ? c->wr[p] : c->zr[p], lo = n, hi = -1;
-                memset(x, 0, sizeof *x * (size_t)n);
-                for (int a = 0; a < 4; a++) {
-                    int dof = c->cdof[p][a];
-                    if (dof < 0 || cc[a] == 0.0) continue;
-                    x[dof] += cc[a];
-                    if (dof < lo) lo = dof;
-                    if (dof > hi) hi = dof;
-                }
-                rg[0] = rg[1] = 0;                               /* not in contact: no coupling */
-                if (hi >= 0) { rg[0] = lo; rg[1] = ole_band_forward(&s->band, c->L, x, lo, hi); }
-            }
+        for (int p = 0; p < s->np; p++) {                        /* Z_p, W_p */
+            ole_ida_coupling(&s->band, c->L, c->cdof[p], c->acz[p], c->Z + (size_t)p * n, c->zr[p]);
+            ole_ida_coupling(&s->band, c->L, c->cdof[p], c->azc[p], c->W + (size_t)p * n, c->wr[p]);
+        }
         for (int p = 0; p < s->np; p++)                          /* S -= W^T D^-1 Z */
             for (int q = 0; q < s->np; q++) {
                 const double *zp = c->Z + (size_t)p * n, *wq = c->W + (size_t)q * n;
@@ -207,7 +167,7 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
                 w->Sf[s->zoff[q] * P + s->zoff[p]] -= ole_band_dot_dinv(&s->band, c->L, wq, zp, lo, hi);
             }
     }
-    if (P && lu_factor(P, w->Sf, w->piv)) return 1;
+    if (P && ole_lu_factor(P, w->Sf, w->piv)) return 1;
     w->ok = 1;
     return 0;
 }
@@ -244,7 +204,7 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector xv, N_Vector bv, re
         for (int p = 0; p < s->np; p++)
             rz[s->zoff[p]] -= ole_band_dot_dinv(&s->band, c->L, c->W + (size_t)p * c->n, c->rr, c->wr[p][0], c->wr[p][1]);
     }
-    if (P) lu_solve(P, w->Sf, w->piv, rz);
+    if (P) ole_lu_solve(P, w->Sf, w->piv, rz);
     for (int k = 0; k < w->nc; k++) {      /* y -= Z z_head; downwards: du = U^-T D^-1 y, dv = cj du - b_u */
         ri_cat *c = &w->c[k];
         const ole_system *s = c->s;

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include "json_write.h"
 #include "atomic_file.h"
 #include "line_output.h"
 #include "route_output.h"
@@ -330,28 +331,13 @@ static int write_events(const route_out *c, FILE *f)
 
 /* ---------------------------------------------------------------- summary.json */
 
-static void jnum(FILE *f, double v)
-{
-    if (isfinite(v)) fprintf(f, "%.10g", v); else fputs("null", f);
-}
-
-static void jstr(FILE *f, const char *s)
-{
-    fputc('"', f);
-    for (; *s; s++) {
-        if (*s == '"' || *s == '\\') fprintf(f, "\\%c", *s);
-        else if ((unsigned char)*s < 0x20) fprintf(f, "\\u%04x", *s);
-        else fputc(*s, f);
-    }
-    fputc('"', f);
-}
 
 static void jstats(FILE *f, const ole_force_stats *s)
 {
-    fputs("\"mean_N\": ", f); jnum(f, s->mean_N); fputs(", \"std_N\": ", f); jnum(f, s->std_N);
-    fputs(", \"stat_max_N\": ", f); jnum(f, s->stat_max_N); fputs(", \"stat_min_N\": ", f); jnum(f, s->stat_min_N);
-    fputs(", \"max_N\": ", f); jnum(f, s->max_N); fputs(", \"min_N\": ", f); jnum(f, s->min_N);
-    fputs(", \"loss_pct\": ", f); jnum(f, s->loss_pct);
+    fputs("\"mean_N\": ", f); ole_jnum(f, s->mean_N); fputs(", \"std_N\": ", f); ole_jnum(f, s->std_N);
+    fputs(", \"stat_max_N\": ", f); ole_jnum(f, s->stat_max_N); fputs(", \"stat_min_N\": ", f); ole_jnum(f, s->stat_min_N);
+    fputs(", \"max_N\": ", f); ole_jnum(f, s->max_N); fputs(", \"min_N\": ", f); ole_jnum(f, s->min_N);
+    fputs(", \"loss_pct\": ", f); ole_jnum(f, s->loss_pct);
     fprintf(f, ", \"samples\": %zu", s->n);
 }
 
@@ -382,9 +368,9 @@ static void summary_head(const route_out *c, FILE *f)
     const ole_route_results *r = c->r;
     long unk = ole_route_unknowns_max(c->rt, r, c->w);
     fprintf(f, "{ \"schema_version\": \"1\", \"olesim_version\": \"%s\", \"model\": ", OLESIM_VERSION);
-    jstr(f, c->rt->path);
-    fputs(", \"name\": ", f); jstr(f, c->rt->name);
-    fputs(", \"speed_kmh\": ", f); jnum(f, o->speed_kmh);
+    ole_jstr(f, c->rt->path);
+    fputs(", \"name\": ", f); ole_jstr(f, c->rt->name);
+    fputs(", \"speed_kmh\": ", f); ole_jnum(f, o->speed_kmh);
     fprintf(f, ",\n  \"integrator\": \"%s\", \"reduction\": \"none\", \"modes\": null, \"unknowns\": ", integrator_name(o->integrator));
     if (unk >= 0) fprintf(f, "%ld,\n", unk); else fputs("null,\n", f);
     fprintf(f, "  \"rtol\": %.3g, \"atol_m\": %.3g, \"newmark_dt_s\": %.4g, \"hht_alpha\": %.4g, \"element_max_m\": %.4g,\n",
@@ -400,8 +386,8 @@ static void summary_head(const route_out *c, FILE *f)
         head_range(c, p, &h);
         fprintf(f, "%s\n    { \"index\": %d, \"offset_m\": %.10g, ", p ? "," : "", p, d->panto[p].offset_m);
         jstats(f, &r->stats[p]);
-        fputs(", \"contact_range_mm\": ", f); jnum(f, h.range * 1e3);
-        fputs(", \"head_mean_m\": ", f); jnum(f, h.mean);
+        fputs(", \"contact_range_mm\": ", f); ole_jnum(f, h.range * 1e3);
+        fputs(", \"head_mean_m\": ", f); ole_jnum(f, h.mean);
         fputs(" }", f);
     }
     fputs(" ],\n", f);
@@ -428,13 +414,13 @@ static void summary_supports(const route_out *c, FILE *f)
         double x = c->rt->mast_x_m[i], u = uplift_at(c->r, x);
         if (x < d->window_m[0] - X_TOL || x > d->window_m[1] + X_TOL) continue;
         fprintf(f, "%s { \"x_m\": %.10g, \"uplift_max_mm\": ", first ? "" : ",", x);
-        jnum(f, u * 1e3);
+        ole_jnum(f, u * 1e3);
         fputs(" }", f);
         if (isfinite(u) && !(u <= all)) all = u;
         first = 0;
     }
     fputs(" ],\n  \"uplift_max_mm\": ", f);
-    jnum(f, all * 1e3);
+    ole_jnum(f, all * 1e3);
     fputs(",\n  \"events\": ", f);
     jevents(f, c->r->ev_count);
     fputs(",\n", f);
@@ -448,12 +434,12 @@ static const ole_route_sec_summary *sec_summary(const route_out *c, int i)
 
 static void summary_line_numbers(const route_out *c, const ole_route_sec_summary *s, FILE *f, const char *indent)
 {
-    fprintf(f, "%s\"dropper_force_max_N\": ", indent); jnum(f, s ? s->dropper_force_max_N : NAN);
-    fputs(", \"dropper_force_range_max_N\": ", f); jnum(f, s ? s->dropper_force_range_max_N : NAN);
-    fputs(", \"cw_stress_range_max_MPa\": ", f); jnum(f, s ? s->cw_stress_range_max_MPa : NAN);
-    fputs(", \"damage_max\": ", f); jnum(f, s ? s->damage_max : NAN);
-    fputs(", \"wear_index_max\": ", f); jnum(f, s ? s->wear_index_max : NAN);
-    fputs(", \"wear_index_max_x_m\": ", f); jnum(f, s ? s->wear_index_max_x_m : NAN);
+    fprintf(f, "%s\"dropper_force_max_N\": ", indent); ole_jnum(f, s ? s->dropper_force_max_N : NAN);
+    fputs(", \"dropper_force_range_max_N\": ", f); ole_jnum(f, s ? s->dropper_force_range_max_N : NAN);
+    fputs(", \"cw_stress_range_max_MPa\": ", f); ole_jnum(f, s ? s->cw_stress_range_max_MPa : NAN);
+    fputs(", \"damage_max\": ", f); ole_jnum(f, s ? s->damage_max : NAN);
+    fputs(", \"wear_index_max\": ", f); ole_jnum(f, s ? s->wear_index_max : NAN);
+    fputs(", \"wear_index_max_x_m\": ", f); ole_jnum(f, s ? s->wear_index_max_x_m : NAN);
     (void)c;
 }
 
@@ -463,22 +449,22 @@ static void summary_section(const route_out *c, FILE *f, int i)
     const ole_route_sec_result *q = &c->r->sec[i];
     const ole_route_sec_summary *w = sec_summary(c, i);
     fprintf(f, "%s\n    { \"index\": %d, \"name\": ", i ? "," : "", i);
-    jstr(f, s->name);
+    ole_jstr(f, s->name);
     fprintf(f, ", \"x0_m\": %.10g, \"length_m\": %.10g, \"overlap_spans\": %d, \"own_m\": [%.10g, %.10g], \"reached\": %s,\n",
             s->x0_m, s->length_m, s->overlap_spans, s->own_m[0], s->own_m[1], sec_reached(c->r, i) ? "true" : "false");
     fputs("      \"pantographs\": [", f);
     for (int p = 0; p < c->r->n_panto; p++) {
         fprintf(f, "%s { \"index\": %d, ", p ? "," : "", p);
         jstats(f, &q->stats[p]);
-        fputs(", \"contact_s\": ", f); jnum(f, q->contact_s[p]);
+        fputs(", \"contact_s\": ", f); ole_jnum(f, q->contact_s[p]);
         fputs(" }", f);
     }
-    fputs(" ],\n      \"uplift_max_mm\": ", f); jnum(f, sec_uplift_max(q) * 1e3);
+    fputs(" ],\n      \"uplift_max_mm\": ", f); ole_jnum(f, sec_uplift_max(q) * 1e3);
     fputs(", \"events\": ", f); jevents(f, q->ev_count);
-    fputs(",\n      \"t_on_s\": ", f); jnum(f, q->t_on_s);
-    fputs(", \"t_off_s\": ", f); jnum(f, q->t_off_s);
-    fputs(", \"compile_s\": ", f); jnum(f, q->compile_s);
-    fputs(", \"bytes\": ", f); jnum(f, q->bytes);
+    fputs(",\n      \"t_on_s\": ", f); ole_jnum(f, q->t_on_s);
+    fputs(", \"t_off_s\": ", f); ole_jnum(f, q->t_off_s);
+    fputs(", \"compile_s\": ", f); ole_jnum(f, q->compile_s);
+    fputs(", \"bytes\": ", f); ole_jnum(f, q->bytes);
     fputs(", \"unknowns\": ", f);
     if (w) fprintf(f, "%d", w->unknowns); else fputs("null", f);
     fputs(",\n", f);
@@ -515,13 +501,13 @@ static void summary_overlaps(const ole_route_overlap *v, int n, FILE *f)
             fprintf(f, "%s\n    { \"index\": %d, \"leaving\": %d, \"arriving\": %d, \"x0_m\": %.10g, \"x1_m\": %.10g, \"pantographs\": [",
                     k ? "," : "", k + 1, o->sec - 1, o->sec, o->x0_m, o->x1_m), k++;
         fprintf(f, "%s\n      { \"index\": %d, \"samples\": %zu, \"mean_N\": ", first ? "" : ",", o->panto, o->n);
-        jnum(f, o->mean_N); fputs(", \"max_N\": ", f); jnum(f, o->max_N); fputs(", \"min_N\": ", f); jnum(f, o->min_N);
-        fputs(", \"raw_max_N\": ", f); jnum(f, o->raw_max_N); fputs(", \"raw_min_N\": ", f); jnum(f, o->raw_min_N);
-        fputs(", \"jump_max_N\": ", f); jnum(f, o->jump_max_N); fputs(", \"jump_x_m\": ", f); jnum(f, o->jump_x_m);
-        fputs(", \"jump_ref_N\": ", f); jnum(f, o->jump_ref_N);
-        fputs(", \"double_contact_s\": ", f); jnum(f, o->double_s); fputs(", \"double_contact_m\": ", f); jnum(f, o->double_m);
-        fputs(", \"handover_x_m\": ", f); jnum(f, o->cross_x_m);
-        fputs(", \"share_leaving\": ", f); jnum(f, o->share_leaving); fputs(", \"share_arriving\": ", f); jnum(f, o->share_arriving);
+        ole_jnum(f, o->mean_N); fputs(", \"max_N\": ", f); ole_jnum(f, o->max_N); fputs(", \"min_N\": ", f); ole_jnum(f, o->min_N);
+        fputs(", \"raw_max_N\": ", f); ole_jnum(f, o->raw_max_N); fputs(", \"raw_min_N\": ", f); ole_jnum(f, o->raw_min_N);
+        fputs(", \"jump_max_N\": ", f); ole_jnum(f, o->jump_max_N); fputs(", \"jump_x_m\": ", f); ole_jnum(f, o->jump_x_m);
+        fputs(", \"jump_ref_N\": ", f); ole_jnum(f, o->jump_ref_N);
+        fputs(", \"double_contact_s\": ", f); ole_jnum(f, o->double_s); fputs(", \"double_contact_m\": ", f); ole_jnum(f, o->double_m);
+        fputs(", \"handover_x_m\": ", f); ole_jnum(f, o->cross_x_m);
+        fputs(", \"share_leaving\": ", f); ole_jnum(f, o->share_leaving); fputs(", \"share_arriving\": ", f); ole_jnum(f, o->share_arriving);
         fputs(" }", f);
         if (last) fputs(" ] }", f);
     }
@@ -539,7 +525,7 @@ static int write_summary(const route_out *c, FILE *f)
     summary_supports(c, f);
     fprintf(f, "  \"route\": { \"length_m\": %.10g, \"n_sections\": %d, \"max_active\": %d, \"peak_bytes\": ",
             c->rt->length_m, c->rt->n_sec, r->max_active);
-    jnum(f, r->peak_bytes);
+    ole_jnum(f, r->peak_bytes);
     fputs(" },\n  \"sections\": [", f);
     for (int i = 0; i < c->rt->n_sec; i++) summary_section(c, f, i);
     fputs(" ],\n", f);

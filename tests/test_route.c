@@ -47,16 +47,29 @@ static void free_sections(ole_route_section *s, int n)
     for (int i = 0; i < n; i++) ole_desc_free(&s[i].d);
 }
 
-static int run(const ole_route *rt, int all_active, ole_route_results *res)
+/* a run at 250 km/h with Newmark (the default) or IDA (rtol 1e-5, atol 1e-7 m) */
+static int run_with(const ole_route *rt, int integrator, int all_active, ole_route_results *res)
 {
     ole_route_opts o;
     char err[OLE_ERRLEN];
     ole_route_opts_default(rt, &o);
     o.o.speed_kmh = 250;
+    o.o.integrator = integrator;
+    if (integrator == OLE_INT_IDA) { o.o.rtol = 1e-5; o.o.atol_m = 1e-7; }
     o.all_active = all_active;
     int rc = ole_route_simulate(rt, &o, res, err, sizeof err);
     if (rc) printf("    route: %s\n", err);
     return rc;
+}
+
+static int run(const ole_route *rt, int all_active, ole_route_results *res)
+{
+    return run_with(rt, OLE_INT_NEWMARK, all_active, res);
+}
+
+static int run_ida(const ole_route *rt, int all_active, ole_route_results *res)
+{
+    return run_with(rt, OLE_INT_IDA, all_active, res);
 }
 
 TEST(route_one_section_is_the_model)
@@ -204,21 +217,6 @@ TEST(route_overlap_force_continuous)
 
 /* the same routes with IDA: the one-section route against the model's IDA run, and the
  * activation test (restarts of IDA at every join and leave against one IDA run throughout) */
-static int run_ida(const ole_route *rt, int all_active, ole_route_results *res)
-{
-    ole_route_opts o;
-    char err[OLE_ERRLEN];
-    ole_route_opts_default(rt, &o);
-    o.o.speed_kmh = 250;
-    o.o.integrator = OLE_INT_IDA;
-    o.o.rtol = 1e-5;
-    o.o.atol_m = 1e-7;
-    o.all_active = all_active;
-    int rc = ole_route_simulate(rt, &o, res, err, sizeof err);
-    if (rc) printf("    route: %s\n", err);
-    return rc;
-}
-
 TEST(route_ida_one_section_is_the_model)
 {
     ole_route_section s;
