@@ -1,5 +1,5 @@
-/* route.h: what route.c (the route's bookkeeping and its Newmark run) and route_ida.c (its IDA
- * run) share: the sections' lifecycle (join: compile, system, record; leave: its numbers into the
+/* route.h: what route.c (the route's Newmark run) and route_ida.c (its IDA run) take from
+ * route_sections.c: the sections' lifecycle (join: compile, system, record; leave: its numbers into the
  * route's results, its record to the hook, freed) and the route's samples. */
 #ifndef OLE_ROUTE_H
 #define OLE_ROUTE_H
@@ -31,6 +31,8 @@ typedef struct {
 } rrun;
 
 double route_now_s(void);
+/* pantograph p's chainage at t */
+double route_xp(const rrun *R, int p, double t);
 int route_reached(const rrun *R, int i, double t);
 int route_passed(const rrun *R, int i, double t);
 /* section i joins at t_on (its first sample k0): compiled, its system and record made, appended to act */
