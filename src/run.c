@@ -78,6 +78,12 @@ int ole_simulate(const ole_model *m, const ole_run_opts *o, ole_results *r, char
         return OLE_EINPUT;
     }
     if ((rc = window_covered(m, o, err, errlen))) return rc;
+    if (o->reduction == OLE_RED_MODAL && o->n_snapshots > 0) {
+        /* a modal run recovers the displacement of the DOFs it records only, not of every node */
+        snprintf(err, errlen, "--snapshot: a modal run recovers only the unknowns it records, not every node's "
+                 "displacement that a wire shape needs; take snapshots from a full run (no --reduction)");
+        return OLE_EINPUT;
+    }
     if ((rc = ole_results_alloc(m, o, r, err, errlen))) return rc;
     if ((rc = ole_system_init(&s, m, o, err, errlen))) { ole_system_free(&s); return rc; }
 #if defined(__SSE2__)

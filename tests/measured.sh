@@ -180,6 +180,11 @@ p=""; [ $rc -eq 2 ] || p+="exit $rc; "
 grep -q -- "--snapshot 500: outside the run" snap2.txt || p+="message: $(head -c 200 snap2.txt); "
 [ ! -e snap2/summary.json ] || p+="summary written; "
 check "--snapshot beyond the run: exit 2, named" "$p"
+"$OLESIM" run "$MODEL" --set "$SETS" --out snap3 --no-plots --quiet --snapshot 30 --reduction modal --modes 10 > snap3.txt 2>&1; rc=$?
+p=""; [ $rc -eq 2 ] || p+="exit $rc; "
+grep -q -- "--snapshot: a modal run recovers only the unknowns it records" snap3.txt || p+="message: $(head -c 200 snap3.txt); "
+[ ! -e snap3/summary.json ] || p+="summary written; "
+check "--snapshot with --reduction modal: refused (a modal run does not recover every node), exit 2" "$p"
 
 # plots (when gnuplot is installed): comparison, head height, snapshots
 if command -v gnuplot > /dev/null 2>&1; then
