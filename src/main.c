@@ -585,8 +585,8 @@ static int cmd_run_route(const args_t *a)
         ole_route_free(&rt);
         return OLE_EINPUT;
     }
-    rc = limit_pantographs(a->model, &rt.d.n_panto);
-    for (int i = 0; !rc && i < rt.n_sec; i++) rt.sec[i].d.n_panto = rt.d.n_panto;
+    if ((rc = limit_pantographs(a->model, &rt.d.n_panto))) { ole_route_free(&rt); return rc; }
+    for (int i = 0; i < rt.n_sec; i++) rt.sec[i].d.n_panto = rt.d.n_panto;
     ole_route_opts o;
     ole_route_opts_default(&rt, &o);
     double speed = isnan(a->speed_kmh) ? rt.d.speed_kmh : a->speed_kmh;

@@ -91,6 +91,14 @@ a=$(stats "$TMP/one/summary.json"); b=$(stats "$TMP/model/summary.json")
 [ -n "$a" ] && [ "$a" = "$b" ] || p+="route: $(echo $a) / model: $(echo $b); "
 check "a one-section route: the model's EN 50318 statistics, digit for digit" "$p"
 
+# --pantographs: more than the file has is bad input, named once
+x run models/route_3sections.yaml --pantographs 3 --out "$TMP/bad3" --quiet
+p=""
+[ $RC -eq 2 ] || p+="exit $RC, want 2; "
+has "$TMP/err" "--pantographs 3: the file has 1 pantograph" || p+="message: $(errtxt); "
+[ "$(wc -l < "$TMP/err")" -eq 1 ] || p+="$(wc -l < "$TMP/err") lines on stderr; "
+check "run ROUTE --pantographs 3 (the file has 1): exit 2, one message" "$p"
+
 # options for single models only
 x run models/route_3sections.yaml --reduction modal --modes 10 --out "$TMP/bad" --quiet
 p=""
