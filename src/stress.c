@@ -106,6 +106,26 @@ static void point_load(double x, double lam, double beta, double g[3])
     g[2] = -beta * e;
 }
 
+/* the point loads on element [xa, xb] (the node at its end of `side`): their particular
+ * solutions taken out of the end values q, and returned, their curvature at the node; *any
+ * (may be NULL) set when one lies on the element */
+static double element_loads(double xa, double xb, double lam, double beta, int side, const double *load_x,
+                            const double *load_N, int n_loads, double q[4], int *any)
+{
+    double extra = 0;
+    for (int l = 0; l < n_loads; l++) {
+        if (!(load_x[l] >= xa && load_x[l] <= xb) || load_N[l] == 0.0) continue;
+        double ga[3], gb[3];
+        point_load(xa - load_x[l], lam, beta, ga);
+        point_load(xb - load_x[l], lam, beta, gb);
+        q[0] -= load_N[l] * ga[0]; q[1] -= load_N[l] * ga[1];
+        q[2] -= load_N[l] * gb[0]; q[3] -= load_N[l] * gb[1];
+        extra += load_N[l] * (side < 0 ? gb[2] : ga[2]);
+        if (any) *any = 1;
+    }
+    return extra;
+}
+
 double ole_node_curvature_loaded(const ole_model *m, int i, const double *u, const double *load_x,
                                  const double *load_N, int n_loads)
 {
@@ -125,16 +145,8 @@ double ole_node_curvature_loaded(const ole_model *m, int i, const double *u, con
         nodal(m, b, u, &q[2], &q[3]);
         /* a boundary layer much longer than the element: the cubic is already exact enough */
         if (h < 1e-2 * lam) { sum += hermite_curv(h, xi, q); n++; continue; }
-        double extra = 0;   /* point loads on this element: their own solution out of the end values */
-        for (int l = 0; l < n_loads; l++) {
-            if (!(load_x[l] >= xa && load_x[l] <= xb) || load_N[l] == 0.0) continue;
-            double ga[3], gb[3];
-            point_load(xa - load_x[l], lam, beta, ga);
-            point_load(xb - load_x[l], lam, beta, gb);
-            q[0] -= load_N[l] * ga[0]; q[1] -= load_N[l] * ga[1];
-            q[2] -= load_N[l] * gb[0]; q[3] -= load_N[l] * gb[1];
-            extra += load_N[l] * (side < 0 ? gb[2] : ga[2]);
-        }
+        /* point loads on this element: their own solution out of the end values */
+        double extra = element_loads(xa, xb, lam, beta, side, load_x, load_N, n_loads, q, NULL);
         sum += tension_curv(h, lam, qT, xi, q) + extra;
         n++;
     }
@@ -161,18 +173,9 @@ double ole_node_curvature_of_loads(const ole_model *m, int i, const double *load
         int a = side < 0 ? j : i, b = side < 0 ? i : j;
         double xa = m->nodes[a].x_m, xb = m->nodes[b].x_m, h = xb - xa, xi = side < 0 ? 1.0 : 0.0;
         if (h < 1e-2 * lam) continue;   /* the cubic there: no load term */
-        double q[4] = { 0, 0, 0, 0 }, extra = 0;
+        double q[4] = { 0, 0, 0, 0 };
         int any = 0;
-        for (int l = 0; l < n_loads; l++) {
-            if (!(load_x[l] >= xa && load_x[l] <= xb) || load_N[l] == 0.0) continue;
-            double ga[3], gb[3];
-            point_load(xa - load_x[l], lam, beta, ga);
-            point_load(xb - load_x[l], lam, beta, gb);
-            q[0] -= load_N[l] * ga[0]; q[1] -= load_N[l] * ga[1];
-            q[2] -= load_N[l] * gb[0]; q[3] -= load_N[l] * gb[1];
-            extra += load_N[l] * (side < 0 ? gb[2] : ga[2]);
-            any = 1;
-        }
+        double extra = element_loads(xa, xb, lam, beta, side, load_x, load_N, n_loads, q, &any);
         if (any) sum += tension_curv(h, lam, 0.0, xi, q) + extra;
     }
     return n ? sum / n : 0.0;
