@@ -17,6 +17,7 @@
 #include <time.h>
 #include <unistd.h>
 #include "olesim.h"
+#include "wallclock.h"
 
 typedef struct { int integrator; double rtol, atol_m, dt_s, element_m; int modes; } setting;
 
@@ -41,13 +42,6 @@ static const setting settings[] = {
 #define NSET (sizeof settings / sizeof settings[0])
 #define TOL_N 0.5   /* the accuracy of the crossing point (N; mm for uplift) */
 
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
 /* the 8 statistics of one run, its wall time, its eigen time and cache state */
 static int run(const ole_model *m, const setting *s, const char *cache, double v[OLE_NQ], double *wall_s,
                double *eigen_s, int *cache_state)
@@ -61,9 +55,9 @@ static int run(const ole_model *m, const setting *s, const char *cache, double v
     if (s->rtol > 0) { o.rtol = s->rtol; o.atol_m = s->atol_m; }
     if (s->dt_s > 0) o.newmark_dt_s = s->dt_s;
     if (s->modes) { o.reduction = OLE_RED_MODAL; o.n_modes = s->modes; o.modes_cache_dir = cache; }
-    double t0 = now_s();
+    double t0 = ole_now_s();
     int rc = ole_simulate(m, &o, &r, err, sizeof err);
-    *wall_s = now_s() - t0;
+    *wall_s = ole_now_s() - t0;
     *eigen_s = r.t_eigen_s;
     *cache_state = r.modes_cache;
     if (!rc) rc = ole_postprocess(m, &r, err, sizeof err);

@@ -16,6 +16,7 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include "olesim.h"
+#include "wallclock.h"
 
 typedef struct {
     const char *name;
@@ -59,13 +60,6 @@ typedef struct {
     char err[OLE_ERRLEN];
 } bench_row;
 
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
 static void run_case(const bench_case *c, bench_row *row)
 {
     ole_desc d;
@@ -95,9 +89,9 @@ static void run_case(const bench_case *c, bench_row *row)
     if (c->dt_s > 0) o.newmark_dt_s = c->dt_s;
     if (c->rtol > 0) { o.rtol = c->rtol; o.atol_m = c->atol_m; }
     if (c->modes) { o.reduction = OLE_RED_MODAL; o.n_modes = c->modes; o.modes_cache_dir = cache_dir; }
-    double t0 = now_s();
+    double t0 = ole_now_s();
     int rc = ole_simulate(m, &o, &r, err, sizeof err);
-    row->wall_s = now_s() - t0;
+    row->wall_s = ole_now_s() - t0;
     row->eigen_s = r.t_eigen_s;
     row->modes_cache = r.modes_cache;
     if (rc) snprintf(row->err, sizeof row->err, "%s", err);

@@ -13,13 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
-
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
+#include "wallclock.h"
 
 /* one pass of the triad; the compiler vectorizes it */
 static void triad(double *restrict a, const double *restrict b, const double *restrict c, size_t n, double s)
@@ -43,11 +37,11 @@ int main(int argc, char **argv)
         for (size_t i = 0; i < n; i++) { a[i] = 0.0; b[i] = 1.0 + (double)(i % 7); c[i] = 0.5; }
         triad(a, b, c, n, 0.25);   /* warm: pages touched, caches filled */
         long reps = 0;
-        double best = 1e30, t_all = now_s();
-        while (now_s() - t_all < 1.0 || reps < 5) {   /* best of at least one second's passes */
-            double t0 = now_s();
+        double best = 1e30, t_all = ole_now_s();
+        while (ole_now_s() - t_all < 1.0 || reps < 5) {   /* best of at least one second's passes */
+            double t0 = ole_now_s();
             triad(a, b, c, n, 0.25 + 1e-9 * (double)reps);
-            double t = now_s() - t0;
+            double t = ole_now_s() - t0;
             if (t < best) best = t;
             reps++;
         }

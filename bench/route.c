@@ -20,17 +20,11 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include "olesim.h"
+#include "wallclock.h"
 
 #define SPANS 20
 #define OVERLAP 3
 #define RISE_M 0.3
-
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 /* the reference description with SPANS spans; with the out-of-running wire of an overlap raised at
  * the first (rise_first) and last (rise_last) mast */
@@ -82,9 +76,9 @@ static int run_route(int n_sec, int integrator, outcome *out, char *err)
         o.o.newmark_dt_s = 1e-3;
         o.o.integrator = integrator;
         ole_route_results res;
-        double t0 = now_s();
+        double t0 = ole_now_s();
         rc = ole_route_simulate(&rt, &o, &res, err, OLE_ERRLEN);
-        out->wall = now_s() - t0 - res.t_compile_s;
+        out->wall = ole_now_s() - t0 - res.t_compile_s;
         out->compile = res.t_compile_s;
         out->simulated = res.simulated_s;
         out->max_active = res.max_active;
@@ -102,9 +96,9 @@ static int run_model(int integrator, outcome *out, char *err)
     int rc = section_desc(&d, 0, 0, err);
     if (rc) return rc;
     ole_model *m = NULL;
-    double t0 = now_s();
+    double t0 = ole_now_s();
     rc = ole_model_compile(&d, &m, err, OLE_ERRLEN);
-    out->compile = now_s() - t0;
+    out->compile = ole_now_s() - t0;
     ole_run_opts o;
     ole_run_opts_default(&d, &o);
     o.speed_kmh = 200;
@@ -113,9 +107,9 @@ static int run_model(int integrator, outcome *out, char *err)
     ole_results r;
     memset(&r, 0, sizeof r);
     if (!rc) {
-        t0 = now_s();
+        t0 = ole_now_s();
         rc = ole_simulate(m, &o, &r, err, OLE_ERRLEN);
-        out->wall = now_s() - t0;
+        out->wall = ole_now_s() - t0;
         out->simulated = r.simulated_s;
         out->max_active = 1;
         out->route_m = ole_desc_line_length(&d);

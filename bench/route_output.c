@@ -15,19 +15,13 @@
 #include <time.h>
 #include <unistd.h>
 #include "olesim.h"
+#include "wallclock.h"
 
 #define SEC_L 1300.0
 #define OVL 50.0
 #define V (200 / 3.6)
 #define FS 1000.0
 #define OFF 200.0
-
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 static void route_make(ole_route *rt, int n)
 {
@@ -126,13 +120,13 @@ static int bench_one(FILE *csv, const char *root, int n)
     o.o.integrator = OLE_INT_NEWMARK;
     o.no_plots = 1;
     snprintf(dir, sizeof dir, "%s/route-%d", root, n);
-    double t0 = now_s();
+    double t0 = ole_now_s();
     int rc = ole_route_postprocess(&rt, &r, err, sizeof err);
-    double t1 = now_s();
+    double t1 = ole_now_s();
     if (!rc) rc = ole_route_write_outputs(&rt, &o, &r, dir, err, sizeof err);
-    double t2 = now_s();
+    double t2 = ole_now_s();
     if (!rc) rc = ole_route_plot(dir, err, sizeof err);
-    double t3 = now_s();
+    double t3 = ole_now_s();
     if (rc) fprintf(stderr, "bench_route_output: %d sections: %s\n", n, err);
     else fprintf(csv, "%d,%.0f,%zu,%.3f,%.3f,%.3f,%.1f\n", n, rt.length_m, r.n_samples, t1 - t0, t2 - t1, t3 - t2, folder_bytes(dir) / 1e6);
     ole_route_results_free(&r);

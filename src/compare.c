@@ -24,16 +24,10 @@
 #include <sys/stat.h>
 #include "olesim.h"
 #include "cli_files.h"
+#include "wallclock.h"
 
 #define MAX_N 64
 #define MAX_SETS 256
-
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 typedef struct {
     const char *model, *out;
@@ -136,9 +130,9 @@ static void opts_for(const ole_model *m, const cargs *a, double speed, ole_run_o
 static int run_one(const ole_model *m, const ole_run_opts *o, row_t *row, char *err, size_t errlen)
 {
     ole_results r;
-    double t0 = now_s();
+    double t0 = ole_now_s();
     int rc = ole_simulate(m, o, &r, err, errlen);
-    double t1 = now_s();
+    double t1 = ole_now_s();
     if (!rc) rc = ole_postprocess(m, &r, err, errlen);
     if (!rc) {
         ole_case_values(&r, row->v);

@@ -19,6 +19,7 @@
 #include "sweep.h"
 #include "measured.h"
 #include "snapshot.h"
+#include "wallclock.h"
 
 #define MAX_SETS 256
 int ole_cmd_compare(int argc, char **argv);   /* compare.c */
@@ -46,13 +47,6 @@ typedef struct {
     double snapshot_x_m[OLE_MAX_SNAP];
     int n_panto;                /* --pantographs N: the first N of the file's (0: all) */
 } args_t;
-
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 static int usage_error(const char *fmt, const char *arg)
 {
@@ -329,11 +323,11 @@ static int load(const char *path, const char *const *sets, int n_sets, ole_desc 
                 double *t_setup, double *t_static)
 {
     char err[OLE_ERRLEN];
-    double t0 = now_s();
+    double t0 = ole_now_s();
     int rc = ole_desc_load(path, sets, n_sets, d, err, sizeof err);
     if (rc) { fprintf(stderr, "olesim: %s%s\n", load_context, err); return rc; }
     if ((rc = limit_pantographs(path, &d->n_panto))) { ole_desc_free(d); return rc; }
-    double t1 = now_s();
+    double t1 = ole_now_s();
     rc = ole_check_memory(d, 0.0, err, sizeof err);   /* the model alone: before building it */
     if (!rc) rc = ole_model_compile(d, m, err, sizeof err);
     if (rc) { fprintf(stderr, "olesim: %s: %s\n", path, err); ole_desc_free(d); return rc; }
@@ -348,7 +342,7 @@ static int load(const char *path, const char *const *sets, int n_sets, ole_desc 
         return OLE_ENUM;
     }
     if (t_setup) *t_setup = t1 - t0;
-    if (t_static) *t_static = now_s() - t1;
+    if (t_static) *t_static = ole_now_s() - t1;
     return OLE_OK;
 }
 
@@ -371,7 +365,7 @@ typedef struct { double t0, last; const char *label; int shown; } progress_t;
 static void progress_cb(double frac, void *ctx)
 {
     progress_t *p = ctx;
-    double t = now_s();
+    double t = ole_now_s();
     if (t - p->t0 < 1.0 || t - p->last < 0.2) return;
     p->last = t;
     p->shown = 1;
@@ -424,7 +418,7 @@ static int simulate(const ole_model *m, const args_t *a, double speed, const cha
                     ole_run_opts *o, ole_results *r)
 {
     char err[OLE_ERRLEN];
-    progress_t pr = { now_s(), 0, label, 0 };
+    progress_t pr = { ole_now_s(), 0, label, 0 };
     ole_run_opts_default(&m->desc, o);
     o->speed_kmh = speed;
     if (a->integrator >= 0) o->integrator = a->integrator;
@@ -450,7 +444,7 @@ static int simulate(const ole_model *m, const args_t *a, double speed, const cha
         memset(r, 0, sizeof *r);
         return OLE_EINPUT;
     }
-    progress_t pe = { now_s(), 0, "eigen-solve", 0 };
+    progress_t pe = { ole_now_s(), 0, "eigen-solve", 0 };
     if (!a->quiet && isatty(2)) {
         o->progress = progress_cb;
         o->progress_ctx = &pr;
@@ -460,15 +454,15 @@ static int simulate(const ole_model *m, const args_t *a, double speed, const cha
     if (speed / 3.6 >= 0.7 * m->wave_speed_m_s && !a->quiet)
         fprintf(stderr, "olesim: warning: %g km/h is %.0f %% of the contact wire's wave speed (%.1f m/s); "
                 "EN 50119 design practice stays below 70 %%\n", speed, 100 * speed / 3.6 / m->wave_speed_m_s, m->wave_speed_m_s);
-    double t0 = now_s();
+    double t0 = ole_now_s();
     int rc = ole_simulate(m, o, r, err, sizeof err);
     progress_end(&pe);
     progress_end(&pr);
-    r->t_integration_s = now_s() - t0 - r->t_eigen_s;   /* a modal run's eigen-solve is reported apart */
+    r->t_integration_s = ole_now_s() - t0 - r->t_eigen_s;   /* a modal run's eigen-solve is reported apart */
     if (!rc) {
-        t0 = now_s();
+        t0 = ole_now_s();
         rc = ole_postprocess(m, r, err, sizeof err);
-        r->t_post_s = now_s() - t0;
+        r->t_post_s = ole_now_s() - t0;
     }
     if (rc) fprintf(stderr, "olesim: %s: %s\n", m->desc.path, err);
     return rc;
@@ -576,7 +570,7 @@ static int cmd_run_route(const args_t *a)
 {
     char err[OLE_ERRLEN], dir[4096];
     ole_route rt;
-    double t0 = now_s();
+    double t0 = ole_now_s();
     int rc = ole_route_load(a->model, a->sets, a->n_sets, &rt, err, sizeof err);
     if (rc) { fprintf(stderr, "olesim: %s\n", err); return rc; }
     if (a->reduction || a->n_snapshots || a->forces_all || a->short_window || a->integrator == OLE_INT_CVODE) {
@@ -602,7 +596,7 @@ static int cmd_run_route(const args_t *a)
     snprintf(wr.dir, sizeof wr.dir, "%s", dir);
     o.section_done = ole_route_section_writer;
     o.section_done_ctx = &wr;
-    progress_t pr = { now_s(), 0, "route", 0 };
+    progress_t pr = { ole_now_s(), 0, "route", 0 };
     if (!a->quiet && isatty(2)) { o.o.progress = progress_cb; o.o.progress_ctx = &pr; }
     ole_route_results res;
     memset(&res, 0, sizeof res);
@@ -611,13 +605,13 @@ static int cmd_run_route(const args_t *a)
     if (!rc) rc = ole_route_simulate(&rt, &o, &res, err, sizeof err);
     progress_end(&pr);
     if (!rc) {
-        double tp = now_s();
+        double tp = ole_now_s();
         rc = ole_route_postprocess(&rt, &res, err, sizeof err);
-        res.t_post_s = now_s() - tp;
+        res.t_post_s = ole_now_s() - tp;
     }
     if (!rc) rc = ole_route_write_outputs(&rt, &o, &res, dir, err, sizeof err);
     if (rc) fprintf(stderr, "olesim: %s: %s\n", a->model, err);
-    if (!rc && !a->quiet) route_summary_line(&rt, &res, speed, now_s() - t0, dir);
+    if (!rc && !a->quiet) route_summary_line(&rt, &res, speed, ole_now_s() - t0, dir);
     if (!rc && a->json) {
         char js[4200];
         snprintf(js, sizeof js, "%s/summary.json", dir);
@@ -1003,14 +997,14 @@ static int cmd_modes(int argc, char **argv)
     int rc = open_model(argc, argv, &a, &d, &m);
     if (rc) return rc;
     int nev = a.count ? a.count : (a.fmax_hz > 0 ? 0 : 10), got = 0;
-    double *lam = NULL, *res = NULL, t0 = now_s();
+    double *lam = NULL, *res = NULL, t0 = ole_now_s();
     ole_slice_info si;
     ole_slice_opts so = { 0 };
     progress_t pr = { .t0 = t0, .label = "eigen-solve" };
     if (isatty(2)) { so.progress = progress_cb; so.progress_ctx = &pr; }
     rc = ole_eig_slice(&m->K, &m->M, nev, pow(2 * OLE_PI * a.fmax_hz, 2), &so, &got, &lam, NULL, &res, &si, err, sizeof err);
     progress_end(&pr);
-    double t_eig = now_s() - t0;
+    double t_eig = ole_now_s() - t0;
     if (rc) fprintf(stderr, "olesim: %s: modes: %s\n", a.model, err);
     if (!rc) {
         FILE *f = a.csv ? ole_cli_open_tmp("", a.csv, tmp, sizeof tmp) : NULL;

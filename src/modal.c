@@ -11,15 +11,9 @@
 #include <cblas.h>
 #include <lapacke.h>
 #include "linsolve.h"
+#include "wallclock.h"
 
 #define DENSE_N 1500            /* models up to this many DOFs: LAPACK */
-
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 void ole_modes_free(ole_modes *b)
 {
@@ -89,7 +83,7 @@ int ole_modes_compute_opts(const ole_model *m, int n_modes, double fmax_hz, cons
         snprintf(err, errlen, "modal reduction: %d modes asked, the model has %d DOFs", n_modes, n);
         return OLE_EINPUT;
     }
-    double t0 = now_s();
+    double t0 = ole_now_s();
     int dense = n <= DENSE_N || n_modes >= n - 1;
     b->n_dof = n;
     if (!dense) {
@@ -100,7 +94,7 @@ int ole_modes_compute_opts(const ole_model *m, int n_modes, double fmax_hz, cons
         }
         if (rc != OLE_EINPUT || !strstr(err, "band")) {   /* a band too wide: ARPACK on KLU below */
             if (rc) { ole_modes_free(b); return rc; }
-            b->t_eigen_s = now_s() - t0;
+            b->t_eigen_s = ole_now_s() - t0;
             return OLE_OK;
         }
         ole_modes_free(b);
@@ -135,7 +129,7 @@ int ole_modes_compute_opts(const ole_model *m, int n_modes, double fmax_hz, cons
         }
         b->n_modes = k;
     }
-    b->t_eigen_s = now_s() - t0;
+    b->t_eigen_s = ole_now_s() - t0;
     return OLE_OK;
 }
 

@@ -7,10 +7,10 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include "record.h"
 #include "newmark.h"
 #include "route.h"
+#include "wallclock.h"
 #if defined(__SSE2__)
 #include <xmmintrin.h>
 #endif
@@ -119,15 +119,15 @@ static int route_run(rrun *R, ole_nm **wp, char *err, size_t errlen)
     route_head_reference(R);
     if ((rc = ole_nm_start(w, err, errlen))) return rc;
     R->h = ole_nm_step_s(w);
-    double t_int = route_now_s(), t_end = (double)(R->ns - 1) / res->sample_hz;
+    double t_int = ole_now_s(), t_end = (double)(R->ns - 1) / res->sample_hz;
     rc = nm_sample(R, w, 0, 0.0, 1.0, err, errlen);
     for (long st = 0, k = 1; !rc && (size_t)k < R->ns; st++) {
         double t0 = (double)st * R->h, t1 = (double)(st + 1) * R->h;
         for (int i = 0; i < rt->n_sec && !rc; i++)
             if (!R->sec[i].active && !R->sec[i].done && route_reached(R, i, t1)) {
-                double tc = route_now_s();
+                double tc = ole_now_s();
                 rc = nm_join(R, wp, i, t0, (size_t)k, err, errlen);
-                t_int += route_now_s() - tc;     /* compile time is not integration time */
+                t_int += ole_now_s() - tc;     /* compile time is not integration time */
             }
         if (rc) break;
         if ((rc = ole_nm_step(w, t1, err, errlen)) || (rc = ole_nm_check_finite(w, t1, err, errlen))) {
@@ -147,14 +147,14 @@ static int route_run(rrun *R, ole_nm **wp, char *err, size_t errlen)
         ole_nm_accept(w, t1);
         for (int i = 0; i < rt->n_sec && !rc; i++)
             if (R->sec[i].active && !R->o->all_active && route_passed(R, i, t1)) {
-                double tc = route_now_s();
+                double tc = ole_now_s();
                 rc = nm_leave(R, w, i, t1, err, errlen);
-                t_int += route_now_s() - tc;
+                t_int += ole_now_s() - tc;
             }
     }
     for (int i = 0; i < rt->n_sec && !rc; i++)
         if (R->sec[i].active) rc = nm_leave(R, w, i, t_end, err, errlen);
-    res->t_integration_s = route_now_s() - t_int;
+    res->t_integration_s = ole_now_s() - t_int;
     res->simulated_s = t_end;
     return rc;
 }

@@ -30,7 +30,6 @@ typedef struct {
     double bytes_now;
 } rrun;
 
-double route_now_s(void);
 /* pantograph p's chainage at t */
 double route_xp(const rrun *R, int p, double t);
 int route_reached(const rrun *R, int i, double t);

@@ -19,6 +19,7 @@
 #include "nvector_ops.h"
 #include "route.h"
 #include "ida_reduced.h"
+#include "wallclock.h"
 
 #define RI_MAXP (OLE_MAX_PANTO * OLE_MAX_PMASS)
 
@@ -401,7 +402,7 @@ int route_ida_run(rrun *R, char *err, size_t errlen)
         if (R->o->all_active || (route_reached(R, i, dt) && !route_passed(R, i, 0.0))) rc = route_join(R, i, 0.0, 0, err, errlen);
     if (!rc && !R->n_act) { snprintf(err, errlen, "no section lies under the pantographs at the start"); rc = OLE_EINPUT; }
     if (!rc) { route_head_reference(R); rc = ida_build(&w, 0.0, err, errlen); }
-    double t_int = route_now_s();
+    double t_int = ole_now_s();
     if (!rc) rc = ri_sample(&w, 0, 0.0, err, errlen);
     for (size_t k = 1; k < R->ns && !rc; ) {
         double tout = k + 1 == R->ns ? t_end : (double)k / res->sample_hz;
@@ -433,18 +434,18 @@ int route_ida_run(rrun *R, char *err, size_t errlen)
         k++;
         /* the set of sections for the next output interval */
         int change = 0;
-        double tc = route_now_s();
+        double tc = ole_now_s();
         for (int i = 0; i < rt->n_sec && !rc && !R->o->all_active; i++)
             if (R->sec[i].active && route_passed(R, i, tout)) { rc = route_leave(R, i, tout, err, errlen); change = 1; }
         for (int i = 0; i < rt->n_sec && !rc && k < R->ns; i++)
             if (!R->sec[i].active && !R->sec[i].done && route_reached(R, i, tout + dt)) { rc = route_join(R, i, tout, k, err, errlen); change = 1; }
         if (!rc && change) { ida_count(&w); rc = ida_build(&w, tout, err, errlen); }
-        t_int += route_now_s() - tc;
+        t_int += ole_now_s() - tc;
     }
     ida_count(&w);
     for (int i = 0; i < rt->n_sec && !rc; i++)
         if (R->sec[i].active) rc = route_leave(R, i, t_end, err, errlen);
-    res->t_integration_s = route_now_s() - t_int;
+    res->t_integration_s = ole_now_s() - t_int;
     res->simulated_s = t_end;
     res->steps = w.steps;
     res->factorizations = w.setups;

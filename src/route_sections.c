@@ -6,16 +6,9 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include "record.h"
 #include "route.h"
-
-double route_now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
+#include "wallclock.h"
 
 /* pantograph p's chainage at t */
 double route_xp(const rrun *R, int p, double t) { return R->x0[p] + R->v * t; }
@@ -56,7 +49,7 @@ int route_join(rrun *R, int i, double t_on, size_t k0, char *err, size_t errlen)
     const ole_route_section *sc = &rt->sec[i];
     rsec *q = &R->sec[i];
     ole_route_sec_result *out = &R->res->sec[i];
-    double t0 = route_now_s();
+    double t0 = ole_now_s();
     ole_desc d = sc->d;                     /* shallow: ole_model_compile copies it */
     d.start_x_m = rt->d.start_x_m - sc->x0_m;
     d.end_x_m = NAN;
@@ -101,7 +94,7 @@ int route_join(rrun *R, int i, double t_on, size_t k0, char *err, size_t errlen)
     q->active = 1;
     R->act[R->n_act++] = q;
     out->t_on_s = t_on;
-    out->compile_s = route_now_s() - t0;
+    out->compile_s = ole_now_s() - t0;
     R->res->t_compile_s += out->compile_s;
     out->n_masts = q->m->n_masts;
     out->mast_x_m = malloc(sizeof(double) * (size_t)out->n_masts);

@@ -37,6 +37,7 @@
 #include "olesim.h"
 #include "cli_files.h"
 #include "sweep.h"
+#include "wallclock.h"
 
 #define MAX_CASES 100000
 #define MAX_KEYS 64
@@ -50,13 +51,6 @@ static const char *const STATS[] = { "mean_N", "std_N", "stat_max_N", "stat_min_
                                      "contact_range_mm", "head_mean_m", "wire_uplift_max_mm", NULL };
 
 /* ---------------------------------------------------------------- utilities */
-
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 static void *xrealloc(void *p, size_t n)
 {
@@ -831,7 +825,7 @@ static void fmt_time(double s, char *b, size_t n)
 static void progress(int done, int total, int failed, double t0, int ran, int to_run)
 {
     char el[32], left[32] = "?";
-    double e = now_s() - t0;
+    double e = ole_now_s() - t0;
     fmt_time(e, el, sizeof el);
     if (ran > 0) fmt_time(e * (to_run - ran) / ran, left, sizeof left);
     int w = 30, bar = total ? (int)((double)done / total * w) : w;
@@ -890,7 +884,7 @@ static int cmd_run_sweep(const opts_t *o, plan_t *P)
     g_stop = 0;
     int tty = isatty(2) && !o->quiet, jobs = o->jobs < n_todo ? o->jobs : n_todo, running = 0, next = 0, ran = 0;
     job_t job[MAX_JOBS];
-    double t0 = now_s();
+    double t0 = ole_now_s();
     if (!o->quiet && resumed) fprintf(stderr, "sweep: resuming: %d of %d cases already done\n", resumed, n);
     if ((rc = write_results(o->out, P, rows))) goto restore;
     if (tty) progress(resumed, n, 0, t0, 0, n_todo);
@@ -921,7 +915,7 @@ static int cmd_run_sweep(const opts_t *o, plan_t *P)
                 g_stop = -1;
                 break;
             }
-            job[running++] = (job_t){ pid, c, now_s() };
+            job[running++] = (job_t){ pid, c, ole_now_s() };
         }
         if (!running) break;
         int st;
@@ -944,7 +938,7 @@ static int cmd_run_sweep(const opts_t *o, plan_t *P)
         if (write_file(path, cs)) fprintf(stderr, "olesim: sweep: %s: %s\n", path, strerror(errno));
         row_collect(dir, &rows[J.c]);
         if (rows[J.c].status == ST_PENDING) { rows[J.c].status = ST_FAILED; failure_text(dir, code, rows[J.c].err); }
-        if (rows[J.c].status == ST_FAILED) rows[J.c].wall_s = now_s() - J.t0;
+        if (rows[J.c].status == ST_FAILED) rows[J.c].wall_s = ole_now_s() - J.t0;
         ran++;
         int wrc = write_results(o->out, P, rows);
         if (wrc) rc = wrc;
@@ -960,7 +954,7 @@ static int cmd_run_sweep(const opts_t *o, plan_t *P)
                 b_str(&b, pval(P, J.c, q));
             }
             fprintf(stderr, "sweep: case %d/%d %s (%.1f s)%s%s%s%s\n", P->num[J.c], n,
-                    rows[J.c].status == ST_OK ? "ok" : "FAILED", now_s() - J.t0, b.n ? ": " : "", b.s,
+                    rows[J.c].status == ST_OK ? "ok" : "FAILED", ole_now_s() - J.t0, b.n ? ": " : "", b.s,
                     rows[J.c].status == ST_OK ? "" : ": ", rows[J.c].status == ST_OK ? "" : rows[J.c].err);
             free(b.s);
         }
@@ -975,7 +969,7 @@ static int cmd_run_sweep(const opts_t *o, plan_t *P)
         } else if (!rc) {
             if (!o->quiet)
                 fprintf(stderr, "sweep: %d cases: %d ok, %d failed, %d resumed; %.1f s; results in %s/results.csv\n", n,
-                        ok, bad, resumed, now_s() - t0, o->out);
+                        ok, bad, resumed, ole_now_s() - t0, o->out);
             rc = bad ? OLE_EVALID : OLE_OK;
         }
     }
