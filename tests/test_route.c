@@ -72,19 +72,22 @@ static int run_ida(const ole_route *rt, int all_active, ole_route_results *res)
     return run_with(rt, OLE_INT_IDA, all_active, res);
 }
 
-TEST(route_one_section_is_the_model)
+/* a one-section route of the reference against the model's own run with the same integrator:
+ * force and head height sample for sample within tol, one wire, the same events */
+static void one_section_against_model(int integrator, double tol)
 {
     ole_route_section s;
     section(&s, 10, 0.0, "S1");
     ole_route rt;
     route(&rt, &s, 1, NAN, 0);
     ole_route_results res;
-    CHECK(run(&rt, 0, &res) == 0);
+    CHECK(run_with(&rt, integrator, 0, &res) == 0);
     ole_model *m = fx_compile(&s.d);
     ole_run_opts o;
     ole_run_opts_default(&s.d, &o);
     o.speed_kmh = 250;
-    o.integrator = OLE_INT_NEWMARK;
+    o.integrator = integrator;
+    if (integrator == OLE_INT_IDA) { o.rtol = 1e-5; o.atol_m = 1e-7; }   /* as run_with */
     ole_results r;
     char err[OLE_ERRLEN];
     CHECK(ole_simulate(m, &o, &r, err, sizeof err) == 0);
@@ -95,14 +98,20 @@ TEST(route_one_section_is_the_model)
         dmax = fmax(dmax, fabs(r.head_m[k] - res.head_m[k]));
         CHECK(res.wire_sec[2 * k] == 0 && res.wire_sec[2 * k + 1] == -1);
     }
-    CHECK(dmax == 0.0);
-    NOTE("one-section route against the model's Newmark run: largest difference %g", dmax);
+    CHECK(dmax <= tol);
+    NOTE("one-section route against the model's %s run: largest difference %g (%ld steps against %ld)",
+         integrator == OLE_INT_IDA ? "IDA" : "Newmark", dmax, res.steps, r.steps);
     CHECK(res.max_active == 1);
     CHECK(res.ev_count[OLE_EV_DROPPER_SLACK] == r.ev_count[OLE_EV_DROPPER_SLACK]);
     ole_results_free(&r);
     ole_model_free(m);
     ole_route_results_free(&res);
     free_sections(&s, 1);
+}
+
+TEST(route_one_section_is_the_model)
+{
+    one_section_against_model(OLE_INT_NEWMARK, 0.0);
 }
 
 TEST(route_two_equal_wires_share_equally)
@@ -219,31 +228,7 @@ TEST(route_overlap_force_continuous)
  * activation test (restarts of IDA at every join and leave against one IDA run throughout) */
 TEST(route_ida_one_section_is_the_model)
 {
-    ole_route_section s;
-    section(&s, 10, 0.0, "S1");
-    ole_route rt;
-    route(&rt, &s, 1, NAN, 0);
-    ole_route_results res;
-    CHECK(run_ida(&rt, 0, &res) == 0);
-    ole_model *m = fx_compile(&s.d);
-    ole_run_opts o;
-    ole_run_opts_default(&s.d, &o);
-    o.speed_kmh = 250;
-    o.integrator = OLE_INT_IDA;
-    o.rtol = 1e-5;
-    o.atol_m = 1e-7;
-    ole_results r;
-    char err[OLE_ERRLEN];
-    CHECK(ole_simulate(m, &o, &r, err, sizeof err) == 0);
-    CHECK(r.n_samples == res.n_samples);
-    double dmax = 0;
-    for (size_t k = 0; k < r.n_samples && k < res.n_samples; k++) dmax = fmax(dmax, fabs(r.force_N[k] - res.force_N[k]));
-    NOTE("one-section route against the model's IDA run: largest difference %g N (%ld steps against %ld)", dmax, res.steps, r.steps);
-    CHECK(dmax <= 1e-9);
-    ole_results_free(&r);
-    ole_model_free(m);
-    ole_route_results_free(&res);
-    free_sections(&s, 1);
+    one_section_against_model(OLE_INT_IDA, 1e-9);
 }
 
 TEST(route_ida_activation_and_newmark)
