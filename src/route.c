@@ -131,9 +131,9 @@ static int route_run(rrun *R, ole_nm **wp, char *err, size_t errlen)
             }
         if (rc) break;
         if ((rc = ole_nm_step(w, t1, err, errlen)) || (rc = ole_nm_check_finite(w, t1, err, errlen))) {
-            size_t len = strlen(err);
-            if (rc == OLE_ENUM && !strstr(err, "t = ") && len < errlen)
-                snprintf(err + len, errlen - len, " (at t = %.6f s, pantograph 0 at x = %.2f m)", t1, route_xp(R, 0, t1));
+            size_t len = strlen(err);   /* the stepper's positions are a section's own: the route's chainage too */
+            if (rc == OLE_ENUM && len < errlen)
+                snprintf(err + len, errlen - len, " (route: t = %.6f s, pantograph 0 at chainage %.2f m)", t1, route_xp(R, 0, t1));
             break;
         }
         res->steps++;

@@ -42,6 +42,14 @@ static double sec_bytes(const rsec *q)
     return model + sys + nm + rec;
 }
 
+/* err, a failure inside section i, prefixed with the section's name and key */
+static void in_section(const rrun *R, int i, char *err, size_t errlen)
+{
+    char tmp[OLE_ERRLEN];
+    snprintf(tmp, sizeof tmp, "%s", err);
+    snprintf(err, errlen, "section %s (route.sections.%d): %s", R->rt->sec[i].name, i, tmp);
+}
+
 /* section i joins at time t_on (its first sample k0): compile, system, record, stepper */
 int route_join(rrun *R, int i, double t_on, size_t k0, char *err, size_t errlen)
 {
@@ -83,11 +91,7 @@ int route_join(rrun *R, int i, double t_on, size_t k0, char *err, size_t errlen)
         rc = OLE_EINPUT;
     }
     if (rc) {
-        size_t len = strlen(err);
-        char tmp[OLE_ERRLEN];
-        snprintf(tmp, sizeof tmp, "%s", err);
-        (void)len;
-        snprintf(err, errlen, "section %s (route.sections.%d): %s", sc->name, i, tmp);
+        in_section(R, i, err, errlen);
         ole_results_free(&q->r); ole_system_free(&q->s); ole_model_free(q->m); q->m = NULL;
         return rc;
     }
@@ -198,9 +202,7 @@ int route_sample(rrun *R, size_t k, double tk, const double *const *y, char *err
         size_t j = q->nrec;
         rc = ole_record_sample(&q->s, &q->r, j, tk, y[c], err, errlen);
         if (rc) {
-            char tmp[OLE_ERRLEN];
-            snprintf(tmp, sizeof tmp, "%s", err);
-            snprintf(err, errlen, "section %s: %s", R->rt->sec[i].name, tmp);
+            in_section(R, i, err, errlen);
             break;
         }
         q->nrec++;
