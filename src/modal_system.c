@@ -227,69 +227,88 @@ int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_m
     return OLE_OK;
 }
 
-/* contact of pantograph p at (t, y) by ole_system_contact on the scratch state;
- * av (N, or NULL): a_p = Phi^T N^T over the element's free DOFs (0 off the line) */
-typedef struct {
-    ole_contact c;
-    double kc_scale;   /* 1 / (1 + kc r) */
-    int lift_dof[2];   /* the DOFs the residual flexibility's uplift was added to in ms->yfull (-1: none) */
-    double lift;       /* that uplift (m) */
-} mcontact;
-
-static void contact(ole_msys *ms, int p, double t, const double *y, mcontact *mc, double *av)
+void ole_msys_contact_geom(const ole_msys *ms, int p, double t, ole_mgeom *g)
 {
-    ole_contact *c = &mc->c;
     const ole_system *s = ms->s;
     const ole_model *m = ms->m;
-    int N = ms->N, i, j;
+    size_t N = (size_t)ms->N;
+    int i, j;
     double Nsh[4];
     double x = clampx(s->x0_m[p] + s->v_m_s * t, s->line_m);
     ole_contact_element(m, x, &i, &j, Nsh);
-    int dof[4] = { m->nodes[i].dof_u, m->nodes[i].dof_r, m->nodes[j].dof_u, m->nodes[j].dof_r };
-    const double *row[4] = { ms->phic + (size_t)(2 * i) * N, ms->phic + (size_t)(2 * i + 1) * N,
-                             ms->phic + (size_t)(2 * j) * N, ms->phic + (size_t)(2 * j + 1) * N };
-    double u0 = 0, u1 = 0, u2 = 0, u3 = 0;
-    for (int k = 0; k < N; k++) {
-        double qk = y[k];
-        u0 += row[0][k] * qk; u1 += row[1][k] * qk; u2 += row[2][k] * qk; u3 += row[3][k] * qk;
+    g->elem = i;
+    g->dof[0] = m->nodes[i].dof_u; g->dof[1] = m->nodes[i].dof_r;
+    g->dof[2] = m->nodes[j].dof_u; g->dof[3] = m->nodes[j].dof_r;
+    g->row[0] = ms->phic + (size_t)(2 * i) * N; g->row[1] = ms->phic + (size_t)(2 * i + 1) * N;
+    g->row[2] = ms->phic + (size_t)(2 * j) * N; g->row[3] = ms->phic + (size_t)(2 * j + 1) * N;
+    /* the contact law's own element, shape values and free DOFs (-1: fixed or off the line) */
+    ole_contact c;
+    ole_system_contact(s, p, t, ms->yfull, &c);
+    for (int k = 0; k < 4; k++) g->w[k] = c.dof[k] >= 0 ? c.N[k] : 0.0;
+    g->rf = ms->Fel && c.on_line && !s->moving_force && g->w[0] + g->w[2] >= 1e-9;
+    g->wFw = 0;
+    if (g->rf) {
+        const double *F = ms->Fel + (size_t)16 * i;
+        for (int a = 0; a < 4; a++) for (int b = 0; b < 4; b++) g->wFw += g->w[a] * F[4 * a + b] * g->w[b];
     }
-    double u[4] = { u0, u1, u2, u3 };
-    for (int k = 0; k < 4; k++) if (dof[k] >= 0) ms->yfull[dof[k]] = u[k];
-    memcpy(ms->yfull + 2 * ms->n, y + 2 * N, sizeof(double) * 2 * (size_t)ms->P);
+}
+
+void ole_msys_contact_eval(ole_msys *ms, int p, double t, const ole_mgeom *g, const double u[4], const double *zs,
+                           double a2w, ole_mcontact *mc)
+{
+    const ole_system *s = ms->s;
+    ole_contact *c = &mc->c;
+    for (int k = 0; k < 4; k++) if (g->dof[k] >= 0) ms->yfull[g->dof[k]] = u[k];
+    if (zs) memcpy(ms->yfull + 2 * ms->n, zs, sizeof(double) * 2 * (size_t)ms->P);
     mc->kc_scale = 1.0;
     mc->lift_dof[0] = mc->lift_dof[1] = -1;
     mc->lift = 0.0;
     ole_system_contact(s, p, t, ms->yfull, c);
-    int rf = ms->Fel && c->on_line && !s->moving_force;
-    if (!av && !rf) return;
-    if (!av) av = ms->a + (size_t)p * N;
-    double w[4];
-    for (int k = 0; k < 4; k++) w[k] = c->dof[k] >= 0 ? c->N[k] : 0.0;   /* dof -1: fixed or off the line */
-    for (int k = 0; k < N; k++) av[k] = w[0] * row[0][k] + w[1] * row[1][k] + w[2] * row[2][k] + w[3] * row[3][k];
-    if (!rf) return;
+    if (!g->rf || !c->on_line) return;
     /* the penalty spring kc in series with the residual compliance r: Fc = kc pen / (1 + kc r);
      * the wire under the contact rises by r Fc more than the modes say (written into the scratch
      * state, so that ole_system_contact on it gives this force, e.g. when run.c records a sample) */
-    double wu = w[0] + w[2];   /* translational shape values: 1 unless an end of the element is fixed */
-    if (wu < 1e-9) return;     /* at a fixed end: no residual compliance there */
-    const double *F = ms->Fel + (size_t)16 * i;
-    double rx = 0;
-    for (int a = 0; a < 4; a++) for (int bb = 0; bb < 4; bb++) rx += w[a] * F[4 * a + bb] * w[bb];
-    for (int k = 0; k < N; k++) rx -= av[k] * av[k] * ms->inv_w2[k];
+    double wu = g->w[0] + g->w[2];   /* translational shape values: 1 unless an end of the element is fixed */
+    double rx = g->wFw - a2w;
     if (rx < 0) rx = 0;
     double kc = ms->m->desc.panto[p].contact_stiffness_N_m, sc = 1.0 / (1.0 + kc * rx);
     double fc = c->force_N * sc, dl = rx * fc;
     mc->kc_scale = sc;
     if (dl == 0.0) return;
     for (int k = 0; k < 4; k += 2)
-        if (dof[k] >= 0 && c->dof[k] >= 0) { ms->yfull[dof[k]] += dl / wu; mc->lift_dof[k / 2] = dof[k]; }
+        if (g->dof[k] >= 0 && c->dof[k] >= 0) { ms->yfull[g->dof[k]] += dl / wu; mc->lift_dof[k / 2] = g->dof[k]; }
     mc->lift = dl / wu;
     c->force_N = fc;
     c->wire_m += dl;
     c->pen_m -= dl;
 }
 
-static void dropper_du(ole_msys *ms, const double *q)
+/* contact of pantograph p at (t, y) by ole_system_contact on the scratch state;
+ * av (N, or NULL): a_p = Phi^T N^T over the element's free DOFs (0 off the line) */
+typedef ole_mcontact mcontact;
+
+static void contact(ole_msys *ms, int p, double t, const double *y, mcontact *mc, double *av)
+{
+    int N = ms->N;
+    ole_mgeom g;
+    ole_msys_contact_geom(ms, p, t, &g);
+    const double *const *row = g.row;
+    double u0 = 0, u1 = 0, u2 = 0, u3 = 0;
+    for (int k = 0; k < N; k++) {
+        double qk = y[k];
+        u0 += row[0][k] * qk; u1 += row[1][k] * qk; u2 += row[2][k] * qk; u3 += row[3][k] * qk;
+    }
+    double u[4] = { u0, u1, u2, u3 }, a2w = 0;
+    if (av || g.rf) {
+        if (!av) av = ms->a + (size_t)p * N;
+        const double *w = g.w;
+        for (int k = 0; k < N; k++) av[k] = w[0] * row[0][k] + w[1] * row[1][k] + w[2] * row[2][k] + w[3] * row[3][k];
+        if (g.rf) for (int k = 0; k < N; k++) a2w += av[k] * av[k] * ms->inv_w2[k];
+    }
+    ole_msys_contact_eval(ms, p, t, &g, u, y + 2 * N, a2w, mc);
+}
+
+void ole_msys_droppers(ole_msys *ms, const double *q)
 {
     if (ms->nd)   /* the largest product of a step (nd x N): BLAS (integrate_modal.c keeps it single-threaded) */
         cblas_dgemv(CblasRowMajor, CblasNoTrans, ms->nd, ms->N, 1.0, ms->B, ms->N, q, 1, 0.0, ms->du, 1);
@@ -344,7 +363,7 @@ void ole_msys_rhs(ole_msys *ms, double t, const double *y, double *f)
     const ole_system *s = ms->s;
     int N = ms->N;
     linear_rhs(ms, y, f);
-    dropper_du(ms, y);
+    ole_msys_droppers(ms, y);
     for (int d = 0; d < ms->nd; d++) {
         double du = ms->du[d], flin = s->d_flin0[d] + s->d_k[d] * du;
         double corr = (fmax(flin, 0.0) - fmax(s->d_flin0[d], 0.0)) - s->d_k[d] * du;
@@ -390,7 +409,7 @@ int ole_msys_active_changed(const ole_msys *ms)
 void ole_msys_roots(ole_msys *ms, double t, const double *y, double *g)
 {
     const ole_system *s = ms->s;
-    dropper_du(ms, y);
+    ole_msys_droppers(ms, y);
     for (int d = 0; d < ms->nd; d++) g[d] = s->d_flin0[d] + s->d_k[d] * ms->du[d];
     for (int p = 0; p < ms->np; p++) {
         mcontact c;
@@ -528,7 +547,7 @@ static int lin_setup(ole_msys *ms, double t, double cj, const double *y, const u
         ms->act_setup[ms->nd + p] = kc[p] > 0;
         if (kc[p] > 0) {   /* off the line a_p = 0: lambda = -x_zhead keeps the head's kc */ ms->wkind[nw] = p; ms->sig[nw] = -kc[p]; nw++; }
     }
-    if (!slack && memcmp(ms->du_q, y, sizeof(double) * (size_t)N)) dropper_du(ms, y);   /* not the last product's q */
+    if (!slack && memcmp(ms->du_q, y, sizeof(double) * (size_t)N)) ole_msys_droppers(ms, y);   /* not the last product's q */
     for (int dd = 0; dd < ms->nd; dd++) {
         ms->act_setup[dd] = slack ? slack[dd] : !(s->d_flin0[dd] + s->d_k[dd] * ms->du[dd] > 0);
         if (!ms->act_setup[dd]) continue;   /* taut: in the modal stiffness */
