@@ -58,10 +58,10 @@ int ole_lu_factor(int n, double *A, int *piv)
 
 void ole_lu_solve(int n, const double *A, const int *piv, double *b)
 {
-    for (int k = 0; k < n; k++) {
+    for (int k = 0; k < n; k++)   /* whole rows (L's part too) were swapped: all of P first, then L */
         if (piv[k] != k) { double t = b[k]; b[k] = b[piv[k]]; b[piv[k]] = t; }
+    for (int k = 0; k < n; k++)
         for (int i = k + 1; i < n; i++) b[i] -= A[i * n + k] * b[k];
-    }
     for (int k = n - 1; k >= 0; k--) {
         for (int j = k + 1; j < n; j++) b[k] -= A[k * n + j] * b[j];
         b[k] /= A[k * n + k];

@@ -1,10 +1,13 @@
 /* test_ida.c: the IDA paths agree: the linear solver that eliminates the
  * velocities (default) and SUNDIALS' KLU module on the whole Jacobian give
- * the same contact force history within the integration tolerance. */
+ * the same contact force history within the integration tolerance; the small
+ * dense LU of their blocks. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 #include "test.h"
 #include "fixtures.h"
+#include "ida_reduced.h"
 
 static int run(const ole_model *m, int full, ole_results *r)
 {
@@ -75,4 +78,34 @@ done:
     ole_results_free(&r);
     ole_model_free(m);
     ole_desc_free(&d);
+}
+
+/* ole_lu_factor / ole_lu_solve (the small dense blocks of ida_reduced.c, route_ida.c and the modal
+ * Newmark step) on matrices that need row exchanges after the first column: the factorization
+ * swaps whole rows, so the solve must apply every exchange before the forward substitution */
+TEST(small_lu_with_row_exchanges)
+{
+    /* the modal Newmark step's system of one contact and a two-mass pantograph (1 ms): column 2
+     * needs an exchange once column 1 is eliminated */
+    double A0[25] = { 1, -5e4, 0, 0, 0,   0, 2000, 0, -1, 0,   0, 0, 2000, 0, -1,
+                      0.1389, 583.3, -583.3, 2001, -1.389,   0, -280, 283.3, -0.6667, 2007 };
+    double B0[16] = { 1e-3, 2, 3, 4,   5, 6, 7, 8,   9, 10, 11, 13,   2, 7, 1, 8 };   /* exchanges at every column */
+    const double *mats[2] = { A0, B0 };
+    int sizes[2] = { 5, 4 };
+    for (int t = 0; t < 2; t++) {
+        int n = sizes[t], piv[5], swaps = 0;
+        double A[25], x[5], b[5], xe[5];
+        memcpy(A, mats[t], sizeof(double) * (size_t)(n * n));
+        for (int i = 0; i < n; i++) xe[i] = 1.0 + 0.5 * i;
+        for (int i = 0; i < n; i++) { b[i] = 0; for (int j = 0; j < n; j++) b[i] += mats[t][i * n + j] * xe[j]; }
+        memcpy(x, b, sizeof(double) * (size_t)n);
+        CHECK(ole_lu_factor(n, A, piv) == 0);
+        for (int i = 0; i < n; i++) swaps += piv[i] != i;
+        ole_lu_solve(n, A, piv, x);
+        double e = 0;
+        for (int i = 0; i < n; i++) e = fmax(e, fabs(x[i] - xe[i]) / xe[i]);
+        NOTE("%dx%d: %d row exchanges, largest relative error of x %.2e", n, n, swaps, e);
+        CHECK(swaps >= 1);
+        CHECK(e < 1e-9);
+    }
 }
