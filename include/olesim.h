@@ -358,7 +358,7 @@ typedef struct {
                                    0 = eliminate the velocities first (n+P unknowns, default) */
     double newmark_dt_s;        /* Newmark: fixed step (s), default 1e-3; <= 0 = the default */
     double hht_alpha;           /* Newmark: HHT alpha in [-1/3, 0]; 0 = average acceleration (default) */
-    void (*newmark_step_fn)(double t, const double *y, void *ctx); /* tests: after every Newmark step, y = [u, v, z, zd] */
+    void (*newmark_step_fn)(double t, const double *y, void *ctx); /* tests: after every Newmark step, y = [u, v, z, zd] (modal: [q, qd, z, zd]) */
     void *newmark_step_ctx;
     /* modal reduction (src/modal*.c, integrate_modal.c) */
     int reduction;              /* OLE_RED_NONE (full FE model) or OLE_RED_MODAL */

@@ -259,101 +259,6 @@ static int integrate_sundials(ole_msys *ms, const ole_run_opts *o, ole_results *
     return rc;
 }
 
-/* ---------------------------------------------------------------- Newmark */
-/* Average acceleration (trapezoidal rule on the first-order form y' = f:
- * y1 = y0 + h/2 (f0 + f1), identical to Newmark beta = 1/4, gamma = 1/2 for
- * q'' = a(q, q')), fixed step, Newton iterations with the structured solver on
- * (2/h) I - df/dy, i.e. cj = 2/h, until the active set is consistent (the
- * equations are linear within one).  Events: sign changes of the root functions
- * within a step, located by linear interpolation of the event function. */
-#define NM_DT_S 1e-3
-#define NM_MAXIT 20
-
-static int integrate_newmark(ole_msys *ms, const ole_run_opts *o, ole_results *r, char *err, size_t errlen)
-{
-    const ole_system *s = ms->s;
-    int ny = ms->ny, nr = ole_system_nroots(s), rc = OLE_OK;
-    double h = o->newmark_dt_s > 0 ? o->newmark_dt_s : NM_DT_S, t_end = r->simulated_s, cj = 2.0 / h;
-    if (o->hht_alpha != 0.0) {
-        snprintf(err, errlen, "modal Newmark: HHT alpha is not available with --reduction modal (use 0)");
-        return OLE_EINPUT;
-    }
-    double *y0 = calloc((size_t)ny, sizeof(double)), *y1 = calloc((size_t)ny, sizeof(double));
-    double *f0 = calloc((size_t)ny, sizeof(double)), *f1 = calloc((size_t)ny, sizeof(double));
-    double *res = calloc((size_t)ny, sizeof(double)), *yi = calloc((size_t)ny, sizeof(double));
-    double *g0 = calloc((size_t)nr + 1, sizeof(double)), *g1 = calloc((size_t)nr + 1, sizeof(double));
-    unsigned char *slack0 = malloc((size_t)ms->nd + 1);
-    if (!y0 || !y1 || !f0 || !f1 || !res || !yi || !g0 || !g1 || !slack0) {
-        snprintf(err, errlen, "modal Newmark: out of memory");
-        rc = OLE_ENUM;
-    }
-    if (!rc) {
-        for (int i = 0; i < ms->P; i++) y0[2 * ms->N + i] = o->panto_z0_m;
-        ole_msys_rhs(ms, 0.0, y0, f0);
-        ole_msys_roots(ms, 0.0, y0, g0);
-        r->res_evals++;
-        rc = ole_msys_sample(ms, r, 0, 0.0, y0, err, errlen);
-    }
-    for (long st = 0, k = 1; !rc && (size_t)k < r->n_samples; st++) {
-        double t0 = (double)st * h, t1 = (double)(st + 1) * h;
-        for (int i = 0; i < ny; i++) y1[i] = y0[i] + h * f0[i];   /* explicit predictor */
-        /* Within one active set (slack droppers, closed contacts) at fixed t1 the modal equations
-         * are linear, so a Newton solve is exact: iterate until the active set at the new state
-         * is the one the solve assumed (then f1 = f(y1) is already at hand) */
-        /* The first pass assumes the droppers' states of the step's start (ms->act of the last full
-         * rhs: no product with all of B); every later rhs is full and tests the set */
-        int it, done = 0;
-        memcpy(slack0, ms->act, (size_t)ms->nd);
-        for (it = 0; it < NM_MAXIT && !done; it++) {
-            if (it == 0) ole_msys_rhs_given(ms, t1, y1, f1, slack0);
-            else ole_msys_rhs(ms, t1, y1, f1);
-            r->res_evals++;
-            if (it > 0 && !ole_msys_active_changed(ms)) { done = 1; break; }
-            for (int i = 0; i < ny; i++) res[i] = -(cj * (y1[i] - y0[i]) - f0[i] - f1[i]);   /* -(2/h)(y1 - y0 - h/2 (f0 + f1)) */
-            if (it == 0 ? ole_msys_lin_setup_given(ms, t1, cj, y1, slack0) : ole_msys_lin_setup(ms, t1, cj, y1)) {
-                rc = OLE_ENUM;
-                break;
-            }
-            ole_msys_lin_solve(ms, res);
-            for (int i = 0; i < ny; i++) y1[i] += res[i];
-        }
-        if (rc) {
-            snprintf(err, errlen, "modal Newmark: singular Newton matrix at t = %.6f s", t1);
-            break;
-        }
-        if (!done) {   /* the active set cycles (not met in the tests): keep the last pass */
-            ole_msys_rhs(ms, t1, y1, f1);
-            r->res_evals++;
-        }
-        r->steps++;
-        ole_msys_roots_last(ms, g1);
-        for (int i = 0; i < nr; i++) {            /* events (in index order within a step) */
-            if ((g0[i] > 0) == (g1[i] > 0)) continue;
-            double th = g0[i] / (g0[i] - g1[i]);
-            for (int j = 0; j < ny; j++) yi[j] = (1 - th) * y0[j] + th * y1[j];
-            ole_record_root(s, r, t0 + th * h, ole_msys_contact_state(ms, t0 + th * h, yi), i, g1[i] > 0 ? 1 : -1);
-        }
-        for (; (size_t)k < r->n_samples && !rc; k++) {
-            double tk = (size_t)k + 1 == r->n_samples ? t_end : (double)k / r->sample_hz, th = (tk - t0) / h;
-            if (th > 1 + 1e-9) break;
-            /* cubic Hermite in time from the states and their derivatives at both ends */
-            double t2 = th * th, t3 = t2 * th;
-            double h00 = 2 * t3 - 3 * t2 + 1, h10 = (t3 - 2 * t2 + th) * h, h01 = 3 * t2 - 2 * t3, h11 = (t3 - t2) * h;
-            for (int j = 0; j < ny; j++) yi[j] = h00 * y0[j] + h10 * f0[j] + h01 * y1[j] + h11 * f1[j];
-            rc = ole_msys_sample(ms, r, (size_t)k, tk, yi, err, errlen);
-            if (o->progress) o->progress((double)k / (double)(r->n_samples - 1), o->progress_ctx);
-        }
-        double *tp;
-        tp = y0; y0 = y1; y1 = tp;
-        tp = f0; f0 = f1; f1 = tp;
-        tp = g0; g0 = g1; g1 = tp;
-    }
-    if (!rc) rc = ole_msys_flush(ms, r, err, errlen);
-    r->jac_evals = r->factorizations = ms->setups;
-    free(y0); free(y1); free(f0); free(f1); free(res); free(yi); free(g0); free(g1); free(slack0);
-    return rc;
-}
-
 /* ---------------------------------------------------------------- entry */
 
 static double since(const struct timespec *t0)
@@ -449,7 +354,7 @@ int ole_integrate_modal(const ole_system *s, const ole_run_opts *o, ole_results 
         switch (o->integrator) {
         case OLE_INT_IDA: rc = integrate_sundials(&ms, o, r, 0, err, errlen); break;
         case OLE_INT_CVODE: rc = integrate_sundials(&ms, o, r, 1, err, errlen); break;
-        case OLE_INT_NEWMARK: rc = integrate_newmark(&ms, o, r, err, errlen); break;
+        case OLE_INT_NEWMARK: rc = ole_msys_newmark(&ms, o, r, err, errlen); break;
         default: snprintf(err, errlen, "modal reduction: unknown integrator %d", o->integrator); rc = OLE_EINPUT;
         }
         openblas_set_num_threads(nthreads);

@@ -315,7 +315,7 @@ void ole_msys_droppers(ole_msys *ms, const double *q)
     memcpy(ms->du_q, q, sizeof(double) * (size_t)ms->N);   /* ms->du is B q at this q (setups reuse it) */
 }
 
-static void pantograph_rhs(const ole_msys *ms, int p, double fc, const double *z, const double *zd, double *fz, double *fzd)
+void ole_msys_pantograph_rhs(const ole_msys *ms, int p, double fc, const double *z, const double *zd, double *fz, double *fzd)
 {
     const ole_system *s = ms->s;
     const ole_panto_def *pd = &ms->m->desc.panto[p];
@@ -354,7 +354,7 @@ static void contacts_rhs(ole_msys *ms, double t, const double *y, double *f, int
             ms->act[ms->nd + p] = !s->moving_force && c.c.force_N > 0;
             ms->g_last[ms->nd + p] = s->moving_force ? 1.0 : c.c.pen_m;
         }
-        pantograph_rhs(ms, p, c.c.force_N, y + 2 * N, y + 2 * N + P, f + 2 * N, f + 2 * N + P);
+        ole_msys_pantograph_rhs(ms, p, c.c.force_N, y + 2 * N, y + 2 * N + P, f + 2 * N, f + 2 * N + P);
     }
 }
 
@@ -374,36 +374,10 @@ void ole_msys_rhs(ole_msys *ms, double t, const double *y, double *f)
     contacts_rhs(ms, t, y, f, 1);
 }
 
-/* f with the droppers' states given (slack[d] = 1: slack), not tested: only the slack ones'
- * b_d . q are formed (a taut dropper's correction does not depend on q), O(N (slack + 1)) */
-void ole_msys_rhs_given(ole_msys *ms, double t, const double *y, double *f, const unsigned char *slack)
-{
-    const ole_system *s = ms->s;
-    int N = ms->N;
-    linear_rhs(ms, y, f);
-    for (int d = 0; d < ms->nd; d++) {
-        double f0p = fmax(s->d_flin0[d], 0.0), corr;
-        if (slack[d]) corr = -f0p - s->d_k[d] * dot(N, ms->B + (size_t)d * N, y);   /* flin <= 0 */
-        else corr = s->d_flin0[d] - f0p;                                           /* flin > 0 */
-        if (corr != 0.0) axpy(N, -corr, ms->B + (size_t)d * N, f + N);
-    }
-    contacts_rhs(ms, t, y, f, 0);
-}
-
 void ole_msys_residual(ole_msys *ms, double t, const double *y, const double *yp, double *r)
 {
     ole_msys_rhs(ms, t, y, r);
     for (int i = 0; i < ms->ny; i++) r[i] = yp[i] - r[i];
-}
-
-void ole_msys_roots_last(const ole_msys *ms, double *g)
-{
-    memcpy(g, ms->g_last, sizeof(double) * (size_t)(ms->nd + ms->np));
-}
-
-int ole_msys_active_changed(const ole_msys *ms)
-{
-    return memcmp(ms->act, ms->act_setup, (size_t)(ms->nd + ms->np)) != 0;
 }
 
 void ole_msys_roots(ole_msys *ms, double t, const double *y, double *g)
@@ -517,20 +491,7 @@ static void lu_solve(int n, const double *A, const int *piv, double *b)
     }
 }
 
-static int lin_setup(ole_msys *ms, double t, double cj, const double *y, const unsigned char *slack);
-
 int ole_msys_lin_setup(ole_msys *ms, double t, double cj, const double *y)
-{
-    return lin_setup(ms, t, cj, y, NULL);
-}
-
-int ole_msys_lin_setup_given(ole_msys *ms, double t, double cj, const double *y, const unsigned char *slack)
-{
-    return lin_setup(ms, t, cj, y, slack);
-}
-
-/* slack: the droppers' states to assume, or NULL: those at y */
-static int lin_setup(ole_msys *ms, double t, double cj, const double *y, const unsigned char *slack)
 {
     const ole_system *s = ms->s;
     const ole_desc *d = &ms->m->desc;
@@ -547,9 +508,9 @@ static int lin_setup(ole_msys *ms, double t, double cj, const double *y, const u
         ms->act_setup[ms->nd + p] = kc[p] > 0;
         if (kc[p] > 0) {   /* off the line a_p = 0: lambda = -x_zhead keeps the head's kc */ ms->wkind[nw] = p; ms->sig[nw] = -kc[p]; nw++; }
     }
-    if (!slack && memcmp(ms->du_q, y, sizeof(double) * (size_t)N)) ole_msys_droppers(ms, y);   /* not the last product's q */
+    if (memcmp(ms->du_q, y, sizeof(double) * (size_t)N)) ole_msys_droppers(ms, y);   /* not the last product's q */
     for (int dd = 0; dd < ms->nd; dd++) {
-        ms->act_setup[dd] = slack ? slack[dd] : !(s->d_flin0[dd] + s->d_k[dd] * ms->du[dd] > 0);
+        ms->act_setup[dd] = !(s->d_flin0[dd] + s->d_k[dd] * ms->du[dd] > 0);
         if (!ms->act_setup[dd]) continue;   /* taut: in the modal stiffness */
         memcpy(ms->W + (size_t)nw * N, ms->B + (size_t)dd * N, sizeof(double) * (size_t)N);
         ms->wkind[nw] = -1 - dd;

@@ -90,10 +90,6 @@ int ole_modes_static(const ole_model *m, const ole_modes *b, int N, double conta
 void ole_msys_free(ole_msys *ms);
 void ole_msys_rhs(ole_msys *ms, double t, const double *y, double *f);
 void ole_msys_roots(ole_msys *ms, double t, const double *y, double *g);
-/* the event functions at the state of the last ole_msys_rhs call */
-void ole_msys_roots_last(const ole_msys *ms, double *g);
-/* 1 if the active set of the last ole_msys_rhs differs from the last setup's */
-int ole_msys_active_changed(const ole_msys *ms);
 /* fill ms->yfull from y: u at the contact elements' DOFs and at those the recorder reads
  * (ole_record_dofs: masts, droppers, supports), the pantograph state;
  * returns ms->yfull, the state ole_record_sample reads */
@@ -107,11 +103,6 @@ int ole_msys_sample(ole_msys *ms, ole_results *r, size_t k, double t, const doub
 int ole_msys_flush(ole_msys *ms, ole_results *r, char *err, size_t errlen);
 /* cj I - df/dy at (t, y): factorize; solve in place (b -> x) */
 int ole_msys_lin_setup(ole_msys *ms, double t, double cj, const double *y);
-/* the same with the droppers' states given (slack[d] = 1: slack; e.g. ms->act of the last rhs)
- * instead of those at y, and f at y under them (no test of the set, no product with all of B:
- * O(N (slack + contacts)); the Newmark step's first pass) */
-int ole_msys_lin_setup_given(ole_msys *ms, double t, double cj, const double *y, const unsigned char *slack);
-void ole_msys_rhs_given(ole_msys *ms, double t, const double *y, double *f, const unsigned char *slack);
 int ole_msys_lin_solve(ole_msys *ms, double *b);
 /* the contact of pantograph p at time t, in two parts: where it is (the element's rows of Phi, the law's shape
  * values w on the free DOFs, the residual flexibility's element form w F w), and the law at the wire's
@@ -134,6 +125,10 @@ void ole_msys_contact_eval(ole_msys *ms, int p, double t, const ole_mgeom *g, co
                            double a2w, ole_mcontact *mc);
 /* ms->du = B q (every dropper's elongation), ms->du_q = q */
 void ole_msys_droppers(ole_msys *ms, const double *q);
+/* pantograph p's equations under the contact force fc: fz = zd, fzd (its masses' rows of z, zd) */
+void ole_msys_pantograph_rhs(const ole_msys *ms, int p, double fc, const double *z, const double *zd, double *fz, double *fzd);
+/* the modal system stepped by Newmark's average acceleration, fixed step (modal_newmark.c) */
+int ole_msys_newmark(ole_msys *ms, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
 /* IDA-style residual F = y' - f(t, y) */
 void ole_msys_residual(ole_msys *ms, double t, const double *y, const double *yp, double *r);
 

@@ -184,6 +184,87 @@ TEST(modal_newton_solver)
     ole_desc_free(&d);
 }
 
+/* The modal Newmark step (modal_newmark.c, mode by mode with the low-rank forces solved apart)
+ * against the trapezoidal rule it implements, written with the modal system's own right-hand
+ * side (ole_msys_rhs: the contact law, the slack droppers' corrections, the pantograph):
+ * every step's end state must satisfy y1 - y0 - h/2 (f(y0) + f(y1)) = 0, through dropper
+ * slackenings and contact losses, with and without the static correction vectors and the
+ * contact point's residual flexibility. */
+typedef struct { ole_msys *ms; double h, t0, *y0, *f0, *f1, worst; long steps, set_changes; unsigned char *act; } trap_ctx;
+
+static void trap_step(double t, const double *y, void *ctx)
+{
+    trap_ctx *c = ctx;
+    int ny = c->ms->ny, nd = c->ms->nd + c->ms->np;
+    ole_msys_rhs(c->ms, t, y, c->f1);
+    if (c->steps > 0) {
+        for (int i = 0; i < ny; i++) {
+            double r = y[i] - c->y0[i] - c->h / 2 * (c->f0[i] + c->f1[i]);
+            double sc = fabs(y[i]) + fabs(c->y0[i]) + c->h * (fabs(c->f0[i]) + fabs(c->f1[i])) + 1e-300;
+            c->worst = fmax(c->worst, fabs(r) / sc);
+        }
+        if (memcmp(c->act, c->ms->act, (size_t)nd)) c->set_changes++;
+    }
+    memcpy(c->act, c->ms->act, (size_t)nd);
+    memcpy(c->y0, y, sizeof(double) * (size_t)ny);
+    memcpy(c->f0, c->f1, sizeof(double) * (size_t)ny);
+    c->t0 = t;
+    c->steps++;
+}
+
+TEST(modal_newmark_is_the_trapezoidal_rule)
+{
+    ole_desc d;
+    fx_reference_spans(&d, 2);
+    d.speed_kmh = 300;
+    ole_model *m = fx_compile(&d);
+    CHECK(m != NULL);
+    if (!m) { ole_desc_free(&d); return; }
+    char err[OLE_ERRLEN];
+    ole_modes b;
+    CHECK(ole_modes_compute(m, 120, 0, &b, err, sizeof err) == 0);
+    for (int st = 0; st < 2; st++) {
+        ole_run_opts o;
+        ole_run_opts_default(&d, &o);
+        o.reduction = OLE_RED_MODAL;
+        o.n_modes = 120;
+        o.modes = &b;
+        o.modal_static = st;
+        o.integrator = OLE_INT_NEWMARK;
+        o.newmark_dt_s = 1e-3;
+        o.modes_cache_dir = NULL;
+        ole_system s;
+        CHECK(ole_system_init(&s, m, &o, err, sizeof err) == 0);
+        double *phi_s = NULL, *w2_s = NULL;
+        int ns = 0;
+        if (st) CHECK(ole_modes_static(m, &b, 120, o.modal_contact_step_m, &phi_s, &w2_s, &ns, err, sizeof err) == 0);
+        ole_msys ms;   /* the same system as the run's, for its right-hand side */
+        CHECK(ole_msys_init(&ms, &s, &b, 120, phi_s, w2_s, ns, err, sizeof err) == 0);
+        if (st) CHECK(ole_msys_resflex(&ms, err, sizeof err) == 0);
+        trap_ctx c = { &ms, o.newmark_dt_s, 0, calloc(ms.ny, sizeof(double)), calloc(ms.ny, sizeof(double)),
+                       calloc(ms.ny, sizeof(double)), 0, 0, 0, calloc((size_t)(ms.nd + ms.np), 1) };
+        o.newmark_step_fn = trap_step;
+        o.newmark_step_ctx = &c;
+        ole_results r;
+        CHECK(simulate(m, &o, &r) == 0);
+        long slack = r.ev_count[OLE_EV_DROPPER_SLACK];
+        NOTE("%s: %ld steps, %ld dropper slackenings, %ld contact losses, %ld steps that changed the active set; "
+             "worst |y1 - y0 - h/2 (f0 + f1)| / scale %.2e", st ? "with static vectors" : "modes only", c.steps, slack,
+             r.ev_count[OLE_EV_CONTACT_LOSS], c.set_changes, c.worst);
+        CHECK(c.steps == r.steps);
+        CHECK(slack > 0 && c.set_changes > 0);   /* the non-linear parts were exercised */
+        CHECK(c.worst < 1e-10);
+        ole_results_free(&r);
+        free(c.y0); free(c.f0); free(c.f1); free(c.act);
+        ole_msys_free(&ms);
+        free(phi_s); free(w2_s);
+        ole_system_free(&s);
+    }
+    ole_modes_free(&b);
+    ole_model_free(m);
+    ole_desc_free(&d);
+}
+
 /* Linear case: a constant force moving along two spans (o.moving_force), small enough that
  * every dropper stays taut and the contact never opens, so the full model is linear; with
  * every mode kept (LAPACK, n modes) the modal run is the same equations in another basis

@@ -1,0 +1,360 @@
+/* modal_newmark.c: the modal system of modal_system.h stepped by Newmark's average acceleration
+ * (beta = 1/4, gamma = 1/2: the trapezoidal rule on y' = f), fixed step, mode by mode.
+ * With the end forces F, every mode k is one scalar update (den_k = 1 + c_k h/2 + w_k^2 h^2/4):
+ *   qt = q0 + h v0 + h^2/4 a0,  vt = v0 + h/2 a0,  abar = -(c_k vt + w_k^2 qt) / den_k,
+ *   a1 = abar + F_k / den_k,    v1 = vt + h/2 a1,  q1 = qt + h^2/4 a1 = P + beta_k F_k.
+ * F = sum_j theta_j w_j over the low-rank set: contacts in compression (theta_p = Fc, w = a_p, the
+ * contact point's Hermite row of Phi) and slack droppers (theta_d = f0+ + k_d b_d . q1, w = b_d).
+ * The theta_j and the pantographs' end states solve one small dense system built from w_i . P and
+ * w_i . (beta w_j): O(N) per member per step, nothing that touches the FE mesh.  The set assumed is
+ * the step's start's; the end is checked against it (every dropper's b_d . q1, one nd x N product;
+ * the contact law at q1) and the step solved again with the set found until they agree (within one
+ * set the equations are linear).  Events: sign changes of the event functions within a step,
+ * located by linear interpolation; samples: cubic Hermite interpolation in time. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "modal_system.h"
+#include "record.h"
+#include "integrate.h"
+#include "ida_reduced.h"
+
+#define NM_DT_S 1e-3
+#define NM_MAXIT 20
+
+typedef struct {
+    ole_msys *ms;
+    double h, h2, h4;          /* step, h/2, h^2/4 */
+    double *inv_den, *beta;    /* N: 1 / den_k, h^2/4 / den_k */
+    double *P, *vt, *ab, *F;   /* N: the end state without the low-rank forces, vt, abar, sum theta_j w_j */
+    ole_mgeom g[OLE_MAX_PANTO];
+    double uP[OLE_MAX_PANTO][4], a2w[OLE_MAX_PANTO];   /* the contact rows on P; sum a_k^2 / w_k^2 */
+    /* the low-rank set: kind[j] = p (contact of pantograph p) or -1 - d (slack dropper d) */
+    int nw, *kind;
+    const double **wv;         /* its vectors */
+    double *c, *G, *S, *X;     /* w_i . P; w_i . beta w_j; the small system and its solution */
+    int *piv;
+    double *zr;                /* 2P: the pantograph state the contact law is linearized at */
+    unsigned char *slack, *slack_new;   /* nd: the droppers' states assumed / found */
+    int on[OLE_MAX_PANTO], on_new[OLE_MAX_PANTO];
+    long solves, checks;
+} nm_t;
+
+static double dotv(int n, const double *a, const double *b)
+{
+    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+    int k = 0;
+    for (; k + 4 <= n; k += 4) { s0 += a[k] * b[k]; s1 += a[k + 1] * b[k + 1]; s2 += a[k + 2] * b[k + 2]; s3 += a[k + 3] * b[k + 3]; }
+    for (; k < n; k++) s0 += a[k] * b[k];
+    return (s0 + s1) + (s2 + s3);
+}
+
+static double dot3(int n, const double *a, const double *w, const double *b)   /* sum a_k w_k b_k */
+{
+    double s0 = 0, s1 = 0;
+    int k = 0;
+    for (; k + 2 <= n; k += 2) { s0 += a[k] * w[k] * b[k]; s1 += a[k + 1] * w[k + 1] * b[k + 1]; }
+    for (; k < n; k++) s0 += a[k] * w[k] * b[k];
+    return s0 + s1;
+}
+
+static void nm_free(nm_t *w)
+{
+    free(w->inv_den); free(w->beta); free(w->P); free(w->vt); free(w->ab); free(w->F);
+    free(w->kind); free(w->wv); free(w->c); free(w->G); free(w->S); free(w->X); free(w->piv); free(w->zr);
+    free(w->slack); free(w->slack_new);
+}
+
+static int nm_alloc(nm_t *w, ole_msys *ms, double h)
+{
+    int N = ms->N, cap = ms->nd + ms->np, n = cap + 2 * ms->P;
+    memset(w, 0, sizeof *w);
+    w->ms = ms;
+    w->h = h; w->h2 = h / 2; w->h4 = h * h / 4;
+    size_t Nz = (size_t)N, nz = (size_t)n;
+    w->inv_den = malloc(sizeof(double) * Nz); w->beta = malloc(sizeof(double) * Nz);
+    w->P = malloc(sizeof(double) * Nz); w->vt = malloc(sizeof(double) * Nz);
+    w->ab = malloc(sizeof(double) * Nz); w->F = malloc(sizeof(double) * Nz);
+    w->kind = malloc(sizeof(int) * (size_t)cap); w->wv = malloc(sizeof(double *) * (size_t)cap);
+    w->c = malloc(sizeof(double) * (size_t)cap); w->G = malloc(sizeof(double) * (size_t)cap * (size_t)cap);
+    w->S = malloc(sizeof(double) * nz * nz); w->X = malloc(sizeof(double) * nz); w->piv = malloc(sizeof(int) * nz);
+    w->zr = malloc(sizeof(double) * (2 * (size_t)ms->P + 1));
+    w->slack = calloc((size_t)ms->nd + 1, 1); w->slack_new = calloc((size_t)ms->nd + 1, 1);
+    if (!w->inv_den || !w->beta || !w->P || !w->vt || !w->ab || !w->F || !w->kind || !w->wv || !w->c || !w->G ||
+        !w->S || !w->X || !w->piv || !w->zr || !w->slack || !w->slack_new)
+        return OLE_ENUM;
+    for (int k = 0; k < N; k++) {
+        w->inv_den[k] = 1.0 / (1.0 + ms->cd[k] * w->h2 + ms->w2[k] * w->h4);
+        w->beta[k] = w->h4 * w->inv_den[k];
+    }
+    return OLE_OK;
+}
+
+/* the step's start (q0, v0, a0) to P, vt, abar; the contacts' geometry at t1 and their rows on P */
+static void predict(nm_t *w, double t1, const double *y0, const double *f0)
+{
+    ole_msys *ms = w->ms;
+    int N = ms->N;
+    const double *q0 = y0, *v0 = y0 + N, *a0 = f0 + N;
+    double h = w->h, h2 = w->h2, h4 = w->h4;
+    for (int k = 0; k < N; k++) {
+        double qt = q0[k] + h * v0[k] + h4 * a0[k], vt = v0[k] + h2 * a0[k];
+        double ab = -(ms->cd[k] * vt + ms->w2[k] * qt) * w->inv_den[k];
+        w->vt[k] = vt;
+        w->ab[k] = ab;
+        w->P[k] = qt + h4 * ab;
+    }
+    for (int p = 0; p < ms->np; p++) {   /* a_p = sum_s w_s row_s, its rows on P, sum a^2 / w^2 */
+        ole_mgeom *g = &w->g[p];
+        ole_msys_contact_geom(ms, p, t1, g);
+        const double *r0 = g->row[0], *r1 = g->row[1], *r2 = g->row[2], *r3 = g->row[3];
+        double w0 = g->w[0], w1 = g->w[1], w2 = g->w[2], w3 = g->w[3], *av = ms->a + (size_t)p * N;
+        double u0 = 0, u1 = 0, u2 = 0, u3 = 0, s = 0;
+        const double *P = w->P, *iw = ms->inv_w2;
+        for (int k = 0; k < N; k++) {
+            double a = w0 * r0[k] + w1 * r1[k] + w2 * r2[k] + w3 * r3[k];
+            av[k] = a;
+            u0 += r0[k] * P[k]; u1 += r1[k] * P[k]; u2 += r2[k] * P[k]; u3 += r3[k] * P[k];
+            if (iw) s += a * a * iw[k];
+        }
+        w->uP[p][0] = u0; w->uP[p][1] = u1; w->uP[p][2] = u2; w->uP[p][3] = u3;
+        w->a2w[p] = s;
+    }
+}
+
+/* the low-rank set of the assumed states and its products with P and beta */
+static void lowrank(nm_t *w)
+{
+    ole_msys *ms = w->ms;
+    const ole_system *s = ms->s;
+    int N = ms->N, nw = 0;
+    for (int p = 0; p < ms->np; p++)
+        if (s->moving_force || w->on[p]) { w->kind[nw] = p; w->wv[nw++] = ms->a + (size_t)p * N; }
+    for (int d = 0; d < ms->nd; d++)
+        if (w->slack[d]) { w->kind[nw] = -1 - d; w->wv[nw++] = ms->B + (size_t)d * N; }
+    w->nw = nw;
+    for (int i = 0; i < nw; i++) {
+        w->c[i] = dotv(N, w->wv[i], w->P);
+        for (int j = 0; j <= i; j++)
+            w->G[i * nw + j] = w->G[j * nw + i] = dot3(N, w->wv[i], w->beta, w->wv[j]);
+    }
+}
+
+/* the small system in X = [theta (nw), z1 (P), zd1 (P)] and its solution; zr: the pantograph state
+ * the contact law is linearized at (z0 + h zd0: the law is affine in it), mc the law there */
+static int solve_small(nm_t *w, double t1, const double *y0, const double *f0, const double *zr, const ole_mcontact *mc,
+                       const double *rx)
+{
+    ole_msys *ms = w->ms;
+    const ole_system *s = ms->s;
+    const ole_desc *de = &ms->m->desc;
+    int N = ms->N, P = ms->P, nw = w->nw, n = nw + 2 * P;
+    double *S = w->S, *X = w->X, cj = 2.0 / w->h;
+    const double *z0 = y0 + 2 * N, *zd0 = y0 + 2 * N + P, *fzd0 = f0 + 2 * N + P;
+    (void)t1;
+    memset(S, 0, sizeof(double) * (size_t)n * (size_t)n);
+    int col_of[OLE_MAX_PANTO];
+    for (int p = 0; p < ms->np; p++) col_of[p] = -1;
+    for (int i = 0; i < nw; i++) {
+        double *row = S + (size_t)i * n;
+        int kd = w->kind[i];
+        if (kd >= 0 && s->moving_force) { row[i] = 1.0; X[i] = de->panto[kd].static_force_N; col_of[kd] = i; continue; }
+        if (kd >= 0) {   /* Fc = kcs (pen(P, zr) + z1_head - zr_head - a . (q1 - P)), q1 - P = beta sum theta_j w_j */
+            double kcs = de->panto[kd].contact_stiffness_N_m * mc[kd].kc_scale;
+            double pen = mc[kd].c.pen_m + rx[kd] * mc[kd].c.force_N;   /* the modal penetration (before the series compliance) */
+            int hz = s->zoff[kd];
+            for (int j = 0; j < nw; j++) row[j] = kcs * w->G[i * nw + j];
+            row[i] += 1.0;
+            row[nw + hz] = -kcs;
+            X[i] = kcs * (pen - zr[hz]);
+            col_of[kd] = i;
+        } else {         /* slack dropper: theta = f0+ + k_d (b_d . P + sum_j G_dj theta_j) */
+            int d = -1 - kd;
+            double kdd = s->d_k[d];
+            for (int j = 0; j < nw; j++) row[j] = -kdd * w->G[i * nw + j];
+            row[i] += 1.0;
+            X[i] = fmax(s->d_flin0[d], 0.0) + kdd * w->c[i];
+        }
+    }
+    for (int p = 0; p < ms->np; p++) {   /* trapezoidal rule on each mass: z1 - h/2 zd1 = ..., zd1 - h/2 fzd1 = ... (times 2/h) */
+        const ole_panto_def *pd = &de->panto[p];
+        int o = s->zoff[p], nm = pd->n_masses;
+        for (int i = 0; i < nm; i++) {
+            int a = o + i, rz = nw + a, rv = nw + P + a, cz = nw + a, cv = nw + P + a;
+            double mi = pd->mass_kg[i];
+            S[(size_t)rz * n + cz] = cj;
+            S[(size_t)rz * n + cv] = -1.0;
+            X[rz] = cj * z0[a] + zd0[a];
+            /* m_i fzd_i = ds_i - ds_(i-1), ds_i = k_i (z_(i+1) - z_i) + c_i (zd_(i+1) - zd_i), ds_-1 = Fc - fc0 */
+            S[(size_t)rv * n + cv] += cj + pd->c_Ns_m[i] / mi;
+            S[(size_t)rv * n + cz] += pd->k_N_m[i] / mi;
+            if (i + 1 < nm) { S[(size_t)rv * n + cz + 1] -= pd->k_N_m[i] / mi; S[(size_t)rv * n + cv + 1] -= pd->c_Ns_m[i] / mi; }
+            X[rv] = cj * zd0[a] + fzd0[a];
+            if (i > 0) {
+                S[(size_t)rv * n + cz] += pd->k_N_m[i - 1] / mi;
+                S[(size_t)rv * n + cv] += pd->c_Ns_m[i - 1] / mi;
+                S[(size_t)rv * n + cz - 1] -= pd->k_N_m[i - 1] / mi;
+                S[(size_t)rv * n + cv - 1] -= pd->c_Ns_m[i - 1] / mi;
+            } else {
+                if (col_of[p] >= 0) S[(size_t)rv * n + col_of[p]] += 1.0 / mi;
+                X[rv] += s->fc0_N[p] / mi;
+            }
+        }
+    }
+    w->solves++;
+    if (ole_lu_factor(n, S, w->piv)) return OLE_ENUM;
+    ole_lu_solve(n, S, w->piv, X);
+    return OLE_OK;
+}
+
+/* the end state from the solution: q1, v1, a1 (mode by mode), z1, zd1 */
+static void finish(nm_t *w, double *y1, double *f1)
+{
+    ole_msys *ms = w->ms;
+    int N = ms->N, P = ms->P, nw = w->nw;
+    double *F = w->F;
+    memset(F, 0, sizeof(double) * (size_t)N);
+    for (int j = 0; j < nw; j++) {
+        const double *v = w->wv[j];
+        double th = w->X[j];
+        if (th != 0.0) for (int k = 0; k < N; k++) F[k] += th * v[k];
+    }
+    double *q1 = y1, *v1 = y1 + N, *a1 = f1 + N, h2 = w->h2;
+    for (int k = 0; k < N; k++) {
+        double a = w->ab[k] + F[k] * w->inv_den[k];
+        a1[k] = a;
+        v1[k] = w->vt[k] + h2 * a;
+        q1[k] = w->P[k] + w->beta[k] * F[k];
+        f1[k] = v1[k];
+    }
+    memcpy(y1 + 2 * N, w->X + nw, sizeof(double) * 2 * (size_t)P);
+}
+
+/* the droppers' and contacts' states at the end state, its event functions g1; 1 if the set
+ * found is the one assumed.  The pantograph rows of f1 follow the contact law at the end. */
+static int check(nm_t *w, double t1, double *y1, double *f1, double *g1)
+{
+    ole_msys *ms = w->ms;
+    const ole_system *s = ms->s;
+    int N = ms->N, P = ms->P, same = 1;
+    w->checks++;
+    ole_msys_droppers(ms, y1);
+    for (int d = 0; d < ms->nd; d++) {
+        double flin = s->d_flin0[d] + s->d_k[d] * ms->du[d];
+        w->slack_new[d] = !(flin > 0);
+        g1[d] = flin;
+        if (w->slack_new[d] != w->slack[d]) same = 0;
+    }
+    for (int p = 0; p < ms->np; p++) {
+        const ole_mgeom *g = &w->g[p];
+        double u[4];
+        for (int k = 0; k < 4; k++) u[k] = dotv(N, g->row[k], y1);
+        ole_mcontact mc;
+        ole_msys_contact_eval(ms, p, t1, g, u, y1 + 2 * N, w->a2w[p], &mc);
+        w->on_new[p] = !s->moving_force && mc.c.force_N > 0;
+        g1[ms->nd + p] = s->moving_force ? 1.0 : mc.c.pen_m;
+        if (w->on_new[p] != w->on[p]) same = 0;
+        ole_msys_pantograph_rhs(ms, p, mc.c.force_N, y1 + 2 * N, y1 + 2 * N + P, f1 + 2 * N, f1 + 2 * N + P);
+    }
+    return same;
+}
+
+/* one step from (y0, f0) at t1 - h to (y1, f1, g1); the states found become the assumed ones */
+static int step(nm_t *w, double t1, const double *y0, const double *f0, double *y1, double *f1, double *g1, int *cycled)
+{
+    ole_msys *ms = w->ms;
+    int N = ms->N, P = ms->P;
+    predict(w, t1, y0, f0);
+    double *zr = w->zr, rx[OLE_MAX_PANTO];
+    ole_mcontact mc[OLE_MAX_PANTO];
+    for (int i = 0; i < P; i++) { zr[i] = y0[2 * N + i] + w->h * y0[2 * N + P + i]; zr[P + i] = y0[2 * N + P + i]; }
+    for (int p = 0; p < ms->np; p++) {   /* the law at (P, zr): its value and slope define it within the set */
+        ole_msys_contact_eval(ms, p, t1, &w->g[p], w->uP[p], zr, w->a2w[p], &mc[p]);
+        rx[p] = w->g[p].rf ? fmax(w->g[p].wFw - w->a2w[p], 0.0) : 0.0;
+    }
+    *cycled = 1;
+    for (int it = 0; it < NM_MAXIT; it++) {
+        lowrank(w);
+        if (solve_small(w, t1, y0, f0, zr, mc, rx)) return OLE_ENUM;
+        finish(w, y1, f1);
+        int same = check(w, t1, y1, f1, g1);
+        memcpy(w->slack, w->slack_new, (size_t)ms->nd);
+        memcpy(w->on, w->on_new, sizeof w->on);
+        if (same) { *cycled = 0; break; }
+    }
+    return OLE_OK;
+}
+
+int ole_msys_newmark(ole_msys *ms, const ole_run_opts *o, ole_results *r, char *err, size_t errlen)
+{
+    const ole_system *s = ms->s;
+    int ny = ms->ny, nr = ole_system_nroots(s), rc = OLE_OK;
+    double h = o->newmark_dt_s > 0 ? o->newmark_dt_s : NM_DT_S, t_end = r->simulated_s;
+    if (o->hht_alpha != 0.0) {
+        snprintf(err, errlen, "modal Newmark: HHT alpha is not available with --reduction modal (use 0)");
+        return OLE_EINPUT;
+    }
+    nm_t w;
+    double *y0 = calloc((size_t)ny, sizeof(double)), *y1 = calloc((size_t)ny, sizeof(double));
+    double *f0 = calloc((size_t)ny, sizeof(double)), *f1 = calloc((size_t)ny, sizeof(double));
+    double *yi = calloc((size_t)ny, sizeof(double));
+    double *g0 = calloc((size_t)nr + 1, sizeof(double)), *g1 = calloc((size_t)nr + 1, sizeof(double));
+    if (nm_alloc(&w, ms, h) || !y0 || !y1 || !f0 || !f1 || !yi || !g0 || !g1) {
+        snprintf(err, errlen, "modal Newmark: out of memory");
+        rc = OLE_ENUM;
+    }
+    if (!rc) {
+        for (int i = 0; i < ms->P; i++) y0[2 * ms->N + i] = o->panto_z0_m;
+        ole_msys_rhs(ms, 0.0, y0, f0);
+        ole_msys_roots(ms, 0.0, y0, g0);
+        r->res_evals++;
+        memcpy(w.slack, ms->act, (size_t)ms->nd);
+        for (int p = 0; p < ms->np; p++) w.on[p] = ms->act[ms->nd + p];
+        rc = ole_msys_sample(ms, r, 0, 0.0, y0, err, errlen);
+    }
+    for (long st = 0, k = 1; !rc && (size_t)k < r->n_samples; st++) {
+        double t0 = (double)st * h, t1 = (double)(st + 1) * h;
+        int cycled;
+        if (step(&w, t1, y0, f0, y1, f1, g1, &cycled)) {
+            snprintf(err, errlen, "modal Newmark: singular step system at t = %.6f s", t1);
+            rc = OLE_ENUM;
+            break;
+        }
+        if (cycled) {   /* the active set cycles (not met in the tests): the law at the last pass */
+            ole_msys_rhs(ms, t1, y1, f1);
+            r->res_evals++;
+        }
+        r->steps++;
+        if (o->newmark_step_fn) o->newmark_step_fn(t1, y1, o->newmark_step_ctx);
+        for (int i = 0; i < nr; i++) {   /* events (in index order within a step) */
+            if ((g0[i] > 0) == (g1[i] > 0)) continue;
+            double th = g0[i] / (g0[i] - g1[i]);
+            for (int j = 0; j < ny; j++) yi[j] = (1 - th) * y0[j] + th * y1[j];
+            ole_record_root(s, r, t0 + th * h, ole_msys_contact_state(ms, t0 + th * h, yi), i, g1[i] > 0 ? 1 : -1);
+        }
+        for (; (size_t)k < r->n_samples && !rc; k++) {
+            double tk = (size_t)k + 1 == r->n_samples ? t_end : (double)k / r->sample_hz, th = (tk - t0) / h;
+            if (th > 1 + 1e-9) break;
+            const double *ys = y1;   /* a sample at the step's end (to 1e-9 of a step) is the end state itself */
+            if (fabs(th - 1) > 1e-9) {   /* cubic Hermite in time from the states and their derivatives at both ends */
+                double t2 = th * th, t3 = t2 * th;
+                double h00 = 2 * t3 - 3 * t2 + 1, h10 = (t3 - 2 * t2 + th) * h, h01 = 3 * t2 - 2 * t3, h11 = (t3 - t2) * h;
+                for (int j = 0; j < ny; j++) yi[j] = h00 * y0[j] + h10 * f0[j] + h01 * y1[j] + h11 * f1[j];
+                ys = yi;
+            }
+            rc = ole_msys_sample(ms, r, (size_t)k, tk, ys, err, errlen);
+            if (o->progress) o->progress((double)k / (double)(r->n_samples - 1), o->progress_ctx);
+        }
+        double *tp;
+        tp = y0; y0 = y1; y1 = tp;
+        tp = f0; f0 = f1; f1 = tp;
+        tp = g0; g0 = g1; g1 = tp;
+    }
+    if (!rc) rc = ole_msys_flush(ms, r, err, errlen);
+    r->res_evals += w.checks;
+    r->jac_evals = r->factorizations = w.solves;
+    nm_free(&w);
+    free(y0); free(y1); free(f0); free(f1); free(yi); free(g0); free(g1);
+    return rc;
+}
