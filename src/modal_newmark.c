@@ -105,21 +105,19 @@ static void predict(nm_t *w, double t1, const double *y0, const double *f0)
         w->ab[k] = ab;
         w->P[k] = qt + h4 * ab;
     }
-    for (int p = 0; p < ms->np; p++) {   /* a_p = sum_s w_s row_s, its rows on P, sum a^2 / w^2 */
+    for (int p = 0; p < ms->np; p++) {   /* a_p = sum_s w_s row_s and its rows on P */
         ole_mgeom *g = &w->g[p];
         ole_msys_contact_geom(ms, p, t1, g);
         const double *r0 = g->row[0], *r1 = g->row[1], *r2 = g->row[2], *r3 = g->row[3];
         double w0 = g->w[0], w1 = g->w[1], w2 = g->w[2], w3 = g->w[3], *av = ms->a + (size_t)p * N;
-        double u0 = 0, u1 = 0, u2 = 0, u3 = 0, s = 0;
-        const double *P = w->P, *iw = ms->inv_w2;
+        double u0 = 0, u1 = 0, u2 = 0, u3 = 0;
+        const double *P = w->P;
         for (int k = 0; k < N; k++) {
-            double a = w0 * r0[k] + w1 * r1[k] + w2 * r2[k] + w3 * r3[k];
-            av[k] = a;
+            av[k] = w0 * r0[k] + w1 * r1[k] + w2 * r2[k] + w3 * r3[k];
             u0 += r0[k] * P[k]; u1 += r1[k] * P[k]; u2 += r2[k] * P[k]; u3 += r3[k] * P[k];
-            if (iw) s += a * a * iw[k];
         }
         w->uP[p][0] = u0; w->uP[p][1] = u1; w->uP[p][2] = u2; w->uP[p][3] = u3;
-        w->a2w[p] = s;
+        w->a2w[p] = g->a2w;
     }
 }
 

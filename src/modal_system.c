@@ -68,7 +68,7 @@ void ole_msys_free(ole_msys *ms)
     free(ms->cd); free(ms->rec_dof); free(ms->fun_nc); free(ms->fun_dof); free(ms->fun_coef); free(ms->kd);
     free(ms->yfull); free(ms->du); free(ms->a); free(ms->wkind); free(ms->W); free(ms->Y);
     free(ms->sig); free(ms->Dinv); free(ms->S); free(ms->piv); free(ms->rhs); free(ms->r);
-    free(ms->Fel); free(ms->inv_w2); free(ms->act); free(ms->act_setup); free(ms->g_last);
+    free(ms->Fel); free(ms->inv_w2); free(ms->rgram); free(ms->rgram_ok); free(ms->act); free(ms->act_setup); free(ms->g_last);
     free(ms->du_q); free(ms->qy); free(ms->qt); free(ms->qu); free(ms->qk);
     memset(ms, 0, sizeof *ms);
 }
@@ -227,7 +227,29 @@ int ole_msys_init(ole_msys *ms, const ole_system *s, const ole_modes *b, int n_m
     return OLE_OK;
 }
 
-void ole_msys_contact_geom(const ole_msys *ms, int p, double t, ole_mgeom *g)
+/* R of element e (modal_system.h: rgram), lazily: 10 weighted products of its rows */
+static const double *element_gram(ole_msys *ms, int e, const double *const row[4])
+{
+    int ne = ms->m->n_nodes_c - 1;
+    if (!ms->rgram) {
+        ms->rgram = malloc(sizeof(double) * 16 * (size_t)(ne > 0 ? ne : 1));
+        ms->rgram_ok = calloc((size_t)(ne > 0 ? ne : 1), 1);
+        if (!ms->rgram || !ms->rgram_ok) { free(ms->rgram); free(ms->rgram_ok); ms->rgram = NULL; ms->rgram_ok = NULL; return NULL; }
+    }
+    double *R = ms->rgram + (size_t)16 * e;
+    if (!ms->rgram_ok[e]) {
+        for (int a = 0; a < 4; a++)
+            for (int b = a; b < 4; b++) {
+                double v = 0;
+                for (int k = 0; k < ms->N; k++) v += row[a][k] * row[b][k] * ms->inv_w2[k];
+                R[4 * a + b] = R[4 * b + a] = v;
+            }
+        ms->rgram_ok[e] = 1;
+    }
+    return R;
+}
+
+void ole_msys_contact_geom(ole_msys *ms, int p, double t, ole_mgeom *g)
 {
     const ole_system *s = ms->s;
     const ole_model *m = ms->m;
@@ -246,10 +268,16 @@ void ole_msys_contact_geom(const ole_msys *ms, int p, double t, ole_mgeom *g)
     ole_system_contact(s, p, t, ms->yfull, &c);
     for (int k = 0; k < 4; k++) g->w[k] = c.dof[k] >= 0 ? c.N[k] : 0.0;
     g->rf = ms->Fel && c.on_line && !s->moving_force && g->w[0] + g->w[2] >= 1e-9;
-    g->wFw = 0;
+    g->wFw = g->a2w = 0;
     if (g->rf) {
-        const double *F = ms->Fel + (size_t)16 * i;
+        const double *F = ms->Fel + (size_t)16 * i, *R = element_gram(ms, i, g->row);
         for (int a = 0; a < 4; a++) for (int b = 0; b < 4; b++) g->wFw += g->w[a] * F[4 * a + b] * g->w[b];
+        if (R) for (int a = 0; a < 4; a++) for (int b = 0; b < 4; b++) g->a2w += g->w[a] * R[4 * a + b] * g->w[b];
+        else   /* out of memory for the table: the sum itself */
+            for (int k = 0; k < ms->N; k++) {
+                double v = g->w[0] * g->row[0][k] + g->w[1] * g->row[1][k] + g->w[2] * g->row[2][k] + g->w[3] * g->row[3][k];
+                g->a2w += v * v * ms->inv_w2[k];
+            }
     }
 }
 
@@ -287,7 +315,7 @@ void ole_msys_contact_eval(ole_msys *ms, int p, double t, const ole_mgeom *g, co
  * av (N, or NULL): a_p = Phi^T N^T over the element's free DOFs (0 off the line) */
 typedef ole_mcontact mcontact;
 
-static void contact(ole_msys *ms, int p, double t, const double *y, mcontact *mc, double *av)
+static void contact_g(ole_msys *ms, int p, double t, const double *y, mcontact *mc, double *av, ole_mgeom *fa)
 {
     int N = ms->N;
     ole_mgeom g;
@@ -298,14 +326,26 @@ static void contact(ole_msys *ms, int p, double t, const double *y, mcontact *mc
         double qk = y[k];
         u0 += row[0][k] * qk; u1 += row[1][k] * qk; u2 += row[2][k] * qk; u3 += row[3][k] * qk;
     }
-    double u[4] = { u0, u1, u2, u3 }, a2w = 0;
-    if (av || g.rf) {
-        if (!av) av = ms->a + (size_t)p * N;
+    double u[4] = { u0, u1, u2, u3 };
+    if (av) {
         const double *w = g.w;
         for (int k = 0; k < N; k++) av[k] = w[0] * row[0][k] + w[1] * row[1][k] + w[2] * row[2][k] + w[3] * row[3][k];
-        if (g.rf) for (int k = 0; k < N; k++) a2w += av[k] * av[k] * ms->inv_w2[k];
     }
-    ole_msys_contact_eval(ms, p, t, &g, u, y + 2 * N, a2w, mc);
+    ole_msys_contact_eval(ms, p, t, &g, u, y + 2 * N, g.a2w, mc);
+    if (fa) *fa = g;
+}
+
+static void contact(ole_msys *ms, int p, double t, const double *y, mcontact *mc, double *av)
+{
+    contact_g(ms, p, t, y, mc, av, NULL);
+}
+
+/* f += fc a_p, a_p = sum_s w_s row_s: one pass over the element's rows */
+static void add_contact_force(int N, double fc, const ole_mgeom *g, double *f)
+{
+    const double *r0 = g->row[0], *r1 = g->row[1], *r2 = g->row[2], *r3 = g->row[3];
+    double w0 = fc * g->w[0], w1 = fc * g->w[1], w2 = fc * g->w[2], w3 = fc * g->w[3];
+    for (int k = 0; k < N; k++) f[k] += w0 * r0[k] + w1 * r1[k] + w2 * r2[k] + w3 * r3[k];
 }
 
 void ole_msys_droppers(ole_msys *ms, const double *q)
@@ -347,9 +387,9 @@ static void contacts_rhs(ole_msys *ms, double t, const double *y, double *f, int
     int N = ms->N, P = ms->P;
     for (int p = 0; p < ms->np; p++) {
         mcontact c;
-        double *av = ms->a + (size_t)p * N;
-        contact(ms, p, t, y, &c, av);
-        if (c.c.force_N != 0.0) axpy(N, c.c.force_N, av, f + N);
+        ole_mgeom g;
+        contact_g(ms, p, t, y, &c, NULL, &g);
+        if (c.c.force_N != 0.0) add_contact_force(N, c.c.force_N, &g, f + N);
         if (mark) {
             ms->act[ms->nd + p] = !s->moving_force && c.c.force_N > 0;
             ms->g_last[ms->nd + p] = s->moving_force ? 1.0 : c.c.pen_m;

@@ -51,6 +51,9 @@ typedef struct {
      * the basis misses, r(x) = N K^-1 N^T - sum_k (N v_k)^2 / w_k^2, in series with the penalty spring */
     double *Fel;               /* (n_nodes_c - 1) x 16: K^-1 on element i's (u_i, r_i, u_i+1, r_i+1), 0 where fixed; NULL = off */
     double *inv_w2;            /* N: 1 / w^2 */
+    double *rgram;             /* (n_nodes_c - 1) x 16: sum_k row_s,k row_t,k / w_k^2 over element i's four rows of Phi,
+                                  filled when the contact first reaches the element (rgram_ok); sum a^2 / w^2 = w^T R w */
+    unsigned char *rgram_ok;
     double *a;                 /* np x N: contact vectors (scratch) */
     /* Newton matrix (modal_lin_setup) */
     double cj;
@@ -107,12 +110,12 @@ int ole_msys_lin_solve(ole_msys *ms, double *b);
 /* the contact of pantograph p at time t, in two parts: where it is (the element's rows of Phi, the law's shape
  * values w on the free DOFs, the residual flexibility's element form w F w), and the law at the wire's
  * displacement u at the element's four DOFs and the pantograph state zs (2P; NULL: the scratch state's),
- * a2w = sum_k (w . rows)_k^2 / w_k^2 (used when g->rf).  ole_msys_contact_eval writes u (and the
+ * a2w = sum_k (w . rows)_k^2 / w_k^2 (used when g->rf; g->a2w).  ole_msys_contact_eval writes u (and the
  * residual flexibility's uplift) into ms->yfull as the recorder reads it. */
 typedef struct {
     int elem, dof[4], rf;
     const double *row[4];
-    double w[4], wFw;
+    double w[4], wFw, a2w;     /* a2w = sum_k (w . rows)_k^2 / w_k^2 (when rf) */
 } ole_mgeom;
 typedef struct {
     ole_contact c;
@@ -120,7 +123,7 @@ typedef struct {
     int lift_dof[2];   /* the DOFs the residual flexibility's uplift was added to in ms->yfull (-1: none) */
     double lift;       /* that uplift (m) */
 } ole_mcontact;
-void ole_msys_contact_geom(const ole_msys *ms, int p, double t, ole_mgeom *g);
+void ole_msys_contact_geom(ole_msys *ms, int p, double t, ole_mgeom *g);
 void ole_msys_contact_eval(ole_msys *ms, int p, double t, const ole_mgeom *g, const double u[4], const double *zs,
                            double a2w, ole_mcontact *mc);
 /* ms->du = B q (every dropper's elongation), ms->du_q = q */
