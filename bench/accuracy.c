@@ -5,8 +5,10 @@
  * stores it (eigen_first_s), the timed runs read it back.  The reference answer is IDA at
  * rtol 1e-6, atol 1e-8 m, 0.25 m (rtol 1e-7 says how far it is from converged); every run
  * reports its wall time, the error of sigma and the largest error of the 7 statistics (N;
- * mm for uplift).  CROSSING.csv: for each metric (std_N, max) the cheapest modal run within
- * 0.5 N of the reference against the fastest full run within 0.5 N.
+ * mm for uplift).  The modal runs also with Newmark 2 ms, and on the 0.5 m mesh.  CROSSING.csv:
+ * for each metric (std_N, max) the cheapest modal run within 0.5 N of the reference against the
+ * fastest full run within 0.5 N, then those two timed again in turn (PAIRS pairs): the median of
+ * the pair-by-pair ratio of their wall times says which is cheaper.
  * usage: bench_accuracy OUT.csv [CROSSING.csv] */
 #define _DEFAULT_SOURCE 1
 #include <dirent.h>
@@ -38,9 +40,15 @@ static const setting settings[] = {
     { OLE_INT_NEWMARK, 0, 0, 1e-3, 0.25, 1200 }, { OLE_INT_IDA, 0, 0, 0, 0.25, 1200 },
     { OLE_INT_NEWMARK, 0, 0, 1e-3, 0.25, 1800 }, { OLE_INT_IDA, 0, 0, 0, 0.25, 1800 },
     { OLE_INT_NEWMARK, 0, 0, 1e-3, 0.25, 2400 }, { OLE_INT_IDA, 0, 0, 0, 0.25, 2400 },
+    /* modal Newmark 2 ms (the full model's fastest step), and on the 0.5 m mesh */
+    { OLE_INT_NEWMARK, 0, 0, 2e-3, 0.25, 800 }, { OLE_INT_NEWMARK, 0, 0, 2e-3, 0.25, 1200 },
+    { OLE_INT_NEWMARK, 0, 0, 2e-3, 0.25, 1800 }, { OLE_INT_NEWMARK, 0, 0, 2e-3, 0.25, 2400 },
+    { OLE_INT_NEWMARK, 0, 0, 2e-3, 0.5, 1200 }, { OLE_INT_NEWMARK, 0, 0, 1e-3, 0.5, 1200 },
+    { OLE_INT_NEWMARK, 0, 0, 2e-3, 0.5, 1800 }, { OLE_INT_NEWMARK, 0, 0, 1e-3, 0.5, 1800 },
 };
 #define NSET (sizeof settings / sizeof settings[0])
 #define TOL_N 0.5   /* the accuracy of the crossing point (N; mm for uplift) */
+#define PAIRS 5     /* the crossing pair timed again, in turn */
 
 /* the 8 statistics of one run, its wall time, its eigen time and cache state */
 static int run(const ole_model *m, const setting *s, const char *cache, double v[OLE_NQ], double *wall_s,
@@ -69,7 +77,11 @@ static int run(const ole_model *m, const setting *s, const char *cache, double v
 
 static const char *kind(const setting *s)
 {
-    if (s->modes) return s->integrator == OLE_INT_IDA ? "modal-ida" : "modal-newmark";
+    if (s->modes && s->integrator == OLE_INT_IDA) return "modal-ida";
+    if (s->modes) {
+        int two = s->dt_s > 1.5e-3, coarse = s->element_m != 0.25;
+        return coarse ? (two ? "modal-newmark-2ms-h0.5m" : "modal-newmark-h0.5m") : two ? "modal-newmark-2ms" : "modal-newmark";
+    }
     if (s->element_m != 0.25) return s->integrator == OLE_INT_IDA ? "ida-h0.5m" : "newmark-h0.5m";
     return s->integrator == OLE_INT_IDA ? "ida" : "newmark";
 }
@@ -90,8 +102,17 @@ static void remove_dir(const char *dir)
 
 typedef struct { int ok; double wall, err_std, err_max, eigen_first; } result;
 
-/* the cheapest modal run and the fastest full run whose error (metric: 0 sigma, 1 largest) is within TOL_N */
-static void crossing(FILE *f, const result *res, int metric)
+static int cmpd(const void *a, const void *b) { double x = *(const double *)a, y = *(const double *)b; return (x > y) - (x < y); }
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, cmpd);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/* the cheapest modal run and the fastest full run whose error (metric: 0 sigma, 1 largest) is within
+ * TOL_N, then the two timed again in turn: medians of their walls and of the pair-by-pair ratio */
+static void crossing(FILE *f, const result *res, int metric, const ole_model *m, const ole_model *mh, const char *cache)
 {
     int bm = -1, bf = -1;
     for (size_t i = 0; i < NSET; i++) {
@@ -103,19 +124,34 @@ static void crossing(FILE *f, const result *res, int metric)
     const char *name = metric ? "max" : "std_N";
     fprintf(f, "%s,%.2f,", name, TOL_N);
     if (bm >= 0)
-        fprintf(f, "%s,%d,%.3f,%.3f,%.4f,", kind(&settings[bm]), settings[bm].modes, res[bm].wall, res[bm].eigen_first,
-                metric ? res[bm].err_max : res[bm].err_std);
-    else fputs("none,,,,,", f);
+        fprintf(f, "%s,%d,%g,%g,%.3f,%.3f,%.4f,", kind(&settings[bm]), settings[bm].modes, settings[bm].dt_s,
+                settings[bm].element_m, res[bm].wall, res[bm].eigen_first, metric ? res[bm].err_max : res[bm].err_std);
+    else fputs("none,,,,,,,", f);
     if (bf >= 0) {
         const setting *s = &settings[bf];
         fprintf(f, "%s,%g,%.3f,%.4f,", kind(s), s->integrator == OLE_INT_IDA ? s->rtol : s->dt_s, res[bf].wall,
                 metric ? res[bf].err_max : res[bf].err_std);
     } else fputs("none,,,,", f);
-    if (bm >= 0 && bf >= 0) fprintf(f, "%.3f,%s\n", res[bm].wall / res[bf].wall, res[bm].wall < res[bf].wall ? "modal" : "full");
-    else fputs(",\n", f);
-    printf("crossing (%s within %.1f): modal %s %d modes %.3f s (basis first %.2f s) against full %s %.3f s\n", name, TOL_N,
-           bm >= 0 ? kind(&settings[bm]) : "none", bm >= 0 ? settings[bm].modes : 0, bm >= 0 ? res[bm].wall : NAN,
-           bm >= 0 ? res[bm].eigen_first : NAN, bf >= 0 ? kind(&settings[bf]) : "none", bf >= 0 ? res[bf].wall : NAN);
+    double wm[PAIRS], wf[PAIRS], q[PAIRS], v[OLE_NQ], eig;
+    int n = 0, cs;
+    for (int k = 0; bm >= 0 && bf >= 0 && k < PAIRS; k++) {
+        const setting *sm = &settings[bm], *sf = &settings[bf];
+        if (run(sm->element_m == 0.25 ? m : mh, sm, cache, v, &wm[n], &eig, &cs) ||
+            run(sf->element_m == 0.25 ? m : mh, sf, NULL, v, &wf[n], &eig, &cs)) break;
+        q[n] = wm[n] / wf[n];
+        n++;
+    }
+    if (n > 0) {
+        double r = median(q, n), a = median(wm, n), b = median(wf, n);
+        fprintf(f, "%d,%.3f,%.3f,%.3f,%s\n", n, a, b, r, r < 1 ? "modal" : "full");
+        printf("crossing (%s within %.1f): modal %s %d modes (%g ms, %g m) against full %s: %d pairs in turn, "
+               "median wall %.3f s against %.3f s, median ratio %.3f: %s is cheaper\n", name, TOL_N, kind(&settings[bm]),
+               settings[bm].modes, 1e3 * settings[bm].dt_s, settings[bm].element_m, kind(&settings[bf]), n, a, b, r,
+               r < 1 ? "modal" : "full");
+    } else {
+        fputs("0,,,,\n", f);
+        printf("crossing (%s within %.1f): %s\n", name, TOL_N, bm < 0 ? "no modal run within it" : "no full run within it");
+    }
 }
 
 static int load(const char *set, ole_desc *d, ole_model **m)
@@ -154,10 +190,13 @@ int main(int argc, char **argv)
         const setting *s = &settings[i];
         const ole_model *mi = s->element_m == 0.25 ? m : mh;
         double first = NAN;
-        if (s->modes && (i == 0 || settings[i - 1].modes != s->modes)) {   /* this N's first run: the basis computed, stored */
-            fprintf(stderr, "bench_accuracy: %d modes, computing the basis ...\n", s->modes);
+        int seen = -1;   /* an earlier run of the same basis (N, mesh) */
+        for (size_t j = 0; s->modes && j < i; j++)
+            if (settings[j].modes == s->modes && settings[j].element_m == s->element_m && res[j].ok) seen = (int)j;
+        if (s->modes && seen < 0) {   /* this basis's first run: computed, stored */
+            fprintf(stderr, "bench_accuracy: %d modes (%g m), computing the basis ...\n", s->modes, s->element_m);
             if (run(mi, s, cache, v, &wall, &first, &cs)) continue;
-        } else if (s->modes) first = res[i - 1].eigen_first;
+        } else if (s->modes) first = res[seen].eigen_first;
         fprintf(stderr, "bench_accuracy: %s %g%s ...\n", kind(s), s->modes ? (double)s->modes : s->integrator == OLE_INT_IDA ? s->rtol : s->dt_s,
                 s->modes ? " modes" : "");
         if (run(mi, s, s->modes ? cache : NULL, v, &wall, &eig, &cs)) continue;
@@ -172,14 +211,15 @@ int main(int argc, char **argv)
         fflush(f);
     }
     fclose(f);
-    remove_dir(cache);
     FILE *c = argc > 2 ? fopen(argv[2], "w") : NULL;
     if (argc > 2 && !c) { perror(argv[2]); return 4; }
     FILE *out = c ? c : stdout;
-    fprintf(out, "metric,tolerance,modal_run,modal_modes,modal_wall_s,modal_eigen_first_s,modal_error,full_run,full_setting,"
-                 "full_wall_s,full_error,modal_over_full_wall,cheaper\n");
-    for (int k = 0; k < 2; k++) crossing(out, res, k);
+    fprintf(out, "metric,tolerance,modal_run,modal_modes,modal_dt_s,modal_element_m,modal_wall_s,modal_eigen_first_s,modal_error,"
+                 "full_run,full_setting,full_wall_s,full_error,pairs,modal_wall_median_s,full_wall_median_s,"
+                 "modal_over_full_median,cheaper\n");
+    for (int k = 0; k < 2; k++) crossing(out, res, k, m, mh, cache);
     if (c) fclose(c);
+    remove_dir(cache);
     ole_model_free(m); ole_model_free(mh);
     ole_desc_free(&d); ole_desc_free(&dh);
     return 0;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # plot-accuracy.sh CSV OUTBASE: error against wall time, from bench_accuracy: the full model
 # with IDA (labelled by rtol) and Newmark (labelled by step) at 0.25 m and 0.5 m elements, and
-# the modal reduction (labelled by N, basis cached) with Newmark 1 ms and IDA.  OUTBASE.png/svg:
+# the modal reduction (labelled by N, basis cached) with Newmark 1 ms and 2 ms (also on the 0.5 m
+# mesh) and IDA.  OUTBASE.png/svg:
 # the largest error of the 7 statistics; OUTBASE-sigma.png/svg: the error of sigma.
 set -eu
 csv=$1; out=$2
@@ -36,6 +37,10 @@ plot "< grep '^ida,' '$csv'" using 4:(e($c)) with linespoints pt 7 lw 2 title 'f
      "< grep '^newmark-h0.5m,' '$csv'" using 4:(e($c)) with linespoints pt 4 dt 2 lc rgb 'steelblue' title 'full Newmark, 0.5 m', \\
      "< grep '^modal-newmark,' '$csv'" using 4:(e($c)) with linespoints pt 9 lw 2 lc rgb 'red' title 'modal Newmark 1 ms', \\
      "< grep '^modal-newmark,' '$csv'" using 4:(e($c)):(sprintf('%d', column(14))) with labels offset 0,1 font ',8' tc rgb 'red' notitle, \\
+     "< grep '^modal-newmark-2ms,' '$csv'" using 4:(e($c)) with linespoints pt 8 lw 2 lc rgb 'dark-red' title 'modal Newmark 2 ms', \\
+     "< grep '^modal-newmark-2ms,' '$csv'" using 4:(e($c)):(sprintf('%d', column(14))) with labels offset 0,1 font ',8' tc rgb 'dark-red' notitle, \\
+     "< grep '^modal-newmark-h0.5m,' '$csv'" using 4:(e($c)) with linespoints pt 10 dt 2 lc rgb 'salmon' title 'modal Newmark 1 ms, 0.5 m', \\
+     "< grep '^modal-newmark-2ms-h0.5m,' '$csv'" using 4:(e($c)) with linespoints pt 12 dt 2 lc rgb 'brown' title 'modal Newmark 2 ms, 0.5 m', \\
      "< grep '^modal-ida,' '$csv'" using 4:(e($c)) with linespoints pt 11 lw 2 lc rgb 'dark-orange' title 'modal IDA', \\
      "< grep '^modal-ida,' '$csv'" using 4:(e($c)):(sprintf('%d', column(14))) with labels offset 0,-1 font ',8' tc rgb 'dark-orange' notitle
 GP

@@ -38,8 +38,8 @@ bash bench/plot-accuracy.sh "$out-accuracy.csv" "$out-accuracy"
   awk -F, 'NR == 1 { print "| run | rtol | step s | element m | modes | wall s | error of sigma | largest error | basis first s |"; print "|---|---|---|---|---|---|---|---|---|"; next }
            { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $13, $14, $4, $7, $5, $15 }' "$out-accuracy.csv"
   echo; echo "crossing point (cheapest modal run against fastest full run, each within 0.5 N): $(basename "$out")-crossing.csv"; echo;
-  awk -F, 'NR == 1 { print "| metric | modal run | N | wall s | basis first s | error | full run | setting | wall s | error | modal / full |"; print "|---|---|---|---|---|---|---|---|---|---|---|"; next }
-           { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12 }' "$out-crossing.csv"; } >> "$out.md"
+  awk -F, 'NR == 1 { print "| metric | modal run | N | step s | element m | basis first s | error | full run | setting | error | pairs in turn | modal wall s (median) | full wall s (median) | modal / full (median of pairs) | cheaper |"; print "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"; next }
+           { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $3, $4, $5, $6, $8, $9, $10, $11, $13, $14, $15, $16, $17, $18 }' "$out-crossing.csv"; } >> "$out.md"
 ./build/bench_route_output "$out-route-output.csv"
 { echo; echo "a route run's outputs (post-processing, files, plots) on synthetic routes of 1300 m sections, two pantographs, 200 km/h, 1 kHz: $(basename "$out")-route-output.csv"; echo;
   awk -F, 'NR == 1 { print "| sections | length m | samples | postprocess s | write s | plot s | folder MB |"; print "|---|---|---|---|---|---|---|"; next }
