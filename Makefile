@@ -29,7 +29,7 @@ TEST_SRC := $(wildcard tests/*.c)
 TEST_OBJ := $(TEST_SRC:tests/%.c=$(BUILD)/tobj/%.o)
 BENCH_SRC := $(wildcard bench/*.c)
 
-.PHONY: all test demo demo-all validate route-example bench clean deps sanitize fuzz shared install uninstall dist FORCE
+.PHONY: bench-modal all test demo demo-all validate route-example bench clean deps sanitize fuzz shared install uninstall dist FORCE
 all: $(BUILD)/olesim
 
 deps:
@@ -93,6 +93,13 @@ validate: $(BUILD)/olesim
 
 bench: $(BUILD)/olesim $(BENCH_SRC:bench/%.c=$(BUILD)/bench_%)
 	@bash bench/run.sh
+
+# the modal path's benchmarks alone (bench/modal.sh): eigen-solve, cache, modal against full, crossing
+bench-modal: $(BUILD)/olesim $(BENCH_SRC:bench/%.c=$(BUILD)/bench_%)
+	@out=bench/results/$$(date -u +%Y%m%dT%H%MZ)-modal; \
+	{ echo "# olesim modal benchmark $$(basename $$out)"; echo; \
+	  echo "machine: $$(nproc) cores, $$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); one core per case"; } > $$out.md; \
+	bash bench/modal.sh $$out && cat $$out.md
 
 # the unit tests and tests/cli.sh under AddressSanitizer + UndefinedBehaviorSanitizer, built in build-san/
 SAN_CFLAGS := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
