@@ -5,7 +5,9 @@
  * contact forces of the sample as point loads);
  * messenger support: spring-supported R = R_static - k_s u_m, fixed R = R_static +
  * (K u) at the support's row of the full stiffness matrix (quasi-static: the
- * consistent mass of the two adjacent elements and the damping are left out). */
+ * consistent mass of the two adjacent elements and the damping are left out).
+ * From the DOFs of the state, or (a reduced model) from the elongations, reactions and
+ * curvatures it recovers directly, each linear in u (ole_line_rec, ole_support_functionals). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,16 +23,17 @@ double ole_arm_static_N(const ole_model *m, int s)
     return s > 0 && s + 1 < m->n_masts ? m->steady_arm_force_N[s] : 0.0;
 }
 
-/* the row of the full K at each fixed messenger support's displacement, on the free DOFs */
-static int support_rows(const ole_model *m, ole_results *r)
+/* the row of the full K at each fixed messenger support's displacement, on the free DOFs
+ * (n_masts x OLE_SUP_ROW; -1 / 0 where unused, and at every spring-supported mast) */
+static int fixed_support_rows(const ole_model *m, int *sup_dof, double *sup_k)
 {
     ole_csc K = { 0 }, M = { 0 };
     double *f = calloc(2 * (size_t)m->n_nodes, sizeof *f);
     int rc = f ? ole_assemble_full(m, NULL, 1, &K, &M, f) : OLE_ENUM;
     for (int s = 0; !rc && s < m->n_masts; s++) {
         int nm = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[s]), k = 0;
-        int *dof = r->sup_dof + (size_t)s * OLE_SUP_ROW;
-        double *kv = r->sup_k + (size_t)s * OLE_SUP_ROW;
+        int *dof = sup_dof + (size_t)s * OLE_SUP_ROW;
+        double *kv = sup_k + (size_t)s * OLE_SUP_ROW;
         for (int j = 0; j < OLE_SUP_ROW; j++) { dof[j] = -1; kv[j] = 0; }
         if (m->desc.messenger_support_stiffness_N_m > 0 || nm < 0) continue;
         int64_t c = 2 * (int64_t)nm;   /* K is symmetric: the row is the column */
@@ -45,6 +48,21 @@ static int support_rows(const ole_model *m, ole_results *r)
     ole_csc_free(&K);
     ole_csc_free(&M);
     free(f);
+    return rc;
+}
+
+static int support_rows(const ole_model *m, ole_results *r) { return fixed_support_rows(m, r->sup_dof, r->sup_k); }
+
+int ole_support_functionals(const ole_model *m, int *dof, double *coef)
+{
+    int rc = fixed_support_rows(m, dof, coef);
+    double ks = m->desc.messenger_support_stiffness_N_m;
+    for (int s = 0; !rc && ks > 0 && s < m->n_masts; s++) {   /* R - R_static = -ks u_m */
+        int nm = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[s]);
+        if (nm < 0 || m->nodes[nm].dof_u < 0) continue;
+        dof[(size_t)s * OLE_SUP_ROW] = m->nodes[nm].dof_u;
+        coef[(size_t)s * OLE_SUP_ROW] = -ks;
+    }
     return rc;
 }
 
@@ -89,19 +107,18 @@ static double dofv(const double *y, int dof) { return dof >= 0 ? y[dof] : 0.0; }
 
 void ole_line_forces_sample(const ole_system *s, ole_results *r, size_t k, const double *y)
 {
-    ole_line_forces_sample_kd(s, r, k, y, NULL);
+    ole_line_forces_sample_rq(s, r, k, y, NULL);
 }
 
-void ole_line_forces_sample_kd(const ole_system *s, ole_results *r, size_t k, const double *y, const double *kdyn)
+/* the quantities from the DOFs of y (the full model) */
+static void from_dofs(const ole_system *s, ole_results *r, size_t k, const double *y)
 {
     const ole_model *m = s->m;
     size_t ns = r->n_samples;
     for (int d = 0; d < s->nd; d++)
         r->dropper_N[(size_t)d * ns + k] = fmax(0.0, s->d_flin0[d] + s->d_k[d] * (dofv(y, s->d_m[d]) - dofv(y, s->d_c[d])));
-    double ks = m->desc.messenger_support_stiffness_N_m, ka = m->desc.steady_arm_stiffness_N_m;
+    double ks = m->desc.messenger_support_stiffness_N_m;
     for (int i = 0; i < m->n_masts; i++) {
-        double uc = dofv(y, m->nodes[m->mast_node_c[i]].dof_u);
-        r->arm_N[(size_t)i * ns + k] = i > 0 && i + 1 < m->n_masts ? ole_arm_static_N(m, i) - ka * uc : 0.0;
         double R = ole_support_static_N(m, i);
         if (ks > 0) {
             int nmn = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[i]);
@@ -115,10 +132,36 @@ void ole_line_forces_sample_kd(const ole_system *s, ole_results *r, size_t k, co
         int mn = r->msg_node[i];
         r->msg_kappa[(size_t)i * ns + k] = mn < 0 ? 0.0 : r->kappa0[r->n_sloc + i] + ole_node_curvature_recovered(m, mn, y);
     }
+}
+
+/* the same quantities recovered by a reduced model */
+static void from_recovered(const ole_system *s, ole_results *r, size_t k, const ole_line_rec *rq)
+{
+    const ole_model *m = s->m;
+    size_t ns = r->n_samples;
+    for (int d = 0; d < s->nd; d++)
+        r->dropper_N[(size_t)d * ns + k] = fmax(0.0, s->d_flin0[d] + s->d_k[d] * rq->du[d]);
+    for (int i = 0; i < m->n_masts; i++) {
+        r->support_N[(size_t)i * ns + k] = ole_support_static_N(m, i) + rq->sup_dyn[i];
+        r->msg_kappa[(size_t)i * ns + k] = r->msg_node[i] < 0 ? 0.0 : r->kappa0[r->n_sloc + i] + rq->msg_kd[i];
+    }
+}
+
+void ole_line_forces_sample_rq(const ole_system *s, ole_results *r, size_t k, const double *y, const ole_line_rec *rq)
+{
+    const ole_model *m = s->m;
+    size_t ns = r->n_samples;
+    if (rq) from_recovered(s, r, k, rq);
+    else from_dofs(s, r, k, y);
+    double ka = m->desc.steady_arm_stiffness_N_m;
+    for (int i = 0; i < m->n_masts; i++) {
+        double uc = dofv(y, m->nodes[m->mast_node_c[i]].dof_u);
+        r->arm_N[(size_t)i * ns + k] = i > 0 && i + 1 < m->n_masts ? ole_arm_static_N(m, i) - ka * uc : 0.0;
+    }
     double px[OLE_MAX_PANTO], pf[OLE_MAX_PANTO];   /* the contact forces of this sample (record.c sets them first) */
     int np = r->force_N && r->x_m ? (r->n_panto < OLE_MAX_PANTO ? r->n_panto : OLE_MAX_PANTO) : 0;
     for (int p = 0; p < np; p++) { px[p] = r->x_m[(size_t)p * ns + k]; pf[p] = r->force_N[(size_t)p * ns + k]; }
     for (int i = 0; i < r->n_sloc; i++)   /* the static curvature plus the motion's */
-        r->cw_kappa[(size_t)i * ns + k] = r->kappa0[i] + (kdyn ? kdyn[i] + ole_node_curvature_of_loads(m, r->sloc_node[i], px, pf, np)
-                                                              : ole_node_curvature_loaded(m, r->sloc_node[i], y, px, pf, np));
+        r->cw_kappa[(size_t)i * ns + k] = r->kappa0[i] + (rq ? rq->cw_kd[i] + ole_node_curvature_of_loads(m, r->sloc_node[i], px, pf, np)
+                                                            : ole_node_curvature_loaded(m, r->sloc_node[i], y, px, pf, np));
 }

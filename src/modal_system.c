@@ -24,6 +24,8 @@
 #include "modal_system.h"
 #include "record.h"
 #include "stress.h"
+#include "line_forces.h"
+#include "mesh.h"
 #include "linsolve.h"
 
 static double clampx(double x, double L) { return x < 0 ? 0 : (x > L ? L : x); }
@@ -49,18 +51,6 @@ static void axpy(int n, double a, const double *x, double *y)
  * samples; 128 against 32: the modal Newmark run 6 % faster (bench/results/20261215T1820Z-qcap.csv) */
 #define QCAP 128
 
-/* the recorder lists a DOF more than once (a dropper's clamp is also a curvature DOF): keep each once */
-static int unique_dofs(int *dof, int n, int n_dof)
-{
-    unsigned char *seen = calloc((size_t)n_dof + 1, 1);
-    if (!seen) return n;   /* duplicates are harmless, only slower */
-    int u = 0;
-    for (int i = 0; i < n; i++)
-        if (!seen[dof[i]]) { seen[dof[i]] = 1; dof[u++] = dof[i]; }
-    free(seen);
-    return u;
-}
-
 void ole_msys_free(ole_msys *ms)
 {
     if (ms->rows_own) { free(ms->w2); free(ms->phic); free(ms->B); free(ms->phirec); free(ms->umax); }
@@ -70,25 +60,54 @@ void ole_msys_free(ole_msys *ms)
     free(ms->sig); free(ms->Dinv); free(ms->S); free(ms->piv); free(ms->rhs); free(ms->r);
     free(ms->Fel); free(ms->inv_w2); free(ms->act); free(ms->act_setup); free(ms->g_last);
     free(ms->du_q); free(ms->qy); free(ms->qt); free(ms->qu); free(ms->qk);
+    free(ms->qhit); free(ms->qdh); free(ms->qdu); free(ms->qg); free(ms->rdu);
     memset(ms, 0, sizeof *ms);
 }
 
-/* the stress locations' curvature as linear functionals of the free DOFs (stress.c) */
-static int curvature_rows(ole_msys *ms)
+/* the DOF rows: the contact wire's u at every mast (uplift_m and arm_N read it from yfull) */
+static int mast_rows(ole_msys *ms)
 {
     const ole_model *m = ms->m;
-    ms->n_fun = ole_stress_nodes(m, NULL);
-    int *node = malloc(sizeof *node * ((size_t)ms->n_fun + 1));
+    ms->rec_dof = calloc((size_t)m->n_masts + 1, sizeof *ms->rec_dof);
+    if (!ms->rec_dof) return OLE_ENUM;
+    ms->n_rec = 0;
+    for (int i = 0; i < m->n_masts; i++) {
+        int dof = m->nodes[m->mast_node_c[i]].dof_u;
+        if (dof >= 0) ms->rec_dof[ms->n_rec++] = dof;
+    }
+    return OLE_OK;
+}
+
+/* the functional rows (modal_system.h): each mast's support reaction (line_forces.c) and
+ * messenger curvature, each contact-wire stress location's curvature (stress.c) */
+static int functional_rows(ole_msys *ms)
+{
+    const ole_model *m = ms->m;
+    int nm = m->n_masts, ns = ole_stress_nodes(m, NULL), W = OLE_MSYS_FUN_W;
+    ms->n_fun = 2 * nm + ns;
+    int *node = malloc(sizeof *node * ((size_t)ns + 1));
     double *scratch = calloc((size_t)m->n_dof + 1, sizeof *scratch);
     ms->fun_nc = calloc((size_t)ms->n_fun + 1, sizeof *ms->fun_nc);
-    ms->fun_dof = calloc(6 * (size_t)ms->n_fun + 1, sizeof *ms->fun_dof);
-    ms->fun_coef = calloc(6 * (size_t)ms->n_fun + 1, sizeof *ms->fun_coef);
+    ms->fun_dof = malloc(sizeof *ms->fun_dof * ((size_t)W * (size_t)ms->n_fun + 1));
+    ms->fun_coef = calloc((size_t)W * (size_t)ms->n_fun + 1, sizeof *ms->fun_coef);
     ms->kd = calloc((size_t)ms->n_fun + 1, sizeof *ms->kd);
     int ok = node && scratch && ms->fun_nc && ms->fun_dof && ms->fun_coef && ms->kd;
     if (ok) {
+        for (size_t i = 0; i < (size_t)W * (size_t)ms->n_fun; i++) ms->fun_dof[i] = -1;
+        ok = ole_support_functionals(m, ms->fun_dof, ms->fun_coef) == OLE_OK;
+    }
+    for (int i = 0; ok && i < nm; i++) {
+        int c = 0;
+        while (c < W && ms->fun_dof[W * i + c] >= 0) c++;
+        ms->fun_nc[i] = c;
+        int mn = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[i]);   /* line_forces.c's msg_node */
+        if (mn >= 0) ms->fun_nc[nm + i] = ole_curvature_functional(m, mn, scratch, ms->fun_dof + W * (nm + i), ms->fun_coef + W * (nm + i));
+    }
+    if (ok) {
         ole_stress_nodes(m, node);
-        for (int i = 0; i < ms->n_fun; i++)
-            ms->fun_nc[i] = ole_curvature_functional(m, node[i], scratch, ms->fun_dof + 6 * i, ms->fun_coef + 6 * i);
+        for (int i = 0; i < ns; i++)
+            ms->fun_nc[2 * nm + i] = ole_curvature_functional(m, node[i], scratch, ms->fun_dof + W * (2 * nm + i),
+                                                             ms->fun_coef + W * (2 * nm + i));
     }
     free(node); free(scratch);
     return ok ? OLE_OK : OLE_ENUM;
@@ -110,10 +129,7 @@ int ole_msys_alloc(ole_msys *ms, const ole_system *s, int n_modes, int ns, int o
     ms->cap_w = s->np + s->nd;
     size_t Nz = (size_t)N, cw = (size_t)ms->cap_w + 1, nsm = cw + 2 * (size_t)s->P;
     ms->cd = malloc(sizeof(double) * Nz);
-    ms->n_rec = ole_record_dofs_nocurv(m, NULL);
-    ms->rec_dof = calloc((size_t)ms->n_rec + 1, sizeof(int));
-    if (ms->rec_dof) { ole_record_dofs_nocurv(m, ms->rec_dof); ms->n_rec = unique_dofs(ms->rec_dof, ms->n_rec, n); }
-    if (curvature_rows(ms) != OLE_OK) { ole_msys_free(ms); snprintf(err, errlen, "modal reduction: out of memory"); return OLE_ENUM; }
+    if (mast_rows(ms) != OLE_OK || functional_rows(ms) != OLE_OK) { ole_msys_free(ms); snprintf(err, errlen, "modal reduction: out of memory"); return OLE_ENUM; }
     size_t nrf = (size_t)ms->n_rec + (size_t)ms->n_fun;
     ms->rows_own = own_rows;
     if (own_rows) {
@@ -128,6 +144,12 @@ int ole_msys_alloc(ole_msys *ms, const ole_system *s, int n_modes, int ns, int o
     ms->qt = malloc(sizeof(double) * QCAP);
     ms->qk = malloc(sizeof(size_t) * QCAP);
     ms->qu = malloc(sizeof(double) * QCAP * (nrf + 1));
+    size_t ndz = (size_t)s->nd + 1;
+    ms->qhit = calloc(QCAP, 1);
+    ms->qdh = malloc(sizeof(double) * QCAP * ndz);
+    ms->qdu = malloc(sizeof(double) * QCAP * ndz);
+    ms->qg = malloc(sizeof(double) * QCAP * Nz);
+    ms->rdu = calloc(ndz, sizeof(double));
     ms->yfull = calloc(2 * (size_t)n + 2 * (size_t)s->P, sizeof(double));
     ms->du = calloc((size_t)s->nd + 1, sizeof(double));
     ms->du_q = malloc(sizeof(double) * Nz);
@@ -147,7 +169,8 @@ int ole_msys_alloc(ole_msys *ms, const ole_system *s, int n_modes, int ns, int o
     ms->g_last = calloc(cw, sizeof(double));
     if ((own_rows && (!ms->w2 || !ms->phic || !ms->B || !ms->phirec || !ms->umax)) || !ms->cd || !ms->rec_dof || !ms->yfull || !ms->du ||
         !ms->a || !ms->wkind || !ms->W || !ms->Y || !ms->sig || !ms->Dinv || !ms->S || !ms->piv || !ms->rhs || !ms->r ||
-        !ms->act || !ms->act_setup || !ms->g_last || !ms->du_q || !ms->qy || !ms->qt || !ms->qk || !ms->qu) {
+        !ms->act || !ms->act_setup || !ms->g_last || !ms->du_q || !ms->qy || !ms->qt || !ms->qk || !ms->qu
+        || !ms->qhit || !ms->qdh || !ms->qdu || !ms->qg || !ms->rdu) {
         snprintf(err, errlen, "modal reduction: out of memory (%d modes)", N);
         ole_msys_free(ms);
         return OLE_ENUM;
@@ -190,10 +213,10 @@ static void gather_rows(ole_msys *ms, const ole_modes *b, const double *phi_s)
         }
         for (int i = 0; i < ms->n_rec; i++) GATHER(ms->phirec + (size_t)i * Nz, ms->rec_dof[i]);
 #undef GATHER
-        for (int i = 0; i < ms->n_fun; i++) {   /* the curvature rows */
+        for (int i = 0; i < ms->n_fun; i++) {   /* the functional rows */
             double *o = ms->phirec + ((size_t)ms->n_rec + (size_t)i) * Nz + k0;
-            const int *dof = ms->fun_dof + 6 * i;
-            const double *cf = ms->fun_coef + 6 * i;
+            const int *dof = ms->fun_dof + OLE_MSYS_FUN_W * i;
+            const double *cf = ms->fun_coef + OLE_MSYS_FUN_W * i;
             for (int j = 0; j < kb; j++) {
                 double v = 0;
                 for (int c = 0; c < ms->fun_nc[i]; c++) v += cf[c] * ph[j][dof[c]];
@@ -402,7 +425,7 @@ void ole_msys_roots(ole_msys *ms, double t, const double *y, double *g)
 const double *ole_msys_full(ole_msys *ms, double t, const double *y)
 {
     int N = ms->N;
-    for (int i = 0; i < ms->n_rec; i++)   /* the recorder's DOFs first: a contact element's then sees its own value */
+    for (int i = 0; i < ms->n_rec; i++)   /* the DOF rows first: a contact element's then sees its own value */
         ms->yfull[ms->rec_dof[i]] = dot(N, ms->phirec + (size_t)i * N, y);
     for (int p = 0; p < ms->np; p++) {
         mcontact c;
@@ -423,45 +446,79 @@ const double *ole_msys_contact_state(ole_msys *ms, double t, const double *y)
 }
 
 /* the residual flexibility's uplift at the contact element's u DOFs (contact()) enters the
- * curvature rows as it enters ms->yfull: through the functionals' coefficients there */
-static void lift_curvature(ole_msys *ms, const mcontact *c)
+ * recovered quantities as it enters ms->yfull: the contact-wire curvature rows through the
+ * functionals' coefficients there, the droppers' elongations at their contact-wire ends (the
+ * support and messenger rows read messenger DOFs only) */
+static void lift_rows(ole_msys *ms, const mcontact *c)
 {
-    for (int i = 0; i < ms->n_fun; i++)
+    const int W = OLE_MSYS_FUN_W;
+    for (int i = 2 * ms->m->n_masts; i < ms->n_fun; i++)
         for (int k = 0; k < ms->fun_nc[i]; k++) {
-            int d = ms->fun_dof[6 * i + k];
-            if (d == c->lift_dof[0] || d == c->lift_dof[1]) ms->kd[i] += ms->fun_coef[6 * i + k] * c->lift;
+            int d = ms->fun_dof[W * i + k];
+            if (d == c->lift_dof[0] || d == c->lift_dof[1]) ms->kd[i] += ms->fun_coef[W * i + k] * c->lift;
         }
+    for (int d = 0; d < ms->nd; d++) {
+        int dc = ms->s->d_c[d];
+        if (dc >= 0 && (dc == c->lift_dof[0] || dc == c->lift_dof[1])) ms->rdu[d] -= c->lift;
+    }
+}
+
+/* the queued samples' dropper elongations that are not the step's product: B [q_j]^T in one
+ * dgemm (into qdu, compact, in queue order); returns how many */
+static int dropper_rows(ole_msys *ms)
+{
+    int N = ms->N, nq = ms->nq, ny = ms->ny, nu = 0;
+    for (int j = 0; j < nq; j++) nu += !ms->qhit[j];
+    if (!nu || !ms->nd) return nu;
+    const double *Q = ms->qy;
+    int ld = ny;
+    if (nu < nq) {   /* gather the others' q */
+        for (int j = 0, u = 0; j < nq; j++)
+            if (!ms->qhit[j]) memcpy(ms->qg + (size_t)u++ * N, ms->qy + (size_t)j * ny, sizeof(double) * (size_t)N);
+        Q = ms->qg;
+        ld = N;
+    }
+    cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, nu, ms->nd, N, 1.0, Q, ld, ms->B, N, 0.0, ms->qdu, ms->nd);
+    return nu;
 }
 
 int ole_msys_flush(ole_msys *ms, ole_results *r, char *err, size_t errlen)
 {
-    int N = ms->N, nq = ms->nq, ny = ms->ny, rc = OLE_OK;
-    ms->nq = 0;
+    int N = ms->N, nq = ms->nq, ny = ms->ny, nm = ms->m->n_masts, rc = OLE_OK;
     if (!nq) return OLE_OK;
-    /* U ((n_rec + n_fun) x nq) = Phi_rec Q^T, Q's rows the queued states' first N entries: the recorded
-     * DOFs, then the stress locations' dynamic curvature */
+    /* U ((n_rec + n_fun) x nq) = Phi_rec Q^T, Q's rows the queued states' first N entries: the DOF
+     * rows, then the functional rows */
     cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, ms->n_rec + ms->n_fun, nq, N, 1.0, ms->phirec, N, ms->qy, ny,
                 0.0, ms->qu, nq);
-    for (int j = 0; j < nq && !rc; j++) {
+    dropper_rows(ms);
+    ms->nq = 0;
+    const ole_line_rec rq = { ms->rdu, ms->kd, ms->kd + nm, ms->kd + 2 * nm };
+    size_t nd = (size_t)ms->nd;
+    for (int j = 0, u = 0; j < nq && !rc; j++) {
         const double *y = ms->qy + (size_t)j * ny;
         for (int i = 0; i < ms->n_rec; i++) ms->yfull[ms->rec_dof[i]] = ms->qu[(size_t)i * nq + j];
         for (int i = 0; i < ms->n_fun; i++) ms->kd[i] = ms->qu[((size_t)ms->n_rec + (size_t)i) * nq + j];
-        for (int p = 0; p < ms->np; p++) {   /* after the recorder's DOFs: a contact element's sees its own value */
+        memcpy(ms->rdu, ms->qhit[j] ? ms->qdh + (size_t)j * nd : ms->qdu + (size_t)u++ * nd, sizeof(double) * nd);
+        for (int p = 0; p < ms->np; p++) {   /* after the DOF rows: a contact element's sees its own value */
             mcontact c;
             contact(ms, p, ms->qt[j], y, &c, NULL);
-            if (c.lift != 0.0) lift_curvature(ms, &c);
+            if (c.lift != 0.0) lift_rows(ms, &c);
         }
         memcpy(ms->yfull + 2 * ms->n, y + 2 * N, sizeof(double) * 2 * (size_t)ms->P);
-        rc = ole_record_sample_kd(ms->s, r, ms->qk[j], ms->qt[j], ms->yfull, ms->kd, err, errlen);
+        rc = ole_record_sample_rq(ms->s, r, ms->qk[j], ms->qt[j], ms->yfull, &rq, err, errlen);
     }
     return rc;
 }
 
 int ole_msys_sample(ole_msys *ms, ole_results *r, size_t k, double t, const double *y, char *err, size_t errlen)
 {
-    memcpy(ms->qy + (size_t)ms->nq * ms->ny, y, sizeof(double) * (size_t)ms->ny);
-    ms->qt[ms->nq] = t;
-    ms->qk[ms->nq] = k;
+    int j = ms->nq;
+    memcpy(ms->qy + (size_t)j * ms->ny, y, sizeof(double) * (size_t)ms->ny);
+    ms->qt[j] = t;
+    ms->qk[j] = k;
+    /* at the q of the last dropper product (e.g. a Newmark step's end): its B q, bitwise the state's */
+    ms->qhit[j] = ms->nd > 0 && !memcmp(ms->du_q, y, sizeof(double) * (size_t)ms->N);
+    if (ms->qhit[j]) memcpy(ms->qdh + (size_t)j * ms->nd, ms->du, sizeof(double) * (size_t)ms->nd);
     if (++ms->nq < ms->qcap) return OLE_OK;
     return ole_msys_flush(ms, r, err, errlen);
 }

@@ -21,6 +21,9 @@
 #define OLE_MODAL_SYSTEM_H
 #include "system.h"
 
+/* the most DOFs one functional row of the recovery reads (OLE_SUP_ROW >= 6 curvature DOFs) */
+#define OLE_MSYS_FUN_W OLE_SUP_ROW
+
 typedef struct {
     const ole_system *s;
     const ole_model *m;
@@ -29,17 +32,24 @@ typedef struct {
     double *w2, *cd;           /* w^2, modal damping alpha + beta w^2 */
     double *phic;              /* (2 n_nodes_c) x N row-major: rows of Phi at contact-wire node i's u (2i) and r (2i+1); 0 if fixed */
     double *B;                 /* nd x N row-major: b_d */
-    int n_rec, *rec_dof;       /* the DOFs the recorder reads (ole_record_dofs_nocurv) */
-    int n_fun;                 /* the contact wire's stress locations (ole_stress_nodes): their dynamic curvature is
-                                  recovered as one row each, sum_c coef_c Phi[dof_c, :] (ole_curvature_functional) */
-    int *fun_nc, *fun_dof;     /* n_fun; n_fun x 6 */
-    double *fun_coef, *kd;     /* n_fun x 6; n_fun: one sample's curvatures (ole_record_sample_kd) */
-    double *phirec;            /* (n_rec + n_fun) x N row-major: Phi's rows at the DOFs (each once), then the curvature rows */
+    /* the output samples' recovery (ole_msys_sample): one row per recorded quantity, not per DOF */
+    int n_rec, *rec_dof;       /* DOF rows: the contact wire's u at every mast (uplift_m, arm_N), written into yfull */
+    int n_fun;                 /* functional rows sum_c coef_c Phi[dof_c, :]: n_masts support reactions' dynamic part
+                                  (ole_support_functionals), n_masts messenger curvatures at the masts, then the
+                                  contact wire's n_fun - 2 n_masts stress locations' curvatures (ole_curvature_functional) */
+    int *fun_nc, *fun_dof;     /* n_fun; n_fun x OLE_MSYS_FUN_W */
+    double *fun_coef, *kd;     /* n_fun x OLE_MSYS_FUN_W; n_fun: one sample's values of the functionals */
+    double *phirec;            /* (n_rec + n_fun) x N row-major: the DOF rows, then the functional rows */
     /* output samples queued for one batched recovery (ole_msys_sample): Phi_rec [q_1 .. q_nq]
-     * is one dgemm, so Phi_rec (n_rec x N, larger than the caches) is read once per batch */
+     * is one dgemm, so Phi_rec (larger than the caches) is read once per batch; the droppers'
+     * elongations are B q: the step's own product ms->du where a sample's q is du_q (qhit), one
+     * dgemm with B over the others */
     int qcap, nq;
-    double *qy, *qt, *qu;      /* qcap x ny states, qcap times, n_rec x qcap recovered DOFs */
+    double *qy, *qt, *qu;      /* qcap x ny states, qcap times, (n_rec + n_fun) x qcap recovered rows */
     size_t *qk;                /* qcap sample indices */
+    unsigned char *qhit;       /* qcap: 1 where the sample's q was bitwise du_q (its B q copied into qdh) */
+    double *qdh, *qdu, *qg;    /* qcap x nd: B q of the hits, of the others (compact); qcap x N gathered q */
+    double *rdu;               /* nd: one sample's elongations */
     double *umax;              /* N: largest |Phi| over the translational DOFs (tolerance scaling) */
     int rows_own;              /* w2, umax, phic, B, phirec allocated here (1) or inside map (0) */
     void *map;                 /* the read-only mapping of a cache entry they point into (modes_cache.c), or NULL */
@@ -94,14 +104,13 @@ void ole_msys_roots(ole_msys *ms, double t, const double *y, double *g);
 void ole_msys_roots_last(const ole_msys *ms, double *g);
 /* 1 if the active set of the last ole_msys_rhs differs from the last setup's */
 int ole_msys_active_changed(const ole_msys *ms);
-/* fill ms->yfull from y: u at the contact elements' DOFs and at those the recorder reads
- * (ole_record_dofs: masts, droppers, supports), the pantograph state;
- * returns ms->yfull, the state ole_record_sample reads */
+/* fill ms->yfull from y: u at the contact elements' DOFs and at the DOF rows (the contact
+ * wire at every mast), the pantograph state; returns ms->yfull (what ole_system_contact reads) */
 const double *ole_msys_full(ole_msys *ms, double t, const double *y);
 /* the scratch state with only what ole_system_contact reads (each pantograph's contact element
  * and the pantograph states): all ole_record_root reads, without the n_rec x N recovery */
 const double *ole_msys_contact_state(ole_msys *ms, double t, const double *y);
-/* record output sample k at (t, y) through ole_record_sample, queued: the queue is recovered
+/* record output sample k at (t, y) through ole_record_sample_rq, queued: the queue is recovered
  * and recorded in order when full and by ole_msys_flush (call it before reading r) */
 int ole_msys_sample(ole_msys *ms, ole_results *r, size_t k, double t, const double *y, char *err, size_t errlen);
 int ole_msys_flush(ole_msys *ms, ole_results *r, char *err, size_t errlen);

@@ -2,12 +2,13 @@
  * of everything that determines the basis -- the program version, the assembled catenary K
  * and M (mesh, wires, droppers taut, supports), the droppers' end DOFs and the line length
  * (the static corrections), the request (N or f_max), the static-correction choice and step
- * -- and of nothing else (speed, pantograph, window, integrator).  An entry (format 3) holds
+ * -- and of nothing else (speed, pantograph, window, integrator).  An entry (format 4) holds
  * what the modal system (modal_system.h) reads of the basis, not the whole basis: the
  * frequencies (modes and static vectors), the rows of Phi at the contact wire's DOFs, the
- * droppers' ends and the recorder's DOFs, the stress locations' curvature rows, the tolerance
- * scales, the residual flexibility's K^-1 blocks, and the DOF numbers of those rows (checked
- * against the model).  Header (magic,
+ * droppers' b_d, the recovery's rows (the contact wire at the masts; the functional rows:
+ * support reactions, messenger and contact-wire curvatures), the tolerance scales, the
+ * residual flexibility's K^-1 blocks, and the DOF numbers of those rows (checked against the
+ * model).  Header (magic,
  * version, key, sizes, its own checksum), payload, payload checksum: a hit reads every byte
  * it uses once and checks it; anything that does not match is a miss and is recomputed.
  * Written to a temporary file and renamed: concurrent writers of one entry cannot corrupt
@@ -26,7 +27,8 @@
 #include "modes_cache.h"
 #include "modal_system.h"
 
-#define MAGIC "OLEMODE3"   /* 3: the modal system's rows of the basis, not the whole basis */
+#define MAGIC "OLEMODE4"   /* 3: the modal system's rows of the basis, not the whole basis; 4: one recovery row per
+                              recorded quantity (format 3's per-DOF rows are refused by this magic) */
 #define FNV_OFF 0xcbf29ce484222325ull
 #define FNV_PRIME 0x100000001b3ull
 
@@ -35,7 +37,7 @@ typedef struct {
     char version[24];
     uint64_t key;
     int64_t n_dof, n_eig, ns, nc, nd, n_rec, n_fun, nfel;   /* FE DOFs, modes, static vectors, contact-wire nodes,
-                                                        droppers, recorded DOFs, curvature rows, residual-flexibility entries */
+                                                        droppers, DOF rows, functional rows, residual-flexibility entries */
     uint64_t checksum;                               /* of the payload */
     uint64_t head_sum;                               /* of everything above */
 } cache_head;
@@ -134,21 +136,23 @@ static void msys_sections(const ole_msys *ms, int64_t *ids, size_t nids, section
 }
 
 /* the DOF numbers of the saved rows (contact-wire u, r per node; droppers' messenger and
- * contact-wire ends; the recorder's DOFs): an entry is for these rows or for none */
+ * contact-wire ends; the DOF rows; each functional row's count and DOFs): an entry is for
+ * these rows or for none */
 static int64_t *row_ids(const ole_msys *ms, size_t *nids)
 {
     const ole_model *m = ms->m;
     const ole_system *s = ms->s;
     int nc = m->n_nodes_c;
-    *nids = 2 * (size_t)nc + 2 * (size_t)ms->nd + (size_t)ms->n_rec + 7 * (size_t)ms->n_fun;
+    const int W = OLE_MSYS_FUN_W;
+    *nids = 2 * (size_t)nc + 2 * (size_t)ms->nd + (size_t)ms->n_rec + (size_t)(1 + W) * (size_t)ms->n_fun;
     int64_t *id = malloc(sizeof *id * (*nids + 1)), *o = id;
     if (!id) return NULL;
     for (int i = 0; i < nc; i++) { *o++ = m->nodes[i].dof_u; *o++ = m->nodes[i].dof_r; }
     for (int d = 0; d < ms->nd; d++) { *o++ = s->d_m[d]; *o++ = s->d_c[d]; }
     for (int i = 0; i < ms->n_rec; i++) *o++ = ms->rec_dof[i];
-    for (int i = 0; i < ms->n_fun; i++) {   /* each curvature row's DOFs */
+    for (int i = 0; i < ms->n_fun; i++) {   /* each functional row's DOFs */
         *o++ = ms->fun_nc[i];
-        for (int c = 0; c < 6; c++) *o++ = c < ms->fun_nc[i] ? ms->fun_dof[6 * i + c] : -1;
+        for (int c = 0; c < W; c++) *o++ = c < ms->fun_nc[i] ? ms->fun_dof[W * i + c] : -1;
     }
     return id;
 }

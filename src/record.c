@@ -9,8 +9,6 @@
 #include "record.h"
 #include "snapshot.h"
 #include "line_forces.h"
-#include "mesh.h"
-#include "stress.h"
 
 /* beyond these a run has diverged: no catenary sees a contact force of 100 MN or moves 100 m */
 #define OLE_DIVERGED_N 1e8
@@ -85,10 +83,10 @@ void ole_results_free(ole_results *r)
 int ole_record_sample(const ole_system *s, ole_results *r, size_t k, double t, const double *y,
                       char *err, size_t errlen)
 {
-    return ole_record_sample_kd(s, r, k, t, y, NULL, err, errlen);
+    return ole_record_sample_rq(s, r, k, t, y, NULL, err, errlen);
 }
 
-int ole_record_sample_kd(const ole_system *s, ole_results *r, size_t k, double t, const double *y, const double *kdyn,
+int ole_record_sample_rq(const ole_system *s, ole_results *r, size_t k, double t, const double *y, const ole_line_rec *rq,
                          char *err, size_t errlen)
 {
     const ole_model *m = s->m;
@@ -126,42 +124,9 @@ int ole_record_sample_kd(const ole_system *s, ole_results *r, size_t k, double t
         r->uplift_m[(size_t)i * ns + k] = dof >= 0 ? y[dof] : 0.0;
     }
     ole_snapshot_take(s, r, k, y);
-    ole_line_forces_sample_kd(s, r, k, y, kdyn);
+    ole_line_forces_sample_rq(s, r, k, y, rq);
     return OLE_OK;
 }
-
-static int record_dofs(const ole_model *m, int *dofs, int curvature)
-{
-    int n = 0;
-#define PUT(d) do { int d_ = (d); if (d_ >= 0) { if (dofs) dofs[n] = d_; n++; } } while (0)
-    for (int i = 0; i < m->n_masts; i++) PUT(m->nodes[m->mast_node_c[i]].dof_u);
-    for (int i = 0; i < m->n_droppers; i++) {
-        if (m->droppers[i].missing) continue;
-        PUT(m->nodes[m->droppers[i].node_c].dof_u);
-        PUT(m->nodes[m->droppers[i].node_m].dof_u);
-    }
-    int first, end;
-    ole_mesh_wire_range(m, OLE_WIRE_MESSENGER, &first, &end);
-    for (int i = 0; i < m->n_masts; i++) {
-        int nm = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[i]);
-        if (nm < 0) continue;
-        PUT(m->nodes[nm].dof_u);   /* spring-supported: the spring's stretch */
-        PUT(m->nodes[nm].dof_r);
-        for (int j = nm - 1; j <= nm + 1; j += 2)
-            if (j >= first && j < end) { PUT(m->nodes[j].dof_u); PUT(m->nodes[j].dof_r); }
-    }
-    for (int i = 0; curvature && i < m->n_droppers + m->n_masts; i++) {   /* the stress locations' curvature (ole_stress_nodes) */
-        int node = i < m->n_droppers ? (m->droppers[i].missing ? -1 : m->droppers[i].node_c)
-                 : (i > m->n_droppers && i + 1 < m->n_droppers + m->n_masts ? m->mast_node_c[i - m->n_droppers] : -1);
-        int cd[6], nc = node >= 0 ? ole_curvature_dofs(m, node, cd) : 0;
-        for (int j = 0; j < nc; j++) PUT(cd[j]);
-    }
-#undef PUT
-    return n;
-}
-
-int ole_record_dofs(const ole_model *m, int *dofs) { return record_dofs(m, dofs, 1); }
-int ole_record_dofs_nocurv(const ole_model *m, int *dofs) { return record_dofs(m, dofs, 0); }
 
 void ole_record_event(ole_results *r, double t, double x, int kind, int index)
 {

@@ -226,74 +226,151 @@ TEST(curvature_functional_and_loads)
     ole_desc_free(&d);
 }
 
-/* a modal run's recovery (ole_msys_full) fills every DOF the recorder reads besides the
- * curvature DOFs (ole_record_dofs_nocurv) with u = Phi q exactly, so dropper, steady-arm and
- * support forces are the model's; the curvature rows give the stress locations' curvature;
- * and a fixed support's stiffness row (line_forces.c) uses only DOFs of that list */
-TEST(modal_recovery_fills_recorder_dofs)
+/* the free DOFs' vector u = Phi q of a modal state (q = y's first N entries), into a full-layout state */
+static void modal_u(const ole_modes *b, int n, int N, const double *y, double *u)
+{
+    memset(u, 0, sizeof *u * (size_t)n);
+    for (int k = 0; k < N; k++)
+        for (int i = 0; i < n; i++) u[i] += b->phi[(size_t)k * n + i] * y[k];
+}
+
+/* a modal system of 30 modes on 2 spans: fixed messenger supports (ks 0) or springs */
+static ole_model *recovery_model(ole_desc *d, double ks, ole_modes *b, ole_system *s, ole_msys *ms)
+{
+    char err[OLE_ERRLEN];
+    fx_reference_spans(d, 2);
+    d->start_x_m = 30;
+    d->messenger_support_stiffness_N_m = ks;
+    ole_model *m = fx_compile(d);
+    CHECK(ole_modes_compute(m, 30, 0, b, err, sizeof err) == 0);
+    ole_run_opts o;
+    ole_run_opts_default(d, &o);
+    CHECK(ole_system_init(s, m, &o, err, sizeof err) == 0);
+    CHECK(ole_msys_init(ms, s, b, 30, NULL, NULL, 0, err, sizeof err) == 0);
+    return m;
+}
+
+static double rel_err(double a, double b, double scale) { return fabs(a - b) / (scale > 0 ? scale : 1.0); }
+
+/* a modal run's recovery: one row per recorded quantity.  The DOF rows (ole_msys_full) give the
+ * contact wire's u at the masts; the functional rows each mast's support reaction (fixed and
+ * spring-supported messenger), messenger curvature and each stress location's contact-wire
+ * curvature; B the droppers' elongations: each equal to the DOF-based value of u = Phi q to
+ * 1e-12 relative, and the line forces recorded from them (ole_line_forces_sample_rq) equal the
+ * full recorder's on that u */
+TEST(modal_recovery_rows_equal_dof_recovery)
+{
+    for (int spring = 0; spring < 2; spring++) {
+        ole_desc d;
+        ole_modes b;
+        ole_system s;
+        ole_msys ms;
+        ole_model *m = recovery_model(&d, spring ? 2e6 : 0.0, &b, &s, &ms);
+        int N = ms.N, n = m->n_dof, nm = m->n_masts;
+        CHECK(ms.n_fun == 2 * nm + ole_stress_nodes(m, NULL));
+        double *y = calloc((size_t)ms.ny, sizeof *y), *yu = calloc(2 * (size_t)n + 2 * (size_t)s.P, sizeof *yu);
+        double *v = calloc((size_t)(ms.n_rec + ms.n_fun), sizeof *v), *du = calloc((size_t)s.nd + 1, sizeof *du);
+        srand(3 + spring);
+        for (int k = 0; k < N; k++) y[k] = 1e-3 * ((double)rand() / RAND_MAX - 0.5);
+        modal_u(&b, n, N, y, yu);
+        const double *yf = ole_msys_full(&ms, 0.0, y);
+        double worst = 0;
+        for (int i = 0; i < ms.n_rec; i++) worst = fmax(worst, fabs(yf[ms.rec_dof[i]] - yu[ms.rec_dof[i]]));
+        CHECK(ms.n_rec == nm - 2 || ms.n_rec == nm);   /* the contact wire at every mast (the end masts' may be fixed) */
+        CHECK(worst <= 1e-15);
+        for (int i = 0; i < ms.n_rec + ms.n_fun; i++)
+            for (int k = 0; k < N; k++) v[i] += ms.phirec[(size_t)i * N + k] * y[k];
+        for (int dd = 0; dd < s.nd; dd++)
+            for (int k = 0; k < N; k++) du[dd] += ms.B[(size_t)dd * N + k] * y[k];
+        ole_results r, rf;
+        memset(&r, 0, sizeof r);
+        memset(&rf, 0, sizeof rf);
+        r.n_samples = rf.n_samples = 1;
+        CHECK(ole_line_forces_alloc(m, &r) == 0 && ole_line_forces_alloc(m, &rf) == 0);
+        const double *fv = v + ms.n_rec;
+        ole_line_rec rq = { du, fv, fv + nm, fv + 2 * nm };
+        ole_line_forces_sample_rq(&s, &r, 0, yf, &rq);
+        ole_line_forces_sample(&s, &rf, 0, yu);
+        /* each functional row against its DOF-based value, relative to the largest such value */
+        double ssc = 0, ksc = 0, dsc = 0, esup = 0, emsg = 0, ecw = 0, edu = 0, ef = 0;
+        for (int i = 0; i < nm; i++) {
+            ssc = fmax(ssc, fabs(rf.support_N[i] - ole_support_static_N(m, i)));
+            if (r.msg_node[i] >= 0) ksc = fmax(ksc, fabs(ole_node_curvature_recovered(m, r.msg_node[i], yu)));
+        }
+        for (int i = 0; i < r.n_sloc; i++) ksc = fmax(ksc, fabs(ole_node_curvature_recovered(m, r.sloc_node[i], yu)));
+        for (int dd = 0; dd < s.nd; dd++) dsc = fmax(dsc, fabs(yu[s.d_m[dd]] - (s.d_c[dd] >= 0 ? yu[s.d_c[dd]] : 0)));
+        for (int i = 0; i < nm; i++) {
+            esup = fmax(esup, rel_err(ole_support_static_N(m, i) + fv[i], rf.support_N[i], ssc));
+            if (r.msg_node[i] >= 0) emsg = fmax(emsg, rel_err(fv[nm + i], ole_node_curvature_recovered(m, r.msg_node[i], yu), ksc));
+        }
+        for (int i = 0; i < r.n_sloc; i++) ecw = fmax(ecw, rel_err(fv[2 * nm + i], ole_node_curvature_recovered(m, r.sloc_node[i], yu), ksc));
+        for (int dd = 0; dd < s.nd; dd++) edu = fmax(edu, rel_err(du[dd], yu[s.d_m[dd]] - (s.d_c[dd] >= 0 ? yu[s.d_c[dd]] : 0), dsc));
+        /* and the recorded line forces */
+        for (int dd = 0; dd < s.nd; dd++) ef = fmax(ef, rel_err(r.dropper_N[dd], rf.dropper_N[dd], fabs(rf.dropper_N[dd])));
+        for (int i = 0; i < nm; i++) {
+            ef = fmax(ef, rel_err(r.support_N[i], rf.support_N[i], fabs(rf.support_N[i])));
+            ef = fmax(ef, rel_err(r.arm_N[i], rf.arm_N[i], fabs(rf.arm_N[i])));
+            ef = fmax(ef, rel_err(r.msg_kappa[i], rf.msg_kappa[i], fabs(rf.msg_kappa[i])));
+        }
+        for (int i = 0; i < r.n_sloc; i++) ef = fmax(ef, rel_err(r.cw_kappa[i], rf.cw_kappa[i], fabs(rf.cw_kappa[i])));
+        NOTE("%s supports: largest relative differences: support %.2g (of %.3g N), messenger curvature %.2g, contact-wire "
+             "curvature %.2g (of %.3g 1/m), dropper elongation %.2g (of %.3g m); recorded forces %.2g",
+             spring ? "spring" : "fixed", esup, ssc, emsg, ecw, ksc, edu, dsc, ef);
+        CHECK(ssc > 0 && ksc > 0 && dsc > 0);
+        CHECK(esup <= 1e-12 && emsg <= 1e-12 && ecw <= 1e-12 && edu <= 1e-12 && ef <= 1e-12);
+        ole_line_forces_free(&r);
+        ole_line_forces_free(&rf);
+        free(y); free(yu); free(v); free(du);
+        ole_msys_free(&ms);
+        ole_system_free(&s);
+        ole_modes_free(&b);
+        ole_model_free(m);
+        ole_desc_free(&d);
+    }
+}
+
+/* a sample queued at the q of the system's last dropper product (ms->du_q, e.g. a Newmark step's
+ * end) reuses that product; one at another q goes through the batch's dgemm with B: the same
+ * dropper forces to rounding, both equal to the DOF-based ones */
+TEST(modal_recovery_reuses_step_product)
 {
     ole_desc d;
-    fx_reference_spans(&d, 2);
-    d.start_x_m = 30;
-    ole_model *m = fx_compile(&d);
-    char err[OLE_ERRLEN];
     ole_modes b;
-    CHECK(ole_modes_compute(m, 30, 0, &b, err, sizeof err) == 0);
+    ole_system s;
+    ole_msys ms;
+    ole_model *m = recovery_model(&d, 0.0, &b, &s, &ms);
+    char err[OLE_ERRLEN];
     ole_run_opts o;
     ole_run_opts_default(&d, &o);
-    ole_system s;
-    CHECK(ole_system_init(&s, m, &o, err, sizeof err) == 0);
-    ole_msys ms;
-    CHECK(ole_msys_init(&ms, &s, &b, 30, NULL, NULL, 0, err, sizeof err) == 0);
-    int nrec = ole_record_dofs_nocurv(m, NULL), N = ms.N, n = m->n_dof;
-    int *dofs = malloc(sizeof *dofs * (size_t)nrec);
-    ole_record_dofs_nocurv(m, dofs);
-    CHECK(nrec > 2 * s.nd);
-    double *y = calloc((size_t)ms.ny, sizeof *y), *u = calloc((size_t)n, sizeof *u);
-    srand(3);
-    for (int k = 0; k < N; k++) y[k] = 1e-3 * ((double)rand() / RAND_MAX - 0.5);
-    for (int k = 0; k < N; k++)
-        for (int i = 0; i < n; i++) u[i] += b.phi[(size_t)k * n + i] * y[k];
-    const double *yf = ole_msys_full(&ms, 0.0, y);
-    double worst = 0;
-    for (int i = 0; i < nrec; i++) worst = fmax(worst, fabs(yf[dofs[i]] - u[dofs[i]]));
-    CHECK(worst <= 1e-15);
     ole_results r;
-    memset(&r, 0, sizeof r);
-    r.n_samples = 1;
-    CHECK(ole_line_forces_alloc(m, &r) == 0);
-    int missing = 0;
-    for (int i = 0; i < m->n_masts * OLE_SUP_ROW; i++) {
-        if (r.sup_dof[i] < 0) continue;
-        int found = 0;
-        for (int j = 0; j < nrec; j++) found |= dofs[j] == r.sup_dof[i];
-        missing += !found;
-    }
-    CHECK(missing == 0);
-    /* the forces recorded from the recovered state: droppers by their law, on the modes' u; the
-     * contact wire's curvature from the system's curvature rows (one per stress location) */
-    CHECK(ms.n_fun == r.n_sloc);
-    double *kd = calloc((size_t)ms.n_fun + 1, sizeof *kd);
-    for (int i = 0; i < ms.n_fun; i++)
-        for (int k = 0; k < N; k++) kd[i] += ms.phirec[((size_t)ms.n_rec + (size_t)i) * N + k] * y[k];
-    ole_line_forces_sample_kd(&s, &r, 0, yf, kd);
-    double dmax = 0;
+    CHECK(ole_results_alloc_n(m, &o, 3, &r, err, sizeof err) == 0);
+    int N = ms.N, n = m->n_dof;
+    size_t ns = r.n_samples;
+    double *y = calloc((size_t)ms.ny, sizeof *y), *y2 = calloc((size_t)ms.ny, sizeof *y2), *f = calloc((size_t)ms.ny, sizeof *f);
+    double *yu = calloc(2 * (size_t)n + 2 * (size_t)s.P, sizeof *yu);
+    srand(11);
+    for (int k = 0; k < N; k++) { y[k] = 1e-4 * ((double)rand() / RAND_MAX - 0.5); y2[k] = 0.5 * y[k]; }
+    ole_msys_rhs(&ms, 0.0, y, f);    /* the product at q: sample 0 reuses it */
+    CHECK(ole_msys_sample(&ms, &r, 0, 0.0, y, err, sizeof err) == 0);
+    ole_msys_rhs(&ms, 0.0, y2, f);   /* the product at another q: sample 1 (the same state) is computed */
+    CHECK(ole_msys_sample(&ms, &r, 1, 0.0, y, err, sizeof err) == 0);
+    CHECK(ole_msys_sample(&ms, &r, 2, 0.0, y2, err, sizeof err) == 0);   /* reuses the second */
+    CHECK(ms.qhit[0] == 1 && ms.qhit[1] == 0 && ms.qhit[2] == 1);
+    CHECK(ole_msys_flush(&ms, &r, err, sizeof err) == 0);
+    modal_u(&b, n, N, y, yu);
+    double e01 = 0, ed = 0, fmx = 0;
     for (int dd = 0; dd < s.nd; dd++) {
-        double du = (s.d_m[dd] >= 0 ? u[s.d_m[dd]] : 0) - (s.d_c[dd] >= 0 ? u[s.d_c[dd]] : 0);
-        dmax = fmax(dmax, fabs(r.dropper_N[dd] - fmax(0.0, s.d_flin0[dd] + s.d_k[dd] * du)));
+        double f0 = r.dropper_N[(size_t)dd * ns], f1 = r.dropper_N[(size_t)dd * ns + 1];
+        double fd = fmax(0.0, s.d_flin0[dd] + s.d_k[dd] * (yu[s.d_m[dd]] - (s.d_c[dd] >= 0 ? yu[s.d_c[dd]] : 0)));
+        e01 = fmax(e01, fabs(f0 - f1));
+        ed = fmax(ed, fabs(f0 - fd));
+        fmx = fmax(fmx, fabs(fd));
     }
-    CHECK(dmax <= 1e-9);
-    double kerr = 0;   /* the contact wire's curvature at clamps and steady arms, from the recovered state */
-    for (int i = 0; i < r.n_sloc; i++)
-        kerr = fmax(kerr, fabs(r.cw_kappa[i] - ole_node_curvature_recovered(m, r.sloc_node[i], NULL)
-                                             - ole_node_curvature_recovered(m, r.sloc_node[i], u)));
-    for (int i = 0; i < m->n_masts; i++)   /* the messenger's curvature at its supports */
-        kerr = fmax(kerr, fabs(r.msg_kappa[i] - ole_node_curvature_recovered(m, r.msg_node[i], NULL)
-                                              - ole_node_curvature_recovered(m, r.msg_node[i], u)));
-    CHECK(r.n_sloc == s.nd + m->n_masts - 2);
-    CHECK(kerr <= 1e-12);
-    ole_line_forces_free(&r);
-    free(y); free(u); free(dofs); free(kd);
+    NOTE("%d droppers: reused against computed %.2g N, against the DOFs %.2g N (forces up to %.1f N)", s.nd, e01, ed, fmx);
+    CHECK(s.nd > 0 && fmx > 0);
+    CHECK(e01 <= 1e-12 * fmx && ed <= 1e-12 * fmx);
+    ole_results_free(&r);
+    free(y); free(y2); free(f); free(yu);
     ole_msys_free(&ms);
     ole_system_free(&s);
     ole_modes_free(&b);
@@ -336,6 +413,7 @@ static double beam_curv_error(double h, double xoff, double *kap_out, double *ex
 {
     return beam_curv_error_by(ole_node_curvature, h, xoff, kap_out, exact_out);
 }
+
 
 TEST(stress_tensioned_beam_point_load)
 {

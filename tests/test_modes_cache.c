@@ -1,8 +1,9 @@
-/* test_modes_cache.c: the modal basis cache (modes_cache.c, format 3): an entry saved from a
+/* test_modes_cache.c: the modal basis cache (modes_cache.c, format 4): an entry saved from a
  * modal system (modes + static correction vectors + residual flexibility) loads back, mapped,
  * as the same system bit for bit; a byte changed anywhere in the file (header or any section),
  * a truncated or extended file, another key's file under this key's name are refused (nothing
- * allocated, no mapping left), and so are a FIFO (without blocking) and a directory in its place;
+ * allocated, no mapping left), so is a format-3 entry (its magic, under a valid header checksum),
+ * and so are a FIFO (without blocking) and a directory in its place;
  * ole_msys_free on a loaded system unmaps it. */
 #define _DEFAULT_SOURCE 1
 #include <stdio.h>
@@ -46,6 +47,22 @@ static int poke(const char *p, long off, int xor_mask)
     return fclose(f) == 0 && ok ? 0 : -1;
 }
 
+/* the header's first 8 bytes set to magic and its checksum (FNV-1a over its first 112 bytes,
+ * stored at byte 112: modes_cache.c's cache_head, 120 bytes) recomputed */
+static int set_magic(const char *p, const char *magic)
+{
+    unsigned char h[120];
+    FILE *f = fopen(p, "r+b");
+    if (!f) return -1;
+    int ok = fread(h, 1, sizeof h, f) == sizeof h;
+    memcpy(h, magic, 8);
+    uint64_t sum = 0xcbf29ce484222325ull;
+    for (int i = 0; i < 112; i++) sum = (sum ^ h[i]) * 0x100000001b3ull;
+    memcpy(h + 112, &sum, sizeof sum);
+    ok = ok && fseek(f, 0, SEEK_SET) == 0 && fwrite(h, 1, sizeof h, f) == sizeof h;
+    return fclose(f) == 0 && ok ? 0 : -1;
+}
+
 TEST(modes_cache_roundtrip_and_damage)
 {
     ole_desc d;
@@ -72,10 +89,10 @@ TEST(modes_cache_roundtrip_and_damage)
     snprintf(path, sizeof path, "%s/%016llx.modes", dir, (unsigned long long)key);
     snprintf(other, sizeof other, "%s/%016llx.modes", dir, (unsigned long long)(key + 1));
     long size = file_size(path);
-    size_t words = (size_t)(2 * m->n_nodes_c + 2 * ms.nd + ms.n_rec + 7 * ms.n_fun) + 2 * (size_t)ms.N
+    size_t words = (size_t)(2 * m->n_nodes_c + 2 * ms.nd + ms.n_rec + (1 + OLE_MSYS_FUN_W) * ms.n_fun) + 2 * (size_t)ms.N
                    + (size_t)ms.N * (size_t)(2 * m->n_nodes_c + ms.nd + ms.n_rec + ms.n_fun) + ole_msys_resflex_size(&ms);
     NOTE("entry of %d modes + %d static vectors: %ld bytes (%zu payload words: rows at %d contact-wire nodes, %d droppers, "
-         "%d recorded DOFs of %d, %d curvature rows)", ms.n_eig, ms.n_static, size, words, m->n_nodes_c, ms.nd, ms.n_rec, m->n_dof,
+         "%d DOF rows of %d, %d functional rows)", ms.n_eig, ms.n_static, size, words, m->n_nodes_c, ms.nd, ms.n_rec, m->n_dof,
          ms.n_fun);
     CHECK(size > (long)(8 * words) && size < (long)(8 * words) + 256);   /* header + payload, nothing else */
 
@@ -105,6 +122,14 @@ TEST(modes_cache_roundtrip_and_damage)
     NOTE("%d of %d one-byte changes refused", refused, no);
     CHECK(refused == no);
     CHECK(ole_modes_cache_load(dir, key, &s, &ld) == OLE_CACHE_HIT);   /* restored */
+    if (ld.map) ole_msys_free(&ld);
+
+    /* a format-3 entry (per-DOF recovery rows): its magic under a header checksum made valid again is refused;
+     * the same rewrite with format 4's magic is a hit (so the magic alone refused it) */
+    CHECK(set_magic(path, "OLEMODE3") == 0);
+    CHECK(ole_modes_cache_load(dir, key, &s, &ld) == OLE_CACHE_INVALID);
+    CHECK(set_magic(path, "OLEMODE4") == 0);
+    CHECK(ole_modes_cache_load(dir, key, &s, &ld) == OLE_CACHE_HIT);
     if (ld.map) ole_msys_free(&ld);
 
     /* truncated by one word, extended by one word */
