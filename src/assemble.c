@@ -237,6 +237,28 @@ static int add_springs(const ole_model *m, const unsigned char *dropper_on, int 
     return rc;
 }
 
+int ole_assemble_node_row(const ole_model *m, int node, int *dof, double *val)
+{
+    const ole_wire_def *w = m->nodes[node].wire == OLE_WIRE_CONTACT ? &m->desc.contact : &m->desc.messenger;
+    int first, end, n = 0;
+    double acc[6] = { 0, 0, 0, 0, 0, 0 };   /* full DOFs 2 node - 2 .. 2 node + 3, summed in add_wire's element order */
+    ole_mesh_wire_range(m, m->nodes[node].wire, &first, &end);
+    for (int e = node - 1; e <= node; e++) {
+        if (e < first || e + 1 >= end) continue;
+        double h = m->nodes[e + 1].x_m - m->nodes[e].x_m, Ke[16], Me[16];
+        beam_matrices(h, w->EI_Nm2, w->tension_N, w->mass_kg_m, Ke, Me);
+        int a = e == node ? 0 : 2;   /* the node's displacement in the element */
+        for (int b = 0; b < 4; b++) acc[2 * (e - node + 1) + b] += Ke[4 * a + b];
+    }
+    for (int j = 0; j < 6; j++) {
+        int64_t full = 2 * (int64_t)node - 2 + j;
+        if (full < 0 || full >= 2 * (int64_t)m->n_nodes || acc[j] == 0.0 || m->keep[full] < 0) continue;
+        dof[n] = m->keep[full];
+        val[n++] = acc[j];
+    }
+    return n;
+}
+
 int ole_assemble_full(const ole_model *m, const unsigned char *dropper_on, int dynamic, ole_csc *K, ole_csc *M,
                       double *f_grav)
 {

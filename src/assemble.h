@@ -20,6 +20,13 @@ int ole_csc_map(const ole_csc *A, const ole_csc *B, int64_t *map);
  * the static position and so carry no static load (left out of the statics) */
 int ole_assemble_full(const ole_model *m, const unsigned char *dropper_on, int dynamic, ole_csc *K, ole_csc *M,
                       double *f_grav);
+/* the row of ole_assemble_full's K with the droppers off at node's displacement, on the free
+ * DOFs (m->keep), in ascending full-DOF order as ole_assemble_full's CSC holds it, without the
+ * assembly: only the beam elements of the node's wire on either side couple it to other DOFs.
+ * Exact where that displacement is fixed (a fixed messenger support); where it is free, its
+ * own diagonal entry lacks the springs to ground, steady arms and insulators' springs that
+ * ole_assemble_full adds there.  Into dof (free DOF numbers) and val (<= 6 each); returns the count */
+int ole_assemble_node_row(const ole_model *m, int node, int *dof, double *val);
 /* submatrix on the rows/cols with keep[i] >= 0 (keep = new index) */
 int ole_csc_sub(const ole_csc *A, const int *keep, int64_t n_keep, ole_csc *S);
 

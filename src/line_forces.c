@@ -27,28 +27,15 @@ double ole_arm_static_N(const ole_model *m, int s)
  * (n_masts x OLE_SUP_ROW; -1 / 0 where unused, and at every spring-supported mast) */
 static int fixed_support_rows(const ole_model *m, int *sup_dof, double *sup_k)
 {
-    ole_csc K = { 0 }, M = { 0 };
-    double *f = calloc(2 * (size_t)m->n_nodes, sizeof *f);
-    int rc = f ? ole_assemble_full(m, NULL, 1, &K, &M, f) : OLE_ENUM;
-    for (int s = 0; !rc && s < m->n_masts; s++) {
-        int nm = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[s]), k = 0;
+    for (int s = 0; s < m->n_masts; s++) {
+        int nm = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[s]);
         int *dof = sup_dof + (size_t)s * OLE_SUP_ROW;
         double *kv = sup_k + (size_t)s * OLE_SUP_ROW;
         for (int j = 0; j < OLE_SUP_ROW; j++) { dof[j] = -1; kv[j] = 0; }
         if (m->desc.messenger_support_stiffness_N_m > 0 || nm < 0) continue;
-        int64_t c = 2 * (int64_t)nm;   /* K is symmetric: the row is the column */
-        for (int64_t p = K.colptr[c]; p < K.colptr[c + 1]; p++) {
-            int free_dof = m->keep[K.rowind[p]];
-            if (free_dof < 0 || K.val[p] == 0.0) continue;
-            if (k == OLE_SUP_ROW) { rc = OLE_ENUM; break; }
-            dof[k] = free_dof;
-            kv[k++] = K.val[p];
-        }
+        ole_assemble_node_row(m, nm, dof, kv);   /* <= 6 < OLE_SUP_ROW entries */
     }
-    ole_csc_free(&K);
-    ole_csc_free(&M);
-    free(f);
-    return rc;
+    return OLE_OK;
 }
 
 static int support_rows(const ole_model *m, ole_results *r) { return fixed_support_rows(m, r->sup_dof, r->sup_k); }

@@ -8,6 +8,8 @@
 #include "test.h"
 #include "fixtures.h"
 #include "mesh.h"
+#include "assemble.h"
+#include <string.h>
 
 static double hz(double lambda) { return sqrt(lambda) / (2 * OLE_PI); }
 
@@ -249,5 +251,56 @@ TEST(fe_insulator_spring_mass_on_string)
          m0, k, w / (2 * OLE_PI), best);
     ole_model_free(m);
     ole_model_free(mk0);
+    ole_desc_free(&d);
+}
+
+/* ole_assemble_node_row (the fixed messenger supports' reaction rows without an assembly) is
+ * the column of ole_assemble_full's K (droppers off, dynamic) at the displacement of every node
+ * where it is fixed, on the free DOFs, entry for entry and bit for bit (what line_forces.c read
+ * from the CSC before); the reference catenary with an insulator mass on either wire; and, at
+ * the nodes where it is free, the same off the diagonal (springs sit there) */
+TEST(fe_node_row_equals_assembled_column)
+{
+    ole_desc d;
+    fx_reference_spans(&d, 3);
+    free(d.masses);
+    d.masses = calloc(2, sizeof *d.masses);
+    d.masses[0] = (ole_mass_def){ .wire = OLE_WIRE_CONTACT, .x_m = 70, .mass_kg = 10, .stiffness_N_m = 3000 };
+    d.masses[1] = (ole_mass_def){ .wire = OLE_WIRE_MESSENGER, .x_m = 90, .mass_kg = 5, .stiffness_N_m = 2000 };
+    d.n_masses = 2;
+    ole_model *m = fx_compile(&d);
+    CHECK(m != NULL);
+    if (!m) { ole_desc_free(&d); return; }
+    ole_csc K = { 0 }, M = { 0 };
+    double *f = calloc(2 * (size_t)m->n_nodes, sizeof *f);
+    CHECK(ole_assemble_full(m, NULL, 1, &K, &M, f) == 0);
+    int bad = 0, entries = 0, fixed = 0, bad_free = 0;
+    for (int i = 0; i < m->n_nodes; i++) {
+        int dof[8], got[8], n = 0;
+        double v[8], gv[8];
+        for (int64_t p = K.colptr[2 * i]; p < K.colptr[2 * i + 1]; p++) {
+            int fd = m->keep[K.rowind[p]];
+            if (fd < 0 || K.val[p] == 0.0) continue;
+            if (n < 8) { dof[n] = fd; v[n] = K.val[p]; }
+            n++;
+        }
+        int ng = ole_assemble_node_row(m, i, got, gv), du = m->nodes[i].dof_u;
+        if (du < 0) {
+            fixed++;
+            entries += ng;
+            bad += ng != n || memcmp(dof, got, sizeof *dof * (size_t)ng) || memcmp(v, gv, sizeof *v * (size_t)ng);
+            continue;
+        }
+        int same = ng == n;
+        for (int j = 0; same && j < ng; j++) same = dof[j] == got[j] && (got[j] == du || v[j] == gv[j]);
+        bad_free += !same;
+    }
+    NOTE("%d nodes, %d with a fixed displacement (%d free entries in their rows): %d rows differ; %d free nodes' rows "
+         "differ off the diagonal", m->n_nodes, fixed, entries, bad, bad_free);
+    CHECK(bad == 0 && bad_free == 0 && fixed >= 4 && entries > 0);
+    ole_csc_free(&K);
+    ole_csc_free(&M);
+    free(f);
+    ole_model_free(m);
     ole_desc_free(&d);
 }
