@@ -27,6 +27,7 @@
 #include "line_forces.h"
 #include "mesh.h"
 #include "linsolve.h"
+#include "ida_reduced.h"
 
 static double clampx(double x, double L) { return x < 0 ? 0 : (x > L ? L : x); }
 
@@ -558,36 +559,6 @@ int ole_msys_sample(ole_msys *ms, ole_results *r, size_t k, double t, const doub
 
 /* ---------------------------------------------------------------- Newton matrix */
 
-static int lu_factor(int n, double *A, int *piv)
-{
-    for (int k = 0; k < n; k++) {
-        int pv = k;
-        for (int i = k + 1; i < n; i++) if (fabs(A[i * n + k]) > fabs(A[pv * n + k])) pv = i;
-        piv[k] = pv;
-        if (A[pv * n + k] == 0.0) return -1;
-        if (pv != k)
-            for (int j = 0; j < n; j++) { double t = A[k * n + j]; A[k * n + j] = A[pv * n + j]; A[pv * n + j] = t; }
-        double inv = 1.0 / A[k * n + k];
-        for (int i = k + 1; i < n; i++) {
-            double f = A[i * n + k] *= inv;
-            if (f != 0.0) for (int j = k + 1; j < n; j++) A[i * n + j] -= f * A[k * n + j];
-        }
-    }
-    return 0;
-}
-
-static void lu_solve(int n, const double *A, const int *piv, double *b)
-{
-    for (int k = 0; k < n; k++)   /* whole rows were swapped in the factorization: P first, then L */
-        if (piv[k] != k) { double t = b[k]; b[k] = b[piv[k]]; b[piv[k]] = t; }
-    for (int k = 0; k < n; k++)
-        for (int i = k + 1; i < n; i++) b[i] -= A[i * n + k] * b[k];
-    for (int k = n - 1; k >= 0; k--) {
-        for (int j = k + 1; j < n; j++) b[k] -= A[k * n + j] * b[j];
-        b[k] /= A[k * n + k];
-    }
-}
-
 int ole_msys_lin_setup(ole_msys *ms, double t, double cj, const double *y)
 {
     const ole_system *s = ms->s;
@@ -658,7 +629,7 @@ int ole_msys_lin_setup(ole_msys *ms, double t, double cj, const double *y)
         if (p < 0) continue;
         S[(nw + P + s->zoff[p]) * n + j] = -kc[p] / d->panto[p].mass_kg[0];
     }
-    return lu_factor(n, S, ms->piv);
+    return ole_lu_factor(n, S, ms->piv);
 }
 
 int ole_msys_lin_solve(ole_msys *ms, double *b)
@@ -668,7 +639,7 @@ int ole_msys_lin_solve(ole_msys *ms, double *b)
     for (int k = 0; k < N; k++) r[k] = bqd[k] + (cj + ms->cd[k]) * bq[k];
     for (int i = 0; i < nw; i++) ms->rhs[i] = dot(N, ms->Y + (size_t)i * N, r);
     memcpy(ms->rhs + nw, b + 2 * N, sizeof(double) * 2 * (size_t)P);
-    lu_solve(n, ms->S, ms->piv, ms->rhs);
+    ole_lu_solve(n, ms->S, ms->piv, ms->rhs);
     for (int k = 0; k < N; k++) r[k] *= ms->Dinv[k];
     for (int j = 0; j < nw; j++) axpy(N, ms->sig[j] * ms->rhs[j], ms->Y + (size_t)j * N, r);
     for (int k = 0; k < N; k++) {
