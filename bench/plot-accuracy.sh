@@ -21,7 +21,7 @@ set datafile separator ','
 set logscale xy
 set grid
 set key outside right
-set xlabel 'wall time of the run (s), EN 50318 reference at 300 km/h, one core (modal: basis from the cache)'
+set xlabel 'wall time of the run (s): EN 50318 reference, 300 km/h, one core; modal: cached basis'
 set ylabel '$ylabel'
 set title '$title'
 set arrow from graph 0, first 0.5 to graph 1, first 0.5 nohead dt 2 lc rgb 'gray40'
