@@ -41,15 +41,6 @@ typedef struct {
     long solves, checks;
 } nm_t;
 
-static double dotv(int n, const double *a, const double *b)
-{
-    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-    int k = 0;
-    for (; k + 4 <= n; k += 4) { s0 += a[k] * b[k]; s1 += a[k + 1] * b[k + 1]; s2 += a[k + 2] * b[k + 2]; s3 += a[k + 3] * b[k + 3]; }
-    for (; k < n; k++) s0 += a[k] * b[k];
-    return (s0 + s1) + (s2 + s3);
-}
-
 static double dot3(int n, const double *a, const double *w, const double *b)   /* sum a_k w_k b_k */
 {
     double s0 = 0, s1 = 0;
@@ -133,7 +124,7 @@ static void lowrank(nm_t *w)
         if (w->slack[d]) { w->kind[nw] = -1 - d; w->wv[nw++] = ms->B + (size_t)d * N; }
     w->nw = nw;
     for (int i = 0; i < nw; i++) {
-        w->c[i] = dotv(N, w->wv[i], w->P);
+        w->c[i] = ole_msys_dot(N, w->wv[i], w->P);
         for (int j = 0; j <= i; j++)
             w->G[i * nw + j] = w->G[j * nw + i] = dot3(N, w->wv[i], w->beta, w->wv[j]);
     }
@@ -247,7 +238,7 @@ static int check(nm_t *w, double t1, double *y1, double *f1, double *g1)
     for (int p = 0; p < ms->np; p++) {
         const ole_mgeom *g = &w->g[p];
         double u[4];
-        for (int k = 0; k < 4; k++) u[k] = dotv(N, g->row[k], y1);
+        for (int k = 0; k < 4; k++) u[k] = ole_msys_dot(N, g->row[k], y1);
         ole_mcontact mc;
         ole_msys_contact_eval(ms, p, t1, g, u, y1 + 2 * N, w->a2w[p], &mc);
         w->on_new[p] = !s->moving_force && mc.c.force_N > 0;

@@ -32,7 +32,7 @@
 static double clampx(double x, double L) { return x < 0 ? 0 : (x > L ? L : x); }
 
 /* vector kernels of the time loop (length N) */
-static double dot(int n, const double *a, const double *b)
+double ole_msys_dot(int n, const double *a, const double *b)
 {
     double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
     int k = 0;
@@ -460,7 +460,7 @@ const double *ole_msys_full(ole_msys *ms, double t, const double *y)
 {
     int N = ms->N;
     for (int i = 0; i < ms->n_rec; i++)   /* the DOF rows first: a contact element's then sees its own value */
-        ms->yfull[ms->rec_dof[i]] = dot(N, ms->phirec + (size_t)i * N, y);
+        ms->yfull[ms->rec_dof[i]] = ole_msys_dot(N, ms->phirec + (size_t)i * N, y);
     for (int p = 0; p < ms->np; p++) {
         mcontact c;
         contact(ms, p, t, y, &c, NULL);
@@ -596,7 +596,7 @@ int ole_msys_lin_setup(ole_msys *ms, double t, double cj, const double *y)
     memset(S, 0, sizeof(double) * (size_t)n * (size_t)n);
     for (int i = 0; i < nw; i++) {
         for (int j = 0; j < nw; j++) {
-            double g = dot(N, ms->W + (size_t)i * N, ms->Y + (size_t)j * N);
+            double g = ole_msys_dot(N, ms->W + (size_t)i * N, ms->Y + (size_t)j * N);
             S[i * n + j] = (i == j) - g * ms->sig[j];
         }
         if (ms->wkind[i] >= 0) S[i * n + nw + s->zoff[ms->wkind[i]]] = 1.0;
@@ -637,7 +637,7 @@ int ole_msys_lin_solve(ole_msys *ms, double *b)
     int N = ms->N, P = ms->P, nw = ms->nw, n = nw + 2 * P;
     double cj = ms->cj, *r = ms->r, *bq = b, *bqd = b + N;
     for (int k = 0; k < N; k++) r[k] = bqd[k] + (cj + ms->cd[k]) * bq[k];
-    for (int i = 0; i < nw; i++) ms->rhs[i] = dot(N, ms->Y + (size_t)i * N, r);
+    for (int i = 0; i < nw; i++) ms->rhs[i] = ole_msys_dot(N, ms->Y + (size_t)i * N, r);
     memcpy(ms->rhs + nw, b + 2 * N, sizeof(double) * 2 * (size_t)P);
     ole_lu_solve(n, ms->S, ms->piv, ms->rhs);
     for (int k = 0; k < N; k++) r[k] *= ms->Dinv[k];

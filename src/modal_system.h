@@ -135,6 +135,8 @@ typedef struct {
 void ole_msys_contact_geom(ole_msys *ms, int p, double t, ole_mgeom *g);
 void ole_msys_contact_eval(ole_msys *ms, int p, double t, const ole_mgeom *g, const double u[4], const double *zs,
                            double a2w, ole_mcontact *mc);
+/* a . b over n entries (four partial sums): the time loops' dot product */
+double ole_msys_dot(int n, const double *a, const double *b);
 /* ms->du = B q (every dropper's elongation), ms->du_q = q */
 void ole_msys_droppers(ole_msys *ms, const double *q);
 /* pantograph p's equations under the contact force fc: fz = zd, fzd (its masses' rows of z, zd) */
