@@ -21,6 +21,7 @@
 #include <nvector/nvector_serial.h>
 #include "band.h"
 #include "ida_reduced.h"
+#include "linsolve.h"
 
 typedef struct {
     const ole_system *s;
@@ -38,35 +39,6 @@ typedef struct {
 } reduced_t;
 
 #define RD(S) ((reduced_t *)(S)->content)
-
-int ole_lu_factor(int n, double *A, int *piv)
-{
-    for (int k = 0; k < n; k++) {
-        int p = k;
-        for (int i = k + 1; i < n; i++) if (fabs(A[i * n + k]) > fabs(A[p * n + k])) p = i;
-        piv[k] = p;
-        if (!(A[p * n + k] != 0.0) || !isfinite(A[p * n + k])) return -1;
-        if (p != k)
-            for (int j = 0; j < n; j++) { double t = A[k * n + j]; A[k * n + j] = A[p * n + j]; A[p * n + j] = t; }
-        for (int i = k + 1; i < n; i++) {
-            double f = A[i * n + k] /= A[k * n + k];
-            for (int j = k + 1; j < n; j++) A[i * n + j] -= f * A[k * n + j];
-        }
-    }
-    return 0;
-}
-
-void ole_lu_solve(int n, const double *A, const int *piv, double *b)
-{
-    for (int k = 0; k < n; k++)   /* whole rows (L's part too) were swapped: all of P first, then L */
-        if (piv[k] != k) { double t = b[k]; b[k] = b[piv[k]]; b[piv[k]] = t; }
-    for (int k = 0; k < n; k++)
-        for (int i = k + 1; i < n; i++) b[i] -= A[i * n + k] * b[k];
-    for (int k = n - 1; k >= 0; k--) {
-        for (int j = k + 1; j < n; j++) b[k] -= A[k * n + j] * b[j];
-        b[k] /= A[k * n + k];
-    }
-}
 
 /* IDA's Jacobian callback: the full Jacobian's values, then the catenary block by
  * diagonals, the head couplings at the contact elements and the pantograph block */

@@ -11,9 +11,6 @@ int ole_ida_reduced_create(const ole_system *s, SUNContext ctx, SUNLinearSolver 
 /* the IDAJacFn to register with IDASetJacFn when A is the token matrix */
 int ole_ida_reduced_jac(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector res, SUNMatrix J,
                         void *ud, N_Vector t1, N_Vector t2, N_Vector t3);
-/* LU with partial pivoting of the n x n row-major A in place (-1 if singular), and its solve */
-int ole_lu_factor(int n, double *A, int *piv);
-void ole_lu_solve(int n, const double *A, const int *piv, double *b);
 /* x = U^-1 c (c: the values at the contact element's DOFs cdof, -1 none) for the band factor L;
  * rg: the rows [lo, hi) where x is nonzero ([0, 0): no coupling) */
 void ole_ida_coupling(const ole_band *b, const double *L, const int cdof[4], const double c[4], double *x, int64_t rg[2]);

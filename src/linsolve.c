@@ -1,5 +1,7 @@
 /* linsolve.c: x = A\b for sparse unsymmetric A with KLU (64-bit klu_l_*):
- * the symbolic analysis and numeric factorization are kept for repeated solves. */
+ * the symbolic analysis and numeric factorization are kept for repeated solves;
+ * and the LU with partial pivoting of the small dense blocks (Golub & Van Loan, alg. 3.4.1). */
+#include <math.h>
 #include <stdlib.h>
 #include <klu.h>
 #include "error.h"
@@ -40,4 +42,35 @@ void ole_klu_free(ole_klu *f)
     if (f->num) klu_l_free_numeric(&f->num, &f->common);
     if (f->sym) klu_l_free_symbolic(&f->sym, &f->common);
     free(f);
+}
+
+/* the small dense blocks (pantograph Schur complements, the modal low-rank systems): partial
+ * pivoting with whole rows exchanged, so the solve applies every exchange before L */
+int ole_lu_factor(int n, double *A, int *piv)
+{
+    for (int k = 0; k < n; k++) {
+        int p = k;
+        for (int i = k + 1; i < n; i++) if (fabs(A[i * n + k]) > fabs(A[p * n + k])) p = i;
+        piv[k] = p;
+        if (!(A[p * n + k] != 0.0) || !isfinite(A[p * n + k])) return -1;
+        if (p != k)
+            for (int j = 0; j < n; j++) { double t = A[k * n + j]; A[k * n + j] = A[p * n + j]; A[p * n + j] = t; }
+        for (int i = k + 1; i < n; i++) {
+            double f = A[i * n + k] /= A[k * n + k];
+            for (int j = k + 1; j < n; j++) A[i * n + j] -= f * A[k * n + j];
+        }
+    }
+    return 0;
+}
+
+void ole_lu_solve(int n, const double *A, const int *piv, double *b)
+{
+    for (int k = 0; k < n; k++)   /* whole rows (L's part too) were swapped: all of P first, then L */
+        if (piv[k] != k) { double t = b[k]; b[k] = b[piv[k]]; b[piv[k]] = t; }
+    for (int k = 0; k < n; k++)
+        for (int i = k + 1; i < n; i++) b[i] -= A[i * n + k] * b[k];
+    for (int k = n - 1; k >= 0; k--) {
+        for (int j = k + 1; j < n; j++) b[k] -= A[k * n + j] * b[j];
+        b[k] /= A[k * n + k];
+    }
 }

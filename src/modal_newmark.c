@@ -18,7 +18,7 @@
 #include "modal_system.h"
 #include "record.h"
 #include "integrate.h"
-#include "ida_reduced.h"
+#include "linsolve.h"
 
 #define NM_DT_S 1e-3
 #define NM_MAXIT 20

@@ -27,7 +27,6 @@
 #include "line_forces.h"
 #include "mesh.h"
 #include "linsolve.h"
-#include "ida_reduced.h"
 
 static double clampx(double x, double L) { return x < 0 ? 0 : (x > L ? L : x); }
 

@@ -18,6 +18,7 @@
 #include "integrate.h"
 #include "nvector_ops.h"
 #include "route.h"
+#include "linsolve.h"
 #include "ida_reduced.h"
 #include "wallclock.h"
 

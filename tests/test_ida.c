@@ -7,7 +7,7 @@
 #include <string.h>
 #include "test.h"
 #include "fixtures.h"
-#include "ida_reduced.h"
+#include "linsolve.h"
 
 static int run(const ole_model *m, int full, ole_results *r)
 {
