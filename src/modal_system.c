@@ -58,7 +58,7 @@ void ole_msys_free(ole_msys *ms)
     free(ms->cd); free(ms->rec_dof); free(ms->fun_nc); free(ms->fun_dof); free(ms->fun_coef); free(ms->kd);
     free(ms->yfull); free(ms->du); free(ms->a); free(ms->wkind); free(ms->W); free(ms->Y);
     free(ms->sig); free(ms->Dinv); free(ms->S); free(ms->piv); free(ms->rhs); free(ms->r);
-    free(ms->Fel); free(ms->inv_w2); free(ms->rgram); free(ms->rgram_ok); free(ms->act); free(ms->act_setup); free(ms->g_last);
+    free(ms->Fel); free(ms->inv_w2); free(ms->rgram); free(ms->rgram_ok); free(ms->act);
     free(ms->du_q); free(ms->qy); free(ms->qt); free(ms->qu); free(ms->qk);
     free(ms->qhit); free(ms->qdh); free(ms->qdu); free(ms->qg); free(ms->rdu);
     memset(ms, 0, sizeof *ms);
@@ -165,11 +165,9 @@ int ole_msys_alloc(ole_msys *ms, const ole_system *s, int n_modes, int ns, int o
     ms->rhs = calloc(nsm, sizeof(double));
     ms->r = calloc(Nz, sizeof(double));
     ms->act = calloc(cw, 1);
-    ms->act_setup = calloc(cw, 1);
-    ms->g_last = calloc(cw, sizeof(double));
     if ((own_rows && (!ms->w2 || !ms->phic || !ms->B || !ms->phirec || !ms->umax)) || !ms->cd || !ms->rec_dof || !ms->yfull || !ms->du ||
         !ms->a || !ms->wkind || !ms->W || !ms->Y || !ms->sig || !ms->Dinv || !ms->S || !ms->piv || !ms->rhs || !ms->r ||
-        !ms->act || !ms->act_setup || !ms->g_last || !ms->du_q || !ms->qy || !ms->qt || !ms->qk || !ms->qu
+        !ms->act || !ms->du_q || !ms->qy || !ms->qt || !ms->qk || !ms->qu
         || !ms->qhit || !ms->qdh || !ms->qdu || !ms->qg || !ms->rdu) {
         snprintf(err, errlen, "modal reduction: out of memory (%d modes)", N);
         ole_msys_free(ms);
@@ -415,7 +413,6 @@ static void contacts_rhs(ole_msys *ms, double t, const double *y, double *f, int
         if (c.c.force_N != 0.0) add_contact_force(N, c.c.force_N, &g, f + N);
         if (mark) {
             ms->act[ms->nd + p] = !s->moving_force && c.c.force_N > 0;
-            ms->g_last[ms->nd + p] = s->moving_force ? 1.0 : c.c.pen_m;
         }
         ole_msys_pantograph_rhs(ms, p, c.c.force_N, y + 2 * N, y + 2 * N + P, f + 2 * N, f + 2 * N + P);
     }
@@ -432,7 +429,6 @@ void ole_msys_rhs(ole_msys *ms, double t, const double *y, double *f)
         double corr = (fmax(flin, 0.0) - fmax(s->d_flin0[d], 0.0)) - s->d_k[d] * du;
         if (corr != 0.0) axpy(N, -corr, ms->B + (size_t)d * N, f + N);
         ms->act[d] = !(flin > 0);
-        ms->g_last[d] = flin;
     }
     contacts_rhs(ms, t, y, f, 1);
 }
@@ -572,13 +568,11 @@ int ole_msys_lin_setup(ole_msys *ms, double t, double cj, const double *y)
         mcontact c;
         contact(ms, p, t, y, &c, ms->W + (size_t)nw * N);
         kc[p] = (!s->moving_force && c.c.force_N > 0) ? d->panto[p].contact_stiffness_N_m * c.kc_scale : 0.0;
-        ms->act_setup[ms->nd + p] = kc[p] > 0;
         if (kc[p] > 0) {   /* off the line a_p = 0: lambda = -x_zhead keeps the head's kc */ ms->wkind[nw] = p; ms->sig[nw] = -kc[p]; nw++; }
     }
     if (memcmp(ms->du_q, y, sizeof(double) * (size_t)N)) ole_msys_droppers(ms, y);   /* not the last product's q */
     for (int dd = 0; dd < ms->nd; dd++) {
-        ms->act_setup[dd] = !(s->d_flin0[dd] + s->d_k[dd] * ms->du[dd] > 0);
-        if (!ms->act_setup[dd]) continue;   /* taut: in the modal stiffness */
+        if (s->d_flin0[dd] + s->d_k[dd] * ms->du[dd] > 0) continue;   /* taut: in the modal stiffness */
         memcpy(ms->W + (size_t)nw * N, ms->B + (size_t)dd * N, sizeof(double) * (size_t)N);
         ms->wkind[nw] = -1 - dd;
         ms->sig[nw] = s->d_k[dd];

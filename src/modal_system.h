@@ -76,10 +76,9 @@ typedef struct {
     int *piv;
     double *rhs, *r;           /* nw + 2P; N */
     int cap_w;
-    /* the active set (slack droppers, closed contacts) at the last ole_msys_rhs and at the last
-     * setup; the last rhs's event functions (Newmark reuses them) */
-    unsigned char *act, *act_setup;
-    double *g_last;
+    /* the active set (slack droppers, closed contacts) at the last ole_msys_rhs (the modal
+     * Newmark step starts from it) */
+    unsigned char *act;
     long setups;
 } ole_msys;
 
