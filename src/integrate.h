@@ -19,6 +19,8 @@ int ole_integrate_modal(const ole_system *s, const ole_run_opts *o, ole_results 
 /* the sides (+1 taut / in contact) of s's event functions at y and their bands (a force, as a
  * penetration for the contacts); the event functions g moved by the band away from the side */
 void ole_ida_root_bands(const ole_system *s, const double *y, signed char *side, double *band);
+/* the same from the event functions' values g at the initial state (band may be g itself) */
+void ole_ida_bands_of(const ole_system *s, const double *g, signed char *side, double *band);
 void ole_ida_band_roots(double *g, const signed char *side, const double *band, int nr);
 /* absolute tolerances of s's displacement rows au, velocity rows av, pantograph rows az (2P; may be NULL) */
 void ole_ida_atol(const ole_system *s, double atol_m, double *au, double *av, double *az);

@@ -75,14 +75,18 @@ static int root_fn(realtype t, N_Vector y, N_Vector yp, realtype *g, void *ud)
     return 0;
 }
 
-void ole_ida_root_bands(const ole_system *s, const double *y, signed char *side, double *band)
+void ole_ida_bands_of(const ole_system *s, const double *g, signed char *side, double *band)
 {
-    int nr = ole_system_nroots(s);
-    ole_system_roots(s, 0.0, y, band);
-    for (int i = 0; i < nr; i++) {
-        side[i] = band[i] >= 0 ? 1 : -1;
+    for (int i = 0, nr = ole_system_nroots(s); i < nr; i++) {
+        side[i] = g[i] >= 0 ? 1 : -1;
         band[i] = i < s->nd ? OLE_EVENT_BAND_N : OLE_EVENT_BAND_N / s->m->desc.panto[i - s->nd].contact_stiffness_N_m;
     }
+}
+
+void ole_ida_root_bands(const ole_system *s, const double *y, signed char *side, double *band)
+{
+    ole_system_roots(s, 0.0, y, band);
+    ole_ida_bands_of(s, band, side, band);
 }
 
 /* the bands (a force, as a penetration for the contacts) and the sides at the initial state y */

@@ -99,10 +99,17 @@ static int ida_jac(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector r,
     return ole_msys_lin_setup(ud, t, cj, N_VGetArrayPointer(y)) ? 1 : 0;
 }
 
+/* the event functions, moved by the hysteresis band away from their sides (as integrate_ida.c) */
+static void banded_roots(ole_msys *ms, double t, const double *y, double *g)
+{
+    ole_msys_roots(ms, t, y, g);
+    if (ms->ev_side) ole_ida_band_roots(g, ms->ev_side, ms->ev_band, ms->nd + ms->np);
+}
+
 static int ida_root(realtype t, N_Vector y, N_Vector yp, realtype *g, void *ud)
 {
     (void)yp;
-    ole_msys_roots(ud, t, N_VGetArrayPointer(y), g);
+    banded_roots(ud, t, N_VGetArrayPointer(y), g);
     return 0;
 }
 
@@ -114,7 +121,7 @@ static int cv_rhs(realtype t, N_Vector y, N_Vector f, void *ud)
 
 static int cv_root(realtype t, N_Vector y, realtype *g, void *ud)
 {
-    ole_msys_roots(ud, t, N_VGetArrayPointer(y), g);
+    banded_roots(ud, t, N_VGetArrayPointer(y), g);
     return 0;
 }
 
@@ -227,6 +234,17 @@ static int integrate_sundials(ole_msys *ms, const ole_run_opts *o, ole_results *
         return OLE_ENUM;
     }
     double *y = N_VGetArrayPointer(w.y);
+    /* the event bands at the initial state (IDA and CVODE; Newmark locates sign changes itself) */
+    ms->ev_side = malloc((size_t)(nr > 0 ? nr : 1));
+    ms->ev_band = malloc(sizeof(double) * (size_t)(nr > 0 ? nr : 1));
+    if (!ms->ev_side || !ms->ev_band) {
+        free(ms->ev_side); free(ms->ev_band); ms->ev_side = NULL; ms->ev_band = NULL;
+        drv_free(&w);
+        snprintf(err, errlen, "modal %s: out of memory", who);
+        return OLE_ENUM;
+    }
+    ole_msys_roots(ms, 0.0, y, ms->ev_band);
+    ole_ida_bands_of(s, ms->ev_band, ms->ev_side, ms->ev_band);
     rc = ole_msys_sample(ms, r, 0, 0.0, y, err, errlen);
     for (size_t k = 1; k < r->n_samples && !rc; ) {
         double tout = (double)k / r->sample_hz;
@@ -236,7 +254,10 @@ static int integrate_sundials(ole_msys *ms, const ole_run_opts *o, ole_results *
             if (cvode) CVodeGetRootInfo(w.mem, roots); else IDAGetRootInfo(w.mem, roots);
             const double *yf = ole_msys_contact_state(ms, t, y);   /* all ole_record_root reads */
             for (int i = 0; i < nr; i++)
-                if (roots[i]) ole_record_root(s, r, t, yf, i, roots[i]);
+                if (roots[i]) {
+                    ole_record_root(s, r, t, yf, i, roots[i]);
+                    ms->ev_side[i] = roots[i] > 0 ? 1 : -1;
+                }
             continue;
         }
         if (f < 0) {
@@ -256,6 +277,8 @@ static int integrate_sundials(ole_msys *ms, const ole_run_opts *o, ole_results *
     if (!rc) rc = ole_msys_flush(ms, r, err, errlen);
     drv_counters(&w, ms, r);
     drv_free(&w);
+    free(ms->ev_side); free(ms->ev_band);
+    ms->ev_side = NULL; ms->ev_band = NULL;
     return rc;
 }
 

@@ -1,13 +1,15 @@
 /* test_ida.c: the IDA paths agree: the linear solver that eliminates the
  * velocities (default) and SUNDIALS' KLU module on the whole Jacobian give
  * the same contact force history within the integration tolerance; the small
- * dense LU of their blocks. */
+ * dense LU of their blocks; the events' hysteresis bands, also on the modal IDA. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "test.h"
 #include "fixtures.h"
 #include "linsolve.h"
+#include "integrate.h"
+#include "system.h"
 
 static int run(const ole_model *m, int full, ole_results *r)
 {
@@ -108,4 +110,75 @@ TEST(small_lu_with_row_exchanges)
         CHECK(swaps >= 1);
         CHECK(e < 1e-9);
     }
+}
+
+/* the event bands from the event functions' values (integrate_ida.c, shared by the modal IDA and
+ * CVODE runs): the side is the sign at the start, the band 1e-3 N for a dropper and 1e-3 N / kc
+ * (a penetration) for a contact; ole_ida_band_roots moves g by it away from the side */
+TEST(ida_event_bands_of_values)
+{
+    ole_desc d;
+    fx_reference_spans(&d, 2);
+    ole_model *m = fx_compile(&d);
+    CHECK(m != NULL);
+    if (!m) { ole_desc_free(&d); return; }
+    ole_run_opts o;
+    char err[OLE_ERRLEN];
+    ole_run_opts_default(&d, &o);
+    ole_system s;
+    CHECK(ole_system_init(&s, m, &o, err, sizeof err) == 0);
+    int nr = ole_system_nroots(&s);
+    double *g = calloc((size_t)nr, sizeof *g), *band = calloc((size_t)nr, sizeof *band);
+    signed char *side = calloc((size_t)nr, 1);
+    for (int i = 0; i < nr; i++) g[i] = i % 3 == 0 ? -2.0 : 5.0 + i;
+    ole_ida_bands_of(&s, g, side, band);
+    int bad = 0;
+    for (int i = 0; i < nr; i++) {
+        double want = i < s.nd ? OLE_EVENT_BAND_N : OLE_EVENT_BAND_N / d.panto[i - s.nd].contact_stiffness_N_m;
+        bad += side[i] != (g[i] >= 0 ? 1 : -1) || band[i] != want;
+    }
+    CHECK(bad == 0);
+    double g0 = g[1];
+    ole_ida_band_roots(g, side, band, nr);
+    CHECK(g[1] == g0 + band[1] && g[0] == -2.0 - band[0]);   /* taut: zero at -band; slack: at +band */
+    NOTE("%d event functions (%d droppers, %d contacts): sides and bands as the values say", nr, s.nd, s.np);
+    free(g); free(band); free(side);
+    ole_system_free(&s);
+    ole_model_free(m);
+    ole_desc_free(&d);
+}
+
+/* the modal IDA on the hovering dropper of ida_dropper_hovering_at_zero_tension (melton_like,
+ * x = 110.5 m, from t = 2.10 s), with the same event bands: one episode, not a chatter of roots */
+TEST(modal_ida_dropper_hovering_at_zero_tension)
+{
+    const char *sets[] = { "simulation.end_x_m=115", "simulation.window_m=[60,110]", "simulation.integrator=ida" };
+    ole_desc d;
+    ole_model *m = NULL;
+    ole_results r = { 0 };
+    ole_run_opts o;
+    char err[OLE_ERRLEN];
+    if (ole_desc_load("models/melton_like.yaml", sets, 3, &d, err, sizeof err)) { printf("    %s\n", err); CHECK(0); return; }
+    if (ole_model_compile(&d, &m, err, sizeof err)) { printf("    %s\n", err); CHECK(0); goto done; }
+    ole_run_opts_default(&m->desc, &o);
+    o.reduction = OLE_RED_MODAL;
+    o.n_modes = 400;
+    o.modes_cache_dir = NULL;
+    int rc = ole_simulate(m, &o, &r, err, sizeof err);
+    if (rc) printf("    %s\n", err);
+    CHECK(rc == 0);
+    int slack9 = 0, taut9 = 0;
+    for (size_t e = 0; e < r.n_events; e++) {
+        if (fabs(r.events[e].x_m - 110.5) > 1e-6) continue;
+        slack9 += r.events[e].kind == OLE_EV_DROPPER_SLACK;
+        taut9 += r.events[e].kind == OLE_EV_DROPPER_TAUT;
+    }
+    NOTE("modal (%d modes + %d static vectors): dropper at 110.5 m: %d slack, %d taut events; %ld steps", r.n_modes,
+         r.n_static, slack9, taut9, r.steps);
+    CHECK(slack9 >= 1 && taut9 >= 1 && abs(slack9 - taut9) <= 1);
+    CHECK(slack9 <= 3);
+done:
+    ole_results_free(&r);
+    ole_model_free(m);
+    ole_desc_free(&d);
 }
