@@ -52,8 +52,9 @@ done:
 
 /* A dropper hovering at zero tension (melton_like at 185 km/h: span 2, dropper 5, x = 110.5 m,
  * from t = 2.10 s) once stopped IDA ("root found at and very near t"): the events' hysteresis
- * band lets the run go on and logs one slack and one taut event for the episode. */
-TEST(ida_dropper_hovering_at_zero_tension)
+ * band lets the run go on and logs one slack and one taut event for the episode.  modes > 0:
+ * the same on the modal IDA (that many modes + the static vectors), which shares the bands. */
+static void hovering_dropper(int modes)
 {
     const char *sets[] = { "simulation.end_x_m=115", "simulation.window_m=[60,110]", "simulation.integrator=ida" };
     ole_desc d;
@@ -64,6 +65,7 @@ TEST(ida_dropper_hovering_at_zero_tension)
     if (ole_desc_load("models/melton_like.yaml", sets, 3, &d, err, sizeof err)) { printf("    %s\n", err); CHECK(0); return; }
     if (ole_model_compile(&d, &m, err, sizeof err)) { printf("    %s\n", err); CHECK(0); goto done; }
     ole_run_opts_default(&m->desc, &o);
+    if (modes) { o.reduction = OLE_RED_MODAL; o.n_modes = modes; o.modes_cache_dir = NULL; }
     int rc = ole_simulate(m, &o, &r, err, sizeof err);
     if (rc) printf("    %s\n", err);
     CHECK(rc == 0);
@@ -73,7 +75,7 @@ TEST(ida_dropper_hovering_at_zero_tension)
         slack9 += r.events[e].kind == OLE_EV_DROPPER_SLACK;
         taut9 += r.events[e].kind == OLE_EV_DROPPER_TAUT;
     }
-    NOTE("dropper at 110.5 m: %d slack, %d taut events; %ld steps", slack9, taut9, r.steps);
+    NOTE("%s: dropper at 110.5 m: %d slack, %d taut events; %ld steps", modes ? "modal" : "full", slack9, taut9, r.steps);
     CHECK(slack9 >= 1 && taut9 >= 1 && abs(slack9 - taut9) <= 1);
     CHECK(slack9 <= 3);      /* an episode, not a chatter of roots */
 done:
@@ -81,6 +83,9 @@ done:
     ole_model_free(m);
     ole_desc_free(&d);
 }
+
+TEST(ida_dropper_hovering_at_zero_tension) { hovering_dropper(0); }
+TEST(modal_ida_dropper_hovering_at_zero_tension) { hovering_dropper(400); }
 
 /* ole_lu_factor / ole_lu_solve (the small dense blocks of ida_reduced.c, route_ida.c and the modal
  * Newmark step) on matrices that need row exchanges after the first column: the factorization
@@ -144,41 +149,6 @@ TEST(ida_event_bands_of_values)
     NOTE("%d event functions (%d droppers, %d contacts): sides and bands as the values say", nr, s.nd, s.np);
     free(g); free(band); free(side);
     ole_system_free(&s);
-    ole_model_free(m);
-    ole_desc_free(&d);
-}
-
-/* the modal IDA on the hovering dropper of ida_dropper_hovering_at_zero_tension (melton_like,
- * x = 110.5 m, from t = 2.10 s), with the same event bands: one episode, not a chatter of roots */
-TEST(modal_ida_dropper_hovering_at_zero_tension)
-{
-    const char *sets[] = { "simulation.end_x_m=115", "simulation.window_m=[60,110]", "simulation.integrator=ida" };
-    ole_desc d;
-    ole_model *m = NULL;
-    ole_results r = { 0 };
-    ole_run_opts o;
-    char err[OLE_ERRLEN];
-    if (ole_desc_load("models/melton_like.yaml", sets, 3, &d, err, sizeof err)) { printf("    %s\n", err); CHECK(0); return; }
-    if (ole_model_compile(&d, &m, err, sizeof err)) { printf("    %s\n", err); CHECK(0); goto done; }
-    ole_run_opts_default(&m->desc, &o);
-    o.reduction = OLE_RED_MODAL;
-    o.n_modes = 400;
-    o.modes_cache_dir = NULL;
-    int rc = ole_simulate(m, &o, &r, err, sizeof err);
-    if (rc) printf("    %s\n", err);
-    CHECK(rc == 0);
-    int slack9 = 0, taut9 = 0;
-    for (size_t e = 0; e < r.n_events; e++) {
-        if (fabs(r.events[e].x_m - 110.5) > 1e-6) continue;
-        slack9 += r.events[e].kind == OLE_EV_DROPPER_SLACK;
-        taut9 += r.events[e].kind == OLE_EV_DROPPER_TAUT;
-    }
-    NOTE("modal (%d modes + %d static vectors): dropper at 110.5 m: %d slack, %d taut events; %ld steps", r.n_modes,
-         r.n_static, slack9, taut9, r.steps);
-    CHECK(slack9 >= 1 && taut9 >= 1 && abs(slack9 - taut9) <= 1);
-    CHECK(slack9 <= 3);
-done:
-    ole_results_free(&r);
     ole_model_free(m);
     ole_desc_free(&d);
 }
