@@ -29,7 +29,7 @@ typedef struct {
     double *inv_den, *beta;    /* N: 1 / den_k, h^2/4 / den_k */
     double *P, *vt, *ab, *F;   /* N: the end state without the low-rank forces, vt, abar, sum theta_j w_j */
     ole_mgeom g[OLE_MAX_PANTO];
-    double uP[OLE_MAX_PANTO][4], a2w[OLE_MAX_PANTO];   /* the contact rows on P; sum a_k^2 / w_k^2 */
+    double uP[OLE_MAX_PANTO][4];   /* the contact rows on P */
     /* the low-rank set: kind[j] = p (contact of pantograph p) or -1 - d (slack dropper d) */
     int nw, *kind;
     const double **wv;         /* its vectors */
@@ -108,7 +108,6 @@ static void predict(nm_t *w, double t1, const double *y0, const double *f0)
             u0 += r0[k] * P[k]; u1 += r1[k] * P[k]; u2 += r2[k] * P[k]; u3 += r3[k] * P[k];
         }
         w->uP[p][0] = u0; w->uP[p][1] = u1; w->uP[p][2] = u2; w->uP[p][3] = u3;
-        w->a2w[p] = g->a2w;
     }
 }
 
@@ -132,8 +131,7 @@ static void lowrank(nm_t *w)
 
 /* the small system in X = [theta (nw), z1 (P), zd1 (P)] and its solution; zr: the pantograph state
  * the contact law is linearized at (z0 + h zd0: the law is affine in it), mc the law there */
-static int solve_small(nm_t *w, double t1, const double *y0, const double *f0, const double *zr, const ole_mcontact *mc,
-                       const double *rx)
+static int solve_small(nm_t *w, const double *y0, const double *f0, const double *zr, const ole_mcontact *mc)
 {
     ole_msys *ms = w->ms;
     const ole_system *s = ms->s;
@@ -141,7 +139,6 @@ static int solve_small(nm_t *w, double t1, const double *y0, const double *f0, c
     int N = ms->N, P = ms->P, nw = w->nw, n = nw + 2 * P;
     double *S = w->S, *X = w->X, cj = 2.0 / w->h;
     const double *z0 = y0 + 2 * N, *zd0 = y0 + 2 * N + P, *fzd0 = f0 + 2 * N + P;
-    (void)t1;
     memset(S, 0, sizeof(double) * (size_t)n * (size_t)n);
     int col_of[OLE_MAX_PANTO];
     for (int p = 0; p < ms->np; p++) col_of[p] = -1;
@@ -151,7 +148,7 @@ static int solve_small(nm_t *w, double t1, const double *y0, const double *f0, c
         if (kd >= 0 && s->moving_force) { row[i] = 1.0; X[i] = de->panto[kd].static_force_N; col_of[kd] = i; continue; }
         if (kd >= 0) {   /* Fc = kcs (pen(P, zr) + z1_head - zr_head - a . (q1 - P)), q1 - P = beta sum theta_j w_j */
             double kcs = de->panto[kd].contact_stiffness_N_m * mc[kd].kc_scale;
-            double pen = mc[kd].c.pen_m + rx[kd] * mc[kd].c.force_N;   /* the modal penetration (before the series compliance) */
+            double pen = mc[kd].c.pen_m + mc[kd].rx * mc[kd].c.force_N;   /* the modal penetration (before the series compliance) */
             int hz = s->zoff[kd];
             for (int j = 0; j < nw; j++) row[j] = kcs * w->G[i * nw + j];
             row[i] += 1.0;
@@ -240,7 +237,7 @@ static int check(nm_t *w, double t1, double *y1, double *f1, double *g1)
         double u[4];
         for (int k = 0; k < 4; k++) u[k] = ole_msys_dot(N, g->row[k], y1);
         ole_mcontact mc;
-        ole_msys_contact_eval(ms, p, t1, g, u, y1 + 2 * N, w->a2w[p], &mc);
+        ole_msys_contact_eval(ms, p, t1, g, u, y1 + 2 * N, &mc);
         w->on_new[p] = !s->moving_force && mc.c.force_N > 0;
         g1[ms->nd + p] = s->moving_force ? 1.0 : mc.c.pen_m;
         if (w->on_new[p] != w->on[p]) same = 0;
@@ -255,17 +252,15 @@ static int step(nm_t *w, double t1, const double *y0, const double *f0, double *
     ole_msys *ms = w->ms;
     int N = ms->N, P = ms->P;
     predict(w, t1, y0, f0);
-    double *zr = w->zr, rx[OLE_MAX_PANTO];
+    double *zr = w->zr;
     ole_mcontact mc[OLE_MAX_PANTO];
     for (int i = 0; i < P; i++) { zr[i] = y0[2 * N + i] + w->h * y0[2 * N + P + i]; zr[P + i] = y0[2 * N + P + i]; }
-    for (int p = 0; p < ms->np; p++) {   /* the law at (P, zr): its value and slope define it within the set */
-        ole_msys_contact_eval(ms, p, t1, &w->g[p], w->uP[p], zr, w->a2w[p], &mc[p]);
-        rx[p] = w->g[p].rf ? fmax(w->g[p].wFw - w->a2w[p], 0.0) : 0.0;
-    }
+    for (int p = 0; p < ms->np; p++)   /* the law at (P, zr): its value and slope define it within the set */
+        ole_msys_contact_eval(ms, p, t1, &w->g[p], w->uP[p], zr, &mc[p]);
     *cycled = 1;
     for (int it = 0; it < NM_MAXIT; it++) {
         lowrank(w);
-        if (solve_small(w, t1, y0, f0, zr, mc, rx)) return OLE_ENUM;
+        if (solve_small(w, y0, f0, zr, mc)) return OLE_ENUM;
         finish(w, y1, f1);
         int same = check(w, t1, y1, f1, g1);
         memcpy(w->slack, w->slack_new, (size_t)ms->nd);

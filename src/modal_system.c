@@ -303,13 +303,14 @@ void ole_msys_contact_geom(ole_msys *ms, int p, double t, ole_mgeom *g)
 }
 
 void ole_msys_contact_eval(ole_msys *ms, int p, double t, const ole_mgeom *g, const double u[4], const double *zs,
-                           double a2w, ole_mcontact *mc)
+                           ole_mcontact *mc)
 {
     const ole_system *s = ms->s;
     ole_contact *c = &mc->c;
     for (int k = 0; k < 4; k++) if (g->dof[k] >= 0) ms->yfull[g->dof[k]] = u[k];
     if (zs) memcpy(ms->yfull + 2 * ms->n, zs, sizeof(double) * 2 * (size_t)ms->P);
     mc->kc_scale = 1.0;
+    mc->rx = 0.0;
     mc->lift_dof[0] = mc->lift_dof[1] = -1;
     mc->lift = 0.0;
     ole_system_contact(s, p, t, ms->yfull, c);
@@ -318,8 +319,9 @@ void ole_msys_contact_eval(ole_msys *ms, int p, double t, const ole_mgeom *g, co
      * the wire under the contact rises by r Fc more than the modes say (written into the scratch
      * state, so that ole_system_contact on it gives this force, e.g. when run.c records a sample) */
     double wu = g->w[0] + g->w[2];   /* translational shape values: 1 unless an end of the element is fixed */
-    double rx = g->wFw - a2w;
+    double rx = g->wFw - g->a2w;
     if (rx < 0) rx = 0;
+    mc->rx = rx;
     double kc = ms->m->desc.panto[p].contact_stiffness_N_m, sc = 1.0 / (1.0 + kc * rx);
     double fc = c->force_N * sc, dl = rx * fc;
     mc->kc_scale = sc;
@@ -352,7 +354,7 @@ static void contact_g(ole_msys *ms, int p, double t, const double *y, mcontact *
         const double *w = g.w;
         for (int k = 0; k < N; k++) av[k] = w[0] * row[0][k] + w[1] * row[1][k] + w[2] * row[2][k] + w[3] * row[3][k];
     }
-    ole_msys_contact_eval(ms, p, t, &g, u, y + 2 * N, g.a2w, mc);
+    ole_msys_contact_eval(ms, p, t, &g, u, y + 2 * N, mc);
     if (fa) *fa = g;
 }
 
@@ -402,7 +404,7 @@ static void linear_rhs(const ole_msys *ms, const double *y, double *f)
 }
 
 /* the contacts' forces and the pantographs' equations; mark: note the active set and events */
-static void contacts_rhs(ole_msys *ms, double t, const double *y, double *f, int mark)
+static void contacts_rhs(ole_msys *ms, double t, const double *y, double *f)
 {
     const ole_system *s = ms->s;
     int N = ms->N, P = ms->P;
@@ -411,9 +413,7 @@ static void contacts_rhs(ole_msys *ms, double t, const double *y, double *f, int
         ole_mgeom g;
         contact_g(ms, p, t, y, &c, NULL, &g);
         if (c.c.force_N != 0.0) add_contact_force(N, c.c.force_N, &g, f + N);
-        if (mark) {
-            ms->act[ms->nd + p] = !s->moving_force && c.c.force_N > 0;
-        }
+        ms->act[ms->nd + p] = !s->moving_force && c.c.force_N > 0;
         ole_msys_pantograph_rhs(ms, p, c.c.force_N, y + 2 * N, y + 2 * N + P, f + 2 * N, f + 2 * N + P);
     }
 }
@@ -430,7 +430,7 @@ void ole_msys_rhs(ole_msys *ms, double t, const double *y, double *f)
         if (corr != 0.0) axpy(N, -corr, ms->B + (size_t)d * N, f + N);
         ms->act[d] = !(flin > 0);
     }
-    contacts_rhs(ms, t, y, f, 1);
+    contacts_rhs(ms, t, y, f);
 }
 
 void ole_msys_residual(ole_msys *ms, double t, const double *y, const double *yp, double *r)

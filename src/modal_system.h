@@ -119,8 +119,7 @@ int ole_msys_lin_setup(ole_msys *ms, double t, double cj, const double *y);
 int ole_msys_lin_solve(ole_msys *ms, double *b);
 /* the contact of pantograph p at time t, in two parts: where it is (the element's rows of Phi, the law's shape
  * values w on the free DOFs, the residual flexibility's element form w F w), and the law at the wire's
- * displacement u at the element's four DOFs and the pantograph state zs (2P; NULL: the scratch state's),
- * a2w = sum_k (w . rows)_k^2 / w_k^2 (used when g->rf; g->a2w).  ole_msys_contact_eval writes u (and the
+ * displacement u at the element's four DOFs and the pantograph state zs (2P; NULL: the scratch state's).  ole_msys_contact_eval writes u (and the
  * residual flexibility's uplift) into ms->yfull as the recorder reads it. */
 typedef struct {
     int elem, dof[4], rf;
@@ -130,12 +129,13 @@ typedef struct {
 typedef struct {
     ole_contact c;
     double kc_scale;   /* 1 / (1 + kc r) */
+    double rx;         /* r: the residual compliance at the contact point (m/N; 0 without it) */
     int lift_dof[2];   /* the DOFs the residual flexibility's uplift was added to in ms->yfull (-1: none) */
     double lift;       /* that uplift (m) */
 } ole_mcontact;
 void ole_msys_contact_geom(ole_msys *ms, int p, double t, ole_mgeom *g);
 void ole_msys_contact_eval(ole_msys *ms, int p, double t, const ole_mgeom *g, const double u[4], const double *zs,
-                           double a2w, ole_mcontact *mc);
+                           ole_mcontact *mc);
 /* a . b over n entries (four partial sums): the time loops' dot product */
 double ole_msys_dot(int n, const double *a, const double *b);
 /* ms->du = B q (every dropper's elongation), ms->du_q = q */
