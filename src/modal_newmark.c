@@ -163,30 +163,19 @@ static int solve_small(nm_t *w, const double *y0, const double *f0, const double
             X[i] = fmax(s->d_flin0[d], 0.0) + kdd * w->c[i];
         }
     }
-    for (int p = 0; p < ms->np; p++) {   /* trapezoidal rule on each mass: z1 - h/2 zd1 = ..., zd1 - h/2 fzd1 = ... (times 2/h) */
+    /* the trapezoidal rule on each mass, times 2/h: cj z1 - zd1 = cj z0 + zd0, cj zd1 - fzd1 = cj zd0 + fzd0,
+     * the head's fzd carrying -(Fc - fc0) / m_0 */
+    ole_msys_pantograph_block(ms, cj, S, n, nw);
+    for (int p = 0; p < ms->np; p++) {
         const ole_panto_def *pd = &de->panto[p];
-        int o = s->zoff[p], nm = pd->n_masses;
-        for (int i = 0; i < nm; i++) {
-            int a = o + i, rz = nw + a, rv = nw + P + a, cz = nw + a, cv = nw + P + a;
-            double mi = pd->mass_kg[i];
-            S[(size_t)rz * n + cz] = cj;
-            S[(size_t)rz * n + cv] = -1.0;
-            X[rz] = cj * z0[a] + zd0[a];
-            /* m_i fzd_i = ds_i - ds_(i-1), ds_i = k_i (z_(i+1) - z_i) + c_i (zd_(i+1) - zd_i), ds_-1 = Fc - fc0 */
-            S[(size_t)rv * n + cv] += cj + pd->c_Ns_m[i] / mi;
-            S[(size_t)rv * n + cz] += pd->k_N_m[i] / mi;
-            if (i + 1 < nm) { S[(size_t)rv * n + cz + 1] -= pd->k_N_m[i] / mi; S[(size_t)rv * n + cv + 1] -= pd->c_Ns_m[i] / mi; }
-            X[rv] = cj * zd0[a] + fzd0[a];
-            if (i > 0) {
-                S[(size_t)rv * n + cz] += pd->k_N_m[i - 1] / mi;
-                S[(size_t)rv * n + cv] += pd->c_Ns_m[i - 1] / mi;
-                S[(size_t)rv * n + cz - 1] -= pd->k_N_m[i - 1] / mi;
-                S[(size_t)rv * n + cv - 1] -= pd->c_Ns_m[i - 1] / mi;
-            } else {
-                if (col_of[p] >= 0) S[(size_t)rv * n + col_of[p]] += 1.0 / mi;
-                X[rv] += s->fc0_N[p] / mi;
-            }
+        int o = s->zoff[p];
+        for (int i = 0; i < pd->n_masses; i++) {
+            int a = o + i;
+            X[nw + a] = cj * z0[a] + zd0[a];
+            X[nw + P + a] = cj * zd0[a] + fzd0[a];
         }
+        if (col_of[p] >= 0) S[(size_t)(nw + P + o) * n + col_of[p]] += 1.0 / pd->mass_kg[0];
+        X[nw + P + o] += s->fc0_N[p] / pd->mass_kg[0];
     }
     w->solves++;
     if (ole_lu_factor(n, S, w->piv)) return OLE_ENUM;

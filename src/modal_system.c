@@ -554,6 +554,39 @@ int ole_msys_sample(ole_msys *ms, ole_results *r, size_t k, double t, const doub
 
 /* ---------------------------------------------------------------- Newton matrix */
 
+/* cj I - J of the pantographs' own equations (z' = zd, m_i zd_i' = ds_i - ds_(i-1),
+ * ds_i = k_i (z_(i+1) - z_i) + c_i (zd_(i+1) - zd_i)) into rows and columns off .. off + 2P of
+ * the n x n row-major S (z, then zd); the contact force's coupling is the caller's */
+void ole_msys_pantograph_block(const ole_msys *ms, double cj, double *S, int n, int off)
+{
+    const ole_system *s = ms->s;
+    int P = ms->P;
+    size_t nz = (size_t)n;
+    for (int p = 0; p < ms->np; p++) {
+        const ole_panto_def *pd = &ms->m->desc.panto[p];
+        int o = s->zoff[p], nm = pd->n_masses;
+        for (int i = 0; i < nm; i++) {
+            int a = o + i, rz = off + a, rv = off + P + a, cz = off + a, cv = off + P + a;
+            double mi = pd->mass_kg[i];
+            S[rz * nz + cz] = cj;
+            S[rz * nz + cv] = -1.0;
+            S[rv * nz + cv] += cj;
+            S[rv * nz + cz] += pd->k_N_m[i] / mi;
+            S[rv * nz + cv] += pd->c_Ns_m[i] / mi;
+            if (i + 1 < nm) {
+                S[rv * nz + cz + 1] -= pd->k_N_m[i] / mi;
+                S[rv * nz + cv + 1] -= pd->c_Ns_m[i] / mi;
+            }
+            if (i > 0) {
+                S[rv * nz + cz] += pd->k_N_m[i - 1] / mi;
+                S[rv * nz + cv] += pd->c_Ns_m[i - 1] / mi;
+                S[rv * nz + cz - 1] -= pd->k_N_m[i - 1] / mi;
+                S[rv * nz + cv - 1] -= pd->c_Ns_m[i - 1] / mi;
+            }
+        }
+    }
+}
+
 int ole_msys_lin_setup(ole_msys *ms, double t, double cj, const double *y)
 {
     const ole_system *s = ms->s;
@@ -594,29 +627,7 @@ int ole_msys_lin_setup(ole_msys *ms, double t, double cj, const double *y)
         }
         if (ms->wkind[i] >= 0) S[i * n + nw + s->zoff[ms->wkind[i]]] = 1.0;
     }
-    for (int p = 0; p < ms->np; p++) {
-        const ole_panto_def *pd = &d->panto[p];
-        int o = s->zoff[p], nm = pd->n_masses;
-        for (int i = 0; i < nm; i++) {
-            int a = o + i, rz = nw + a, rv = nw + P + a;
-            double mi = pd->mass_kg[i];
-            S[rz * n + nw + a] = cj;
-            S[rz * n + nw + P + a] = -1.0;
-            S[rv * n + nw + P + a] += cj;
-            S[rv * n + nw + a] += pd->k_N_m[i] / mi;
-            S[rv * n + nw + P + a] += pd->c_Ns_m[i] / mi;
-            if (i + 1 < nm) {
-                S[rv * n + nw + a + 1] -= pd->k_N_m[i] / mi;
-                S[rv * n + nw + P + a + 1] -= pd->c_Ns_m[i] / mi;
-            }
-            if (i > 0) {
-                S[rv * n + nw + a] += pd->k_N_m[i - 1] / mi;
-                S[rv * n + nw + P + a] += pd->c_Ns_m[i - 1] / mi;
-                S[rv * n + nw + a - 1] -= pd->k_N_m[i - 1] / mi;
-                S[rv * n + nw + P + a - 1] -= pd->c_Ns_m[i - 1] / mi;
-            }
-        }
-    }
+    ole_msys_pantograph_block(ms, cj, S, n, nw);
     for (int j = 0; j < nw; j++) {
         int p = ms->wkind[j];
         if (p < 0) continue;

@@ -142,6 +142,9 @@ double ole_msys_dot(int n, const double *a, const double *b);
 void ole_msys_droppers(ole_msys *ms, const double *q);
 /* pantograph p's equations under the contact force fc: fz = zd, fzd (its masses' rows of z, zd) */
 void ole_msys_pantograph_rhs(const ole_msys *ms, int p, double fc, const double *z, const double *zd, double *fz, double *fzd);
+/* cj I - J of the pantographs' own equations into rows and columns off .. off + 2P of the n x n
+ * row-major S (z, then zd), added to what is there (the contact coupling is the caller's) */
+void ole_msys_pantograph_block(const ole_msys *ms, double cj, double *S, int n, int off);
 /* the modal system stepped by Newmark's average acceleration, fixed step (modal_newmark.c) */
 int ole_msys_newmark(ole_msys *ms, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
 /* IDA-style residual F = y' - f(t, y) */
