@@ -276,17 +276,16 @@ void ole_msys_contact_geom(ole_msys *ms, int p, double t, ole_mgeom *g)
     const ole_model *m = ms->m;
     size_t N = (size_t)ms->N;
     int i, j;
-    double Nsh[4];
-    double x = clampx(s->x0_m[p] + s->v_m_s * t, s->line_m);
-    ole_contact_element(m, x, &i, &j, Nsh);
+    ole_contact c;   /* the contact law's own element, shape values and free DOFs (-1: fixed or off the line) */
+    if (!ole_system_contact_where(s, p, t, &c, &i, &j)) {   /* no wire here: the element's rows are never read */
+        double x = clampx(c.x_m, s->line_m);
+        ole_contact_element(m, x, &i, &j, c.N);
+    }
     g->elem = i;
     g->dof[0] = m->nodes[i].dof_u; g->dof[1] = m->nodes[i].dof_r;
     g->dof[2] = m->nodes[j].dof_u; g->dof[3] = m->nodes[j].dof_r;
     g->row[0] = ms->phic + (size_t)(2 * i) * N; g->row[1] = ms->phic + (size_t)(2 * i + 1) * N;
     g->row[2] = ms->phic + (size_t)(2 * j) * N; g->row[3] = ms->phic + (size_t)(2 * j + 1) * N;
-    /* the contact law's own element, shape values and free DOFs (-1: fixed or off the line) */
-    ole_contact c;
-    ole_system_contact(s, p, t, ms->yfull, &c);
     for (int k = 0; k < 4; k++) g->w[k] = c.dof[k] >= 0 ? c.N[k] : 0.0;
     g->rf = ms->Fel && c.on_line && !s->moving_force && g->w[0] + g->w[2] >= 1e-9;
     g->wFw = g->a2w = 0;

@@ -212,29 +212,41 @@ void ole_system_free(ole_system *s)
     memset(s, 0, sizeof *s);
 }
 
+int ole_system_contact_where(const ole_system *s, int p, double t, ole_contact *c, int *ni, int *nj)
+{
+    const ole_model *m = s->m;
+    c->x_m = s->x0_m[p] + s->v_m_s * t;
+    c->on_line = c->x_m >= 0 && c->x_m <= s->line_m;
+    if (!c->on_line && (c->x_m < 0 ? s->no_contact_before : s->no_contact_after)) {   /* no wire of this section */
+        for (int k = 0; k < 4; k++) { c->dof[k] = -1; c->N[k] = 0; }
+        return 0;
+    }
+    double x = clampx(c->x_m, s->line_m);
+    int i, j;
+    ole_contact_element(m, x, &i, &j, c->N);
+    c->dof[0] = m->nodes[i].dof_u; c->dof[1] = m->nodes[i].dof_r;
+    c->dof[2] = m->nodes[j].dof_u; c->dof[3] = m->nodes[j].dof_r;
+    if (!c->on_line)   /* off the line the wire is rigid and level */
+        for (int k = 0; k < 4; k++) c->dof[k] = -1;
+    *ni = i;
+    *nj = j;
+    return 1;
+}
+
 void ole_system_contact(const ole_system *s, int p, double t, const double *y, ole_contact *c)
 {
     const ole_model *m = s->m;
     const ole_panto_def *pd = &m->desc.panto[p];
     int i, j;
-    c->x_m = s->x0_m[p] + s->v_m_s * t;
-    c->on_line = c->x_m >= 0 && c->x_m <= s->line_m;
-    if (!c->on_line && (c->x_m < 0 ? s->no_contact_before : s->no_contact_after)) {   /* no wire of this section */
-        for (int k = 0; k < 4; k++) { c->dof[k] = -1; c->N[k] = 0; }
+    if (!ole_system_contact_where(s, p, t, c, &i, &j)) {
         c->wire_m = 0;
         c->pen_m = -1.0;
         c->force_N = 0;
         return;
     }
-    double x = clampx(c->x_m, s->line_m);
-    ole_contact_element(m, x, &i, &j, c->N);
-    c->dof[0] = m->nodes[i].dof_u; c->dof[1] = m->nodes[i].dof_r;
-    c->dof[2] = m->nodes[j].dof_u; c->dof[3] = m->nodes[j].dof_r;
     c->wire_m = 0;
-    for (int k = 0; k < 4; k++) {
-        if (!c->on_line) c->dof[k] = -1;     /* off the line the wire is rigid and level */
+    for (int k = 0; k < 4; k++)
         if (c->dof[k] >= 0) c->wire_m += c->N[k] * y[c->dof[k]];
-    }
     double zh = y[2 * s->n + s->zoff[p]];
     double ys = element_static_height(m, i, j, c->N) - s->ys0_m[p];
     c->pen_m = s->fc0_N[p] / pd->contact_stiffness_N_m + zh - ys - c->wire_m;

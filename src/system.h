@@ -49,6 +49,9 @@ void ole_system_free(ole_system *s);
 /* contact of pantograph p: position, force, penetration, element DOFs (free, -1 fixed) and shape values */
 typedef struct { double x_m, force_N, pen_m, wire_m, N[4]; int dof[4]; int on_line; } ole_contact;
 void ole_system_contact(const ole_system *s, int p, double t, const double *y, ole_contact *c);
+/* where pantograph p's contact is at t: x_m, on_line, the element's shape values N and free DOFs
+ * (-1: fixed or off the line), its nodes ni, nj; 0 (and nothing else) where this model has no wire */
+int ole_system_contact_where(const ole_system *s, int p, double t, ole_contact *c, int *ni, int *nj);
 void ole_system_residual(const ole_system *s, double t, const double *y, const double *yp, double *r);
 /* the force rows of the residual alone: rv (n) = M a + C v + K u + droppers - contacts and
  * rzd (P) = pantograph mass rows, for the state y, catenary accelerations a, pantograph zdd */
