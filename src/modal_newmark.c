@@ -97,17 +97,8 @@ static void predict(nm_t *w, double t1, const double *y0, const double *f0)
         w->P[k] = qt + h4 * ab;
     }
     for (int p = 0; p < ms->np; p++) {   /* a_p = sum_s w_s row_s and its rows on P */
-        ole_mgeom *g = &w->g[p];
-        ole_msys_contact_geom(ms, p, t1, g);
-        const double *r0 = g->row[0], *r1 = g->row[1], *r2 = g->row[2], *r3 = g->row[3];
-        double w0 = g->w[0], w1 = g->w[1], w2 = g->w[2], w3 = g->w[3], *av = ms->a + (size_t)p * N;
-        double u0 = 0, u1 = 0, u2 = 0, u3 = 0;
-        const double *P = w->P;
-        for (int k = 0; k < N; k++) {
-            av[k] = w0 * r0[k] + w1 * r1[k] + w2 * r2[k] + w3 * r3[k];
-            u0 += r0[k] * P[k]; u1 += r1[k] * P[k]; u2 += r2[k] * P[k]; u3 += r3[k] * P[k];
-        }
-        w->uP[p][0] = u0; w->uP[p][1] = u1; w->uP[p][2] = u2; w->uP[p][3] = u3;
+        ole_msys_contact_geom(ms, p, t1, &w->g[p]);
+        ole_msys_contact_rows(ms, &w->g[p], w->P, w->uP[p], ms->a + (size_t)p * N);
     }
 }
 
@@ -224,7 +215,7 @@ static int check(nm_t *w, double t1, double *y1, double *f1, double *g1)
     for (int p = 0; p < ms->np; p++) {
         const ole_mgeom *g = &w->g[p];
         double u[4];
-        for (int k = 0; k < 4; k++) u[k] = ole_msys_dot(N, g->row[k], y1);
+        ole_msys_contact_rows(ms, g, y1, u, NULL);
         ole_mcontact mc;
         ole_msys_contact_eval(ms, p, t1, g, u, y1 + 2 * N, &mc);
         w->on_new[p] = !s->moving_force && mc.c.force_N > 0;

@@ -337,23 +337,29 @@ void ole_msys_contact_eval(ole_msys *ms, int p, double t, const ole_mgeom *g, co
  * av (N, or NULL): a_p = Phi^T N^T over the element's free DOFs (0 off the line) */
 typedef ole_mcontact mcontact;
 
-static void contact_g(ole_msys *ms, int p, double t, const double *y, mcontact *mc, double *av, ole_mgeom *fa)
+void ole_msys_contact_rows(const ole_msys *ms, const ole_mgeom *g, const double *q, double u[4], double *av)
 {
     int N = ms->N;
-    ole_mgeom g;
-    ole_msys_contact_geom(ms, p, t, &g);
-    const double *const *row = g.row;
+    const double *r0 = g->row[0], *r1 = g->row[1], *r2 = g->row[2], *r3 = g->row[3];
     double u0 = 0, u1 = 0, u2 = 0, u3 = 0;
-    for (int k = 0; k < N; k++) {
-        double qk = y[k];
-        u0 += row[0][k] * qk; u1 += row[1][k] * qk; u2 += row[2][k] * qk; u3 += row[3][k] * qk;
-    }
-    double u[4] = { u0, u1, u2, u3 };
     if (av) {
-        const double *w = g.w;
-        for (int k = 0; k < N; k++) av[k] = w[0] * row[0][k] + w[1] * row[1][k] + w[2] * row[2][k] + w[3] * row[3][k];
-    }
-    ole_msys_contact_eval(ms, p, t, &g, u, y + 2 * N, mc);
+        double w0 = g->w[0], w1 = g->w[1], w2 = g->w[2], w3 = g->w[3];
+        for (int k = 0; k < N; k++) {
+            av[k] = w0 * r0[k] + w1 * r1[k] + w2 * r2[k] + w3 * r3[k];
+            u0 += r0[k] * q[k]; u1 += r1[k] * q[k]; u2 += r2[k] * q[k]; u3 += r3[k] * q[k];
+        }
+    } else
+        for (int k = 0; k < N; k++) { u0 += r0[k] * q[k]; u1 += r1[k] * q[k]; u2 += r2[k] * q[k]; u3 += r3[k] * q[k]; }
+    u[0] = u0; u[1] = u1; u[2] = u2; u[3] = u3;
+}
+
+static void contact_g(ole_msys *ms, int p, double t, const double *y, mcontact *mc, double *av, ole_mgeom *fa)
+{
+    ole_mgeom g;
+    double u[4];
+    ole_msys_contact_geom(ms, p, t, &g);
+    ole_msys_contact_rows(ms, &g, y, u, av);
+    ole_msys_contact_eval(ms, p, t, &g, u, y + 2 * ms->N, mc);
     if (fa) *fa = g;
 }
 

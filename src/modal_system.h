@@ -134,6 +134,9 @@ typedef struct {
     double lift;       /* that uplift (m) */
 } ole_mcontact;
 void ole_msys_contact_geom(ole_msys *ms, int p, double t, ole_mgeom *g);
+/* the element's four rows of Phi on q (u, the wire at the element's DOFs) and, unless av is NULL,
+ * the contact vector av = sum_s w_s row_s (N), in one pass */
+void ole_msys_contact_rows(const ole_msys *ms, const ole_mgeom *g, const double *q, double u[4], double *av);
 void ole_msys_contact_eval(ole_msys *ms, int p, double t, const ole_mgeom *g, const double u[4], const double *zs,
                            ole_mcontact *mc);
 /* a . b over n entries (four partial sums): the time loops' dot product */
