@@ -430,8 +430,8 @@ typedef struct {
     double *msg_kappa;          /* n_masts x n_samples: the messenger's curvature there (1/m, static + dynamic) */
     double *kappa0;             /* n_sloc + n_masts: the static curvature at the stress locations, then at the messenger's
                                    supports (1/m; line_forces.c, once before the time loop) */
-    int *sup_dof;               /* n_masts x OLE_SUP_ROW: free DOFs of a fixed support's row of K (-1: unused) */
-    double *sup_k;              /* n_masts x OLE_SUP_ROW: their stiffness entries */
+    int *sup_dof;               /* n_masts x OLE_SUP_ROW: free DOFs of each support's dynamic reaction (ole_support_functionals: a fixed support's row of K, or -k_s at a spring's DOF; -1: unused) */
+    double *sup_k;              /* n_masts x OLE_SUP_ROW: their coefficients (N/m) */
     int modes_cache;            /* modal run: OLE_MODES_CACHE_OFF / _MISS / _HIT / _STALE (an invalid entry recomputed) */
 } ole_results;
 #define OLE_SUP_ROW 8

@@ -38,8 +38,6 @@ static int fixed_support_rows(const ole_model *m, int *sup_dof, double *sup_k)
     return OLE_OK;
 }
 
-static int support_rows(const ole_model *m, ole_results *r) { return fixed_support_rows(m, r->sup_dof, r->sup_k); }
-
 int ole_support_functionals(const ole_model *m, int *dof, double *coef)
 {
     int rc = fixed_support_rows(m, dof, coef);
@@ -80,7 +78,7 @@ int ole_line_forces_alloc(const ole_model *m, ole_results *r)
     for (int i = 0; i < r->n_sloc; i++) r->kappa0[i] = ole_node_curvature_recovered(m, r->sloc_node[i], NULL);
     for (int s = 0; s < m->n_masts; s++)
         r->kappa0[r->n_sloc + s] = r->msg_node[s] < 0 ? 0.0 : ole_node_curvature_recovered(m, r->msg_node[s], NULL);
-    return support_rows(m, r);
+    return ole_support_functionals(m, r->sup_dof, r->sup_k);
 }
 
 void ole_line_forces_free(ole_results *r)
@@ -104,17 +102,11 @@ static void from_dofs(const ole_system *s, ole_results *r, size_t k, const doubl
     size_t ns = r->n_samples;
     for (int d = 0; d < s->nd; d++)
         r->dropper_N[(size_t)d * ns + k] = fmax(0.0, s->d_flin0[d] + s->d_k[d] * (dofv(y, s->d_m[d]) - dofv(y, s->d_c[d])));
-    double ks = m->desc.messenger_support_stiffness_N_m;
-    for (int i = 0; i < m->n_masts; i++) {
+    for (int i = 0; i < m->n_masts; i++) {   /* the support's dynamic reaction as its functional (both kinds) */
         double R = ole_support_static_N(m, i);
-        if (ks > 0) {
-            int nmn = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[i]);
-            R -= ks * dofv(y, m->nodes[nmn].dof_u);
-        } else {
-            const int *dof = r->sup_dof + (size_t)i * OLE_SUP_ROW;
-            const double *kv = r->sup_k + (size_t)i * OLE_SUP_ROW;
-            for (int j = 0; j < OLE_SUP_ROW && dof[j] >= 0; j++) R += kv[j] * y[dof[j]];
-        }
+        const int *dof = r->sup_dof + (size_t)i * OLE_SUP_ROW;
+        const double *kv = r->sup_k + (size_t)i * OLE_SUP_ROW;
+        for (int j = 0; j < OLE_SUP_ROW && dof[j] >= 0; j++) R += kv[j] * y[dof[j]];
         r->support_N[(size_t)i * ns + k] = R;
         int mn = r->msg_node[i];
         r->msg_kappa[(size_t)i * ns + k] = mn < 0 ? 0.0 : r->kappa0[r->n_sloc + i] + ole_node_curvature_recovered(m, mn, y);
