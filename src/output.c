@@ -48,11 +48,8 @@ int ole_write_summary_json(const ole_model *m, const ole_run_opts *o, const ole_
     fprintf(f, "  \"window_m\": [%.10g, %.10g],\n  \"pantographs\": [", d->window_m[0], d->window_m[1]);
     for (int p = 0; p < r->n_panto; p++) {
         const ole_force_stats *s = &r->stats[p];
-        fprintf(f, "%s\n    { \"index\": %d, \"offset_m\": %.10g, \"mean_N\": ", p ? "," : "", p, d->panto[p].offset_m);
-        ole_jnum(f, s->mean_N); fputs(", \"std_N\": ", f); ole_jnum(f, s->std_N);
-        fputs(", \"stat_max_N\": ", f); ole_jnum(f, s->stat_max_N); fputs(", \"stat_min_N\": ", f); ole_jnum(f, s->stat_min_N);
-        fputs(", \"max_N\": ", f); ole_jnum(f, s->max_N); fputs(", \"min_N\": ", f); ole_jnum(f, s->min_N);
-        fputs(", \"loss_pct\": ", f); ole_jnum(f, s->loss_pct);
+        fprintf(f, "%s\n    { \"index\": %d, \"offset_m\": %.10g, ", p ? "," : "", p, d->panto[p].offset_m);
+        ole_jstats(f, s);
         fputs(", \"contact_range_mm\": ", f); ole_jnum(f, r->head[p].range * 1e3);   /* filtered head height, max - min */
         fputs(", \"head_mean_m\": ", f); ole_jnum(f, r->head[p].mean);
         fputs(", \"wire_uplift_max_mm\": ", f); ole_jnum(f, r->wire_uplift_max_m[p] * 1e3);

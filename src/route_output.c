@@ -331,16 +331,6 @@ static int write_events(const route_out *c, FILE *f)
 
 /* ---------------------------------------------------------------- summary.json */
 
-
-static void jstats(FILE *f, const ole_force_stats *s)
-{
-    fputs("\"mean_N\": ", f); ole_jnum(f, s->mean_N); fputs(", \"std_N\": ", f); ole_jnum(f, s->std_N);
-    fputs(", \"stat_max_N\": ", f); ole_jnum(f, s->stat_max_N); fputs(", \"stat_min_N\": ", f); ole_jnum(f, s->stat_min_N);
-    fputs(", \"max_N\": ", f); ole_jnum(f, s->max_N); fputs(", \"min_N\": ", f); ole_jnum(f, s->min_N);
-    fputs(", \"loss_pct\": ", f); ole_jnum(f, s->loss_pct);
-    fprintf(f, ", \"samples\": %zu", s->n);
-}
-
 static void jevents(FILE *f, const long *ev)
 {
     fprintf(f, "{ \"dropper_slack\": %ld, \"dropper_taut\": %ld, \"contact_loss\": %ld, \"contact_restore\": %ld }",
@@ -385,7 +375,7 @@ static void summary_head(const route_out *c, FILE *f)
         ole_range_stats h;
         head_range(c, p, &h);
         fprintf(f, "%s\n    { \"index\": %d, \"offset_m\": %.10g, ", p ? "," : "", p, d->panto[p].offset_m);
-        jstats(f, &r->stats[p]);
+        ole_jstats_n(f, &r->stats[p]);
         fputs(", \"contact_range_mm\": ", f); ole_jnum(f, h.range * 1e3);
         fputs(", \"head_mean_m\": ", f); ole_jnum(f, h.mean);
         fputs(" }", f);
@@ -455,7 +445,7 @@ static void summary_section(const route_out *c, FILE *f, int i)
     fputs("      \"pantographs\": [", f);
     for (int p = 0; p < c->r->n_panto; p++) {
         fprintf(f, "%s { \"index\": %d, ", p ? "," : "", p);
-        jstats(f, &q->stats[p]);
+        ole_jstats_n(f, &q->stats[p]);
         fputs(", \"contact_s\": ", f); ole_jnum(f, q->contact_s[p]);
         fputs(" }", f);
     }

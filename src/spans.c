@@ -8,6 +8,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include "spans.h"
+#include "json_write.h"
 
 #define X_TOL 1e-9   /* m: a mast at the window's edge counts as inside */
 
@@ -68,20 +69,6 @@ int ole_span_rank(const ole_span_stat *v, int n, int *order)
     return OLE_OK;
 }
 
-static void jnum(FILE *f, double v)
-{
-    if (isfinite(v)) fprintf(f, "%.10g", v); else fputs("null", f);
-}
-
-static void stats_json(FILE *f, const ole_force_stats *s)
-{
-    fputs("\"mean_N\": ", f); jnum(f, s->mean_N); fputs(", \"std_N\": ", f); jnum(f, s->std_N);
-    fputs(", \"stat_max_N\": ", f); jnum(f, s->stat_max_N); fputs(", \"stat_min_N\": ", f); jnum(f, s->stat_min_N);
-    fputs(", \"max_N\": ", f); jnum(f, s->max_N); fputs(", \"min_N\": ", f); jnum(f, s->min_N);
-    fputs(", \"loss_pct\": ", f); jnum(f, s->loss_pct);
-    fprintf(f, ", \"samples\": %zu", s->n);
-}
-
 int ole_spans_json(const ole_span_stat *v, int n, int n_worst, FILE *f)
 {
     int *order = malloc(sizeof *order * (size_t)(n + 1));
@@ -97,7 +84,7 @@ int ole_spans_json(const ole_span_stat *v, int n, int n_worst, FILE *f)
             fputs("\"pantographs\": [", f);
         }
         fprintf(f, "%s\n      { \"index\": %d, ", first_of_span ? "" : ",", v[i].panto);
-        stats_json(f, &v[i].s);
+        ole_jstats_n(f, &v[i].s);
         fputs(" }", f);
         if (last_of_span) fputs(" ] }", f);
     }
@@ -107,7 +94,7 @@ int ole_spans_json(const ole_span_stat *v, int n, int n_worst, FILE *f)
         fprintf(f, "%s\n    { \"rank\": %d, \"span\": %d, \"pantograph\": %d, \"x0_m\": %.10g, ", i ? "," : "", i + 1,
                 e->span + 1, e->panto, e->x0_m);
         if (e->section >= 0) fprintf(f, "\"section\": %d, ", e->section);
-        stats_json(f, &e->s);
+        ole_jstats_n(f, &e->s);
         fputs(" }", f);
     }
     fputs(" ],\n", f);
