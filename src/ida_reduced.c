@@ -88,26 +88,78 @@ int ole_ida_reduced_jac(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vect
     return 0;
 }
 
-static int ls_setup(SUNLinearSolver S, SUNMatrix A)
+int ole_ida_cat_schur(const ole_ida_cat *c, double *Sf, int P)
 {
-    reduced_t *r = RD(S);
-    const ole_system *s = r->s;
-    int n = s->n, P = s->P;
-    (void)A;
-    r->ok = 0;
-    if (ole_band_factor(&s->band, r->D, r->L, 0)) return 1;   /* recoverable: IDA retries, smaller step */
-    memcpy(r->Sf, r->S, sizeof *r->Sf * (size_t)(P * P));
+    const ole_system *s = c->s;
+    int64_t n = s->n;
+    if (ole_band_factor(&s->band, c->D, c->L, 0)) return 1;   /* recoverable: IDA retries, smaller step */
     for (int p = 0; p < s->np; p++) {                        /* Z_p, W_p */
-        ole_ida_coupling(&s->band, r->L, r->cdof[p], r->acz[p], r->Z + (size_t)p * n, r->zr[p]);
-        ole_ida_coupling(&s->band, r->L, r->cdof[p], r->azc[p], r->W + (size_t)p * n, r->wr[p]);
+        ole_ida_coupling(&s->band, c->L, c->cdof[p], c->acz[p], c->Z + (size_t)p * n, c->zr[p]);
+        ole_ida_coupling(&s->band, c->L, c->cdof[p], c->azc[p], c->W + (size_t)p * n, c->wr[p]);
     }
     for (int p = 0; p < s->np; p++)                          /* S -= W^T D^-1 Z */
         for (int q = 0; q < s->np; q++) {
-            const double *zp = r->Z + (size_t)p * n, *wq = r->W + (size_t)q * n;
-            int64_t lo = r->zr[p][0] > r->wr[q][0] ? r->zr[p][0] : r->wr[q][0];
-            int64_t hi = r->zr[p][1] < r->wr[q][1] ? r->zr[p][1] : r->wr[q][1];
-            r->Sf[s->zoff[q] * P + s->zoff[p]] -= ole_band_dot_dinv(&s->band, r->L, wq, zp, lo, hi);
+            const double *zp = c->Z + (size_t)p * n, *wq = c->W + (size_t)q * n;
+            int64_t lo = c->zr[p][0] > c->wr[q][0] ? c->zr[p][0] : c->wr[q][0];
+            int64_t hi = c->zr[p][1] < c->wr[q][1] ? c->zr[p][1] : c->wr[q][1];
+            Sf[s->zoff[q] * P + s->zoff[p]] -= ole_band_dot_dinv(&s->band, c->L, wq, zp, lo, hi);
         }
+    return 0;
+}
+
+#define CHUNK 64   /* rows per pass of the band sweeps */
+
+void ole_ida_cat_up(const ole_ida_cat *c, double cj, const double *bu, double *rr)
+{
+    const ole_system *s = c->s;
+    int64_t n = s->n;
+    for (int64_t lo = 0; lo < n; lo += CHUNK) {
+        int64_t hi = lo + CHUNK < n ? lo + CHUNK : n;
+        ole_band_symv2s_rows(&s->band, s->Kd, s->ray_b, s->Md, cj + s->ray_a, bu, rr, lo, hi);
+        for (int64_t i = lo; i < hi; i++) rr[i] += bu[n + i];
+        ole_band_forward_rows(&s->band, c->L, rr, lo, hi);
+    }
+}
+
+void ole_ida_cat_rz(const ole_ida_cat *c, const double *rr, double *rz)
+{
+    const ole_system *s = c->s;
+    for (int p = 0; p < s->np; p++)
+        rz[s->zoff[p]] -= ole_band_dot_dinv(&s->band, c->L, c->W + (size_t)p * s->n, rr, c->wr[p][0], c->wr[p][1]);
+}
+
+void ole_ida_cat_down(const ole_ida_cat *c, const double *rz, double cj, const double *bu, double *rr, double *xu)
+{
+    const ole_system *s = c->s;
+    int64_t n = s->n;
+    for (int p = 0; p < s->np; p++) {                          /* y -= Z z_head */
+        const double *zp = c->Z + (size_t)p * n;
+        double zh = rz[s->zoff[p]];
+        for (int64_t i = c->zr[p][0]; i < c->zr[p][1]; i++) rr[i] -= zp[i] * zh;
+    }
+    for (int64_t hi = n; hi > 0; hi -= CHUNK) {                /* du = U^-T D^-1 y, dv = cj du - b_u */
+        int64_t lo = hi - CHUNK > 0 ? hi - CHUNK : 0;
+        ole_band_backward_rows(&s->band, c->L, rr, lo, hi);
+        for (int64_t i = lo; i < hi; i++) { xu[i] = rr[i]; xu[n + i] = cj * rr[i] - bu[i]; }
+    }
+}
+
+/* the view of this solver's catenary block */
+static ole_ida_cat cat_of(reduced_t *r)
+{
+    ole_ida_cat c = { r->s, r->D, r->L, r->Z, r->W, r->zr, r->wr, r->cdof, r->acz, r->azc };
+    return c;
+}
+
+static int ls_setup(SUNLinearSolver S, SUNMatrix A)
+{
+    reduced_t *r = RD(S);
+    int P = r->s->P;
+    (void)A;
+    r->ok = 0;
+    memcpy(r->Sf, r->S, sizeof *r->Sf * (size_t)(P * P));
+    ole_ida_cat c = cat_of(r);
+    if (ole_ida_cat_schur(&c, r->Sf, P)) return 1;
     if (P && ole_lu_factor(P, r->Sf, r->piv)) return 1;
     r->ok = 1;
     return 0;
@@ -123,34 +175,17 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector xv, N_Vector bv, re
     int n = s->n, P = s->P, w = 2 * P;
     (void)A; (void)tol;
     if (!r->ok) return -1;
-    int64_t ch = 64;
+    ole_ida_cat c = cat_of(r);
     /* upwards: r_c = b_v + B_uv b_u, B_uv = cj M + C = beta K + (cj + alpha) M, and y = U^-1 r_c */
-    for (int64_t lo = 0; lo < n; lo += ch) {
-        int64_t hi = lo + ch < n ? lo + ch : n;
-        ole_band_symv2s_rows(&s->band, s->Kd, s->ray_b, s->Md, cj + s->ray_a, b, rr, lo, hi);
-        for (int64_t i = lo; i < hi; i++) rr[i] += b[n + i];
-        ole_band_forward_rows(&s->band, r->L, rr, lo, hi);
-    }
+    ole_ida_cat_up(&c, cj, b, rr);
     double *rz = rr + n;
     for (int a = 0; a < P; a++) {                              /* b_zd + B_zz b_z */
         rz[a] = b[2 * n + P + a];
-        for (int c = 0; c < P; c++) rz[a] += J[s->pos_pp[(P + a) * w + P + c]] * b[2 * n + c];
+        for (int k = 0; k < P; k++) rz[a] += J[s->pos_pp[(P + a) * w + P + k]] * b[2 * n + k];
     }
-    for (int p = 0; p < s->np; p++) {                          /* r_z - A_zc A_cc^-1 r_c = r_z - W^T D^-1 y */
-        rz[s->zoff[p]] -= ole_band_dot_dinv(&s->band, r->L, r->W + (size_t)p * n, rr, r->wr[p][0], r->wr[p][1]);
-    }
+    ole_ida_cat_rz(&c, rr, rz);                                /* r_z - A_zc A_cc^-1 r_c = r_z - W^T D^-1 y */
     if (P) ole_lu_solve(P, r->Sf, r->piv, rz);
-    for (int p = 0; p < s->np; p++) {                          /* y -= Z z_head */
-        const double *zp = r->Z + (size_t)p * n;
-        double zh = rz[s->zoff[p]];
-        for (int64_t i = r->zr[p][0]; i < r->zr[p][1]; i++) rr[i] -= zp[i] * zh;
-    }
-    /* downwards: du = U^-T D^-1 y, dv = cj du - b_u */
-    for (int64_t hi = n; hi > 0; hi -= ch) {
-        int64_t lo = hi - ch > 0 ? hi - ch : 0;
-        ole_band_backward_rows(&s->band, r->L, rr, lo, hi);
-        for (int64_t i = lo; i < hi; i++) { x[i] = rr[i]; x[n + i] = cj * rr[i] - b[i]; }
-    }
+    ole_ida_cat_down(&c, rz, cj, b, rr, x);                    /* y -= Z z_head; downwards */
     for (int a = 0; a < P; a++) { x[2 * n + a] = rz[a]; x[2 * n + P + a] = cj * rz[a] - b[2 * n + a]; }
     return 0;
 }

@@ -144,6 +144,13 @@ static int jac_fn(realtype t, realtype cj, N_Vector yv, N_Vector ypv, N_Vector r
 
 #define RI(S) ((ri_t *)(S)->content)
 
+/* the view of section c's catenary block (ida_reduced.h) */
+static ole_ida_cat cat_of(ri_cat *c)
+{
+    ole_ida_cat v = { c->s, c->D, c->L, c->Z, c->W, c->zr, c->wr, c->cdof, c->acz, c->azc };
+    return v;
+}
+
 static int ls_setup(SUNLinearSolver S, SUNMatrix A)
 {
     ri_t *w = RI(S);
@@ -153,21 +160,8 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
     w->setups++;
     memcpy(w->Sf, w->S, sizeof(double) * (size_t)(P * P));
     for (int k = 0; k < w->nc; k++) {
-        ri_cat *c = &w->c[k];
-        const ole_system *s = c->s;
-        int n = c->n;
-        if (ole_band_factor(&s->band, c->D, c->L, 0)) return 1;   /* recoverable: IDA retries, smaller step */
-        for (int p = 0; p < s->np; p++) {                        /* Z_p, W_p */
-            ole_ida_coupling(&s->band, c->L, c->cdof[p], c->acz[p], c->Z + (size_t)p * n, c->zr[p]);
-            ole_ida_coupling(&s->band, c->L, c->cdof[p], c->azc[p], c->W + (size_t)p * n, c->wr[p]);
-        }
-        for (int p = 0; p < s->np; p++)                          /* S -= W^T D^-1 Z */
-            for (int q = 0; q < s->np; q++) {
-                const double *zp = c->Z + (size_t)p * n, *wq = c->W + (size_t)q * n;
-                int64_t lo = c->zr[p][0] > c->wr[q][0] ? c->zr[p][0] : c->wr[q][0];
-                int64_t hi = c->zr[p][1] < c->wr[q][1] ? c->zr[p][1] : c->wr[q][1];
-                w->Sf[s->zoff[q] * P + s->zoff[p]] -= ole_band_dot_dinv(&s->band, c->L, wq, zp, lo, hi);
-            }
+        ole_ida_cat c = cat_of(&w->c[k]);
+        if (ole_ida_cat_schur(&c, w->Sf, P)) return 1;
     }
     if (P && ole_lu_factor(P, w->Sf, w->piv)) return 1;
     w->ok = 1;
@@ -182,18 +176,9 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector xv, N_Vector bv, re
     int P = w->P, pw = 2 * P, zo = w->zo;
     (void)A; (void)tol;
     if (!w->ok) return -1;
-    const int64_t ch = 64;
     for (int k = 0; k < w->nc; k++) {      /* upwards: r_c = b_v + B_uv b_u, y = U^-1 r_c */
-        ri_cat *c = &w->c[k];
-        const ole_system *s = c->s;
-        int64_t n = c->n;
-        const double *bu = b + c->off;
-        for (int64_t lo = 0; lo < n; lo += ch) {
-            int64_t hi = lo + ch < n ? lo + ch : n;
-            ole_band_symv2s_rows(&s->band, s->Kd, s->ray_b, s->Md, cj + s->ray_a, bu, c->rr, lo, hi);
-            for (int64_t i = lo; i < hi; i++) c->rr[i] += bu[n + i];
-            ole_band_forward_rows(&s->band, c->L, c->rr, lo, hi);
-        }
+        ole_ida_cat c = cat_of(&w->c[k]);
+        ole_ida_cat_up(&c, cj, b + w->c[k].off, w->c[k].rr);
     }
     const ole_system *s0 = w->c[0].s;
     for (int a = 0; a < P; a++) {          /* b_zd + B_zz b_z */
@@ -201,28 +186,14 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector xv, N_Vector bv, re
         for (int j = 0; j < P; j++) rz[a] += w->c[0].Jval[s0->pos_pp[(P + a) * pw + P + j]] * b[zo + j];
     }
     for (int k = 0; k < w->nc; k++) {      /* r_z - W^T D^-1 y */
-        ri_cat *c = &w->c[k];
-        const ole_system *s = c->s;
-        for (int p = 0; p < s->np; p++)
-            rz[s->zoff[p]] -= ole_band_dot_dinv(&s->band, c->L, c->W + (size_t)p * c->n, c->rr, c->wr[p][0], c->wr[p][1]);
+        ole_ida_cat c = cat_of(&w->c[k]);
+        ole_ida_cat_rz(&c, w->c[k].rr, rz);
     }
     if (P) ole_lu_solve(P, w->Sf, w->piv, rz);
     for (int k = 0; k < w->nc; k++) {      /* y -= Z z_head; downwards: du = U^-T D^-1 y, dv = cj du - b_u */
-        ri_cat *c = &w->c[k];
-        const ole_system *s = c->s;
-        int64_t n = c->n;
-        for (int p = 0; p < s->np; p++) {
-            const double *zp = c->Z + (size_t)p * n;
-            double zh = rz[s->zoff[p]];
-            for (int64_t i = c->zr[p][0]; i < c->zr[p][1]; i++) c->rr[i] -= zp[i] * zh;
-        }
-        const double *bu = b + c->off;
-        double *xu = x + c->off;
-        for (int64_t hi = n; hi > 0; hi -= ch) {
-            int64_t lo = hi - ch > 0 ? hi - ch : 0;
-            ole_band_backward_rows(&s->band, c->L, c->rr, lo, hi);
-            for (int64_t i = lo; i < hi; i++) { xu[i] = c->rr[i]; xu[n + i] = cj * c->rr[i] - bu[i]; }
-        }
+        ri_cat *rc = &w->c[k];
+        ole_ida_cat c = cat_of(rc);
+        ole_ida_cat_down(&c, rz, cj, b + rc->off, rc->rr, x + rc->off);
     }
     for (int a = 0; a < P; a++) { x[zo + a] = rz[a]; x[zo + P + a] = cj * rz[a] - b[zo + a]; }
     return 0;
