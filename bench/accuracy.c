@@ -20,6 +20,7 @@
 #include <unistd.h>
 #include "olesim.h"
 #include "wallclock.h"
+#include "median.h"
 
 typedef struct { int integrator; double rtol, atol_m, dt_s, element_m; int modes; } setting;
 
@@ -102,14 +103,6 @@ static void remove_dir(const char *dir)
 
 typedef struct { int ok; double wall, err_std, err_max, eigen_first; } result;
 
-static int cmpd(const void *a, const void *b) { double x = *(const double *)a, y = *(const double *)b; return (x > y) - (x < y); }
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmpd);
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 /* the cheapest modal run and the fastest full run whose error (metric: 0 sigma, 1 largest) is within
  * TOL_N, then the two timed again in turn: medians of their walls and of the pair-by-pair ratio */
 static void crossing(FILE *f, const result *res, int metric, const ole_model *m, const ole_model *mh, const char *cache)
@@ -142,7 +135,7 @@ static void crossing(FILE *f, const result *res, int metric, const ole_model *m,
         n++;
     }
     if (n > 0) {
-        double r = median(q, n), a = median(wm, n), b = median(wf, n);
+        double r = bench_median(q, n), a = bench_median(wm, n), b = bench_median(wf, n);
         fprintf(f, "%d,%.3f,%.3f,%.3f,%s\n", n, a, b, r, r < 1 ? "modal" : "full");
         printf("crossing (%s within %.1f): modal %s %d modes (%g ms, %g m) against full %s: %d pairs in turn, "
                "median wall %.3f s against %.3f s, median ratio %.3f: %s is cheaper\n", name, TOL_N, kind(&settings[bm]),

@@ -18,6 +18,7 @@
 #include <unistd.h>
 #include "olesim.h"
 #include "wallclock.h"
+#include "median.h"
 
 #define MAX_ROUNDS 20
 
@@ -43,16 +44,6 @@ static int run(const ole_model *m, int integrator, int modes, const char *cache,
     o->cache = r.modes_cache;
     ole_results_free(&r);
     return 0;
-}
-
-static int cmpd(const void *a, const void *b) { double x = *(const double *)a, y = *(const double *)b; return (x > y) - (x < y); }
-
-static double median(const double *v, int n)
-{
-    double w[MAX_ROUNDS];
-    memcpy(w, v, sizeof(double) * (size_t)n);
-    qsort(w, (size_t)n, sizeof *w, cmpd);
-    return n % 2 ? w[n / 2] : 0.5 * (w[n / 2 - 1] + w[n / 2]);
 }
 
 int main(int argc, char **argv)
@@ -99,13 +90,13 @@ int main(int argc, char **argv)
     fprintf(s, "integrator,modes,rounds,full_integration_s,modal_integration_s,full_over_modal_integration,"
                "full_simulate_s,modal_simulate_s,full_over_modal_simulate\n");
     for (int g = 0; g < 2 && !rc; g++) {
-        fprintf(s, "%s,%d,%d,%.4f,%.4f,%.3f,%.4f,%.4f,%.3f\n", g ? "ida" : "newmark", N, rounds, median(fi[g], rounds),
-                median(mi[g], rounds), median(qi[g], rounds), median(fs[g], rounds), median(msim[g], rounds),
-                median(qs[g], rounds));
+        fprintf(s, "%s,%d,%d,%.4f,%.4f,%.3f,%.4f,%.4f,%.3f\n", g ? "ida" : "newmark", N, rounds, bench_median(fi[g], rounds),
+                bench_median(mi[g], rounds), bench_median(qi[g], rounds), bench_median(fs[g], rounds), bench_median(msim[g], rounds),
+                bench_median(qs[g], rounds));
         printf("%s, %d modes, %d rounds in turn: integration full %.3f s, modal %.3f s (median), full / modal %.2f "
                "(median of the rounds); whole run %.3f s against %.3f s, %.2f\n", g ? "IDA" : "Newmark", N, rounds,
-               median(fi[g], rounds), median(mi[g], rounds), median(qi[g], rounds), median(fs[g], rounds),
-               median(msim[g], rounds), median(qs[g], rounds));
+               bench_median(fi[g], rounds), bench_median(mi[g], rounds), bench_median(qi[g], rounds), bench_median(fs[g], rounds),
+               bench_median(msim[g], rounds), bench_median(qs[g], rounds));
     }
     fclose(s);
     char cmd[128];
