@@ -5,7 +5,7 @@ PKG_CFLAGS := $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PKG_LIBS   := $(shell pkg-config --libs $(PKGS) 2>/dev/null || echo -larpack -lfftw3 -lyaml -llapacke)
 CFLAGS  ?= -O2 -g
 # override: CFLAGS given on the command line (make sanitize / fuzz) keep these
-override CFLAGS += -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Iinclude -Isrc -I/usr/include/suitesparse $(PKG_CFLAGS)
+override CFLAGS += -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Iinclude -Isrc $(foreach l,$(LAYERS),-Isrc/$(l)) -I/usr/include/suitesparse $(PKG_CFLAGS)
 LDLIBS  := -lsundials_ida -lsundials_cvode -lsundials_sunlinsolklu -lsundials_sunmatrixsparse \
            -lsundials_nvecserial -lsundials_generic -lklu -lamd -lcolamd -lbtf -lsuitesparseconfig \
            $(PKG_LIBS) -lopenblas -lm -pthread
@@ -22,9 +22,14 @@ DATADIR ?= $(PREFIX)/share/olesim
 MANDIR  ?= $(PREFIX)/share/man/man1
 PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
 
-LIB_SRC := $(filter-out src/main.c,$(wildcard src/*.c))
-LIB_OBJ := $(LIB_SRC:src/%.c=$(BUILD)/obj/%.o)
-PIC_OBJ := $(LIB_SRC:src/%.c=$(BUILD)/pobj/%.o)
+# src/ in folders by layer (docs/architecture.md), lowest first; a folder includes only from those before it
+LAYERS  := base numeric input model system reduce integrate post validate output cli
+SRC_HDR := $(foreach l,$(LAYERS),$(wildcard src/$(l)/*.h))
+LIB_SRC := $(filter-out src/cli/%,$(foreach l,$(LAYERS),$(wildcard src/$(l)/*.c)))
+CLI_SRC := $(wildcard src/cli/*.c)
+LIB_OBJ := $(patsubst src/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
+PIC_OBJ := $(patsubst src/%.c,$(BUILD)/pobj/%.o,$(LIB_SRC))
+CLI_OBJ := $(patsubst src/%.c,$(BUILD)/obj/%.o,$(CLI_SRC))
 TEST_SRC := $(wildcard tests/*.c)
 TEST_OBJ := $(TEST_SRC:tests/%.c=$(BUILD)/tobj/%.o)
 BENCH_SRC := $(wildcard bench/*.c)
@@ -36,19 +41,21 @@ deps:
 	@bash scripts/install-deps.sh
 
 # the vector kernels and the band solver are streaming loops: let the compiler vectorize them
-$(BUILD)/obj/nvector_ops.o $(BUILD)/obj/band.o $(BUILD)/obj/integrate_newmark.o: CFLAGS += -O3 -ffp-contract=fast
-$(BUILD)/pobj/nvector_ops.o $(BUILD)/pobj/band.o $(BUILD)/pobj/integrate_newmark.o: CFLAGS += -O3 -ffp-contract=fast
-# the build-time data folder (src/datadir.c); the stamp changes only when DATADIR does
-$(BUILD)/obj/datadir.o $(BUILD)/pobj/datadir.o: CFLAGS += -DOLESIM_DATADIR_DEFAULT='"$(DATADIR)"'
-$(BUILD)/obj/datadir.o $(BUILD)/pobj/datadir.o: $(BUILD)/datadir.stamp
+FAST_OBJ := numeric/nvector_ops.o numeric/band.o integrate/integrate_newmark.o
+$(addprefix $(BUILD)/obj/,$(FAST_OBJ)) $(addprefix $(BUILD)/pobj/,$(FAST_OBJ)): CFLAGS += -O3 -ffp-contract=fast
+# the build-time data folder (src/base/datadir.c); the stamp changes only when DATADIR does
+$(BUILD)/obj/base/datadir.o $(BUILD)/pobj/base/datadir.o: CFLAGS += -DOLESIM_DATADIR_DEFAULT='"$(DATADIR)"'
+$(BUILD)/obj/base/datadir.o $(BUILD)/pobj/base/datadir.o: $(BUILD)/datadir.stamp
 $(BUILD)/datadir.stamp: FORCE | $(BUILD)/obj
 	@echo '$(DATADIR)' | cmp -s - $@ || echo '$(DATADIR)' > $@
-$(BUILD)/obj/%.o: src/%.c $(wildcard include/*.h src/*.h) | $(BUILD)/obj
+$(BUILD)/obj/%.o: src/%.c $(wildcard include/*.h) $(SRC_HDR) | $(BUILD)/obj
+	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -c $< -o $@
 # the shared library's objects: position-independent (the program and libolesim.a use the others)
-$(BUILD)/pobj/%.o: src/%.c $(wildcard include/*.h src/*.h) | $(BUILD)/pobj
+$(BUILD)/pobj/%.o: src/%.c $(wildcard include/*.h) $(SRC_HDR) | $(BUILD)/pobj
+	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -fPIC -c $< -o $@
-$(BUILD)/tobj/%.o: tests/%.c $(wildcard include/*.h src/*.h tests/*.h tests/fuzz/*.c) $(BUILD)/test_list.h | $(BUILD)/tobj
+$(BUILD)/tobj/%.o: tests/%.c $(wildcard include/*.h tests/*.h tests/fuzz/*.c) $(SRC_HDR) $(BUILD)/test_list.h | $(BUILD)/tobj
 	$(CC) $(CFLAGS) -I$(BUILD) -c $< -o $@
 $(BUILD)/obj $(BUILD)/tobj $(BUILD)/pobj:
 	mkdir -p $@
@@ -61,7 +68,7 @@ $(BUILD)/olesim.pc: olesim.pc.in Makefile FORCE | $(BUILD)/obj
 	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|g' \
 	    -e 's|@DATADIR@|$(DATADIR)|g' -e 's|@VERSION@|$(VERSION)|g' -e 's|@PKGS@|$(PKGS)|g' \
 	    -e 's|@LIBS_PRIVATE@|$(filter-out $(PKG_LIBS),$(LDLIBS))|g' $< > $@.tmp && mv $@.tmp $@
-$(BUILD)/olesim: $(BUILD)/obj/main.o $(BUILD)/libolesim.a
+$(BUILD)/olesim: $(CLI_OBJ) $(BUILD)/libolesim.a
 	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
 # test registry: every TEST(name) in tests/*.c
 $(BUILD)/test_list.h: $(TEST_SRC) | $(BUILD)/obj
@@ -111,7 +118,7 @@ sanitize:
 FUZZ_SECONDS ?= 60
 FUZZ_CC ?= clang
 FUZZ_CFLAGS := -O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
-build-fuzz/fuzz_model: tests/fuzz/fuzz_model.c $(LIB_SRC) $(wildcard include/*.h src/*.h)
+build-fuzz/fuzz_model: tests/fuzz/fuzz_model.c $(LIB_SRC) $(wildcard include/*.h) $(SRC_HDR)
 	$(MAKE) BUILD=build-fuzz CC=$(FUZZ_CC) CFLAGS="$(FUZZ_CFLAGS)" build-fuzz/libolesim.a
 	$(FUZZ_CC) $(CFLAGS) $(FUZZ_CFLAGS) -fsanitize=fuzzer -o $@ tests/fuzz/fuzz_model.c \
 	    build-fuzz/libolesim.a $(LDLIBS)

@@ -1,9 +1,9 @@
 /* eigen.c: the eigen-solve of the reference catenary (models/en50318_2002.yaml) by spectrum
- * slicing (src/eigen_slice.c) for 600, 1800 and 3000 modes, and ARPACK on KLU (src/eigen.c,
+ * slicing (src/numeric/eigen_slice.c) for 600, 1800 and 3000 modes, and ARPACK on KLU (src/numeric/eigen.c,
  * the solver it replaces) for 300 modes side by side; CPU and wall seconds (one BLAS thread),
  * slices, max residual |K phi - lambda M phi| / |K phi| and max |Phi^T M Phi - I|.
  * CSV: solver,modes,f_max_hz,cpu_s,wall_s,slices,arpack_slices,resid_max,orth_max
- * With CACHE.csv also the basis cache (src/modes_cache.c): a modal run (1800 modes, Newmark
+ * With CACHE.csv also the basis cache (src/reduce/modes_cache.c): a modal run (1800 modes, Newmark
  * 1 ms, 300 km/h) into an empty cache directory (the miss), then three hits; per run the
  * cache state, timing_s.eigen (basis and modal system set-up), the rest of ole_simulate (static
  * equilibrium, integration: rest_s), the whole ole_simulate and

@@ -1,7 +1,7 @@
 /* membw.c: the one-core streaming rate of this machine at the working-set sizes of the
  * benchmark's catenaries, the floor under a Newmark step once it is memory-bound.
  *
- * A Newmark step (src/integrate_newmark.c) streams, per catenary unknown, the stiffness,
+ * A Newmark step (src/integrate/integrate_newmark.c) streams, per catenary unknown, the stiffness,
  * mass and factor diagonals (3 w doubles, w = 6 on the shipped meshes) and eight state
  * vectors: 36 doubles read or written in its two passes.  This program times the STREAM
  * "triad" a = b + s c (two arrays read, one written: 24 bytes per entry) over three arrays

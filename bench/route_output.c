@@ -1,4 +1,4 @@
-/* route_output.c: the cost of a route run's outputs (src/route_output.c) on routes built by hand:
+/* route_output.c: the cost of a route run's outputs (src/output/route_output.c) on routes built by hand:
  * N tension sections of 1300 m joined by 50 m overlaps (spans of 50 m), two pantographs 200 m apart
  * at 200 km/h sampled at 1 kHz, a synthetic force (110 N + 30 N at the span wavelength + 10 N at 7 m)
  * handed over linearly through each overlap.  Per route, the wall time of ole_route_postprocess

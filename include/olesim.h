@@ -5,7 +5,7 @@
  * (EN 50318:2002 clause definitions, see docs/en50318-2002.md) -> output folder.
  * SI units throughout; names carry units where it helps.  Library functions
  * return 0 on success and a nonzero OLE_E* code with a message in a caller
- * buffer; only src/main.c prints to the terminal or exits. */
+ * buffer; only src/cli/main.c prints to the terminal or exits. */
 /* Ownership: who allocates, who frees.
  *  - ole_yaml_load / ole_yaml_parse_string return a tree the caller frees with ole_yaml_free.
  *  - ole_desc_load / ole_desc_from_yaml fill a caller's ole_desc (its arrays: spans, masses,
@@ -49,7 +49,7 @@ enum { OLE_OK = 0, OLE_EVALID = 1, OLE_EINPUT = 2, OLE_ENUM = 3, OLE_EIO = 4 };
 
 /* ---------------------------------------------------------------- YAML tree */
 /* A YAML document as a tree with source positions; used for model files,
- * validation cases and --set overrides (src/yaml_tree.c). */
+ * validation cases and --set overrides (src/input/yaml_tree.c). */
 typedef enum { OLE_YSCALAR, OLE_YSEQ, OLE_YMAP } ole_ykind;
 typedef struct ole_ynode {
     ole_ykind kind;
@@ -197,7 +197,7 @@ double ole_desc_contact_height_m(const ole_desc *d, int s);
 /* contact-wire height error at x (m, up +): the irregularity table linearly
  * interpolated, 0 outside it (and when there is none) */
 double ole_desc_irregularity_m(const ole_desc *d, double x_m);
-/* limits (src/limits.c): sizes known before anything is built.  Mesh nodes of both
+/* limits (src/input/limits.c): sizes known before anything is built.  Mesh nodes of both
  * wires; rough peak memory (bytes) of compiling the model and, with speed_kmh > 0,
  * of a run at that speed; the machine's physical memory; OLE_EINPUT with a message
  * when the estimate exceeds it */
@@ -281,7 +281,7 @@ int ole_eig_arpack(const ole_csc *K, const ole_csc *M, int nev, double sigma,
 int ole_eig_dense(const ole_csc *K, const ole_csc *M, int nev,
                   double *lambda, double *modes, char *err, size_t errlen);
 
-/* spectrum slicing (src/eigen_slice.c): the lowest nev pairs (nev > 0) or every pair below
+/* spectrum slicing (src/numeric/eigen_slice.c): the lowest nev pairs (nev > 0) or every pair below
  * lambda_max (nev <= 0) of K x = lambda M x, K and M banded (DOFs along the line, band <= 64),
  * lambda >= 0; shift-invert Lanczos per slice on the band LDL^T of K - sigma M, every slice
  * checked by Sylvester's inertia.  Allocates *lambda (ascending), *modes (n x *n_out,
@@ -306,7 +306,7 @@ void ole_slice_info_free(ole_slice_info *info);
 
 enum { OLE_MODES_CACHE_OFF = 0, OLE_MODES_CACHE_MISS, OLE_MODES_CACHE_HIT, OLE_MODES_CACHE_STALE };
 
-/* modal basis of the catenary (droppers taut, pantographs excluded; src/modal.c):
+/* modal basis of the catenary (droppers taut, pantographs excluded; src/reduce/modal.c):
  * the lowest modes of K x = w^2 M x, M-normalised (phi^T M phi = I) */
 typedef struct ole_modes {
     int n_dof, n_modes;
@@ -360,7 +360,7 @@ typedef struct {
     double hht_alpha;           /* Newmark: HHT alpha in [-1/3, 0]; 0 = average acceleration (default) */
     void (*newmark_step_fn)(double t, const double *y, void *ctx); /* tests: after every Newmark step, y = [u, v, z, zd] (modal: [q, qd, z, zd]) */
     void *newmark_step_ctx;
-    /* modal reduction (src/modal*.c, integrate_modal.c) */
+    /* modal reduction (src/reduce/modal*.c, integrate_modal.c) */
     int reduction;              /* OLE_RED_NONE (full FE model) or OLE_RED_MODAL */
     int n_modes;                /* modal: number of modes (> 0), or 0 with fmax_hz */
     double fmax_hz;             /* modal: every mode up to this frequency when n_modes == 0 */
@@ -374,7 +374,7 @@ typedef struct {
     int forces_all;             /* line_forces.csv: every dropper and mast (1) or those in the window (0, default) */
     void (*progress)(double fraction, void *ctx);
     void *progress_ctx;
-    int n_snapshots;            /* wire shapes at these positions of the leading contact point (src/snapshot.c) */
+    int n_snapshots;            /* wire shapes at these positions of the leading contact point (src/system/snapshot.c) */
     double snapshot_x_m[OLE_MAX_SNAP];
     int allow_short_window;     /* 0 (default): a window the run does not cover whole is refused (OLE_EINPUT) before
                                    the run; 1: the statistics use the part covered (it must still overlap the run) */
@@ -408,7 +408,7 @@ typedef struct {
     double *head_filt_m;        /* n_panto x n_samples: head height filtered as the force (post-processing) */
     ole_range_stats head[OLE_MAX_PANTO];  /* filtered head height over the window: range = contact_range */
     double wire_uplift_max_m[OLE_MAX_PANTO]; /* largest contact-wire uplift at the contact point in the window */
-    int n_snap;                 /* snapshots (src/snapshot.c): asked position, position and time taken (NAN: not reached) */
+    int n_snap;                 /* snapshots (src/system/snapshot.c): asked position, position and time taken (NAN: not reached) */
     double snap_x_m[OLE_MAX_SNAP], snap_at_m[OLE_MAX_SNAP], snap_t_s[OLE_MAX_SNAP];
     double *snap_u;             /* n_snap x n_nodes: every node's displacement from the static equilibrium */
     /* solver counters and timing */
@@ -469,7 +469,7 @@ typedef struct {
     int n_sets;
     char **sets;                /* extra --set overrides of the case */
     double band[OLE_NQ][2];     /* NAN where the case gives no band */
-    struct ole_measured *measured; /* EN 50318 second stage (src/measured.h): a measured record; NULL: bands */
+    struct ole_measured *measured; /* EN 50318 second stage (src/validate/measured.h): a measured record; NULL: bands */
 } ole_case;
 int ole_case_load(const char *path, ole_case *c, char *err, size_t errlen);
 void ole_case_free(ole_case *c);
@@ -481,13 +481,13 @@ void ole_case_values(const ole_results *r, double v[OLE_NQ]);
 /* ---------------------------------------------------------------- data folder */
 /* The folder of the shipped data (scripts/plot-run.sh, scripts/plots/, models/,
  * validation/): $OLESIM_DATADIR, else the checkout of the running program, else
- * <program dir>/../share/olesim, else the build-time datadir (src/datadir.c).
+ * <program dir>/../share/olesim, else the build-time datadir (src/base/datadir.c).
  * Writes the folder into buf; 0 when it holds scripts/plot-run.sh, -1 otherwise
  * (buf then names the last place looked at). */
 int ole_datadir(char *buf, size_t n);
 
 /* ---------------------------------------------------------------- routes */
-/* A route (src/route_file.c, src/route.c): an ordered chain of tension sections joined by
+/* A route (src/input/route_file.c, src/integrate/route.c): an ordered chain of tension sections joined by
  * overlaps, where the last spans of one section and the first spans of the next hang from the
  * same masts.  Each section is its own catenary, compiled on its own (FE model and statics):
  * sections are mechanically independent (each wire anchored at both ends, masts rigid), so they
@@ -586,7 +586,7 @@ void ole_route_results_free(ole_route_results *r);
 /* output folder of a route run (docs/commands.md) */
 int ole_route_write_outputs(const ole_route *rt, const ole_route_opts *o, const ole_route_results *r,
                             const char *dir, char *err, size_t errlen);
-/* the per-section outputs (src/route_output.c): an ole_section_done_fn writing DIR/sections/NN-NAME/
+/* the per-section outputs (src/output/route_output.c): an ole_section_done_fn writing DIR/sections/NN-NAME/
  * (droppers.csv, damage.csv, support_forces.csv, wear.csv, cw_stress.csv with fatigue.contact_wire) from
  * the section's model and record, keeping only the few numbers below for summary.json.  Set rt and dir,
  * the rest zero, and pass it as section_done_ctx with section_done = ole_route_section_writer:

@@ -54,7 +54,7 @@ catenary:
   #   height_mm: [0, 20, 0]   # mm  error, up +: linearly interpolated between the points, 0 outside the table
   #   Reading implemented: the error is geometry built into the static design.  The designed contact-wire
   #   height at every dropper, steady arm and wire end gets the error added, so the computed dropper lengths
-  #   follow and the static equilibrium carries it; the contact law's static height term (src/system.c,
+  #   follow and the static equilibrium carries it; the contact law's static height term (src/system/system.c,
   #   ole_system_contact) reads that static solution, so the pantograph sees it.  Between droppers the wire
   #   takes its own static shape: an error shorter than the dropper spacing is seen only at the droppers.
   #   From the command line: --set 'catenary.irregularities={x_m: [250, 270, 290], height_mm: [0, 20, 0]}'

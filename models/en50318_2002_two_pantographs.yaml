@@ -15,7 +15,7 @@
 #    of the line: on the 600 m reference line the leader would be within 40 m
 #    of the end while the trailing one crosses the window.
 #  - speed_kmh: 300 (the reference file says 250; its validation runs 250 and 300).
-# Off the line (x < 0) the contact wire is rigid and level (src/system.c).
+# Off the line (x < 0) the contact wire is rigid and level (src/system/system.c).
 #
 # Where the numbers come from: as in models/en50318_2002.yaml:
 #   [spec]    stated in Beagles et al., Proc. ICE Transport 169(5), 2016, quoting

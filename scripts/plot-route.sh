@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # plot-route.sh OUTDIR: plots a route run's folder (docs/commands.md "Output folder of a route run",
-# src/route_output.c) with gnuplot, pantograph 0, each plot as OUTDIR/NAME.png and OUTDIR/NAME.svg
+# src/output/route_output.c) with gnuplot, pantograph 0, each plot as OUTDIR/NAME.png and OUTDIR/NAME.svg
 # (scripts/plot-lib.sh: written under a temporary name, checked whole, renamed): route_force (the
 # filtered total force along the whole route as its envelope, min to max and the mean, per span on
 # a route of 100 spans or more, else per bin: 20 km stay readable and the SVG small; section

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# modes_cache.sh: the modal basis cache (src/modes_cache.c) from the command line: a miss
+# modes_cache.sh: the modal basis cache (src/reduce/modes_cache.c) from the command line: a miss
 # then hits (another speed reuses the entry, the statistics and contact.csv of a hit equal
 # the miss's to the byte), a catenary change misses, a truncated / corrupted / other-version
 # entry is detected ("stale"), recomputed and rewritten, --no-modes-cache and --modes-cache

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# spans.sh: per-span statistics of a run (src/spans.c): spans.csv has one row per span wholly
+# spans.sh: per-span statistics of a run (src/post/spans.c): spans.csv has one row per span wholly
 # inside the window (small.yaml made four spans, window over the middle two), summary.json's spans / worst_spans agree with it, and a
 # span's mean and sigma recomputed with awk from contact.csv's filtered force agree.  Writes
 # only into a temporary directory; the last line is "spans: N passed, M failed".

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# sweep.sh: command-line tests of `olesim sweep` (src/sweep.c) on the short
+# sweep.sh: command-line tests of `olesim sweep` (src/cli/sweep.c) on the short
 # two-span line tests/cli/small.yaml with the Newmark integrator (well under a
 # second a case): results.csv rows and columns, resume (a rerun skips the done
 # cases, a case without its summary is run again), a failing case recorded

@@ -101,7 +101,7 @@ TEST(docs_model_file_keys)
     int ng;
     const ole_key_group *g = ole_model_file_keys(&ng);
     CHECK(ng > 0);
-    CHECK(compare("model", g, ng, "src/model_file.c") == 0);
+    CHECK(compare("model", g, ng, "src/input/model_file.c") == 0);
 }
 
 TEST(docs_case_file_keys)
@@ -109,7 +109,7 @@ TEST(docs_case_file_keys)
     int ng;
     const ole_key_group *g = ole_case_file_keys(&ng);
     CHECK(ng > 0);
-    CHECK(compare("case", g, ng, "src/validate.c") == 0);
+    CHECK(compare("case", g, ng, "src/validate/validate.c") == 0);
 }
 
 /* "catenary.spans[].length_m" -> "catenary.spans[0].length_m" */

@@ -1,5 +1,5 @@
-/* test_filter_stats.c: the zero-phase low-pass filters (src/filter.c) and the
- * contact-force statistics (src/stats.c) of EN 50318:2002 "Processing of
+/* test_filter_stats.c: the zero-phase low-pass filters (src/numeric/filter.c) and the
+ * contact-force statistics (src/post/stats.c) of EN 50318:2002 "Processing of
  * results" (docs/en50318-2002.md) on signals with known answers:
  * sines at 5 Hz (kept) and 30 Hz (removed) with fc = 20 Hz, fs = 1 kHz, and
  * constant + sine records for mean, sigma, window and loss of contact. */

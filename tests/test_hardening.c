@@ -1,5 +1,5 @@
 /* test_hardening.c: issue 7 in the library: the mesh-size and memory estimates
- * (src/limits.c) and the refusals they drive, the static equilibrium's failures
+ * (src/input/limits.c) and the refusals they drive, the static equilibrium's failures
  * (a dropper needing compression named, a non-finite state refused), a run's
  * input checks before anything is allocated, ole_output_prepare; and every kept
  * fuzzing finding (tests/fuzz/regressions/) and seed (tests/fuzz/corpus/) replayed

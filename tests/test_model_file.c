@@ -1,5 +1,5 @@
-/* test_model_file.c: the YAML tree (src/yaml_tree.c) and the model file reader
- * (src/model_file.c): the EN 50318:2002 reference model gives the numbers of
+/* test_model_file.c: the YAML tree (src/input/yaml_tree.c) and the model file reader
+ * (src/input/model_file.c): the EN 50318:2002 reference model gives the numbers of
  * docs/en50318-2002.md, --set overrides work, and a table of bad inputs
  * each fails with OLE_EINPUT and a message naming the file, the line and the field. */
 #include <stdlib.h>

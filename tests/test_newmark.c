@@ -249,7 +249,7 @@ TEST(newmark_reference_vs_ida)
 }
 
 /* ---------------------------------------------------------------- (4) the caller's floating-point mode */
-/* ole_simulate flushes subnormal numbers to zero inside its time loop (src/run.c) and must
+/* ole_simulate flushes subnormal numbers to zero inside its time loop (src/integrate/run.c) and must
  * give the caller back the mode it had: subnormals still exist after a run. */
 TEST(simulate_restores_floating_point_mode)
 {

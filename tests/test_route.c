@@ -1,4 +1,4 @@
-/* test_route.c: the route integrator (src/route.c) on routes built in code from the reference
+/* test_route.c: the route integrator (src/integrate/route.c) on routes built in code from the reference
  * catenary: a one-section route is the model's own Newmark run; two identical wires over the
  * same spans share the force exactly; activating sections as the pantographs reach them
  * changes nothing against every section integrated throughout. */

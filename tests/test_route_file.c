@@ -1,4 +1,4 @@
-/* test_route_file.c: the route reader (src/route_file.c) against hand computation: a route
+/* test_route_file.c: the route reader (src/input/route_file.c) against hand computation: a route
  * of three sections of unequal spans (one included, two inline) has its first masts at the
  * chainage x0_i = x0_(i-1) + L_(i-1) - (shared spans), its masts once, own_m from overlap
  * middle to overlap middle; each section is a standalone model (start 0, whole-section window)

@@ -1,4 +1,4 @@
-/* test_route_output.c: what a route run writes (src/route_output.c), on a route and results built by
+/* test_route_output.c: what a route run writes (src/output/route_output.c), on a route and results built by
  * hand: four tension sections of 250 m (50 m spans) overlapping by one span, two pantographs 25 m
  * apart, a force 100 + 30 sin(2 pi x / 50 m) sampled every 1/16 m over whole periods (the FFT filter
  * then returns it to rounding).  Per-section and per-span statistics against the closed-form sums of

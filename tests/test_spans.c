@@ -1,4 +1,4 @@
-/* test_spans.c: per-span statistics (src/spans.c) against closed forms on a made-up
+/* test_spans.c: per-span statistics (src/post/spans.c) against closed forms on a made-up
  * record: a force 100 N + a_s sin(2 pi (x - x0) / L) in each span, sampled 100 times a span,
  * has mean 100 N and sigma a_s sqrt(50/101) over the span's 101 samples (both masts);
  * only spans wholly inside the window count; the ranking puts contact loss first. */

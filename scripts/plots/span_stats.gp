@@ -1,4 +1,4 @@
-# span_stats.gp: the contact force's statistics span by span (spans.csv, src/spans.c): for each
+# span_stats.gp: the contact force's statistics span by span (spans.csv, src/post/spans.c): for each
 # pantograph, at each span's middle, Fm with a bar from Fm - 3 sigma to Fm + 3 sigma, and the
 # largest filtered force; one point per span, so it stays readable for a long line.  x: the
 # analysis window; masts dashed (and droppers ticked) when there are at most 40 spans.  Parameters from plot-run.sh (spans_csv, n_panto, n_spans).

@@ -1,5 +1,5 @@
 /* fuzz_model.c: libFuzzer harness for the model-file reader and --set handling
- * (src/yaml_tree.c, src/model_file.c) and the model compiler (mesh, static
+ * (src/input/yaml_tree.c, src/input/model_file.c) and the model compiler (mesh, static
  * equilibrium, matrices).  Input: a YAML model text, optionally followed by a
  * line "#--set" and up to MAX_SETS lines, each one --set KEY=VALUE assignment.
  * Valid descriptions of at most MAX_NODES mesh nodes are compiled (larger ones

@@ -1,4 +1,4 @@
-/* sweep.h: the `olesim sweep` command (src/sweep.c): a parameter study run as
+/* sweep.h: the `olesim sweep` command (src/cli/sweep.c): a parameter study run as
  * one `olesim run` process per case.  Like main.c, a command-line module: it
  * prints to the terminal and returns an exit code (docs/commands.md). */
 #ifndef OLE_SWEEP_H

@@ -1,6 +1,6 @@
 /* validate.c: validation cases (validation/SUITE/CASE.yaml): a model, a speed,
  * optional overrides and the acceptance band of each EN 50318 quantity, or (second
- * stage) a measured record with a tolerance (src/measured.c) and the filter both are
+ * stage) a measured record with a tolerance (src/validate/measured.c) and the filter both are
  * analysed with.  The case file names its model relative to itself. */
 #include <math.h>
 #include <stdlib.h>

@@ -1,6 +1,6 @@
 /* measured.h: EN 50318's second stage (validation against measurements on a
  * line): the measured section of a validation case, the measured record (CSV),
- * and its comparison with a run (src/measured.c). */
+ * and its comparison with a run (src/validate/measured.c). */
 #ifndef OLE_MEASURED_H
 #define OLE_MEASURED_H
 #include "olesim.h"

@@ -1,5 +1,5 @@
 /* model_file.h: the model-file reader's pieces shared with the route reader
- * (src/route_file.c): the description with the travel checked against a route's
+ * (src/input/route_file.c): the description with the travel checked against a route's
  * length, and the key check of one mapping against a group of ole_model_file_keys. */
 #ifndef OLE_MODEL_FILE_H
 #define OLE_MODEL_FILE_H

@@ -301,7 +301,7 @@ static int presag(const ctx *c, const ole_ynode *it, const char *f, ole_span_def
  * checked against the parser (tests/test_docs.c). */
 static const char *const root_keys[] = { "name", "catenary", "faults", "pantographs", "simulation", "fatigue", "wear",
                                          "route", NULL };
-/* a route file (src/route_file.c): route.sections[], each a tension section */
+/* a route file (src/input/route_file.c): route.sections[], each a tension section */
 static const char *const route_keys[] = { "sections", NULL };
 static const char *const route_section_keys[] = { "name", "include", "catenary", "faults", "overlap_spans", NULL };
 static const char *const fatigue_keys[] = { "contact_wire", "messenger_wire", "dropper_sn", "contact_wire_sn", NULL };

@@ -1,6 +1,6 @@
 /* snapshot.h: wire shapes at chosen positions of the leading pantograph (run option
  * --snapshot): every node's displacement taken at the first sample at or past each
- * position (src/snapshot.c), written as snapshots.csv. */
+ * position (src/system/snapshot.c), written as snapshots.csv. */
 #ifndef OLE_SNAPSHOT_H
 #define OLE_SNAPSHOT_H
 #include "system.h"
