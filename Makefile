@@ -5,7 +5,7 @@ PKG_CFLAGS := $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PKG_LIBS   := $(shell pkg-config --libs $(PKGS) 2>/dev/null || echo -larpack -lfftw3 -lyaml -llapacke)
 CFLAGS  ?= -O2 -g
 # override: CFLAGS given on the command line (make sanitize / fuzz) keep these
-override CFLAGS += -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Iinclude -Isrc $(foreach l,$(LAYERS),-Isrc/$(l)) -I/usr/include/suitesparse $(PKG_CFLAGS)
+override CFLAGS += -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Iinclude -Isrc -I/usr/include/suitesparse $(PKG_CFLAGS)
 LDLIBS  := -lsundials_ida -lsundials_cvode -lsundials_sunlinsolklu -lsundials_sunmatrixsparse \
            -lsundials_nvecserial -lsundials_generic -lklu -lamd -lcolamd -lbtf -lsuitesparseconfig \
            $(PKG_LIBS) -lopenblas -lm -pthread

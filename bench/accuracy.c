@@ -19,7 +19,7 @@
 #include <time.h>
 #include <unistd.h>
 #include "olesim.h"
-#include "wallclock.h"
+#include "base/wallclock.h"
 #include "median.h"
 
 typedef struct { int integrator; double rtol, atol_m, dt_s, element_m; int modes; } setting;

@@ -16,7 +16,7 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include "olesim.h"
-#include "wallclock.h"
+#include "base/wallclock.h"
 
 typedef struct {
     const char *name;

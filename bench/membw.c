@@ -13,7 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
-#include "wallclock.h"
+#include "base/wallclock.h"
 
 /* one pass of the triad; the compiler vectorizes it */
 static void triad(double *restrict a, const double *restrict b, const double *restrict c, size_t n, double s)

@@ -17,7 +17,7 @@
 #include <string.h>
 #include <unistd.h>
 #include "olesim.h"
-#include "wallclock.h"
+#include "base/wallclock.h"
 #include "median.h"
 
 #define MAX_ROUNDS 20

@@ -20,7 +20,7 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include "olesim.h"
-#include "wallclock.h"
+#include "base/wallclock.h"
 
 #define SPANS 20
 #define OVERLAP 3

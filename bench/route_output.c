@@ -15,7 +15,7 @@
 #include <time.h>
 #include <unistd.h>
 #include "olesim.h"
-#include "wallclock.h"
+#include "base/wallclock.h"
 
 #define SEC_L 1300.0
 #define OVL 50.0

@@ -7,10 +7,10 @@
 #include <string.h>
 #include "test.h"
 #include "fixtures.h"
-#include "error.h"
-#include "assemble.h"
-#include "linsolve.h"
-#include "band.h"
+#include "base/error.h"
+#include "model/assemble.h"
+#include "numeric/linsolve.h"
+#include "numeric/band.h"
 
 /* y = A x on the CSC pattern */
 static void csc_mv(const ole_csc *A, const double *val, const double *x, double *y)

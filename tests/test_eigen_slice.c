@@ -9,7 +9,7 @@
 #include "olesim.h"
 #include "test.h"
 #include "fixtures.h"
-#include "band.h"
+#include "numeric/band.h"
 
 #define PI 3.14159265358979323846
 

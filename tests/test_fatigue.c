@@ -5,16 +5,16 @@
 #include <string.h>
 #include "test.h"
 #include "olesim.h"
-#include "rainflow.h"
+#include "post/rainflow.h"
 #include "fixtures.h"
-#include "line_forces.h"
-#include "modal_system.h"
-#include "record.h"
-#include "stress.h"
-#include "mesh.h"
-#include "linsolve.h"
-#include "wear.h"
-#include "line_output.h"
+#include "system/line_forces.h"
+#include "reduce/modal_system.h"
+#include "system/record.h"
+#include "model/stress.h"
+#include "model/mesh.h"
+#include "numeric/linsolve.h"
+#include "post/wear.h"
+#include "output/line_output.h"
 
 /* ASTM E1049-85 (reapproved 2017), Fig. 6(a) example history and Table 4 "Example of
  * Rainflow Counting" (clause 5.4.4): range 3: 0.5, 4: 1.5, 6: 0.5, 8: 1.0, 9: 0.5 cycles

@@ -7,8 +7,8 @@
 #include <lapacke.h>
 #include "test.h"
 #include "fixtures.h"
-#include "mesh.h"
-#include "assemble.h"
+#include "model/mesh.h"
+#include "model/assemble.h"
 #include <string.h>
 
 static double hz(double lambda) { return sqrt(lambda) / (2 * OLE_PI); }

@@ -7,9 +7,9 @@
 #include <string.h>
 #include "test.h"
 #include "fixtures.h"
-#include "linsolve.h"
-#include "integrate.h"
-#include "system.h"
+#include "numeric/linsolve.h"
+#include "integrate/integrate.h"
+#include "system/system.h"
 
 static int run(const ole_model *m, int full, ole_results *r)
 {

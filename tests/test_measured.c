@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include "test.h"
 #include "olesim.h"
-#include "measured.h"
+#include "validate/measured.h"
 
 /* head height 5.3 m + A sin(2 pi x / L): window [20, 80] m holds 6 whole periods,
  * and the peaks (x = L/4 + k L) fall on samples: range 2A, mean 5.3 m */

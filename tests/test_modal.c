@@ -7,7 +7,7 @@
 #include <string.h>
 #include "test.h"
 #include "fixtures.h"
-#include "modal_system.h"
+#include "reduce/modal_system.h"
 /* (modal_system.h declares ole_modes_static, the static correction vectors) */
 
 static int simulate(const ole_model *m, const ole_run_opts *o, ole_results *r)

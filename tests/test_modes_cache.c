@@ -13,8 +13,8 @@
 #include <sys/stat.h>
 #include "test.h"
 #include "fixtures.h"
-#include "modal_system.h"
-#include "modes_cache.h"
+#include "reduce/modal_system.h"
+#include "reduce/modes_cache.h"
 
 static int same(const double *a, const double *b, size_t n)
 {

@@ -9,7 +9,7 @@
 #include <time.h>
 #include "test.h"
 #include "fixtures.h"
-#include "system.h"
+#include "system/system.h"
 
 static double wall_s(void)
 {

@@ -13,7 +13,7 @@
 #include <string.h>
 #include "test.h"
 #include "fixtures.h"
-#include "system.h"
+#include "system/system.h"
 
 static double contact_height(const ole_model *m, const ole_dropper *dr) { return m->y_static[2 * dr->node_c]; }
 

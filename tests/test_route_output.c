@@ -13,9 +13,9 @@
 #include <unistd.h>
 #include "test.h"
 #include "fixtures.h"
-#include "line_output.h"
-#include "route_output.h"
-#include "wear.h"
+#include "output/line_output.h"
+#include "output/route_output.h"
+#include "post/wear.h"
 
 #define H 0.0625          /* m between samples: 62.5 m/s at 1 kHz */
 #define NS 9600           /* samples: 600 m of travel, 12 periods of the 50 m sine */

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "test.h"
-#include "spans.h"
+#include "post/spans.h"
 
 TEST(spans_stats_closed_form_and_rank)
 {

@@ -5,7 +5,7 @@
 #include <string.h>
 #include <unistd.h>
 #include "olesim.h"
-#include "atomic_file.h"
+#include "base/atomic_file.h"
 
 int ole_afile_open(ole_afile *a, const char *dir, const char *name, char *err, size_t errlen)
 {

@@ -4,7 +4,7 @@
 #include <string.h>
 #include <unistd.h>
 #include "olesim.h"
-#include "cli_files.h"
+#include "cli/cli_files.h"
 
 FILE *ole_cli_open_tmp(const char *who, const char *path, char *tmp, size_t n)
 {

@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "olesim.h"
-#include "rainflow.h"
+#include "post/rainflow.h"
 
 int ole_cmd_rainflow(int argc, char **argv);
 

@@ -23,8 +23,8 @@
 #include <dirent.h>
 #include <sys/stat.h>
 #include "olesim.h"
-#include "cli_files.h"
-#include "wallclock.h"
+#include "cli/cli_files.h"
+#include "base/wallclock.h"
 
 #define MAX_N 64
 #define MAX_SETS 256

@@ -15,11 +15,11 @@
 #include <sys/stat.h>
 #include <cblas.h>
 #include "olesim.h"
-#include "cli_files.h"
-#include "sweep.h"
-#include "measured.h"
-#include "snapshot.h"
-#include "wallclock.h"
+#include "cli/cli_files.h"
+#include "cli/sweep.h"
+#include "validate/measured.h"
+#include "system/snapshot.h"
+#include "base/wallclock.h"
 
 #define MAX_SETS 256
 int ole_cmd_compare(int argc, char **argv);   /* compare.c */

@@ -35,9 +35,9 @@
 #include <time.h>
 #include <unistd.h>
 #include "olesim.h"
-#include "cli_files.h"
-#include "sweep.h"
-#include "wallclock.h"
+#include "cli/cli_files.h"
+#include "cli/sweep.h"
+#include "base/wallclock.h"
 
 #define MAX_CASES 100000
 #define MAX_KEYS 64

@@ -12,7 +12,7 @@
 #include <string.h>
 #include <strings.h>
 #include "olesim.h"
-#include "model_file.h"
+#include "input/model_file.h"
 
 #define MAX_SPANS 100000
 #define MAX_ITEMS 100000      /* extra masses, faults */

@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "olesim.h"
-#include "model_file.h"
+#include "input/model_file.h"
 
 #define MERGE_M 1e-3          /* shared spans agree within this (m) */
 

@@ -19,9 +19,9 @@
 #include <string.h>
 #include <sundials/sundials_matrix.h>
 #include <nvector/nvector_serial.h>
-#include "band.h"
-#include "ida_reduced.h"
-#include "linsolve.h"
+#include "numeric/band.h"
+#include "integrate/ida_reduced.h"
+#include "numeric/linsolve.h"
 
 typedef struct {
     const ole_system *s;

@@ -2,8 +2,8 @@
 #ifndef OLE_IDA_REDUCED_H
 #define OLE_IDA_REDUCED_H
 #include <sundials/sundials_linearsolver.h>
-#include "system.h"
-#include "band.h"
+#include "system/system.h"
+#include "numeric/band.h"
 #include <sundials/sundials_matrix.h>
 #include <sundials/sundials_nvector.h>
 /* a linear solver and the token matrix it works with (destroy both; A first or last) */

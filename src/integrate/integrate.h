@@ -2,7 +2,7 @@
  * filling the samples and events through record.h.  run.c chooses one. */
 #ifndef OLE_INTEGRATE_H
 #define OLE_INTEGRATE_H
-#include "system.h"
+#include "system/system.h"
 
 int ole_integrate_ida(const ole_system *s, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
 int ole_integrate_newmark(const ole_system *s, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);

@@ -11,10 +11,10 @@
 #include <nvector/nvector_serial.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 #include <sunlinsol/sunlinsol_klu.h>
-#include "record.h"
-#include "integrate.h"
-#include "nvector_ops.h"
-#include "ida_reduced.h"
+#include "system/record.h"
+#include "integrate/integrate.h"
+#include "numeric/nvector_ops.h"
+#include "integrate/ida_reduced.h"
 
 /* SUNDIALS' default error handler prints to stderr; the library reports through err instead */
 void ole_sundials_quiet(int code, const char *module, const char *function, char *msg, void *data)

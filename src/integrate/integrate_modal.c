@@ -14,11 +14,11 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <cblas.h>
-#include "record.h"
-#include "integrate.h"
-#include "modal_system.h"
-#include "modes_cache.h"
-#include "nvector_ops.h"
+#include "system/record.h"
+#include "integrate/integrate.h"
+#include "reduce/modal_system.h"
+#include "reduce/modes_cache.h"
+#include "numeric/nvector_ops.h"
 /* ---------------------------------------------------------------- SUNDIALS glue */
 
 typedef struct {

@@ -10,11 +10,11 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "simd.h"
-#include "band.h"
-#include "record.h"
-#include "integrate.h"
-#include "newmark.h"
+#include "base/simd.h"
+#include "numeric/band.h"
+#include "system/record.h"
+#include "integrate/integrate.h"
+#include "integrate/newmark.h"
 
 /* Default step 1 ms: output is at 1 kHz, a 0.5 m element is crossed at 83 m/s
  * (300 km/h) in 6 ms, and the 20 Hz band of the statistics has > 50 steps per period

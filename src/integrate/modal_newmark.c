@@ -15,10 +15,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "modal_system.h"
-#include "record.h"
-#include "integrate.h"
-#include "linsolve.h"
+#include "reduce/modal_system.h"
+#include "system/record.h"
+#include "integrate/integrate.h"
+#include "numeric/linsolve.h"
 
 #define NM_DT_S 1e-3
 #define NM_MAXIT 20

@@ -5,7 +5,7 @@
  * check_finite, events, state (samples), accept, (remove). */
 #ifndef OLE_NEWMARK_H
 #define OLE_NEWMARK_H
-#include "system.h"
+#include "system/system.h"
 
 typedef struct ole_nm ole_nm;
 /* the pantographs are s's (every catenary's system must have the same pantographs: the same

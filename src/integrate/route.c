@@ -7,10 +7,10 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "record.h"
-#include "newmark.h"
-#include "route.h"
-#include "wallclock.h"
+#include "system/record.h"
+#include "integrate/newmark.h"
+#include "integrate/route.h"
+#include "base/wallclock.h"
 #if defined(__SSE2__)
 #include <xmmintrin.h>
 #endif

@@ -3,7 +3,7 @@
  * route's results, its record to the hook, freed) and the route's samples. */
 #ifndef OLE_ROUTE_H
 #define OLE_ROUTE_H
-#include "system.h"
+#include "system/system.h"
 
 typedef struct {
     int active, done;

@@ -13,14 +13,14 @@
 #include <string.h>
 #include <ida/ida.h>
 #include <nvector/nvector_serial.h>
-#include "band.h"
-#include "record.h"
-#include "integrate.h"
-#include "nvector_ops.h"
-#include "route.h"
-#include "linsolve.h"
-#include "ida_reduced.h"
-#include "wallclock.h"
+#include "numeric/band.h"
+#include "system/record.h"
+#include "integrate/integrate.h"
+#include "numeric/nvector_ops.h"
+#include "integrate/route.h"
+#include "numeric/linsolve.h"
+#include "integrate/ida_reduced.h"
+#include "base/wallclock.h"
 
 #define RI_MAXP (OLE_MAX_PANTO * OLE_MAX_PMASS)
 

@@ -6,9 +6,9 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "record.h"
-#include "route.h"
-#include "wallclock.h"
+#include "system/record.h"
+#include "integrate/route.h"
+#include "base/wallclock.h"
 
 /* pantograph p's chainage at t */
 double route_xp(const rrun *R, int p, double t) { return R->x0[p] + R->v * t; }

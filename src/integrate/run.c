@@ -8,8 +8,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "record.h"
-#include "integrate.h"
+#include "system/record.h"
+#include "integrate/integrate.h"
 #if defined(__SSE2__)
 #include <xmmintrin.h>
 #endif

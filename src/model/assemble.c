@@ -7,8 +7,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "mesh.h"
-#include "assemble.h"
+#include "model/mesh.h"
+#include "model/assemble.h"
 
 int ole_trip_add(ole_triplets *t, int64_t i, int64_t j, double v)
 {

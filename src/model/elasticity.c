@@ -5,7 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "linsolve.h"
+#include "numeric/linsolve.h"
 
 int ole_elasticity(const ole_model *m, double x0, double x1, double step, double force_N,
                    double *x_out, double *e_out, int n_max, int *n_out, char *err, size_t errlen)

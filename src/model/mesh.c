@@ -6,8 +6,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "error.h"
-#include "mesh.h"
+#include "base/error.h"
+#include "model/mesh.h"
 
 #define X_EPS 1e-9   /* m: key points closer than this are one node */
 #define OLE_MESH_MAX_NODES 2e8   /* both wires; far beyond any machine's memory (3 kB a node) */

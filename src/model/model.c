@@ -5,10 +5,10 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "error.h"
-#include "mesh.h"
-#include "assemble.h"
-#include "static.h"
+#include "base/error.h"
+#include "model/mesh.h"
+#include "model/assemble.h"
+#include "model/static.h"
 
 static int copy_desc(ole_desc *dst, const ole_desc *src)
 {

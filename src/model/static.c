@@ -9,11 +9,11 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "error.h"
-#include "mesh.h"
-#include "assemble.h"
-#include "linsolve.h"
-#include "static.h"
+#include "base/error.h"
+#include "model/mesh.h"
+#include "model/assemble.h"
+#include "numeric/linsolve.h"
+#include "model/static.h"
 
 typedef struct {
     int64_t n;            /* full DOFs: 2 per node */

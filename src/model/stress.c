@@ -8,8 +8,8 @@
  * + d e^(-(h-s)/lambda)), lambda = sqrt(EI / T), through the element's end values, plus
  * the free-space solution of a point load (a pantograph's contact force) on the element. */
 #include <math.h>
-#include "mesh.h"
-#include "stress.h"
+#include "model/mesh.h"
+#include "model/stress.h"
 
 /* w'' at xi in [0, 1] of an element of length h with end values q = (u_i, r_i, u_j, r_j) */
 static double hermite_curv(double h, double xi, const double q[4])

@@ -14,8 +14,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "simd.h"
-#include "band.h"
+#include "base/simd.h"
+#include "numeric/band.h"
 
 int ole_band_init(ole_band *b, const ole_csc *A)
 {

@@ -19,7 +19,7 @@
 #include <lapacke.h>
 
 #include "olesim.h"
-#include "eigen.h"
+#include "numeric/eigen.h"
 
 _Static_assert(sizeof(SuiteSparse_long) == sizeof(int64_t), "klu_l needs 64-bit indices");
 

@@ -11,9 +11,9 @@
 #include <string.h>
 
 #include "olesim.h"
-#include "eigen.h"
-#include "band.h"
-#include "error.h"
+#include "numeric/eigen.h"
+#include "numeric/band.h"
+#include "base/error.h"
 #include <cblas.h>
 #include <lapacke.h>
 

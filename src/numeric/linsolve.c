@@ -4,8 +4,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <klu.h>
-#include "error.h"
-#include "linsolve.h"
+#include "base/error.h"
+#include "numeric/linsolve.h"
 
 struct ole_klu {
     int64_t n;

@@ -8,8 +8,8 @@
  * installs them on a serial vector; clones made by the integrator inherit the table. */
 #include <math.h>
 #include <nvector/nvector_serial.h>
-#include "nvector_ops.h"
-#include "simd.h"
+#include "numeric/nvector_ops.h"
+#include "base/simd.h"
 
 #define LEN(v) NV_LENGTH_S(v)
 #define DAT(v) NV_DATA_S(v)

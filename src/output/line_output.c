@@ -13,12 +13,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "line_forces.h"
-#include "rainflow.h"
-#include "stress.h"
-#include "wear.h"
-#include "contact_loss.h"
-#include "line_output.h"
+#include "system/line_forces.h"
+#include "post/rainflow.h"
+#include "model/stress.h"
+#include "post/wear.h"
+#include "post/contact_loss.h"
+#include "output/line_output.h"
 
 static void range_of(const double *x, size_t n, double *mx, double *mn)
 {

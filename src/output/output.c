@@ -8,13 +8,13 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include "json_write.h"
+#include "base/json_write.h"
 #include "olesim.h"
-#include "atomic_file.h"
-#include "contact_loss.h"
-#include "line_output.h"
-#include "spans.h"
-#include "wear.h"
+#include "base/atomic_file.h"
+#include "post/contact_loss.h"
+#include "output/line_output.h"
+#include "post/spans.h"
+#include "post/wear.h"
 
 #define OLE_WORST_SPANS 5   /* spans listed in worst_spans */
 

@@ -10,11 +10,11 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include "json_write.h"
-#include "atomic_file.h"
-#include "line_output.h"
-#include "route_output.h"
-#include "wear.h"
+#include "base/json_write.h"
+#include "base/atomic_file.h"
+#include "output/line_output.h"
+#include "output/route_output.h"
+#include "post/wear.h"
 
 #define X_TOL 1e-9          /* m: a mast at the window's edge counts as inside */
 #define MAST_TOL 1e-6       /* m: two sections' masts at one chainage are one mast */

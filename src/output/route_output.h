@@ -4,7 +4,7 @@
 #define OLE_ROUTE_OUTPUT_H
 #include <stdio.h>
 #include "olesim.h"
-#include "spans.h"
+#include "post/spans.h"
 
 /* one pantograph's passage through the overlap where section sec - 1 (leaving) and sec (arriving)
  * hang together: chainage [sec[sec].x0_m, sec[sec - 1].x0_m + sec[sec - 1].length_m] */

@@ -5,7 +5,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include "contact_loss.h"
+#include "post/contact_loss.h"
 
 static double run_end_s(const ole_results *r) { return r->n_samples ? r->t_s[r->n_samples - 1] : 0.0; }
 

@@ -4,7 +4,7 @@
  * Palmgren-Miner damage D = sum n_i / N(S_i) with a Basquin S-N curve
  * N = n_ref (s_ref / S)^m (optional knee with a second slope, or a cut-off). */
 #include <math.h>
-#include "rainflow.h"
+#include "post/rainflow.h"
 
 size_t ole_turning_points(const double *x, size_t n, double *tp)
 {

@@ -7,8 +7,8 @@
  * whole route (route_output.c). */
 #include <math.h>
 #include <stdlib.h>
-#include "spans.h"
-#include "json_write.h"
+#include "post/spans.h"
+#include "base/json_write.h"
 
 #define X_TOL 1e-9   /* m: a mast at the window's edge counts as inside */
 

@@ -7,8 +7,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "contact_loss.h"
-#include "wear.h"
+#include "post/contact_loss.h"
+#include "post/wear.h"
 
 /* a description built in code (tests) leaves them 0: the model file's defaults */
 double ole_wear_bin_m(const ole_desc *d) { return d->wear_bin_m > 0 ? d->wear_bin_m : 0.5; }

@@ -10,8 +10,8 @@
 #include <time.h>
 #include <cblas.h>
 #include <lapacke.h>
-#include "linsolve.h"
-#include "wallclock.h"
+#include "numeric/linsolve.h"
+#include "base/wallclock.h"
 
 #define DENSE_N 1500            /* models up to this many DOFs: LAPACK */
 

@@ -21,12 +21,12 @@
 #include <string.h>
 #include <sys/mman.h>
 #include <cblas.h>
-#include "modal_system.h"
-#include "record.h"
-#include "stress.h"
-#include "line_forces.h"
-#include "mesh.h"
-#include "linsolve.h"
+#include "reduce/modal_system.h"
+#include "system/record.h"
+#include "model/stress.h"
+#include "system/line_forces.h"
+#include "model/mesh.h"
+#include "numeric/linsolve.h"
 
 static double clampx(double x, double L) { return x < 0 ? 0 : (x > L ? L : x); }
 

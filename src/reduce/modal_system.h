@@ -19,7 +19,7 @@
  * through the Schur complement on the m + 2P low-rank and pantograph unknowns. */
 #ifndef OLE_MODAL_SYSTEM_H
 #define OLE_MODAL_SYSTEM_H
-#include "system.h"
+#include "system/system.h"
 
 /* the most DOFs one functional row of the recovery reads (OLE_SUP_ROW >= 6 curvature DOFs) */
 #define OLE_MSYS_FUN_W OLE_SUP_ROW

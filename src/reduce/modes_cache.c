@@ -24,8 +24,8 @@
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include "olesim.h"
-#include "modes_cache.h"
-#include "modal_system.h"
+#include "reduce/modes_cache.h"
+#include "reduce/modal_system.h"
 
 #define MAGIC "OLEMODE4"   /* 3: the modal system's rows of the basis, not the whole basis; 4: one recovery row per
                               recorded quantity (format 3's per-DOF rows are refused by this magic) */

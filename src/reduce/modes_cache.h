@@ -2,7 +2,7 @@
 #ifndef OLE_MODES_CACHE_H
 #define OLE_MODES_CACHE_H
 #include "olesim.h"
-#include "modal_system.h"
+#include "reduce/modal_system.h"
 
 enum { OLE_CACHE_HIT = 0, OLE_CACHE_ABSENT = 1, OLE_CACHE_INVALID = 2 };
 /* hash of everything that determines the basis and its static correction vectors */

@@ -11,10 +11,10 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "assemble.h"
-#include "mesh.h"
-#include "line_forces.h"
-#include "stress.h"
+#include "model/assemble.h"
+#include "model/mesh.h"
+#include "system/line_forces.h"
+#include "model/stress.h"
 
 double ole_dropper_static_N(const ole_model *m, int i) { return m->droppers[i].static_force_N; }
 double ole_support_static_N(const ole_model *m, int s) { return m->support_reaction_N[s]; }

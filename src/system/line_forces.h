@@ -2,7 +2,7 @@
  * dropper tensions, steady-arm forces, messenger support reactions. */
 #ifndef OLE_LINE_FORCES_H
 #define OLE_LINE_FORCES_H
-#include "system.h"
+#include "system/system.h"
 
 /* storage for n_samples (already set in r) and the supports' stiffness rows: before the time loop */
 int ole_line_forces_alloc(const ole_model *m, ole_results *r);

@@ -5,10 +5,10 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "error.h"
-#include "record.h"
-#include "snapshot.h"
-#include "line_forces.h"
+#include "base/error.h"
+#include "system/record.h"
+#include "system/snapshot.h"
+#include "system/line_forces.h"
 
 /* beyond these a run has diverged: no catenary sees a contact force of 100 MN or moves 100 m */
 #define OLE_DIVERGED_N 1e8

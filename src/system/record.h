@@ -2,8 +2,8 @@
  * result storage, the fixed-rate samples and the event log. */
 #ifndef OLE_RECORD_H
 #define OLE_RECORD_H
-#include "system.h"
-#include "line_forces.h"
+#include "system/system.h"
+#include "system/line_forces.h"
 
 double ole_run_duration_s(const ole_model *m, const ole_run_opts *o);
 int ole_results_alloc(const ole_model *m, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);

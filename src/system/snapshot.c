@@ -8,8 +8,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "snapshot.h"
-#include "atomic_file.h"
+#include "system/snapshot.h"
+#include "base/atomic_file.h"
 
 int ole_snapshot_alloc(const ole_model *m, const ole_run_opts *o, double run_end_x_m, ole_results *r,
                        char *err, size_t errlen)

@@ -3,7 +3,7 @@
  * position (src/system/snapshot.c), written as snapshots.csv. */
 #ifndef OLE_SNAPSHOT_H
 #define OLE_SNAPSHOT_H
-#include "system.h"
+#include "system/system.h"
 
 /* storage for o->n_snapshots shapes; OLE_EINPUT when a position is outside the run */
 int ole_snapshot_alloc(const ole_model *m, const ole_run_opts *o, double run_end_x_m, ole_results *r,

@@ -8,9 +8,9 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "assemble.h"
-#include "band.h"
-#include "system.h"
+#include "model/assemble.h"
+#include "numeric/band.h"
+#include "system/system.h"
 
 static int64_t find_pos(const ole_csc *A, int64_t row, int64_t col)
 {

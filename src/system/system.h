@@ -7,7 +7,7 @@
 #ifndef OLE_SYSTEM_H
 #define OLE_SYSTEM_H
 #include "olesim.h"
-#include "band.h"
+#include "numeric/band.h"
 
 typedef struct {
     const ole_model *m;

@@ -11,8 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <fftw3.h>
-#include "measured.h"
-#include "atomic_file.h"
+#include "validate/measured.h"
+#include "base/atomic_file.h"
 
 const char *const ole_criterion_names[OLE_NCR] = { "std_N", "uplift_max_mm", "contact_range_mm" };
 static const char *const COLS[OLE_NCOL] = { "x_m", "force_N", "height_m", "t_s" };

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "olesim.h"
-#include "measured.h"
+#include "validate/measured.h"
 
 const char *const ole_quantity_names[OLE_NQ] = { "mean_N", "std_N", "stat_max_N", "stat_min_N",
                                                  "max_N", "min_N", "uplift_max_mm", "loss_pct" };
