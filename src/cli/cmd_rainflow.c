@@ -1,4 +1,4 @@
-/* cli_rainflow.c: `olesim rainflow FILE.csv --column NAME`: one column of a CSV
+/* cmd_rainflow.c: `olesim rainflow FILE.csv --column NAME`: one column of a CSV
  * file (header line, comma-separated) counted by rainflow (rainflow.c, ASTM
  * E1049-85 clause 5.4.4); prints `range,mean,count` rows in the order the
  * cycles close (count 0.5: a half cycle).  Bad input exits 2 naming the file,
@@ -10,8 +10,7 @@
 #include <string.h>
 #include "olesim.h"
 #include "post/rainflow.h"
-
-int ole_cmd_rainflow(int argc, char **argv);
+#include "cli/cli.h"
 
 /* field `col` (0-based) of a CSV line, trimmed of blanks and a pair of quotes; NULL if absent */
 static char *csv_field(char *line, int col)

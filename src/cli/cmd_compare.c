@@ -23,6 +23,7 @@
 #include <dirent.h>
 #include <sys/stat.h>
 #include "olesim.h"
+#include "cli/cli.h"
 #include "cli/cli_files.h"
 #include "base/wallclock.h"
 
