@@ -6,288 +6,42 @@
  * the accepted keys, one list per mapping, are enumerated by ole_model_file_keys
  * (docs/model-file.md is checked against them, tests/test_docs.c). */
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 #include "olesim.h"
+#include "input/fields.h"
 #include "input/model_file.h"
 
 #define MAX_SPANS 100000
 #define MAX_ITEMS 100000      /* extra masses, faults */
 #define PI 3.14159265358979323846
 
-/* travel_m > 0: the length the travel keys (simulation.start_x_m, end_x_m, window_m,
- * pantographs[].offset_m) are checked against instead of the catenary's (a route's length) */
-typedef struct { const char *file; char *err; size_t errlen; double travel_m; } ctx;
 
-static double travel_length(const ctx *c, const ole_desc *d)
+static double travel_length(const mf_ctx *c, const ole_desc *d)
 {
     return c->travel_m > 0 ? c->travel_m : ole_desc_line_length(d);
-}
-
-/* allowed interval lo <(=) v <(=) hi; why explains a bound taken from elsewhere */
-typedef struct { double lo, hi; int lo_open, hi_open; const char *why; } rng;
-#define ANY      ((rng){ -HUGE_VAL, HUGE_VAL, 0, 0, NULL })
-#define POS      ((rng){ 0, HUGE_VAL, 1, 0, NULL })
-#define NONNEG   ((rng){ 0, HUGE_VAL, 0, 0, NULL })
-#define UPTO(h)  ((rng){ 0, (h), 1, 0, NULL })   /* > 0 and <= h */
-#define BELOW(h) ((rng){ 0, (h), 1, 1, NULL })   /* > 0 and < h */
-#define INDEX(n) ((rng){ 0, (n) - 1, 0, 0, "(an index into masses_kg)" })
-
-/* a field's dotted path, e.g. catenary.spans[1].length_m */
-typedef struct { char s[256]; } fpath;
-
-/* paths longer than fpath are cut, never overflowed (vsnprintf: no truncation warnings) */
-static fpath path_fmt(const char *fmt, ...)
-{
-    fpath p;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(p.s, sizeof p.s, fmt, ap);
-    va_end(ap);
-    return p;
-}
-
-static fpath key_path(const char *parent, const char *key)
-{
-    return path_fmt("%s%s%s", parent, *parent ? "." : "", key);
-}
-
-static fpath idx_path(const char *parent, int i)
-{
-    return path_fmt("%s[%d]", parent, i);
-}
-
-/* "FILE:LINE: FIELD: what" at node `at`; returns 1 */
-static int fail(const ctx *c, const ole_ynode *at, const char *field, const char *fmt, ...)
-{
-    char what[OLE_ERRLEN];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(what, sizeof what, fmt, ap);
-    va_end(ap);
-    if (!c->err || !c->errlen) return 1;
-    if (at && at->line > 0) snprintf(c->err, c->errlen, "%s:%d: %s: %s", c->file, at->line, field, what);
-    else snprintf(c->err, c->errlen, "%s: --set: %s: %s", c->file, field, what);
-    return 1;
-}
-
-/* ---------------------------------------------------------------- keys */
-
-static int edit_distance(const char *a, const char *b)
-{
-    size_t la = strlen(a), lb = strlen(b);
-    int row[64];
-    if (la > 62 || lb > 62) return 99;
-    for (size_t j = 0; j <= lb; j++) row[j] = (int)j;
-    for (size_t i = 1; i <= la; i++) {
-        int diag = row[0];
-        row[0] = (int)i;
-        for (size_t j = 1; j <= lb; j++) {
-            int up = row[j], best = diag + (a[i - 1] != b[j - 1]);
-            if (up + 1 < best) best = up + 1;
-            if (row[j - 1] + 1 < best) best = row[j - 1] + 1;
-            row[j] = best;
-            diag = up;
-        }
-    }
-    return row[lb];
-}
-
-/* the known key a misspelt key most likely meant, or NULL */
-static const char *nearest(const char *key, const char *const *known)
-{
-    const char *best = NULL;
-    int best_d = 3;   /* at most 2 edits, or the key without its unit suffix */
-    size_t len = strlen(key);
-    for (const char *const *k = known; *k; k++) {
-        int d = edit_distance(key, *k);
-        if (len >= 3 && !strncmp(*k, key, len) && (*k)[len] == '_') d = 1;
-        if (d < best_d) { best_d = d; best = *k; }
-    }
-    return best;
-}
-
-static void join(const char *const *names, char *buf, size_t n)
-{
-    size_t k = 0;
-    buf[0] = '\0';
-    for (int i = 0; names[i] && k < n; i++)
-        k += snprintf(buf + k, n - k, "%s%s", i ? ", " : "", names[i]);
-}
-
-/* every key of map m is one of known[] (NULL-terminated) */
-static int check_keys(const ctx *c, const ole_ynode *m, const char *pf, const char *const *known)
-{
-    for (int i = 0; i < m->n; i++) {
-        const char *const *k = known;
-        while (*k && strcmp(*k, m->keys[i])) k++;
-        if (*k) continue;
-        const char *hint = nearest(m->keys[i], known);
-        char list[400];
-        join(known, list, sizeof list);
-        ole_ynode at = { .line = m->key_lines ? m->key_lines[i] : m->items[i]->line };
-        if (hint) return fail(c, &at, key_path(pf, m->keys[i]).s, "unknown key (did you mean '%s'?)", hint);
-        return fail(c, &at, key_path(pf, m->keys[i]).s, "unknown key (known here: %s)", list);
-    }
-    return 0;
-}
-
-/* ---------------------------------------------------------------- typed getters */
-
-static int want(const ctx *c, const ole_ynode *n, const char *f, ole_ykind kind, const char *what)
-{
-    static const char *const got[] = { "a scalar", "a sequence", "a mapping" };
-    if (n->kind == kind) return 0;
-    if (n->kind == OLE_YSCALAR) return fail(c, n, f, "expected %s, got '%.40s'", what, n->scalar);
-    return fail(c, n, f, "expected %s, got %s", what, got[n->kind]);
-}
-
-/* *out = map[key], checked to be of the given kind; NULL when absent and optional */
-static int child(const ctx *c, const ole_ynode *map, const char *pf, const char *key, int req,
-                 ole_ykind kind, const char *what, const ole_ynode **out)
-{
-    *out = ole_ymap_get(map, key);
-    if (!*out) return req ? fail(c, map, key_path(pf, key).s, "missing required key") : 0;
-    return want(c, *out, key_path(pf, key).s, kind, what);
-}
-
-static int in_range(double v, rng r)
-{
-    return (r.lo_open ? v > r.lo : v >= r.lo) && (r.hi_open ? v < r.hi : v <= r.hi);
-}
-
-static int out_of_range(const ctx *c, const ole_ynode *n, const char *f, double v, rng r)
-{
-    char lo[48] = "", hi[48] = "";
-    if (r.lo > -HUGE_VAL) snprintf(lo, sizeof lo, "%s %g", r.lo_open ? ">" : ">=", r.lo);
-    if (r.hi < HUGE_VAL) snprintf(hi, sizeof hi, "%s%s %g", lo[0] ? " and " : "", r.hi_open ? "<" : "<=", r.hi);
-    return fail(c, n, f, "must be %s%s%s%s, got %g", lo, hi, r.why ? " " : "", r.why ? r.why : "", v);
-}
-
-static int is_yaml_nonfinite(const char *s)
-{
-    static const char *const sp[] = { ".nan", ".inf", "+.inf", "-.inf" };
-    for (int i = 0; i < 4; i++)
-        if (!strcasecmp(s, sp[i])) return 1;
-    return 0;
-}
-
-/* scalar node n as a finite number in r */
-static int scalar_num(const ctx *c, const ole_ynode *n, const char *f, rng r, double *out)
-{
-    char *end;
-    if (want(c, n, f, OLE_YSCALAR, "a number")) return 1;
-    const char *s = n->scalar;
-    if (!s[0]) return fail(c, n, f, "expected a number, got an empty value");
-    double v = strtod(s, &end);
-    if (is_yaml_nonfinite(s) || (end != s && !*end && !isfinite(v)))
-        return fail(c, n, f, "must be a finite number, got '%.40s'", s);
-    if (end == s || *end || s[0] == ' ') return fail(c, n, f, "expected a number, got '%.40s'", s);
-    if (!in_range(v, r)) return out_of_range(c, n, f, v, r);
-    *out = v;
-    return 0;
-}
-
-/* map[key] as a number in r; def when absent and optional */
-static int num(const ctx *c, const ole_ynode *map, const char *pf, const char *key, int req, double def,
-               rng r, double *out)
-{
-    const ole_ynode *n = ole_ymap_get(map, key);
-    *out = def;
-    if (!n) return req ? fail(c, map, key_path(pf, key).s, "missing required key") : 0;
-    return scalar_num(c, n, key_path(pf, key).s, r, out);
-}
-
-static int integer(const ctx *c, const ole_ynode *map, const char *pf, const char *key, int req, int def,
-                   rng r, int *out)
-{
-    double v;
-    if (num(c, map, pf, key, req, def, r, &v)) return 1;
-    if (v != floor(v)) return fail(c, ole_ymap_get(map, key), key_path(pf, key).s, "must be an integer, got %g", v);
-    *out = (int)v;
-    return 0;
-}
-
-/* map[key] as a sequence of nmin..nmax numbers in r; *n = 0 and out untouched when absent */
-static int num_list(const ctx *c, const ole_ynode *map, const char *pf, const char *key, int req,
-                    int nmin, int nmax, rng r, double *out, int *n)
-{
-    const ole_ynode *l;
-    fpath f = key_path(pf, key);
-    *n = 0;
-    if (child(c, map, pf, key, req, OLE_YSEQ, "a sequence of numbers", &l)) return 1;
-    if (!l) return 0;
-    if (l->n < nmin || l->n > nmax)
-        return nmin == nmax ? fail(c, l, f.s, "must have %d values, got %d", nmin, l->n)
-                            : fail(c, l, f.s, "must have %d to %d values, got %d", nmin, nmax, l->n);
-    for (int i = 0; i < l->n; i++)
-        if (scalar_num(c, l->items[i], idx_path(f.s, i).s, r, &out[i])) return 1;
-    *n = l->n;
-    return 0;
-}
-
-/* map[key] as the index of one of names[] (NULL-terminated) */
-static int choice(const ctx *c, const ole_ynode *map, const char *pf, const char *key, int req,
-                  const char *const *names, int def, int *out)
-{
-    const ole_ynode *n;
-    char list[200];
-    *out = def;
-    if (child(c, map, pf, key, req, OLE_YSCALAR, "a name", &n)) return 1;
-    if (!n) return 0;
-    for (int i = 0; names[i]; i++)
-        if (!strcmp(n->scalar, names[i])) { *out = i; return 0; }
-    join(names, list, sizeof list);
-    return fail(c, n, key_path(pf, key).s, "must be one of %s, got '%.40s'", list, n->scalar);
-}
-
-/* map[key] as an optional sequence of at most nmax items */
-static int seq(const ctx *c, const ole_ynode *map, const char *pf, const char *key, int nmax, const ole_ynode **l)
-{
-    if (child(c, map, pf, key, 0, OLE_YSEQ, "a sequence", l)) return 1;
-    if (*l && (*l)->n > nmax) return fail(c, *l, key_path(pf, key).s, "has %d items, at most %d allowed", (*l)->n, nmax);
-    return 0;
-}
-
-/* a mapping of numbers only, described by a table: fl[i] is the field known[i]
- * (known[] NULL-terminated, one entry per field) */
-typedef struct { int req; double def; rng r; double *out; } numfield;
-
-static int num_map(const ctx *c, const ole_ynode *parent, const char *pf, const char *key, int req,
-                   const char *const *known, const numfield *fl)
-{
-    const ole_ynode *m;
-    fpath f = key_path(pf, key);
-    for (int i = 0; known[i]; i++) *fl[i].out = fl[i].def;
-    if (child(c, parent, pf, key, req, OLE_YMAP, "a mapping", &m)) return 1;
-    if (!m) return 0;
-    if (check_keys(c, m, f.s, known)) return 1;
-    for (int i = 0; known[i]; i++)
-        if (num(c, m, f.s, known[i], fl[i].req, fl[i].def, fl[i].r, fl[i].out)) return 1;
-    return 0;
 }
 
 /* ---------------------------------------------------------------- catenary */
 
 /* designed contact-wire sag at each dropper: a table in mm, or a parabola
  * sag(x) = 4 r L (x/L) (1 - x/L) of mid-span sag r L */
-static int presag(const ctx *c, const ole_ynode *it, const char *f, ole_span_def *s)
+static int presag(const mf_ctx *c, const ole_ynode *it, const char *f, ole_span_def *s)
 {
     const ole_ynode *mm = ole_ymap_get(it, "presag_mm"), *ratio = ole_ymap_get(it, "presag_ratio");
     double r = 0.0, L = s->length_m;
     int n = 0;
-    if (mm && ratio) return fail(c, ratio, key_path(f, "presag_ratio").s, "exclusive with presag_mm: give one of them");
-    if (num_list(c, it, f, "presag_mm", 0, 0, OLE_MAX_DROPPERS, (rng){ -1000, 1000, 0, 0, NULL }, s->presag_m, &n)
-        || num(c, it, f, "presag_ratio", 0, 0.0, ANY, &r))
+    if (mm && ratio) return mf_fail(c, ratio, mf_key_path(f, "presag_ratio").s, "exclusive with presag_mm: give one of them");
+    if (mf_num_list(c, it, f, "presag_mm", 0, 0, OLE_MAX_DROPPERS, (mf_rng){ -1000, 1000, 0, 0, NULL }, s->presag_m, &n)
+        || mf_num(c, it, f, "presag_ratio", 0, 0.0, ANY, &r))
         return 1;
     if (mm && n != s->n_droppers)
-        return fail(c, mm, key_path(f, "presag_mm").s, "has %d values, droppers_m has %d: give one per dropper",
+        return mf_fail(c, mm, mf_key_path(f, "presag_mm").s, "has %d values, droppers_m has %d: give one per dropper",
                     n, s->n_droppers);
     if (fabs(r * L) > 1.0)
-        return fail(c, ratio, key_path(f, "presag_ratio").s, "gives a mid-span sag of %g m, beyond 1 m", r * L);
+        return mf_fail(c, ratio, mf_key_path(f, "presag_ratio").s, "gives a mid-span sag of %g m, beyond 1 m", r * L);
     for (int k = 0; k < s->n_droppers; k++) {
         double x = s->dropper_x_m[k] / L;
         s->presag_m[k] = mm ? s->presag_m[k] * 1e-3 : 4.0 * r * L * x * (1.0 - x);
@@ -330,32 +84,32 @@ static const char *const simulation_keys[] = { "speed_kmh", "start_x_m", "end_x_
 
 /* a mast's designed contact-wire height (key `key`, default mast_h - enc, below the messenger's support
  * mast_h) as its lift above mast_h - enc: exactly 0 when the height given is the default */
-static int contact_lift(const ctx *c, const ole_ynode *m, const char *pf, const char *key, double mast_h, double enc,
+static int contact_lift(const mf_ctx *c, const ole_ynode *m, const char *pf, const char *key, double mast_h, double enc,
                         double *lift)
 {
     double h0 = mast_h - enc, h;
     char why[96];
     snprintf(why, sizeof why, "(below the messenger's support height, %g m at this mast)", mast_h);
-    if (num(c, m, pf, key, 0, h0, (rng){ -HUGE_VAL, mast_h, 0, 1, why }, &h)) return 1;
+    if (mf_num(c, m, pf, key, 0, h0, (mf_rng){ -HUGE_VAL, mast_h, 0, 1, why }, &h)) return 1;
     *lift = h - h0;
     return 0;
 }
 
-static int span_item(const ctx *c, const ole_ynode *it, const char *f, double mast_h, double enc, ole_span_def *s)
+static int span_item(const mf_ctx *c, const ole_ynode *it, const char *f, double mast_h, double enc, ole_span_def *s)
 {
     const char *const *keys = span_keys;
     memset(s, 0, sizeof *s);
-    if (check_keys(c, it, f, keys)
-        || num(c, it, f, "length_m", 1, 0.0, UPTO(1000), &s->length_m)
-        || num(c, it, f, "mast_height_m", 0, mast_h, ANY, &s->mast_height_m)
+    if (mf_check_keys(c, it, f, keys)
+        || mf_num(c, it, f, "length_m", 1, 0.0, UPTO(1000), &s->length_m)
+        || mf_num(c, it, f, "mast_height_m", 0, mast_h, ANY, &s->mast_height_m)
         || contact_lift(c, it, f, "contact_height_m", s->mast_height_m, enc, &s->contact_lift_m)
-        || num_list(c, it, f, "droppers_m", 1, 0, OLE_MAX_DROPPERS,
-                    (rng){ 0, s->length_m, 1, 1, "(strictly inside the span, 0 to length_m)" },
+        || mf_num_list(c, it, f, "droppers_m", 1, 0, OLE_MAX_DROPPERS,
+                    (mf_rng){ 0, s->length_m, 1, 1, "(strictly inside the span, 0 to length_m)" },
                     s->dropper_x_m, &s->n_droppers))
         return 1;
     for (int k = 1; k < s->n_droppers; k++)
         if (s->dropper_x_m[k] <= s->dropper_x_m[k - 1])
-            return fail(c, ole_ymap_get(it, "droppers_m")->items[k], idx_path(key_path(f, "droppers_m").s, k).s,
+            return mf_fail(c, ole_ymap_get(it, "droppers_m")->items[k], mf_idx_path(mf_key_path(f, "droppers_m").s, k).s,
                         "must be greater than the dropper before it (%g m): positions strictly increase",
                         s->dropper_x_m[k - 1]);
     for (int k = 0; k < s->n_droppers; k++) s->dropper_len_m[k] = NAN;
@@ -363,95 +117,95 @@ static int span_item(const ctx *c, const ole_ynode *it, const char *f, double ma
 }
 
 /* spans, each item expanded `repeat` times */
-static int spans(const ctx *c, const ole_ynode *cat, const char *pf, double mast_h, ole_desc *d)
+static int spans(const mf_ctx *c, const ole_ynode *cat, const char *pf, double mast_h, ole_desc *d)
 {
     const ole_ynode *l;
-    fpath f = key_path(pf, "spans");
+    mf_path f = mf_key_path(pf, "spans");
     long total = 0;
-    rng rep_r = { 1, MAX_SPANS, 0, 0, NULL };
-    if (child(c, cat, pf, "spans", 1, OLE_YSEQ, "a sequence of spans", &l)) return 1;
-    if (l->n == 0) return fail(c, l, f.s, "must list at least one span");
+    mf_rng rep_r = { 1, MAX_SPANS, 0, 0, NULL };
+    if (mf_child(c, cat, pf, "spans", 1, OLE_YSEQ, "a sequence of spans", &l)) return 1;
+    if (l->n == 0) return mf_fail(c, l, f.s, "must list at least one span");
     for (int i = 0; i < l->n; i++) {
-        fpath fi = idx_path(f.s, i);
+        mf_path fi = mf_idx_path(f.s, i);
         int rep = 1;
-        if (want(c, l->items[i], fi.s, OLE_YMAP, "a mapping (one span)")
-            || integer(c, l->items[i], fi.s, "repeat", 0, 1, rep_r, &rep))
+        if (mf_want(c, l->items[i], fi.s, OLE_YMAP, "a mapping (one span)")
+            || mf_integer(c, l->items[i], fi.s, "repeat", 0, 1, rep_r, &rep))
             return 1;
         if ((total += rep) > MAX_SPANS)
-            return fail(c, l->items[i], fi.s, "makes %ld spans in all, more than %d", total, MAX_SPANS);
+            return mf_fail(c, l->items[i], fi.s, "makes %ld spans in all, more than %d", total, MAX_SPANS);
     }
-    if (!(d->spans = calloc((size_t)total, sizeof *d->spans))) return fail(c, l, f.s, "out of memory");
+    if (!(d->spans = calloc((size_t)total, sizeof *d->spans))) return mf_fail(c, l, f.s, "out of memory");
     for (int i = 0; i < l->n; i++) {
         ole_span_def s;
         int rep = 1;
-        fpath fi = idx_path(f.s, i);
+        mf_path fi = mf_idx_path(f.s, i);
         if (span_item(c, l->items[i], fi.s, mast_h, d->encumbrance_m, &s)) return 1;
-        integer(c, l->items[i], fi.s, "repeat", 0, 1, rep_r, &rep);
+        mf_integer(c, l->items[i], fi.s, "repeat", 0, 1, rep_r, &rep);
         while (rep--) d->spans[d->n_spans++] = s;
     }
     return 0;
 }
 
 /* EI_Nm2, or youngs_modulus_Pa and area_m2 of a solid round section: I = A^2 / (4 pi) */
-static int wire(const ctx *c, const ole_ynode *cat, const char *pf, const char *key, ole_wire_def *w)
+static int wire(const mf_ctx *c, const ole_ynode *cat, const char *pf, const char *key, ole_wire_def *w)
 {
     const char *const *keys = wire_keys;
     const ole_ynode *m;
-    fpath f = key_path(pf, key);
+    mf_path f = mf_key_path(pf, key);
     double E = 0.0, A = 0.0;
-    if (child(c, cat, pf, key, 1, OLE_YMAP, "a mapping", &m) || check_keys(c, m, f.s, keys)
-        || num(c, m, f.s, "tension_N", 1, 0.0, UPTO(1e6), &w->tension_N)
-        || num(c, m, f.s, "mass_kg_m", 1, 0.0, UPTO(100), &w->mass_kg_m))
+    if (mf_child(c, cat, pf, key, 1, OLE_YMAP, "a mapping", &m) || mf_check_keys(c, m, f.s, keys)
+        || mf_num(c, m, f.s, "tension_N", 1, 0.0, UPTO(1e6), &w->tension_N)
+        || mf_num(c, m, f.s, "mass_kg_m", 1, 0.0, UPTO(100), &w->mass_kg_m))
         return 1;
     int has_ei = ole_ymap_get(m, "EI_Nm2") != NULL;
     int has_ea = ole_ymap_get(m, "youngs_modulus_Pa") || ole_ymap_get(m, "area_m2");
     if (has_ei && has_ea)
-        return fail(c, m, f.s, "EI_Nm2 and youngs_modulus_Pa/area_m2 both given: give one form");
+        return mf_fail(c, m, f.s, "EI_Nm2 and youngs_modulus_Pa/area_m2 both given: give one form");
     if (!has_ea && !has_ei)
-        return fail(c, m, key_path(f.s, "EI_Nm2").s, "missing required key (or give youngs_modulus_Pa and area_m2)");
-    if (has_ei) return num(c, m, f.s, "EI_Nm2", 1, 0.0, NONNEG, &w->EI_Nm2);
-    if (num(c, m, f.s, "youngs_modulus_Pa", 1, 0.0, POS, &E) || num(c, m, f.s, "area_m2", 1, 0.0, POS, &A)) return 1;
+        return mf_fail(c, m, mf_key_path(f.s, "EI_Nm2").s, "missing required key (or give youngs_modulus_Pa and area_m2)");
+    if (has_ei) return mf_num(c, m, f.s, "EI_Nm2", 1, 0.0, NONNEG, &w->EI_Nm2);
+    if (mf_num(c, m, f.s, "youngs_modulus_Pa", 1, 0.0, POS, &E) || mf_num(c, m, f.s, "area_m2", 1, 0.0, POS, &A)) return 1;
     w->EI_Nm2 = E * A * A / (4.0 * PI);
     return 0;
 }
 
-static int messenger_support(const ctx *c, const ole_ynode *cat, const char *pf, ole_desc *d)
+static int messenger_support(const mf_ctx *c, const ole_ynode *cat, const char *pf, ole_desc *d)
 {
     static const char *const types[] = { "fixed", "spring", NULL };
     const char *const *keys = support_keys;
     const ole_ynode *m;
-    fpath f = key_path(pf, "messenger_support");
+    mf_path f = mf_key_path(pf, "messenger_support");
     int type = 0;
     d->messenger_support_stiffness_N_m = 0.0;
-    if (child(c, cat, pf, "messenger_support", 0, OLE_YMAP, "a mapping", &m)) return 1;
+    if (mf_child(c, cat, pf, "messenger_support", 0, OLE_YMAP, "a mapping", &m)) return 1;
     if (!m) return 0;
-    if (check_keys(c, m, f.s, keys) || choice(c, m, f.s, "type", 1, types, 0, &type)) return 1;
-    if (type == 1) return num(c, m, f.s, "stiffness_N_m", 1, 0.0, POS, &d->messenger_support_stiffness_N_m);
+    if (mf_check_keys(c, m, f.s, keys) || mf_choice(c, m, f.s, "type", 1, types, 0, &type)) return 1;
+    if (type == 1) return mf_num(c, m, f.s, "stiffness_N_m", 1, 0.0, POS, &d->messenger_support_stiffness_N_m);
     if (ole_ymap_get(m, "stiffness_N_m"))
-        return fail(c, ole_ymap_get(m, "stiffness_N_m"), key_path(f.s, "stiffness_N_m").s, "only with type: spring");
+        return mf_fail(c, ole_ymap_get(m, "stiffness_N_m"), mf_key_path(f.s, "stiffness_N_m").s, "only with type: spring");
     return 0;
 }
 
-static int masses(const ctx *c, const ole_ynode *cat, const char *pf, ole_desc *d)
+static int masses(const mf_ctx *c, const ole_ynode *cat, const char *pf, ole_desc *d)
 {
     static const char *const wires[] = { "contact", "messenger", NULL };
     const char *const *keys = mass_keys;
     const ole_ynode *l;
-    fpath f = key_path(pf, "masses");
-    rng on_line = { 0, ole_desc_line_length(d), 0, 0, "(on the line, 0 to its length)" };
-    if (seq(c, cat, pf, "masses", MAX_ITEMS, &l)) return 1;
+    mf_path f = mf_key_path(pf, "masses");
+    mf_rng on_line = { 0, ole_desc_line_length(d), 0, 0, "(on the line, 0 to its length)" };
+    if (mf_seq(c, cat, pf, "masses", MAX_ITEMS, &l)) return 1;
     if (!l || !l->n) return 0;
-    if (!(d->masses = calloc((size_t)l->n, sizeof *d->masses))) return fail(c, l, f.s, "out of memory");
+    if (!(d->masses = calloc((size_t)l->n, sizeof *d->masses))) return mf_fail(c, l, f.s, "out of memory");
     for (int i = 0; i < l->n; i++) {
         const ole_ynode *it = l->items[i];
-        fpath fi = idx_path(f.s, i);
+        mf_path fi = mf_idx_path(f.s, i);
         ole_mass_def *m = &d->masses[i];
         int w = 0;
-        if (want(c, it, fi.s, OLE_YMAP, "a mapping") || check_keys(c, it, fi.s, keys)
-            || choice(c, it, fi.s, "wire", 1, wires, 0, &w)
-            || num(c, it, fi.s, "x_m", 1, 0.0, on_line, &m->x_m)
-            || num(c, it, fi.s, "mass_kg", 1, 0.0, NONNEG, &m->mass_kg)
-            || num(c, it, fi.s, "stiffness_N_m", 0, 0.0, NONNEG, &m->stiffness_N_m))
+        if (mf_want(c, it, fi.s, OLE_YMAP, "a mapping") || mf_check_keys(c, it, fi.s, keys)
+            || mf_choice(c, it, fi.s, "wire", 1, wires, 0, &w)
+            || mf_num(c, it, fi.s, "x_m", 1, 0.0, on_line, &m->x_m)
+            || mf_num(c, it, fi.s, "mass_kg", 1, 0.0, NONNEG, &m->mass_kg)
+            || mf_num(c, it, fi.s, "stiffness_N_m", 0, 0.0, NONNEG, &m->stiffness_N_m))
             return 1;
         m->wire = (ole_wire_id)w;
         d->n_masses = i + 1;
@@ -461,32 +215,32 @@ static int masses(const ctx *c, const ole_ynode *cat, const char *pf, ole_desc *
 
 /* a table of contact-wire height errors along the line: {x_m: [...], height_mm: [...]},
  * at least two points, x strictly increasing and on the line, heights up + */
-static int irregularities(const ctx *c, const ole_ynode *cat, const char *pf, ole_desc *d)
+static int irregularities(const mf_ctx *c, const ole_ynode *cat, const char *pf, ole_desc *d)
 {
     const char *const *keys = irregularity_keys;
     const ole_ynode *m, *lx, *lh;
-    fpath f = key_path(pf, "irregularities"), fx = key_path(f.s, "x_m");
-    rng on_line = { 0, ole_desc_line_length(d), 0, 0, "(on the line, 0 to its length)" };
+    mf_path f = mf_key_path(pf, "irregularities"), fx = mf_key_path(f.s, "x_m");
+    mf_rng on_line = { 0, ole_desc_line_length(d), 0, 0, "(on the line, 0 to its length)" };
     int nx = 0, nh = 0;
-    if (child(c, cat, pf, "irregularities", 0, OLE_YMAP, "a mapping", &m)) return 1;
+    if (mf_child(c, cat, pf, "irregularities", 0, OLE_YMAP, "a mapping", &m)) return 1;
     if (!m) return 0;
-    if (check_keys(c, m, f.s, keys) || child(c, m, f.s, "x_m", 1, OLE_YSEQ, "a sequence of numbers", &lx)
-        || child(c, m, f.s, "height_mm", 1, OLE_YSEQ, "a sequence of numbers", &lh))
+    if (mf_check_keys(c, m, f.s, keys) || mf_child(c, m, f.s, "x_m", 1, OLE_YSEQ, "a sequence of numbers", &lx)
+        || mf_child(c, m, f.s, "height_mm", 1, OLE_YSEQ, "a sequence of numbers", &lh))
         return 1;
     if (lx->n < 2 || lx->n > MAX_ITEMS)
-        return fail(c, lx, fx.s, "must have 2 to %d values, got %d", MAX_ITEMS, lx->n);
+        return mf_fail(c, lx, fx.s, "must have 2 to %d values, got %d", MAX_ITEMS, lx->n);
     if (lh->n != lx->n)
-        return fail(c, lh, key_path(f.s, "height_mm").s, "has %d values, x_m has %d: give one height per point",
+        return mf_fail(c, lh, mf_key_path(f.s, "height_mm").s, "has %d values, x_m has %d: give one height per point",
                     lh->n, lx->n);
     d->irreg_x_m = malloc(sizeof *d->irreg_x_m * (size_t)lx->n);
     d->irreg_h_m = malloc(sizeof *d->irreg_h_m * (size_t)lx->n);
-    if (!d->irreg_x_m || !d->irreg_h_m) return fail(c, m, f.s, "out of memory");
-    if (num_list(c, m, f.s, "x_m", 1, 2, MAX_ITEMS, on_line, d->irreg_x_m, &nx)
-        || num_list(c, m, f.s, "height_mm", 1, 2, MAX_ITEMS, (rng){ -1000, 1000, 0, 0, NULL }, d->irreg_h_m, &nh))
+    if (!d->irreg_x_m || !d->irreg_h_m) return mf_fail(c, m, f.s, "out of memory");
+    if (mf_num_list(c, m, f.s, "x_m", 1, 2, MAX_ITEMS, on_line, d->irreg_x_m, &nx)
+        || mf_num_list(c, m, f.s, "height_mm", 1, 2, MAX_ITEMS, (mf_rng){ -1000, 1000, 0, 0, NULL }, d->irreg_h_m, &nh))
         return 1;
     for (int k = 1; k < nx; k++)
         if (d->irreg_x_m[k] <= d->irreg_x_m[k - 1])
-            return fail(c, lx->items[k], idx_path(fx.s, k).s,
+            return mf_fail(c, lx->items[k], mf_idx_path(fx.s, k).s,
                         "must be greater than the point before it (%g m): positions strictly increase",
                         d->irreg_x_m[k - 1]);
     for (int k = 0; k < nh; k++) d->irreg_h_m[k] *= 1e-3;
@@ -495,14 +249,14 @@ static int irregularities(const ctx *c, const ole_ynode *cat, const char *pf, ol
 }
 
 /* droppers: one stiffness for all (stiffness_N_m) or EA (axial_stiffness_N, k = EA / length) */
-static int dropper_stiffness(const ctx *c, const ole_ynode *cat, const char *pf, const ole_desc *d)
+static int dropper_stiffness(const mf_ctx *c, const ole_ynode *cat, const char *pf, const ole_desc *d)
 {
     const ole_ynode *m = ole_ymap_get(cat, "droppers");
-    fpath f = key_path(pf, "droppers");
+    mf_path f = mf_key_path(pf, "droppers");
     if (d->dropper_stiffness_N_m > 0 && d->dropper_axial_stiffness_N > 0)
-        return fail(c, m, f.s, "stiffness_N_m and axial_stiffness_N both given: give one form");
+        return mf_fail(c, m, f.s, "stiffness_N_m and axial_stiffness_N both given: give one form");
     if (!(d->dropper_stiffness_N_m > 0) && !(d->dropper_axial_stiffness_N > 0))
-        return fail(c, m, key_path(f.s, "stiffness_N_m").s, "missing required key (or give axial_stiffness_N)");
+        return mf_fail(c, m, mf_key_path(f.s, "stiffness_N_m").s, "missing required key (or give axial_stiffness_N)");
     return 0;
 }
 
@@ -510,117 +264,117 @@ static int dropper_stiffness(const ctx *c, const ole_ynode *cat, const char *pf,
 #define ONE_FIELD_PER_KEY(fl, keys) _Static_assert(sizeof fl / sizeof fl[0] == sizeof keys / sizeof keys[0] - 1, \
                                                    #keys ": one numfield per key")
 
-static int catenary(const ctx *c, const ole_ynode *root, ole_desc *d)
+static int catenary(const mf_ctx *c, const ole_ynode *root, ole_desc *d)
 {
     const char *const *keys = catenary_keys;
     const char *f = "catenary";
     const ole_ynode *cat;
     double mast_h = 6.5;
-    numfield drop[] = { { 0, 0.0, POS, &d->dropper_stiffness_N_m },        /* in the order of dropper_keys */
+    mf_numfield drop[] = { { 0, 0.0, POS, &d->dropper_stiffness_N_m },        /* in the order of dropper_keys */
                         { 0, 0.0, POS, &d->dropper_axial_stiffness_N },
                         { 0, 0.0, NONNEG, &d->dropper_mass_kg_m },
                         { 0, 0.0, NONNEG, &d->clamp_contact_kg },
                         { 0, 0.0, NONNEG, &d->clamp_messenger_kg } };
-    numfield arm[] = { { 0, 0.0, NONNEG, &d->steady_arm_mass_kg },          /* steady_arm_keys */
+    mf_numfield arm[] = { { 0, 0.0, NONNEG, &d->steady_arm_mass_kg },          /* steady_arm_keys */
                        { 0, 0.0, NONNEG, &d->steady_arm_stiffness_N_m } };
-    numfield damp[] = { { 0, 0.0, NONNEG, &d->rayleigh_alpha_1_s },         /* damping_keys */
+    mf_numfield damp[] = { { 0, 0.0, NONNEG, &d->rayleigh_alpha_1_s },         /* damping_keys */
                         { 0, 0.0, NONNEG, &d->rayleigh_beta_s } };
     ONE_FIELD_PER_KEY(drop, dropper_keys);
     ONE_FIELD_PER_KEY(arm, steady_arm_keys);
     ONE_FIELD_PER_KEY(damp, damping_keys);
-    return child(c, root, "", f, 1, OLE_YMAP, "a mapping", &cat) || check_keys(c, cat, f, keys)
-        || num(c, cat, f, "encumbrance_m", 1, 0.0, POS, &d->encumbrance_m)
-        || num(c, cat, f, "mast_height_m", 0, 6.5, ANY, &mast_h)
-        || num(c, cat, f, "last_mast_height_m", 0, mast_h, ANY, &d->last_mast_height_m)
+    return mf_child(c, root, "", f, 1, OLE_YMAP, "a mapping", &cat) || mf_check_keys(c, cat, f, keys)
+        || mf_num(c, cat, f, "encumbrance_m", 1, 0.0, POS, &d->encumbrance_m)
+        || mf_num(c, cat, f, "mast_height_m", 0, 6.5, ANY, &mast_h)
+        || mf_num(c, cat, f, "last_mast_height_m", 0, mast_h, ANY, &d->last_mast_height_m)
         || contact_lift(c, cat, f, "last_contact_height_m", d->last_mast_height_m, d->encumbrance_m,
                         &d->last_contact_lift_m)
         || spans(c, cat, f, mast_h, d)
         || wire(c, cat, f, "contact_wire", &d->contact) || wire(c, cat, f, "messenger_wire", &d->messenger)
-        || num_map(c, cat, f, "droppers", 1, dropper_keys, drop) || dropper_stiffness(c, cat, f, d)
-        || num_map(c, cat, f, "steady_arm", 0, steady_arm_keys, arm)
-        || messenger_support(c, cat, f, d) || masses(c, cat, f, d) || num_map(c, cat, f, "damping", 0, damping_keys, damp)
-        || num(c, cat, f, "gravity_m_s2", 0, 9.81, POS, &d->gravity_m_s2) || irregularities(c, cat, f, d);
+        || mf_num_map(c, cat, f, "droppers", 1, dropper_keys, drop) || dropper_stiffness(c, cat, f, d)
+        || mf_num_map(c, cat, f, "steady_arm", 0, steady_arm_keys, arm)
+        || messenger_support(c, cat, f, d) || masses(c, cat, f, d) || mf_num_map(c, cat, f, "damping", 0, damping_keys, damp)
+        || mf_num(c, cat, f, "gravity_m_s2", 0, 9.81, POS, &d->gravity_m_s2) || irregularities(c, cat, f, d);
 }
 
 /* ---------------------------------------------------------------- faults, pantographs */
 
-static int fault_item(const ctx *c, const ole_ynode *it, const char *f, ole_desc *d)
+static int fault_item(const mf_ctx *c, const ole_ynode *it, const char *f, ole_desc *d)
 {
     static const char *const types[] = { "missing_dropper", "dropper_length", NULL };
     const char *const *keys = fault_keys;
     int type = 0, span = 1, k = 1;
     char why[64];
-    if (want(c, it, f, OLE_YMAP, "a mapping") || check_keys(c, it, f, keys)
-        || choice(c, it, f, "type", 1, types, 0, &type)
-        || integer(c, it, f, "span", 1, 1, (rng){ 1, d->n_spans, 0, 0, "(the number of spans)" }, &span))
+    if (mf_want(c, it, f, OLE_YMAP, "a mapping") || mf_check_keys(c, it, f, keys)
+        || mf_choice(c, it, f, "type", 1, types, 0, &type)
+        || mf_integer(c, it, f, "span", 1, 1, (mf_rng){ 1, d->n_spans, 0, 0, "(the number of spans)" }, &span))
         return 1;
     ole_span_def *s = &d->spans[span - 1];
     snprintf(why, sizeof why, "(the number of droppers in span %d)", span);
-    if (integer(c, it, f, "dropper", 1, 1, (rng){ 1, s->n_droppers, 0, 0, why }, &k)) return 1;
-    if (type == 1) return num(c, it, f, "length_m", 1, 0.0, POS, &s->dropper_len_m[k - 1]);
+    if (mf_integer(c, it, f, "dropper", 1, 1, (mf_rng){ 1, s->n_droppers, 0, 0, why }, &k)) return 1;
+    if (type == 1) return mf_num(c, it, f, "length_m", 1, 0.0, POS, &s->dropper_len_m[k - 1]);
     if (ole_ymap_get(it, "length_m"))
-        return fail(c, ole_ymap_get(it, "length_m"), key_path(f, "length_m").s, "only with type: dropper_length");
+        return mf_fail(c, ole_ymap_get(it, "length_m"), mf_key_path(f, "length_m").s, "only with type: dropper_length");
     s->dropper_missing[k - 1] = 1;
     return 0;
 }
 
-static int faults(const ctx *c, const ole_ynode *root, ole_desc *d)
+static int faults(const mf_ctx *c, const ole_ynode *root, ole_desc *d)
 {
     const ole_ynode *l;
-    if (seq(c, root, "", "faults", MAX_ITEMS, &l)) return 1;
+    if (mf_seq(c, root, "", "faults", MAX_ITEMS, &l)) return 1;
     for (int i = 0; l && i < l->n; i++)
-        if (fault_item(c, l->items[i], idx_path("faults", i).s, d)) return 1;
+        if (fault_item(c, l->items[i], mf_idx_path("faults", i).s, d)) return 1;
     return 0;
 }
 
-static int same_count(const ctx *c, const ole_ynode *it, const char *f, const char *key, int n, int n_masses)
+static int same_count(const mf_ctx *c, const ole_ynode *it, const char *f, const char *key, int n, int n_masses)
 {
     if (n == n_masses) return 0;
-    return fail(c, ole_ymap_get(it, key), key_path(f, key).s, "has %d values, masses_kg has %d: give one per mass",
+    return mf_fail(c, ole_ymap_get(it, key), mf_key_path(f, key).s, "has %d values, masses_kg has %d: give one per mass",
                 n, n_masses);
 }
 
-static int panto_item(const ctx *c, const ole_ynode *it, const char *f, double L, ole_panto_def *p)
+static int panto_item(const mf_ctx *c, const ole_ynode *it, const char *f, double L, ole_panto_def *p)
 {
     const char *const *keys = panto_keys;
     int nk = 0, nc = 0;
-    if (want(c, it, f, OLE_YMAP, "a mapping") || check_keys(c, it, f, keys)
-        || num_list(c, it, f, "masses_kg", 1, 1, OLE_MAX_PMASS, POS, p->mass_kg, &p->n_masses)
-        || num_list(c, it, f, "stiffness_N_m", 1, 1, OLE_MAX_PMASS, NONNEG, p->k_N_m, &nk)
+    if (mf_want(c, it, f, OLE_YMAP, "a mapping") || mf_check_keys(c, it, f, keys)
+        || mf_num_list(c, it, f, "masses_kg", 1, 1, OLE_MAX_PMASS, POS, p->mass_kg, &p->n_masses)
+        || mf_num_list(c, it, f, "stiffness_N_m", 1, 1, OLE_MAX_PMASS, NONNEG, p->k_N_m, &nk)
         || same_count(c, it, f, "stiffness_N_m", nk, p->n_masses)
-        || num_list(c, it, f, "damping_Ns_m", 1, 1, OLE_MAX_PMASS, NONNEG, p->c_Ns_m, &nc)
+        || mf_num_list(c, it, f, "damping_Ns_m", 1, 1, OLE_MAX_PMASS, NONNEG, p->c_Ns_m, &nc)
         || same_count(c, it, f, "damping_Ns_m", nc, p->n_masses)
-        || num(c, it, f, "static_force_N", 0, 0.0, ANY, &p->static_force_N)
-        || integer(c, it, f, "static_force_mass", 0, p->n_masses - 1, INDEX(p->n_masses), &p->static_force_mass)
-        || num(c, it, f, "aero_coeff_Ns2_m2", 0, 0.0, ANY, &p->aero_coeff_Ns2_m2)
-        || integer(c, it, f, "aero_mass", 0, 0, INDEX(p->n_masses), &p->aero_mass)
-        || num(c, it, f, "contact_stiffness_N_m", 1, 0.0, POS, &p->contact_stiffness_N_m)
-        || num(c, it, f, "offset_m", 0, 0.0, (rng){ 0, L, 0, 1, "(shorter than the line)" }, &p->offset_m))
+        || mf_num(c, it, f, "static_force_N", 0, 0.0, ANY, &p->static_force_N)
+        || mf_integer(c, it, f, "static_force_mass", 0, p->n_masses - 1, INDEX(p->n_masses), &p->static_force_mass)
+        || mf_num(c, it, f, "aero_coeff_Ns2_m2", 0, 0.0, ANY, &p->aero_coeff_Ns2_m2)
+        || mf_integer(c, it, f, "aero_mass", 0, 0, INDEX(p->n_masses), &p->aero_mass)
+        || mf_num(c, it, f, "contact_stiffness_N_m", 1, 0.0, POS, &p->contact_stiffness_N_m)
+        || mf_num(c, it, f, "offset_m", 0, 0.0, (mf_rng){ 0, L, 0, 1, "(shorter than the line)" }, &p->offset_m))
         return 1;
     return 0;
 }
 
-static int pantographs(const ctx *c, const ole_ynode *root, ole_desc *d)
+static int pantographs(const mf_ctx *c, const ole_ynode *root, ole_desc *d)
 {
     const ole_ynode *l;
     double L = travel_length(c, d);
-    if (seq(c, root, "", "pantographs", OLE_MAX_PANTO, &l)) return 1;
+    if (mf_seq(c, root, "", "pantographs", OLE_MAX_PANTO, &l)) return 1;
     for (int i = 0; l && i < l->n; i++)
-        if (panto_item(c, l->items[i], idx_path("pantographs", i).s, L, &d->panto[i])) return 1;
+        if (panto_item(c, l->items[i], mf_idx_path("pantographs", i).s, L, &d->panto[i])) return 1;
     d->n_panto = l ? l->n : 0;
     return 0;
 }
 
 /* ---------------------------------------------------------------- simulation */
 
-static int window_order(const ctx *c, const ole_ynode *sim, const ole_desc *d, int nw)
+static int window_order(const mf_ctx *c, const ole_ynode *sim, const ole_desc *d, int nw)
 {
     if (nw < 2 || d->window_m[1] > d->window_m[0]) return 0;
-    return fail(c, ole_ymap_get(sim, "window_m")->items[1], "simulation.window_m[1]",
+    return mf_fail(c, ole_ymap_get(sim, "window_m")->items[1], "simulation.window_m[1]",
                 "must be greater than window_m[0] (%g m)", d->window_m[0]);
 }
 
-static int simulation(const ctx *c, const ole_ynode *root, ole_desc *d)
+static int simulation(const mf_ctx *c, const ole_ynode *root, ole_desc *d)
 {
     static const char *const filters[] = { "fft", "butterworth", NULL },
                              *const integrators[] = { "ida", "newmark", "cvode", NULL };
@@ -631,23 +385,23 @@ static int simulation(const ctx *c, const ole_ynode *root, ole_desc *d)
     int nw = 0, filter = 0, integ = 0;
     d->window_m[0] = 0.0;
     d->window_m[1] = L;
-    if (child(c, root, "", f, 1, OLE_YMAP, "a mapping", &m) || check_keys(c, m, f, keys)
-        || num(c, m, f, "speed_kmh", 1, 0.0, UPTO(1000), &d->speed_kmh)
-        || num(c, m, f, "start_x_m", 0, 0.0, (rng){ 0, L, 0, 1, "(inside the line)" }, &d->start_x_m)
-        || num(c, m, f, "end_x_m", 0, NAN, (rng){ d->start_x_m, L, 1, 0, "(after start_x_m, inside the line)" },
+    if (mf_child(c, root, "", f, 1, OLE_YMAP, "a mapping", &m) || mf_check_keys(c, m, f, keys)
+        || mf_num(c, m, f, "speed_kmh", 1, 0.0, UPTO(1000), &d->speed_kmh)
+        || mf_num(c, m, f, "start_x_m", 0, 0.0, (mf_rng){ 0, L, 0, 1, "(inside the line)" }, &d->start_x_m)
+        || mf_num(c, m, f, "end_x_m", 0, NAN, (mf_rng){ d->start_x_m, L, 1, 0, "(after start_x_m, inside the line)" },
                &d->end_x_m)
-        || num(c, m, f, "sample_hz", 0, 1000.0, UPTO(1e6), &d->sample_hz)
-        || num_list(c, m, f, "window_m", 0, 2, 2, (rng){ 0, L, 0, 0, "(inside the line)" }, d->window_m, &nw)
+        || mf_num(c, m, f, "sample_hz", 0, 1000.0, UPTO(1e6), &d->sample_hz)
+        || mf_num_list(c, m, f, "window_m", 0, 2, 2, (mf_rng){ 0, L, 0, 0, "(inside the line)" }, d->window_m, &nw)
         || window_order(c, m, d, nw)
-        || choice(c, m, f, "filter", 0, filters, OLE_FILTER_FFT, &filter)
-        || num(c, m, f, "cutoff_hz", 0, 20.0, (rng){ 0, d->sample_hz / 2, 1, 1, "(below sample_hz/2)" },
+        || mf_choice(c, m, f, "filter", 0, filters, OLE_FILTER_FFT, &filter)
+        || mf_num(c, m, f, "cutoff_hz", 0, 20.0, (mf_rng){ 0, d->sample_hz / 2, 1, 1, "(below sample_hz/2)" },
                &d->cutoff_hz)
-        || num(c, m, f, "element_max_m", 0, 0.25, UPTO(10), &d->element_max_m)
-        || num(c, m, f, "rtol", 0, 1e-5, BELOW(0.1), &d->rtol)
-        || num(c, m, f, "atol_m", 0, 1e-7, BELOW(1), &d->atol_m)
-        || choice(c, m, f, "integrator", 0, integrators, OLE_INT_IDA, &integ)
-        || num(c, m, f, "newmark_dt_s", 0, 1e-3, UPTO(0.1), &d->newmark_dt_s)
-        || num(c, m, f, "hht_alpha", 0, 0.0, (rng){ -1.0 / 3.0, 0, 0, 0, "(HHT: -1/3 to 0)" }, &d->hht_alpha))
+        || mf_num(c, m, f, "element_max_m", 0, 0.25, UPTO(10), &d->element_max_m)
+        || mf_num(c, m, f, "rtol", 0, 1e-5, BELOW(0.1), &d->rtol)
+        || mf_num(c, m, f, "atol_m", 0, 1e-7, BELOW(1), &d->atol_m)
+        || mf_choice(c, m, f, "integrator", 0, integrators, OLE_INT_IDA, &integ)
+        || mf_num(c, m, f, "newmark_dt_s", 0, 1e-3, UPTO(0.1), &d->newmark_dt_s)
+        || mf_num(c, m, f, "hht_alpha", 0, 0.0, (mf_rng){ -1.0 / 3.0, 0, 0, 0, "(HHT: -1/3 to 0)" }, &d->hht_alpha))
         return 1;
     d->filter = (ole_filter_kind)filter;
     d->integrator = (ole_integrator_kind)integ;
@@ -657,12 +411,12 @@ static int simulation(const ctx *c, const ole_ynode *root, ole_desc *d)
 /* ---------------------------------------------------------------- description */
 
 /* name, or the file's base name without its extension */
-static int model_name(const ctx *c, const ole_ynode *root, const char *path, ole_desc *d)
+static int model_name(const mf_ctx *c, const ole_ynode *root, const char *path, ole_desc *d)
 {
     const ole_ynode *n;
-    if (child(c, root, "", "name", 0, OLE_YSCALAR, "a name", &n)) return 1;
+    if (mf_child(c, root, "", "name", 0, OLE_YSCALAR, "a name", &n)) return 1;
     if (n && (!n->scalar[0] || strlen(n->scalar) >= sizeof d->name))
-        return fail(c, n, "name", "must have 1 to %d characters", (int)sizeof d->name - 1);
+        return mf_fail(c, n, "name", "must have 1 to %d characters", (int)sizeof d->name - 1);
     if (n) { snprintf(d->name, sizeof d->name, "%s", n->scalar); return 0; }
     const char *base = strrchr(path, '/'), *dot;
     base = base ? base + 1 : path;
@@ -673,49 +427,49 @@ static int model_name(const ctx *c, const ole_ynode *root, const char *path, ole
 }
 
 /* fatigue: (optional) the wires' sections for their stress, S-N curves of droppers and contact wire */
-static int sn_curve(const ctx *c, const ole_ynode *m, const char *key, const char *const *known, ole_sn_def *sn)
+static int sn_curve(const mf_ctx *c, const ole_ynode *m, const char *key, const char *const *known, ole_sn_def *sn)
 {
-    numfield f[] = { { 1, 0.0, POS, &sn->range }, { 1, 0.0, POS, &sn->cycles },     /* in the order of the keys */
+    mf_numfield f[] = { { 1, 0.0, POS, &sn->range }, { 1, 0.0, POS, &sn->cycles },     /* in the order of the keys */
                      { 1, 0.0, UPTO(50), &sn->slope }, { 0, 0.0, NONNEG, &sn->knee },
-                     { 0, 0.0, (rng){ 0, 50, 0, 0, NULL }, &sn->slope2 } };
-    return num_map(c, m, "fatigue", key, 0, known, f);
+                     { 0, 0.0, (mf_rng){ 0, 50, 0, 0, NULL }, &sn->slope2 } };
+    return mf_num_map(c, m, "fatigue", key, 0, known, f);
 }
 
-static int fatigue(const ctx *c, const ole_ynode *root, ole_desc *d)
+static int fatigue(const mf_ctx *c, const ole_ynode *root, ole_desc *d)
 {
     const ole_ynode *m;
-    numfield sec[] = { { 1, 0.0, UPTO(0.01), &d->cw_area_m2 },                      /* section_keys */
+    mf_numfield sec[] = { { 1, 0.0, UPTO(0.01), &d->cw_area_m2 },                      /* section_keys */
                        { 1, 0.0, UPTO(0.1), &d->cw_fibre_m },
                        { 1, 0.0, UPTO(1e13), &d->cw_E_Pa } };
-    numfield msec[] = { { 1, 0.0, UPTO(0.01), &d->msg_area_m2 },
+    mf_numfield msec[] = { { 1, 0.0, UPTO(0.01), &d->msg_area_m2 },
                         { 1, 0.0, UPTO(0.1), &d->msg_fibre_m },
                         { 1, 0.0, UPTO(1e13), &d->msg_E_Pa } };
     for (int i = 0; i < 3; i++) { *sec[i].out = 0.0; *msec[i].out = 0.0; }
     d->dropper_sn = d->cw_sn = (ole_sn_def){ 0 };
-    if (child(c, root, "", "fatigue", 0, OLE_YMAP, "a mapping", &m)) return 1;
+    if (mf_child(c, root, "", "fatigue", 0, OLE_YMAP, "a mapping", &m)) return 1;
     if (!m) return 0;
-    return check_keys(c, m, "fatigue", fatigue_keys) || num_map(c, m, "fatigue", "contact_wire", 0, section_keys, sec)
-        || num_map(c, m, "fatigue", "messenger_wire", 0, section_keys, msec)
+    return mf_check_keys(c, m, "fatigue", fatigue_keys) || mf_num_map(c, m, "fatigue", "contact_wire", 0, section_keys, sec)
+        || mf_num_map(c, m, "fatigue", "messenger_wire", 0, section_keys, msec)
         || sn_curve(c, m, "dropper_sn", dropper_sn_keys, &d->dropper_sn)
         || sn_curve(c, m, "contact_wire_sn", cw_sn_keys, &d->cw_sn);
 }
 
-static int wear(const ctx *c, const ole_ynode *root, ole_desc *d)
+static int wear(const mf_ctx *c, const ole_ynode *root, ole_desc *d)
 {
-    numfield f[] = { { 0, 0.5, UPTO(1000), &d->wear_bin_m },                        /* wear_keys */
+    mf_numfield f[] = { { 0, 0.5, UPTO(1000), &d->wear_bin_m },                        /* wear_keys */
                      { 0, 1.0, POS, &d->wear_k },
                      { 0, 1.0, POS, &d->wear_hardness_Pa },
                      { 0, 0.0, NONNEG, &d->arc_coeff_m3_As },
                      { 0, 0.0, NONNEG, &d->arc_current_A } };
-    return num_map(c, root, "", "wear", 0, wear_keys, f);
+    return mf_num_map(c, root, "", "wear", 0, wear_keys, f);
 }
 
 /* a route file (top-level route:) is read by ole_route_load (route_file.c), not here */
-static int not_a_route(const ctx *c, const ole_ynode *root)
+static int not_a_route(const mf_ctx *c, const ole_ynode *root)
 {
     const ole_ynode *r = ole_ymap_get(root, "route");
     if (!r) return 0;
-    return fail(c, r, "route", "a route of tension sections: this reads one catenary (routes: ole_route_load, "
+    return mf_fail(c, r, "route", "a route of tension sections: this reads one catenary (routes: ole_route_load, "
                 "olesim check)");
 }
 
@@ -723,14 +477,14 @@ int ole_desc_from_yaml_travel(const ole_ynode *root, const char *path, double tr
                               size_t errlen)
 {
     const char *const *keys = root_keys;
-    ctx c = { path && *path ? path : "(model)", err, errlen, travel_m };
+    mf_ctx c = { path && *path ? path : "(model)", err, errlen, travel_m };
     memset(d, 0, sizeof *d);
     snprintf(d->path, sizeof d->path, "%s", path ? path : "");
     if (!root || root->kind != OLE_YMAP) {
         if (err && errlen) snprintf(err, errlen, "%s:%d: the model must be a YAML mapping", c.file, root ? root->line : 1);
         return OLE_EINPUT;
     }
-    int bad = check_keys(&c, root, "", keys) || not_a_route(&c, root) || model_name(&c, root, d->path, d)
+    int bad = mf_check_keys(&c, root, "", keys) || not_a_route(&c, root) || model_name(&c, root, d->path, d)
            || catenary(&c, root, d) || faults(&c, root, d) || pantographs(&c, root, d) || simulation(&c, root, d)
            || fatigue(&c, root, d) || wear(&c, root, d);
     if (bad) ole_desc_free(d);
@@ -745,11 +499,11 @@ int ole_desc_from_yaml(const ole_ynode *root, const char *path, ole_desc *d, cha
 int ole_model_check_keys(const ole_ynode *m, const char *path, const char *field, const char *group, char *err,
                          size_t errlen)
 {
-    ctx c = { path && *path ? path : "(model)", err, errlen, 0.0 };
+    mf_ctx c = { path && *path ? path : "(model)", err, errlen, 0.0 };
     int ng;
     const ole_key_group *g = ole_model_file_keys(&ng);
     for (int i = 0; i < ng; i++)
-        if (!strcmp(g[i].parent, group)) return check_keys(&c, m, field, g[i].keys) ? OLE_EINPUT : OLE_OK;
+        if (!strcmp(g[i].parent, group)) return mf_check_keys(&c, m, field, g[i].keys) ? OLE_EINPUT : OLE_OK;
     if (err && errlen) snprintf(err, errlen, "%s: internal: no key group '%s'", c.file, group);
     return OLE_EINPUT;
 }
