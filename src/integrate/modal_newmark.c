@@ -19,6 +19,7 @@
 #include "system/record.h"
 #include "integrate/integrate.h"
 #include "numeric/linsolve.h"
+#include "integrate/reduced_newmark.h"
 
 #define NM_DT_S 1e-3
 #define NM_MAXIT 20
@@ -125,23 +126,34 @@ static void lowrank(nm_t *w)
 static int solve_small(nm_t *w, const double *y0, const double *f0, const double *zr, const ole_mcontact *mc)
 {
     ole_msys *ms = w->ms;
-    const ole_system *s = ms->s;
-    const ole_desc *de = &ms->m->desc;
-    int N = ms->N, P = ms->P, nw = w->nw, n = nw + 2 * P;
-    double *S = w->S, *X = w->X, cj = 2.0 / w->h;
-    const double *z0 = y0 + 2 * N, *zd0 = y0 + 2 * N + P, *fzd0 = f0 + 2 * N + P;
+    int N = ms->N, P = ms->P;
+    ole_lowrank_sys q = { .s = ms->s, .h = w->h, .nw = w->nw, .kind = w->kind, .G = w->G, .c = w->c,
+                          .z0 = y0 + 2 * N, .zd0 = y0 + 2 * N + P, .fzd0 = f0 + 2 * N + P, .zr = zr, .mc = mc,
+                          .S = w->S, .X = w->X, .piv = w->piv };
+    w->solves++;
+    return ole_lowrank_solve(&q);
+}
+
+int ole_lowrank_solve(const ole_lowrank_sys *q)
+{
+    const ole_system *s = q->s;
+    const ole_desc *de = &s->m->desc;
+    int P = s->P, nw = q->nw, n = nw + 2 * P;
+    double *S = q->S, *X = q->X, cj = 2.0 / q->h;
+    const double *z0 = q->z0, *zd0 = q->zd0, *fzd0 = q->fzd0, *zr = q->zr;
+    const ole_mcontact *mc = q->mc;
     memset(S, 0, sizeof(double) * (size_t)n * (size_t)n);
     int col_of[OLE_MAX_PANTO];
-    for (int p = 0; p < ms->np; p++) col_of[p] = -1;
+    for (int p = 0; p < s->np; p++) col_of[p] = -1;
     for (int i = 0; i < nw; i++) {
         double *row = S + (size_t)i * n;
-        int kd = w->kind[i];
+        int kd = q->kind[i];
         if (kd >= 0 && s->moving_force) { row[i] = 1.0; X[i] = de->panto[kd].static_force_N; col_of[kd] = i; continue; }
         if (kd >= 0) {   /* Fc = kcs (pen(P, zr) + z1_head - zr_head - a . (q1 - P)), q1 - P = beta sum theta_j w_j */
             double kcs = de->panto[kd].contact_stiffness_N_m * mc[kd].kc_scale;
             double pen = mc[kd].c.pen_m + mc[kd].rx * mc[kd].c.force_N;   /* the modal penetration (before the series compliance) */
             int hz = s->zoff[kd];
-            for (int j = 0; j < nw; j++) row[j] = kcs * w->G[i * nw + j];
+            for (int j = 0; j < nw; j++) row[j] = kcs * q->G[i * nw + j];
             row[i] += 1.0;
             row[nw + hz] = -kcs;
             X[i] = kcs * (pen - zr[hz]);
@@ -149,15 +161,15 @@ static int solve_small(nm_t *w, const double *y0, const double *f0, const double
         } else {         /* slack dropper: theta = f0+ + k_d (b_d . P + sum_j G_dj theta_j) */
             int d = -1 - kd;
             double kdd = s->d_k[d];
-            for (int j = 0; j < nw; j++) row[j] = -kdd * w->G[i * nw + j];
+            for (int j = 0; j < nw; j++) row[j] = -kdd * q->G[i * nw + j];
             row[i] += 1.0;
-            X[i] = fmax(s->d_flin0[d], 0.0) + kdd * w->c[i];
+            X[i] = fmax(s->d_flin0[d], 0.0) + kdd * q->c[i];
         }
     }
     /* the trapezoidal rule on each mass, times 2/h: cj z1 - zd1 = cj z0 + zd0, cj zd1 - fzd1 = cj zd0 + fzd0,
      * the head's fzd carrying -(Fc - fc0) / m_0 */
-    ole_msys_pantograph_block(ms, cj, S, n, nw);
-    for (int p = 0; p < ms->np; p++) {
+    ole_system_pantograph_block(s, cj, S, n, nw);
+    for (int p = 0; p < s->np; p++) {
         const ole_panto_def *pd = &de->panto[p];
         int o = s->zoff[p];
         for (int i = 0; i < pd->n_masses; i++) {
@@ -168,9 +180,8 @@ static int solve_small(nm_t *w, const double *y0, const double *f0, const double
         if (col_of[p] >= 0) S[(size_t)(nw + P + o) * n + col_of[p]] += 1.0 / pd->mass_kg[0];
         X[nw + P + o] += s->fc0_N[p] / pd->mass_kg[0];
     }
-    w->solves++;
-    if (ole_lu_factor(n, S, w->piv)) return OLE_ENUM;
-    ole_lu_solve(n, S, w->piv, X);
+    if (ole_lu_factor(n, S, q->piv)) return OLE_ENUM;
+    ole_lu_solve(n, S, q->piv, X);
     return OLE_OK;
 }
 
@@ -221,7 +232,7 @@ static int check(nm_t *w, double t1, double *y1, double *f1, double *g1)
         w->on_new[p] = !s->moving_force && mc.c.force_N > 0;
         g1[ms->nd + p] = s->moving_force ? 1.0 : mc.c.pen_m;
         if (w->on_new[p] != w->on[p]) same = 0;
-        ole_msys_pantograph_rhs(ms, p, mc.c.force_N, y1 + 2 * N, y1 + 2 * N + P, f1 + 2 * N, f1 + 2 * N + P);
+        ole_system_pantograph_rhs(ms->s, p, mc.c.force_N, y1 + 2 * N, y1 + 2 * N + P, f1 + 2 * N, f1 + 2 * N + P);
     }
     return same;
 }
@@ -250,43 +261,89 @@ static int step(nm_t *w, double t1, const double *y0, const double *f0, double *
     return OLE_OK;
 }
 
+/* ---- the modal system's callbacks of the shared time loop */
+static int nm_start(void *ctx, double *y0, double *f0, double *g0)
+{
+    nm_t *w = ctx;
+    ole_msys *ms = w->ms;
+    ole_msys_rhs(ms, 0.0, y0, f0);
+    ole_msys_roots(ms, 0.0, y0, g0);
+    memcpy(w->slack, ms->act, (size_t)ms->nd);
+    for (int p = 0; p < ms->np; p++) w->on[p] = ms->act[ms->nd + p];
+    return OLE_OK;
+}
+
+static int nm_step(void *ctx, double t1, const double *y0, const double *f0, double *y1, double *f1, double *g1, int *cycled)
+{
+    return step(ctx, t1, y0, f0, y1, f1, g1, cycled);
+}
+
+static void nm_rhs(void *ctx, double t, const double *y, double *f) { ole_msys_rhs(((nm_t *)ctx)->ms, t, y, f); }
+
+static int nm_sample(void *ctx, ole_results *r, size_t k, double t, const double *y, char *err, size_t errlen)
+{
+    return ole_msys_sample(((nm_t *)ctx)->ms, r, k, t, y, err, errlen);
+}
+
+static int nm_flush(void *ctx, ole_results *r, char *err, size_t errlen) { return ole_msys_flush(((nm_t *)ctx)->ms, r, err, errlen); }
+
+static const double *nm_contact_state(void *ctx, double t, const double *y)
+{
+    return ole_msys_contact_state(((nm_t *)ctx)->ms, t, y);
+}
+
 int ole_msys_newmark(ole_msys *ms, const ole_run_opts *o, ole_results *r, char *err, size_t errlen)
 {
-    const ole_system *s = ms->s;
-    int ny = ms->ny, nr = ole_system_nroots(s), rc = OLE_OK;
-    double h = o->newmark_dt_s > 0 ? o->newmark_dt_s : NM_DT_S, t_end = r->simulated_s;
+    double h = o->newmark_dt_s > 0 ? o->newmark_dt_s : NM_DT_S;
     if (o->hht_alpha != 0.0) {
         snprintf(err, errlen, "modal Newmark: HHT alpha is not available with --reduction modal (use 0)");
         return OLE_EINPUT;
     }
     nm_t w;
+    int rc = OLE_OK;
+    if (nm_alloc(&w, ms, h)) { snprintf(err, errlen, "modal Newmark: out of memory"); rc = OLE_ENUM; }
+    ole_rnm q = { .ctx = &w, .name = "modal Newmark", .s = ms->s, .ny = ms->ny, .zoff = 2 * ms->N, .start = nm_start,
+                  .step = nm_step, .rhs = nm_rhs, .sample = nm_sample, .flush = nm_flush, .contact_state = nm_contact_state };
+    if (!rc) rc = ole_rnm_run(&q, o, r, h, err, errlen);
+    r->res_evals += w.checks;
+    r->jac_evals = r->factorizations = w.solves;
+    nm_free(&w);
+    return rc;
+}
+
+/* the time loop of a reduced model's Newmark stepper: the initial state and its samples, the steps
+ * (events: sign changes of the event functions within a step, located by linear interpolation, in
+ * index order; samples: cubic Hermite interpolation in time from the states and their derivatives) */
+int ole_rnm_run(const ole_rnm *q, const ole_run_opts *o, ole_results *r, double h, char *err, size_t errlen)
+{
+    const ole_system *s = q->s;
+    int ny = q->ny, nr = ole_system_nroots(s), rc = OLE_OK;
+    double t_end = r->simulated_s;
     double *y0 = calloc((size_t)ny, sizeof(double)), *y1 = calloc((size_t)ny, sizeof(double));
     double *f0 = calloc((size_t)ny, sizeof(double)), *f1 = calloc((size_t)ny, sizeof(double));
     double *yi = calloc((size_t)ny, sizeof(double));
     double *g0 = calloc((size_t)nr + 1, sizeof(double)), *g1 = calloc((size_t)nr + 1, sizeof(double));
-    if (nm_alloc(&w, ms, h) || !y0 || !y1 || !f0 || !f1 || !yi || !g0 || !g1) {
-        snprintf(err, errlen, "modal Newmark: out of memory");
+    if (!y0 || !y1 || !f0 || !f1 || !yi || !g0 || !g1) {
+        snprintf(err, errlen, "%s: out of memory", q->name);
         rc = OLE_ENUM;
     }
     if (!rc) {
-        for (int i = 0; i < ms->P; i++) y0[2 * ms->N + i] = o->panto_z0_m;
-        ole_msys_rhs(ms, 0.0, y0, f0);
-        ole_msys_roots(ms, 0.0, y0, g0);
+        for (int i = 0; i < s->P; i++) y0[q->zoff + i] = o->panto_z0_m;
+        rc = q->start(q->ctx, y0, f0, g0);
         r->res_evals++;
-        memcpy(w.slack, ms->act, (size_t)ms->nd);
-        for (int p = 0; p < ms->np; p++) w.on[p] = ms->act[ms->nd + p];
-        rc = ole_msys_sample(ms, r, 0, 0.0, y0, err, errlen);
+        if (rc) snprintf(err, errlen, "%s: set-up failed", q->name);
+        if (!rc) rc = q->sample(q->ctx, r, 0, 0.0, y0, err, errlen);
     }
     for (long st = 0, k = 1; !rc && (size_t)k < r->n_samples; st++) {
         double t0 = (double)st * h, t1 = (double)(st + 1) * h;
         int cycled;
-        if (step(&w, t1, y0, f0, y1, f1, g1, &cycled)) {
-            snprintf(err, errlen, "modal Newmark: singular step system at t = %.6f s", t1);
+        if (q->step(q->ctx, t1, y0, f0, y1, f1, g1, &cycled)) {
+            snprintf(err, errlen, "%s: singular step system at t = %.6f s", q->name, t1);
             rc = OLE_ENUM;
             break;
         }
         if (cycled) {   /* the active set cycles (not met in the tests): the law at the last pass */
-            ole_msys_rhs(ms, t1, y1, f1);
+            q->rhs(q->ctx, t1, y1, f1);
             r->res_evals++;
         }
         r->steps++;
@@ -295,7 +352,7 @@ int ole_msys_newmark(ole_msys *ms, const ole_run_opts *o, ole_results *r, char *
             if ((g0[i] > 0) == (g1[i] > 0)) continue;
             double th = g0[i] / (g0[i] - g1[i]);
             for (int j = 0; j < ny; j++) yi[j] = (1 - th) * y0[j] + th * y1[j];
-            ole_record_root(s, r, t0 + th * h, ole_msys_contact_state(ms, t0 + th * h, yi), i, g1[i] > 0 ? 1 : -1);
+            ole_record_root(s, r, t0 + th * h, q->contact_state(q->ctx, t0 + th * h, yi), i, g1[i] > 0 ? 1 : -1);
         }
         for (; (size_t)k < r->n_samples && !rc; k++) {
             double tk = (size_t)k + 1 == r->n_samples ? t_end : (double)k / r->sample_hz, th = (tk - t0) / h;
@@ -307,7 +364,7 @@ int ole_msys_newmark(ole_msys *ms, const ole_run_opts *o, ole_results *r, char *
                 for (int j = 0; j < ny; j++) yi[j] = h00 * y0[j] + h10 * f0[j] + h01 * y1[j] + h11 * f1[j];
                 ys = yi;
             }
-            rc = ole_msys_sample(ms, r, (size_t)k, tk, ys, err, errlen);
+            rc = q->sample(q->ctx, r, (size_t)k, tk, ys, err, errlen);
             if (o->progress) o->progress((double)k / (double)(r->n_samples - 1), o->progress_ctx);
         }
         double *tp;
@@ -315,10 +372,7 @@ int ole_msys_newmark(ole_msys *ms, const ole_run_opts *o, ole_results *r, char *
         tp = f0; f0 = f1; f1 = tp;
         tp = g0; g0 = g1; g1 = tp;
     }
-    if (!rc) rc = ole_msys_flush(ms, r, err, errlen);
-    r->res_evals += w.checks;
-    r->jac_evals = r->factorizations = w.solves;
-    nm_free(&w);
+    if (!rc) rc = q->flush(q->ctx, r, err, errlen);
     free(y0); free(y1); free(f0); free(f1); free(yi); free(g0); free(g1);
     return rc;
 }

@@ -11,6 +11,7 @@
 #include <cblas.h>
 #include <lapacke.h>
 #include "numeric/linsolve.h"
+#include "reduce/modal_system.h"
 #include "base/wallclock.h"
 
 #define DENSE_N 1500            /* models up to this many DOFs: LAPACK */
@@ -145,7 +146,7 @@ int ole_modes_compute_opts(const ole_model *m, int n_modes, double fmax_hz, cons
 int ole_modes_static(const ole_model *m, const ole_modes *b, int N, double contact_step_m,
                      double **phi_out, double **w2_out, int *ns_out, char *err, size_t errlen)
 {
-    int n = m->n_dof, nl = 0, rc = OLE_OK;
+    int n = m->n_dof, nl = 0;
     *phi_out = *w2_out = NULL;
     *ns_out = 0;
     int nd = 0;
@@ -180,27 +181,40 @@ int ole_modes_static(const ole_model *m, const ole_modes *b, int N, double conta
     ole_klu *f = ole_klu_factor(&m->K, err, errlen);
     if (!f || ole_klu_solve(f, X, nl)) { ole_klu_free(f); free(X); if (f) snprintf(err, errlen, "static correction: K solve failed"); return OLE_ENUM; }
     ole_klu_free(f);
+    return ole_static_complete(&m->K, &m->M, b->phi, N, X, nl, phi_out, w2_out, ns_out, err, errlen);
+}
+
+/* the static shapes X (n x nl, column-major: K^-1 of the loads; X is taken, freed or handed out as
+ * *phi_out) completed against the N modes phi (n x N, M-orthonormal) of K x = w^2 M x: M-orthogonalized
+ * twice, made M-orthonormal (dependent directions dropped) and diagonalized on K (Rayleigh-Ritz) */
+int ole_static_complete(const ole_csc *K, const ole_csc *M, const double *phi, int N, double *X, int nl,
+                        double **phi_out, double **w2_out, int *ns_out, char *err, size_t errlen)
+{
+    int n = (int)K->n, rc = OLE_OK;
+    *phi_out = *w2_out = NULL;
+    *ns_out = 0;
     /* M-orthogonalize against the N modes, twice (classical Gram-Schmidt, re-orthogonalized) */
-    double *MX = malloc(sizeof(double) * (size_t)n * (size_t)nl), *C = malloc(sizeof(double) * (size_t)N * (size_t)nl);
-    double *Mr = malloc(sizeof(double) * (size_t)nl * (size_t)nl), *Kr = malloc(sizeof(double) * (size_t)nl * (size_t)nl);
-    double *ev = malloc(sizeof(double) * (size_t)nl), *Y = malloc(sizeof(double) * (size_t)n * (size_t)nl);
+    double *MX = NULL, *C = NULL, *Mr = NULL, *Kr = NULL, *ev = NULL, *Y = NULL;
+    MX = calloc((size_t)n * (size_t)nl + 1, sizeof(double)); C = malloc(sizeof(double) * ((size_t)N * (size_t)nl + 1));
+    Mr = malloc(sizeof(double) * (size_t)nl * (size_t)nl); Kr = malloc(sizeof(double) * (size_t)nl * (size_t)nl);
+    ev = malloc(sizeof(double) * (size_t)nl); Y = calloc((size_t)n * (size_t)nl + 1, sizeof(double));
     if (!MX || !C || !Mr || !Kr || !ev || !Y) { rc = OLE_ENUM; snprintf(err, errlen, "static correction: out of memory"); goto done; }
     double scale = 0;   /* largest M-norm^2 before the projection: the reference for "dependent" */
     for (int j = 0; j < nl; j++) {
-        ole_csc_mul(&m->M, X + (size_t)j * n, MX + (size_t)j * n);
+        ole_csc_mul(M, X + (size_t)j * n, MX + (size_t)j * n);
         scale = fmax(scale, cblas_ddot(n, X + (size_t)j * n, 1, MX + (size_t)j * n, 1));
     }
-    for (int pass = 0; pass < 2; pass++) {
-        for (int j = 0; j < nl; j++) ole_csc_mul(&m->M, X + (size_t)j * n, MX + (size_t)j * n);
-        cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, N, nl, n, 1.0, b->phi, n, MX, n, 0.0, C, N);
-        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, nl, N, -1.0, b->phi, n, C, N, 1.0, X, n);
+    for (int pass = 0; pass < 2 && N > 0; pass++) {
+        for (int j = 0; j < nl; j++) ole_csc_mul(M, X + (size_t)j * n, MX + (size_t)j * n);
+        cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, N, nl, n, 1.0, phi, n, MX, n, 0.0, C, N);
+        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, nl, N, -1.0, phi, n, C, N, 1.0, X, n);
     }
     /* M-orthonormal basis of span(X): eigen-decomposition of X^T M X, dropping dependent
      * directions; a second pass on the result removes the round-off of the first */
     int kept = nl;
     for (int pass = 0; pass < 2 && kept > 0; pass++) {
         int nin = kept;
-        for (int j = 0; j < nin; j++) ole_csc_mul(&m->M, X + (size_t)j * n, MX + (size_t)j * n);
+        for (int j = 0; j < nin; j++) ole_csc_mul(M, X + (size_t)j * n, MX + (size_t)j * n);
         cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, nin, nin, n, 1.0, X, n, MX, n, 0.0, Mr, nin);
         if (LAPACKE_dsyevd(LAPACK_COL_MAJOR, 'V', 'U', nin, Mr, nin, ev)) { rc = OLE_ENUM; snprintf(err, errlen, "static correction: dsyevd failed"); goto done; }
         kept = 0;
@@ -215,7 +229,7 @@ int ole_modes_static(const ole_model *m, const ole_modes *b, int N, double conta
     }
     if (kept == 0) goto done;   /* nothing outside the modes kept (e.g. every mode is in the basis) */
     /* Rayleigh-Ritz on K */
-    for (int j = 0; j < kept; j++) ole_csc_mul(&m->K, Y + (size_t)j * n, MX + (size_t)j * n);
+    for (int j = 0; j < kept; j++) ole_csc_mul(K, Y + (size_t)j * n, MX + (size_t)j * n);
     cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, kept, kept, n, 1.0, Y, n, MX, n, 0.0, Kr, kept);
     if (LAPACKE_dsyevd(LAPACK_COL_MAJOR, 'V', 'U', kept, Kr, kept, ev)) { rc = OLE_ENUM; snprintf(err, errlen, "static correction: dsyevd failed"); goto done; }
     cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, kept, kept, 1.0, Y, n, Kr, kept, 0.0, X, n);

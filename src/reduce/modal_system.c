@@ -78,38 +78,45 @@ static int mast_rows(ole_msys *ms)
     return OLE_OK;
 }
 
-/* the functional rows (modal_system.h): each mast's support reaction (line_forces.c) and
- * messenger curvature, each contact-wire stress location's curvature (stress.c) */
+/* the functional rows (modal_system.h) of the modal system */
 static int functional_rows(ole_msys *ms)
 {
-    const ole_model *m = ms->m;
-    int nm = m->n_masts, ns = ole_stress_nodes(m, NULL), W = OLE_MSYS_FUN_W;
-    ms->n_fun = 2 * nm + ns;
+    ms->kd = NULL;
+    int rc = ole_recovery_functionals(ms->m, &ms->n_fun, &ms->fun_nc, &ms->fun_dof, &ms->fun_coef);
+    if (!rc) ms->kd = calloc((size_t)ms->n_fun + 1, sizeof *ms->kd);
+    return !rc && ms->kd ? OLE_OK : OLE_ENUM;
+}
+
+/* the recovery's functional rows: each mast's support reaction (line_forces.c), the messenger's
+ * curvature there and every contact-wire stress location's curvature (stress.c) */
+int ole_recovery_functionals(const ole_model *m, int *n_fun, int **fun_nc, int **fun_dof, double **fun_coef)
+{
+    int nm = m->n_masts, ns = ole_stress_nodes(m, NULL), W = OLE_MSYS_FUN_W, nf = 2 * nm + ns;
     int *node = malloc(sizeof *node * ((size_t)ns + 1));
     double *scratch = calloc((size_t)m->n_dof + 1, sizeof *scratch);
-    ms->fun_nc = calloc((size_t)ms->n_fun + 1, sizeof *ms->fun_nc);
-    ms->fun_dof = malloc(sizeof *ms->fun_dof * ((size_t)W * (size_t)ms->n_fun + 1));
-    ms->fun_coef = calloc((size_t)W * (size_t)ms->n_fun + 1, sizeof *ms->fun_coef);
-    ms->kd = calloc((size_t)ms->n_fun + 1, sizeof *ms->kd);
-    int ok = node && scratch && ms->fun_nc && ms->fun_dof && ms->fun_coef && ms->kd;
+    int *nc = calloc((size_t)nf + 1, sizeof *nc), *dofs = malloc(sizeof *dofs * ((size_t)W * (size_t)nf + 1));
+    double *coef = calloc((size_t)W * (size_t)nf + 1, sizeof *coef);
+    *n_fun = nf;
+    int ok = node && scratch && nc && dofs && coef;
     if (ok) {
-        for (size_t i = 0; i < (size_t)W * (size_t)ms->n_fun; i++) ms->fun_dof[i] = -1;
-        ok = ole_support_functionals(m, ms->fun_dof, ms->fun_coef) == OLE_OK;
+        for (size_t i = 0; i < (size_t)W * (size_t)nf; i++) dofs[i] = -1;
+        ok = ole_support_functionals(m, dofs, coef) == OLE_OK;
     }
     for (int i = 0; ok && i < nm; i++) {
         int c = 0;
-        while (c < W && ms->fun_dof[W * i + c] >= 0) c++;
-        ms->fun_nc[i] = c;
+        while (c < W && dofs[W * i + c] >= 0) c++;
+        nc[i] = c;
         int mn = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[i]);   /* line_forces.c's msg_node */
-        if (mn >= 0) ms->fun_nc[nm + i] = ole_curvature_functional(m, mn, scratch, ms->fun_dof + W * (nm + i), ms->fun_coef + W * (nm + i));
+        if (mn >= 0) nc[nm + i] = ole_curvature_functional(m, mn, scratch, dofs + W * (nm + i), coef + W * (nm + i));
     }
     if (ok) {
         ole_stress_nodes(m, node);
         for (int i = 0; i < ns; i++)
-            ms->fun_nc[2 * nm + i] = ole_curvature_functional(m, node[i], scratch, ms->fun_dof + W * (2 * nm + i),
-                                                             ms->fun_coef + W * (2 * nm + i));
+            nc[2 * nm + i] = ole_curvature_functional(m, node[i], scratch, dofs + W * (2 * nm + i), coef + W * (2 * nm + i));
     }
     free(node); free(scratch);
+    if (!ok) { free(nc); free(dofs); free(coef); nc = dofs = NULL; coef = NULL; }
+    *fun_nc = nc; *fun_dof = dofs; *fun_coef = coef;
     return ok ? OLE_OK : OLE_ENUM;
 }
 
@@ -304,15 +311,20 @@ void ole_msys_contact_geom(ole_msys *ms, int p, double t, ole_mgeom *g)
 void ole_msys_contact_eval(ole_msys *ms, int p, double t, const ole_mgeom *g, const double u[4], const double *zs,
                            ole_mcontact *mc)
 {
-    const ole_system *s = ms->s;
+    ole_reduced_contact_law(ms->s, ms->yfull, p, t, g, u, zs, mc);
+}
+
+void ole_reduced_contact_law(const ole_system *s, double *yfull, int p, double t, const ole_mgeom *g, const double u[4],
+                             const double *zs, ole_mcontact *mc)
+{
     ole_contact *c = &mc->c;
-    for (int k = 0; k < 4; k++) if (g->dof[k] >= 0) ms->yfull[g->dof[k]] = u[k];
-    if (zs) memcpy(ms->yfull + 2 * ms->n, zs, sizeof(double) * 2 * (size_t)ms->P);
+    for (int k = 0; k < 4; k++) if (g->dof[k] >= 0) yfull[g->dof[k]] = u[k];
+    if (zs) memcpy(yfull + 2 * s->n, zs, sizeof(double) * 2 * (size_t)s->P);
     mc->kc_scale = 1.0;
     mc->rx = 0.0;
     mc->lift_dof[0] = mc->lift_dof[1] = -1;
     mc->lift = 0.0;
-    ole_system_contact(s, p, t, ms->yfull, c);
+    ole_system_contact(s, p, t, yfull, c);
     if (!g->rf || !c->on_line) return;
     /* the penalty spring kc in series with the residual compliance r: Fc = kc pen / (1 + kc r);
      * the wire under the contact rises by r Fc more than the modes say (written into the scratch
@@ -321,12 +333,12 @@ void ole_msys_contact_eval(ole_msys *ms, int p, double t, const ole_mgeom *g, co
     double rx = g->wFw - g->a2w;
     if (rx < 0) rx = 0;
     mc->rx = rx;
-    double kc = ms->m->desc.panto[p].contact_stiffness_N_m, sc = 1.0 / (1.0 + kc * rx);
+    double kc = s->m->desc.panto[p].contact_stiffness_N_m, sc = 1.0 / (1.0 + kc * rx);
     double fc = c->force_N * sc, dl = rx * fc;
     mc->kc_scale = sc;
     if (dl == 0.0) return;
     for (int k = 0; k < 4; k += 2)
-        if (g->dof[k] >= 0 && c->dof[k] >= 0) { ms->yfull[g->dof[k]] += dl / wu; mc->lift_dof[k / 2] = g->dof[k]; }
+        if (g->dof[k] >= 0 && c->dof[k] >= 0) { yfull[g->dof[k]] += dl / wu; mc->lift_dof[k / 2] = g->dof[k]; }
     mc->lift = dl / wu;
     c->force_N = fc;
     c->wire_m += dl;
@@ -383,20 +395,6 @@ void ole_msys_droppers(ole_msys *ms, const double *q)
     memcpy(ms->du_q, q, sizeof(double) * (size_t)ms->N);   /* ms->du is B q at this q (setups reuse it) */
 }
 
-void ole_msys_pantograph_rhs(const ole_msys *ms, int p, double fc, const double *z, const double *zd, double *fz, double *fzd)
-{
-    const ole_system *s = ms->s;
-    const ole_panto_def *pd = &ms->m->desc.panto[p];
-    int o = s->zoff[p], nm = pd->n_masses;
-    double below_prev = fc - s->fc0_N[p];
-    for (int i = 0; i < nm; i++) {
-        double zn = i + 1 < nm ? z[o + i + 1] : 0.0, zdn = i + 1 < nm ? zd[o + i + 1] : 0.0;
-        double ds = pd->k_N_m[i] * (zn - z[o + i]) + pd->c_Ns_m[i] * (zdn - zd[o + i]);
-        fzd[o + i] = (ds - below_prev) / pd->mass_kg[i];
-        fz[o + i] = zd[o + i];
-        below_prev = ds;
-    }
-}
 
 static void linear_rhs(const ole_msys *ms, const double *y, double *f)
 {
@@ -419,7 +417,7 @@ static void contacts_rhs(ole_msys *ms, double t, const double *y, double *f)
         contact_g(ms, p, t, y, &c, NULL, &g);
         if (c.c.force_N != 0.0) add_contact_force(N, c.c.force_N, &g, f + N);
         ms->act[ms->nd + p] = !s->moving_force && c.c.force_N > 0;
-        ole_msys_pantograph_rhs(ms, p, c.c.force_N, y + 2 * N, y + 2 * N + P, f + 2 * N, f + 2 * N + P);
+        ole_system_pantograph_rhs(ms->s, p, c.c.force_N, y + 2 * N, y + 2 * N + P, f + 2 * N, f + 2 * N + P);
     }
 }
 
@@ -480,20 +478,21 @@ const double *ole_msys_contact_state(ole_msys *ms, double t, const double *y)
 }
 
 /* the residual flexibility's uplift at the contact element's u DOFs (contact()) enters the
- * recovered quantities as it enters ms->yfull: the contact-wire curvature rows through the
+ * recovered quantities as it enters the scratch state: the contact-wire curvature rows through the
  * functionals' coefficients there, the droppers' elongations at their contact-wire ends (the
  * support and messenger rows read messenger DOFs only) */
-static void lift_rows(ole_msys *ms, const mcontact *c)
+void ole_recovery_lift(const ole_system *s, int n_fun, const int *fun_nc, const int *fun_dof, const double *fun_coef,
+                       const ole_mcontact *c, double *kd, double *rdu)
 {
     const int W = OLE_MSYS_FUN_W;
-    for (int i = 2 * ms->m->n_masts; i < ms->n_fun; i++)
-        for (int k = 0; k < ms->fun_nc[i]; k++) {
-            int d = ms->fun_dof[W * i + k];
-            if (d == c->lift_dof[0] || d == c->lift_dof[1]) ms->kd[i] += ms->fun_coef[W * i + k] * c->lift;
+    for (int i = 2 * s->m->n_masts; i < n_fun; i++)
+        for (int k = 0; k < fun_nc[i]; k++) {
+            int d = fun_dof[W * i + k];
+            if (d == c->lift_dof[0] || d == c->lift_dof[1]) kd[i] += fun_coef[W * i + k] * c->lift;
         }
-    for (int d = 0; d < ms->nd; d++) {
-        int dc = ms->s->d_c[d];
-        if (dc >= 0 && (dc == c->lift_dof[0] || dc == c->lift_dof[1])) ms->rdu[d] -= c->lift;
+    for (int d = 0; d < s->nd; d++) {
+        int dc = s->d_c[d];
+        if (dc >= 0 && (dc == c->lift_dof[0] || dc == c->lift_dof[1])) rdu[d] -= c->lift;
     }
 }
 
@@ -536,7 +535,7 @@ int ole_msys_flush(ole_msys *ms, ole_results *r, char *err, size_t errlen)
         for (int p = 0; p < ms->np; p++) {   /* after the DOF rows: a contact element's sees its own value */
             mcontact c;
             contact(ms, p, ms->qt[j], y, &c, NULL);
-            if (c.lift != 0.0) lift_rows(ms, &c);
+            if (c.lift != 0.0) ole_recovery_lift(ms->s, ms->n_fun, ms->fun_nc, ms->fun_dof, ms->fun_coef, &c, ms->kd, ms->rdu);
         }
         memcpy(ms->yfull + 2 * ms->n, y + 2 * N, sizeof(double) * 2 * (size_t)ms->P);
         rc = ole_record_sample_rq(ms->s, r, ms->qk[j], ms->qt[j], ms->yfull, &rq, err, errlen);
@@ -559,38 +558,6 @@ int ole_msys_sample(ole_msys *ms, ole_results *r, size_t k, double t, const doub
 
 /* ---------------------------------------------------------------- Newton matrix */
 
-/* cj I - J of the pantographs' own equations (z' = zd, m_i zd_i' = ds_i - ds_(i-1),
- * ds_i = k_i (z_(i+1) - z_i) + c_i (zd_(i+1) - zd_i)) into rows and columns off .. off + 2P of
- * the n x n row-major S (z, then zd); the contact force's coupling is the caller's */
-void ole_msys_pantograph_block(const ole_msys *ms, double cj, double *S, int n, int off)
-{
-    const ole_system *s = ms->s;
-    int P = ms->P;
-    size_t nz = (size_t)n;
-    for (int p = 0; p < ms->np; p++) {
-        const ole_panto_def *pd = &ms->m->desc.panto[p];
-        int o = s->zoff[p], nm = pd->n_masses;
-        for (int i = 0; i < nm; i++) {
-            int a = o + i, rz = off + a, rv = off + P + a, cz = off + a, cv = off + P + a;
-            double mi = pd->mass_kg[i];
-            S[rz * nz + cz] = cj;
-            S[rz * nz + cv] = -1.0;
-            S[rv * nz + cv] += cj;
-            S[rv * nz + cz] += pd->k_N_m[i] / mi;
-            S[rv * nz + cv] += pd->c_Ns_m[i] / mi;
-            if (i + 1 < nm) {
-                S[rv * nz + cz + 1] -= pd->k_N_m[i] / mi;
-                S[rv * nz + cv + 1] -= pd->c_Ns_m[i] / mi;
-            }
-            if (i > 0) {
-                S[rv * nz + cz] += pd->k_N_m[i - 1] / mi;
-                S[rv * nz + cv] += pd->c_Ns_m[i - 1] / mi;
-                S[rv * nz + cz - 1] -= pd->k_N_m[i - 1] / mi;
-                S[rv * nz + cv - 1] -= pd->c_Ns_m[i - 1] / mi;
-            }
-        }
-    }
-}
 
 int ole_msys_lin_setup(ole_msys *ms, double t, double cj, const double *y)
 {
@@ -632,7 +599,7 @@ int ole_msys_lin_setup(ole_msys *ms, double t, double cj, const double *y)
         }
         if (ms->wkind[i] >= 0) S[i * n + nw + s->zoff[ms->wkind[i]]] = 1.0;
     }
-    ole_msys_pantograph_block(ms, cj, S, n, nw);
+    ole_system_pantograph_block(ms->s, cj, S, n, nw);
     for (int j = 0; j < nw; j++) {
         int p = ms->wkind[j];
         if (p < 0) continue;

@@ -101,6 +101,10 @@ int ole_msys_resflex_set(ole_msys *ms, double *Fel);   /* OLE_ENUM: out of memor
 /* static correction vectors (modal.c) */
 int ole_modes_static(const ole_model *m, const ole_modes *b, int N, double contact_step_m,
                      double **phi_out, double **w2_out, int *ns_out, char *err, size_t errlen);
+/* their completion, shared with the components (cms.c): the static shapes X (n x nl, K^-1 of the loads;
+ * taken) M-orthogonalized against the N modes phi, M-orthonormalized and diagonalized on K */
+int ole_static_complete(const ole_csc *K, const ole_csc *M, const double *phi, int N, double *X, int nl,
+                        double **phi_out, double **w2_out, int *ns_out, char *err, size_t errlen);
 void ole_msys_free(ole_msys *ms);
 void ole_msys_rhs(ole_msys *ms, double t, const double *y, double *f);
 void ole_msys_roots(ole_msys *ms, double t, const double *y, double *g);
@@ -134,6 +138,17 @@ typedef struct {
     double lift;       /* that uplift (m) */
 } ole_mcontact;
 void ole_msys_contact_geom(ole_msys *ms, int p, double t, ole_mgeom *g);
+/* the law itself for a reduced model: u (the wire at the element's DOFs) and zs (NULL: yfull's) written
+ * into the full-layout scratch state yfull, the residual compliance wFw - a2w in series (when g->rf) */
+void ole_reduced_contact_law(const ole_system *s, double *yfull, int p, double t, const ole_mgeom *g, const double u[4],
+                             const double *zs, ole_mcontact *mc);
+/* the recovery's functional rows of any reduced model (the modal system's fun_*): n_masts support
+ * reactions, n_masts messenger curvatures at the masts, the contact wire's stress locations */
+int ole_recovery_functionals(const ole_model *m, int *n_fun, int **fun_nc, int **fun_dof, double **fun_coef);
+/* the residual flexibility's uplift of contact c (ole_mcontact.lift) added to the recovered curvatures
+ * kd (n_fun) and dropper elongations rdu (nd) that read its DOFs */
+void ole_recovery_lift(const ole_system *s, int n_fun, const int *fun_nc, const int *fun_dof, const double *fun_coef,
+                       const ole_mcontact *c, double *kd, double *rdu);
 /* the element's four rows of Phi on q (u, the wire at the element's DOFs) and, unless av is NULL,
  * the contact vector av = sum_s w_s row_s (N), in one pass */
 void ole_msys_contact_rows(const ole_msys *ms, const ole_mgeom *g, const double *q, double u[4], double *av);
@@ -143,11 +158,6 @@ void ole_msys_contact_eval(ole_msys *ms, int p, double t, const ole_mgeom *g, co
 double ole_msys_dot(int n, const double *a, const double *b);
 /* ms->du = B q (every dropper's elongation), ms->du_q = q */
 void ole_msys_droppers(ole_msys *ms, const double *q);
-/* pantograph p's equations under the contact force fc: fz = zd, fzd (its masses' rows of z, zd) */
-void ole_msys_pantograph_rhs(const ole_msys *ms, int p, double fc, const double *z, const double *zd, double *fz, double *fzd);
-/* cj I - J of the pantographs' own equations into rows and columns off .. off + 2P of the n x n
- * row-major S (z, then zd), added to what is there (the contact coupling is the caller's) */
-void ole_msys_pantograph_block(const ole_msys *ms, double cj, double *S, int n, int off);
 /* the modal system stepped by Newmark's average acceleration, fixed step (modal_newmark.c) */
 int ole_msys_newmark(ole_msys *ms, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
 /* IDA-style residual F = y' - f(t, y) */

@@ -410,3 +410,50 @@ void ole_system_roots(const ole_system *s, double t, const double *y, double *g)
         g[s->nd + p] = s->moving_force ? 1.0 : c.pen_m;
     }
 }
+
+/* pantograph p's equations as a first-order system under the contact force fc (the reduced models) */
+void ole_system_pantograph_rhs(const ole_system *s, int p, double fc, const double *z, const double *zd, double *fz, double *fzd)
+{
+    const ole_panto_def *pd = &s->m->desc.panto[p];
+    int o = s->zoff[p], nm = pd->n_masses;
+    double below_prev = fc - s->fc0_N[p];
+    for (int i = 0; i < nm; i++) {
+        double zn = i + 1 < nm ? z[o + i + 1] : 0.0, zdn = i + 1 < nm ? zd[o + i + 1] : 0.0;
+        double ds = pd->k_N_m[i] * (zn - z[o + i]) + pd->c_Ns_m[i] * (zdn - zd[o + i]);
+        fzd[o + i] = (ds - below_prev) / pd->mass_kg[i];
+        fz[o + i] = zd[o + i];
+        below_prev = ds;
+    }
+}
+
+/* cj I - J of the pantographs' own equations (z' = zd, m_i zd_i' = ds_i - ds_(i-1),
+ * ds_i = k_i (z_(i+1) - z_i) + c_i (zd_(i+1) - zd_i)) into rows and columns off .. off + 2P of
+ * the n x n row-major S (z, then zd); the contact force's coupling is the caller's */
+void ole_system_pantograph_block(const ole_system *s, double cj, double *S, int n, int off)
+{
+    int P = s->P;
+    size_t nz = (size_t)n;
+    for (int p = 0; p < s->np; p++) {
+        const ole_panto_def *pd = &s->m->desc.panto[p];
+        int o = s->zoff[p], nm = pd->n_masses;
+        for (int i = 0; i < nm; i++) {
+            int a = o + i, rz = off + a, rv = off + P + a, cz = off + a, cv = off + P + a;
+            double mi = pd->mass_kg[i];
+            S[rz * nz + cz] = cj;
+            S[rz * nz + cv] = -1.0;
+            S[rv * nz + cv] += cj;
+            S[rv * nz + cz] += pd->k_N_m[i] / mi;
+            S[rv * nz + cv] += pd->c_Ns_m[i] / mi;
+            if (i + 1 < nm) {
+                S[rv * nz + cz + 1] -= pd->k_N_m[i] / mi;
+                S[rv * nz + cv + 1] -= pd->c_Ns_m[i] / mi;
+            }
+            if (i > 0) {
+                S[rv * nz + cz] += pd->k_N_m[i - 1] / mi;
+                S[rv * nz + cv] += pd->c_Ns_m[i - 1] / mi;
+                S[rv * nz + cz - 1] -= pd->k_N_m[i - 1] / mi;
+                S[rv * nz + cv - 1] -= pd->c_Ns_m[i - 1] / mi;
+            }
+        }
+    }
+}

@@ -71,6 +71,11 @@ void ole_system_jacobian(const ole_system *s, double t, double cj, const double 
 /* g[0..nd-1]: dropper tension (N); g[nd + p]: contact penetration (m) */
 void ole_system_roots(const ole_system *s, double t, const double *y, double *g);
 int ole_system_nroots(const ole_system *s);
+/* pantograph p's equations under the contact force fc as y' = f: fz = zd, fzd (its masses' rows; z, zd: P) */
+void ole_system_pantograph_rhs(const ole_system *s, int p, double fc, const double *z, const double *zd, double *fz, double *fzd);
+/* cj I - J of the pantographs' own equations into rows and columns off .. off + 2P of the n x n
+ * row-major S (z, then zd), added to what is there (the contact coupling is the caller's) */
+void ole_system_pantograph_block(const ole_system *s, double cj, double *S, int n, int off);
 /* absolute head height of pantograph p */
 double ole_system_head_m(const ole_system *s, int p, const double *y);
 
