@@ -127,7 +127,7 @@ typedef struct { double range, cycles, slope, knee, slope2; } ole_sn_def;
 
 typedef enum { OLE_FILTER_FFT = 0, OLE_FILTER_BUTTER = 1 } ole_filter_kind;
 typedef enum { OLE_INT_IDA = 0, OLE_INT_NEWMARK = 1, OLE_INT_CVODE = 2 } ole_integrator_kind;
-typedef enum { OLE_RED_NONE = 0, OLE_RED_MODAL = 1 } ole_reduction_kind;
+typedef enum { OLE_RED_NONE = 0, OLE_RED_MODAL = 1, OLE_RED_CMS = 2 } ole_reduction_kind;
 
 typedef struct {
     char name[128];
@@ -361,9 +361,10 @@ typedef struct {
     void (*newmark_step_fn)(double t, const double *y, void *ctx); /* tests: after every Newmark step, y = [u, v, z, zd] (modal: [q, qd, z, zd]) */
     void *newmark_step_ctx;
     /* modal reduction (src/reduce/modal*.c, integrate_modal.c) */
-    int reduction;              /* OLE_RED_NONE (full FE model) or OLE_RED_MODAL */
+    int reduction;              /* OLE_RED_NONE (full FE model), OLE_RED_MODAL, or OLE_RED_CMS (component modes per span,
+                                   src/reduce/cms*.c: every span's fixed-interface modes up to fmax_hz) */
     int n_modes;                /* modal: number of modes (> 0), or 0 with fmax_hz */
-    double fmax_hz;             /* modal: every mode up to this frequency when n_modes == 0 */
+    double fmax_hz;             /* modal: every mode up to this frequency when n_modes == 0; cms: each span's modes up to it */
     const ole_modes *modes;     /* modal: precomputed basis (NULL: computed in ole_simulate); its first modes are used */
     const char *modes_cache_dir;/* modal, modes == NULL: the basis cache's directory (NULL: no cache; modes_cache.c) */
     void (*eigen_progress)(double fraction, void *ctx);  /* modal: called during the eigen-solve (may be NULL) */
@@ -433,6 +434,9 @@ typedef struct {
     int *sup_dof;               /* n_masts x OLE_SUP_ROW: free DOFs of each support's dynamic reaction (ole_support_functionals: a fixed support's row of K, or -k_s at a spring's DOF; -1: unused) */
     double *sup_k;              /* n_masts x OLE_SUP_ROW: their coefficients (N/m) */
     int modes_cache;            /* modal run: OLE_MODES_CACHE_OFF / _MISS / _HIT / _STALE (an invalid entry recomputed) */
+    int cms_components;         /* component-mode run: distinct span components (each one eigen-solve) */
+    int cms_interface;          /* component-mode run: interface unknowns (the masts' DOFs, kept physical) */
+    int cms_cache_hits;         /* component-mode run: components read from the basis cache */
 } ole_results;
 #define OLE_SUP_ROW 8
 

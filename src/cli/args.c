@@ -67,7 +67,8 @@ int ole_cli_args(int argc, char **argv, int first, ole_cli_opts *a, int want_mod
             const char *s = argv[++i];
             if (!strcmp(s, "none")) a->reduction = OLE_RED_NONE;
             else if (!strcmp(s, "modal")) a->reduction = OLE_RED_MODAL;
-            else return ole_cli_usage("--reduction: unknown '%s' (none, modal)", s), 0;
+            else if (!strcmp(s, "cms")) a->reduction = OLE_RED_CMS;
+            else return ole_cli_usage("--reduction: unknown '%s' (none, modal, cms)", s), 0;
         } else if (!strcmp(o, "--modes")) {
             if (!ole_cli_need(i, argc, argv) || !ole_cli_num(o, argv[++i], &v)) return 0;
             if (v < 1 || v > 1000000 || v != floor(v)) return ole_cli_usage("%s must be a whole number >= 1", o), 0;

@@ -147,6 +147,11 @@ int ole_cli_simulate(const ole_model *m, const ole_cli_opts *a, double speed, co
         memset(r, 0, sizeof *r);
         return OLE_EINPUT;
     }
+    if (o->reduction == OLE_RED_CMS && (o->n_modes || !(o->fmax_hz > 0))) {
+        fprintf(stderr, "olesim: --reduction cms needs --fmax HZ (each span's fixed-interface modes up to HZ), not --modes\n");
+        memset(r, 0, sizeof *r);
+        return OLE_EINPUT;
+    }
     if (ole_check_memory(&m->desc, speed, err, sizeof err)) {   /* the run: before starting it */
         fprintf(stderr, "olesim: %s: %s\n", m->desc.path, err);
         memset(r, 0, sizeof *r);

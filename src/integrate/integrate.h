@@ -8,6 +8,8 @@ int ole_integrate_ida(const ole_system *s, const ole_run_opts *o, ole_results *r
 int ole_integrate_newmark(const ole_system *s, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
 /* modal reduction (integrate_modal.c): basis from o->modes or computed here (r->t_eigen_s) */
 int ole_integrate_modal(const ole_system *s, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
+/* component modes per span (integrate_cms.c): the components built here (r->t_eigen_s) */
+int ole_integrate_cms(const ole_system *s, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
 
 /* IDA's pieces that a route's IDA run (route_ida.c) shares (integrate_ida.c).  An event is logged
  * when a dropper's tension or a contact's force passes the band OLE_EVENT_BAND_N beyond zero.

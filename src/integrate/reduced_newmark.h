@@ -4,6 +4,7 @@
 #ifndef OLE_REDUCED_NEWMARK_H
 #define OLE_REDUCED_NEWMARK_H
 #include "reduce/modal_system.h"
+#include "reduce/cms_system.h"
 
 /* One average-acceleration step of a reduced model with the end forces F = sum_j theta_j w_j of its
  * low-rank set (closed contacts: theta = Fc, w their contact vectors; slack droppers: theta =
@@ -39,5 +40,8 @@ typedef struct {
     const double *(*contact_state)(void *ctx, double t, const double *y);   /* what ole_record_root reads */
 } ole_rnm;
 int ole_rnm_run(const ole_rnm *q, const ole_run_opts *o, ole_results *r, double h, char *err, size_t errlen);
+
+/* the component-mode system stepped by Newmark (cms_newmark.c) */
+int ole_csys_newmark(ole_csys *cs, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
 
 #endif

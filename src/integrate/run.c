@@ -78,7 +78,7 @@ int ole_simulate(const ole_model *m, const ole_run_opts *o, ole_results *r, char
         return OLE_EINPUT;
     }
     if ((rc = window_covered(m, o, err, errlen))) return rc;
-    if (o->reduction == OLE_RED_MODAL && o->n_snapshots > 0) {
+    if ((o->reduction == OLE_RED_MODAL || o->reduction == OLE_RED_CMS) && o->n_snapshots > 0) {
         /* a modal run recovers the displacement of the DOFs it records only, not of every node */
         snprintf(err, errlen, "--snapshot: a modal run recovers only the unknowns it records, not every node's "
                  "displacement that a wire shape needs; take snapshots from a full run (no --reduction)");
@@ -94,6 +94,7 @@ int ole_simulate(const ole_model *m, const ole_run_opts *o, ole_results *r, char
     _mm_setcsr(csr | 0x8040u);   /* flush-to-zero (bit 15) and denormals-are-zero (bit 6) */
 #endif
     if (o->reduction == OLE_RED_MODAL) rc = ole_integrate_modal(&s, o, r, err, errlen);
+    else if (o->reduction == OLE_RED_CMS) rc = ole_integrate_cms(&s, o, r, err, errlen);
     else switch (o->integrator) {
     case OLE_INT_IDA: rc = ole_integrate_ida(&s, o, r, err, errlen); break;
     case OLE_INT_NEWMARK: rc = ole_integrate_newmark(&s, o, r, err, errlen); break;

@@ -31,13 +31,18 @@ int ole_write_summary_json(const ole_model *m, const ole_run_opts *o, const ole_
     ole_jstr(f, d->name);
     fprintf(f, ", \"speed_kmh\": "); ole_jnum(f, o->speed_kmh);
     fprintf(f, ",\n  \"integrator\": \"%s\", \"reduction\": \"%s\", \"modes\": ", integrator_name(o->integrator),
-            o->reduction == OLE_RED_MODAL ? "modal" : "none");
-    if (o->reduction == OLE_RED_MODAL)
+            o->reduction == OLE_RED_MODAL ? "modal" : o->reduction == OLE_RED_CMS ? "cms" : "none");
+    if (o->reduction == OLE_RED_CMS)
+        fprintf(f, "%d, \"modes_fmax_hz\": %.6g, \"cms_fmax_hz\": %.6g, \"static_vectors\": %d, \"components\": %d, "
+                "\"interface_unknowns\": %d, \"components_cached\": %d", r->n_modes, r->modes_fmax_hz, o->fmax_hz, r->n_static,
+                r->cms_components, r->cms_interface, r->cms_cache_hits);
+    else if (o->reduction == OLE_RED_MODAL)
         fprintf(f, "%d, \"modes_fmax_hz\": %.6g, \"static_vectors\": %d, \"modes_cache\": \"%s\"", r->n_modes,
                 r->modes_fmax_hz, r->n_static, r->modes_cache == OLE_MODES_CACHE_HIT ? "hit" : r->modes_cache == OLE_MODES_CACHE_MISS
                 ? "miss" : r->modes_cache == OLE_MODES_CACHE_STALE ? "stale" : "off");
     else fputs("null", f);
-    fprintf(f, ", \"unknowns\": %d,\n", o->reduction == OLE_RED_MODAL ? r->n_modes + r->n_static : m->n_dof);
+    fprintf(f, ", \"unknowns\": %d,\n", o->reduction == OLE_RED_MODAL ? r->n_modes + r->n_static
+                                         : o->reduction == OLE_RED_CMS ? r->n_modes + r->n_static + r->cms_interface : m->n_dof);
     fprintf(f, "  \"rtol\": %.3g, \"atol_m\": %.3g, \"newmark_dt_s\": %.4g, \"hht_alpha\": %.4g, \"element_max_m\": %.4g,\n",
             o->rtol, o->atol_m, o->newmark_dt_s, o->hht_alpha, d->element_max_m);
     fprintf(f, "  \"simulated_s\": %.6g, \"wall_s\": %.4f,\n", r->simulated_s, wall);

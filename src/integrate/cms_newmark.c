@@ -1,0 +1,377 @@
+/* cms_newmark.c: the component-mode system (cms_system.h) stepped by Newmark's average acceleration
+ * (beta = 1/4, gamma = 1/2), fixed step, as the modal stepper (modal_newmark.c) with the block
+ * solver in place of the diagonal one.  From the predictor xt = x0 + h v0 + h^2/4 a0, vt = v0 + h/2 a0
+ * the end state is x1 = xt + K_eff^-1 (-R + F), K_eff = (1 + c_v beta) K_r + (c_a + c_v alpha) M_r
+ * (c_a = 4/h^2, c_v = 2/h), R = K_r (xt + beta vt) + alpha M_r vt, F = sum_j theta_j w_j the low-rank
+ * forces (closed contacts, slack droppers; reduced_newmark.h).  K_eff^-1 by the interface's Schur
+ * complement (ole_cfac): per span a diagonal D and the coupling GD = D^-1 G to its two masts, so a
+ * step is two passes over the basis coordinates (nb products each) and two band solves on the
+ * interface; the members' G_ij = w_i . K_eff^-1 w_j = [same span] e_i . D^-1 e_j + vhat_i . S^-1 vhat_j
+ * (vhat = b - g GD^T e: the load a local vector puts on the interface) and their c_i read one span
+ * each.  The active set is the step start's, checked at the end and solved again until it agrees. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "base/simd.h"
+#include "reduce/cms_system.h"
+#include "integrate/reduced_newmark.h"
+
+#define CNM_DT_S 1e-3
+#define CNM_MAXIT 20
+
+typedef struct {
+    ole_csys *cs;
+    ole_cfac f, fm;                 /* K_eff; the mass matrix (the initial accelerations) */
+    double h, h2, h4, ca, cv, gm;   /* step, h/2, h^2/4, 4/h^2, 2/h, K_eff's mass coefficient c_a + c_v alpha */
+    double *xt, *vt, *base, *xp;    /* nx: predictor, xt - D^-1 (w^2 (xt + beta vt) + alpha vt), a member span's xt + P */
+    double *tq;                     /* nx: w^2 (xt + beta vt) + alpha vt on the basis coordinates */
+    double *xtB, *vtB, *rB, *PB, *DB, *FB, *sb;   /* nB (sb: 3 nB) */
+    int nw, cap, *kind;
+    ole_clvec *wv;
+    double *vh, *c, *G, *S, *X, *ebuf;   /* cap x OLE_CMS_NB; cap; cap^2; (cap + 2P)^2; cap + 2P; cap x kmax */
+    int *piv;
+    double *zr;
+    unsigned char *slack, *slack_new;
+    int on[OLE_MAX_PANTO], on_new[OLE_MAX_PANTO];
+    ole_cgeom g[OLE_MAX_PANTO];
+    double uP[OLE_MAX_PANTO][4];
+    long solves, checks;
+} cnm_t;
+
+static void cnm_free(cnm_t *w)
+{
+    if (w->cs) { ole_cfac_free(w->cs, &w->f); ole_cfac_free(w->cs, &w->fm); }
+    free(w->xt); free(w->vt); free(w->base); free(w->xp); free(w->tq);
+    free(w->xtB); free(w->vtB); free(w->rB); free(w->PB); free(w->DB); free(w->FB); free(w->sb);
+    free(w->kind); free(w->wv); free(w->vh); free(w->c); free(w->G); free(w->S); free(w->X); free(w->ebuf); free(w->piv);
+    free(w->zr); free(w->slack); free(w->slack_new);
+}
+
+static int cnm_alloc(cnm_t *w, ole_csys *cs, double h)
+{
+    const ole_system *s = cs->s;
+    memset(w, 0, sizeof *w);
+    w->cs = cs;
+    w->h = h; w->h2 = h / 2; w->h4 = h * h / 4; w->ca = 4 / (h * h); w->cv = 2 / h;
+    w->gm = w->ca + w->cv * s->ray_a;
+    size_t nx = (size_t)cs->nx + 1, nB = (size_t)cs->c.nB + 1;
+    w->cap = cs->nd + cs->np;
+    size_t cap = (size_t)w->cap + 1, n = cap + 2 * (size_t)cs->P;
+    w->xt = malloc(sizeof(double) * nx); w->vt = malloc(sizeof(double) * nx);
+    w->base = malloc(sizeof(double) * nx); w->xp = calloc(nx, sizeof(double)); w->tq = malloc(sizeof(double) * nx);
+    w->xtB = malloc(sizeof(double) * nB); w->vtB = malloc(sizeof(double) * nB); w->rB = malloc(sizeof(double) * nB);
+    w->PB = malloc(sizeof(double) * nB); w->DB = malloc(sizeof(double) * nB); w->FB = malloc(sizeof(double) * nB);
+    w->sb = malloc(sizeof(double) * 3 * nB);
+    w->kind = malloc(sizeof(int) * cap); w->wv = malloc(sizeof(ole_clvec) * cap);
+    w->vh = malloc(sizeof(double) * cap * OLE_CMS_NB); w->c = malloc(sizeof(double) * cap);
+    w->G = malloc(sizeof(double) * cap * cap); w->S = malloc(sizeof(double) * n * n); w->X = malloc(sizeof(double) * n);
+    w->ebuf = calloc(cap * ((size_t)cs->kmax + 1), sizeof(double)); w->piv = malloc(sizeof(int) * n);
+    w->zr = malloc(sizeof(double) * (2 * (size_t)cs->P + 1));
+    w->slack = calloc((size_t)cs->nd + 1, 1); w->slack_new = calloc((size_t)cs->nd + 1, 1);
+    if (!w->xt || !w->vt || !w->base || !w->xp || !w->tq || !w->xtB || !w->vtB || !w->rB || !w->PB || !w->DB || !w->FB || !w->sb ||
+        !w->kind || !w->wv || !w->vh || !w->c || !w->G || !w->S || !w->X || !w->ebuf || !w->piv || !w->zr || !w->slack ||
+        !w->slack_new)
+        return OLE_ENUM;
+    if (ole_cfac_setup(cs, &w->f, 1 + w->cv * s->ray_b, w->gm) || ole_cfac_setup(cs, &w->fm, 0.0, 1.0)) return OLE_ENUM;
+    return OLE_OK;
+}
+
+/* ---- the span kernels (four basis coordinates at a time) */
+
+/* the predictor of one span's nq basis coordinates: xt, vt, base = xt - D^-1 t (t = w^2 (xt + beta vt) + alpha vt),
+ * and per boundary DOF j the sums a_j = G_j . vt, b_j = GD_j . t */
+OLE_SIMD static void span_predict(int nq, int nb, const double *restrict x0, const double *restrict v0,
+                                  const double *restrict a0, const double *restrict w2, const double *restrict di,
+                                  const double *c5, double *restrict xt, double *restrict vt, double *restrict tq,
+                                  double *restrict base, const double *const *g, const double *const *gd, double *ra, double *rb)
+{
+    const double h = c5[0], h2 = c5[1], h4 = c5[2], be = c5[3], al = c5[4];
+    for (int q = 0; q < nq; q++) {
+        double x = x0[q] + h * v0[q] + h4 * a0[q], v = v0[q] + h2 * a0[q], t = w2[q] * (x + be * v) + al * v;
+        xt[q] = x;
+        vt[q] = v;
+        tq[q] = t;
+        base[q] = x - di[q] * t;
+    }
+    for (int j0 = 0; j0 < nb; j0 += 4) {   /* four boundary DOFs at a time: eight independent sums */
+        int nj = nb - j0 < 4 ? nb - j0 : 4;
+        ole_v4 sa[4] = { { 0 } }, sb[4] = { { 0 } };
+        int q = 0;
+        for (; q + 4 <= nq; q += 4) {
+            ole_v4 V = OLE_LD(vt + q), T = OLE_LD(tq + q);
+            for (int j = 0; j < nj; j++) { sa[j] += OLE_LD(g[j0 + j] + q) * V; sb[j] += OLE_LD(gd[j0 + j] + q) * T; }
+        }
+        for (int j = 0; j < nj; j++) {
+            double a = (sa[j][0] + sa[j][1]) + (sa[j][2] + sa[j][3]), b = (sb[j][0] + sb[j][1]) + (sb[j][2] + sb[j][3]);
+            for (int r = q; r < nq; r++) { a += g[j0 + j][r] * vt[r]; b += gd[j0 + j][r] * tq[r]; }
+            ra[j0 + j] = a;
+            rb[j0 + j] = b;
+        }
+    }
+}
+
+/* one span's basis coordinates of a state: out = base - sum_j cj[j] GD_j */
+OLE_SIMD static void span_combine(int nq, int nb, const double *restrict base, const double *const *gd, const double *cj,
+                                  double *restrict out)
+{
+    int q = 0;
+    for (; q + 4 <= nq; q += 4) {
+        ole_v4 acc = OLE_LD(base + q);
+        for (int j = 0; j < nb; j++) acc -= cj[j] * OLE_LD(gd[j] + q);
+        OLE_ST(out + q, acc);
+    }
+    for (; q < nq; q++) {
+        double acc = base[q];
+        for (int j = 0; j < nb; j++) acc -= cj[j] * gd[j][q];
+        out[q] = acc;
+    }
+}
+
+/* the end's rates from x1: a1 = c_a (x1 - xt), v1 = vt + c_v (x1 - xt) (f1 = [v1, a1, ...]) */
+OLE_SIMD static void rates(int n, double ca, double cv, const double *restrict x1, const double *restrict xt,
+                           const double *restrict vt, double *restrict v1, double *restrict f1v, double *restrict a1)
+{
+    for (int i = 0; i < n; i++) {
+        double dx = x1[i] - xt[i], v = vt[i] + cv * dx;
+        a1[i] = ca * dx;
+        v1[i] = v;
+        f1v[i] = v;
+    }
+}
+
+/* the predictor, the linear part of the end state: base (per basis coordinate) and the interface's
+ * P_B = S^-1 rhat_B; the contacts' geometry at t1 */
+static void predict(cnm_t *w, double t1, const double *y0, const double *f0)
+{
+    ole_csys *cs = w->cs;
+    const ole_cms *c = &cs->c;
+    const ole_cfac *f = &w->f;
+    const double al = cs->s->ray_a, be = cs->s->ray_b, gm = w->gm, c5[5] = { w->h, w->h2, w->h4, be, al };
+    int nx = cs->nx, nB = c->nB;
+    const double *x0 = y0, *v0 = y0 + nx, *a0 = f0 + nx;
+    for (int i = 0; i < nB; i++) {   /* the interface's predictor */
+        int p = c->xB[i];
+        w->xt[p] = w->xtB[i] = x0[p] + w->h * v0[p] + w->h4 * a0[p];
+        w->vt[p] = w->vtB[i] = v0[p] + w->h2 * a0[p];
+    }
+    double *yb = w->sb, *kb = w->sb + nB, *mb = w->sb + 2 * nB;
+    for (int i = 0; i < nB; i++) yb[i] = w->xtB[i] + be * w->vtB[i];
+    ole_csc_mul(&c->KB, yb, kb);
+    ole_csc_mul(&c->MB, w->vtB, mb);
+    for (int i = 0; i < nB; i++) w->rB[i] = -(kb[i] + al * mb[i]);
+    for (int s = 0; s < c->n_spans; s++) {
+        const ole_cms_span *sp = &c->sp[s];
+        const ole_cms_class *k = &c->cl[sp->cls];
+        int kk = k->k, ncl = k->ncol, e = sp->eo, nb = sp->nb;
+        const double *g[OLE_CMS_NB], *gd[OLE_CMS_NB];
+        double ra[OLE_CMS_NB], rb[OLE_CMS_NB];
+        for (int j = 0; j < nb; j++) {
+            g[j] = k->G + (size_t)sp->bcol[j] * kk;
+            gd[j] = f->GD[sp->cls] + (size_t)sp->bcol[j] * kk;
+        }
+        span_predict(kk, nb, x0 + e, v0 + e, a0 + e, k->w2, f->Dinv[sp->cls], c5, w->xt + e, w->vt + e, w->tq + e,
+                     w->base + e, g, gd, ra, rb);
+        for (int j = 0; j < nb; j++) {   /* -alpha G^T vt + gm GD^T t + gm alpha H vt_B on the interface */
+            double hv = 0;
+            const double *H = f->H[sp->cls] + (size_t)sp->bcol[j] * ncl;
+            for (int l = 0; l < nb; l++) hv += H[sp->bcol[l]] * w->vtB[sp->bif[l]];
+            w->rB[sp->bif[j]] += -al * ra[j] + gm * rb[j] + gm * al * hv;
+        }
+    }
+    memcpy(w->PB, w->rB, sizeof(double) * (size_t)nB);
+    ole_band_solve(&f->band, f->L, w->PB);
+    for (int p = 0; p < cs->np; p++) ole_csys_contact_geom(cs, p, t1, &w->g[p]);
+}
+
+/* span s's segment of xp: the end state with interface displacement increment dB and no low-rank force:
+ * base - GD (alpha vt_B + gm dB) on the basis, xt_B + dB on the interface */
+static void span_state(cnm_t *w, int s, const double *dB, double *xp)
+{
+    ole_csys *cs = w->cs;
+    const ole_cms *c = &cs->c;
+    const ole_cms_span *sp = &c->sp[s];
+    int kk = c->cl[sp->cls].k;
+    const double al = cs->s->ray_a, *gd[OLE_CMS_NB];
+    double cj[OLE_CMS_NB];
+    for (int j = 0; j < sp->nb; j++) {
+        int b = sp->bif[j];
+        gd[j] = w->f.GD[sp->cls] + (size_t)sp->bcol[j] * kk;
+        cj[j] = al * w->vtB[b] + w->gm * dB[b];
+        xp[c->xB[b]] = w->xtB[b] + dB[b];
+    }
+    span_combine(kk, sp->nb, w->base + sp->eo, gd, cj, xp + sp->eo);
+}
+
+/* the low-rank set of the assumed states: its vectors, their interface loads, G and c */
+static void lowrank(cnm_t *w)
+{
+    ole_csys *cs = w->cs;
+    const ole_cms *c = &cs->c;
+    const ole_system *s = cs->s;
+    const ole_cfac *f = &w->f;
+    int nw = 0, nB = c->nB;
+    for (int p = 0; p < cs->np; p++)
+        if (s->moving_force || w->on[p]) { w->kind[nw] = p; ole_csys_contact_vec(cs, p, &w->g[p], &w->wv[nw]); nw++; }
+    for (int d = 0; d < cs->nd; d++)
+        if (w->slack[d]) {
+            w->kind[nw] = -1 - d;
+            ole_csys_dropper_vec(cs, d, &w->wv[nw], w->ebuf + (size_t)nw * (size_t)(cs->kmax + 1));
+            nw++;
+        }
+    w->nw = nw;
+    for (int i = 0; i < nw; i++) {
+        ole_cfac_vhat(cs, f, &w->wv[i], w->vh + (size_t)i * OLE_CMS_NB);
+        span_state(w, w->wv[i].span, w->PB, w->xp);
+        w->c[i] = ole_clvec_dot(cs, &w->wv[i], w->xp);
+    }
+    double *z = w->FB;   /* scratch here: S^-1 vhat_j on the interface */
+    for (int j = 0; j < nw; j++) {
+        const ole_cms_span *sj = &c->sp[w->wv[j].span];
+        memset(z, 0, sizeof(double) * (size_t)nB);
+        for (int l = 0; l < sj->nb; l++) z[sj->bif[l]] += w->vh[(size_t)j * OLE_CMS_NB + l];
+        ole_band_solve(&f->band, f->L, z);
+        for (int i = 0; i < nw; i++) {
+            const ole_cms_span *si = &c->sp[w->wv[i].span];
+            double g = 0;
+            for (int l = 0; l < si->nb; l++) g += w->vh[(size_t)i * OLE_CMS_NB + l] * z[si->bif[l]];
+            if (w->wv[i].span == w->wv[j].span) {
+                const double *di = f->Dinv[si->cls], *ei = w->wv[i].e, *ej = w->wv[j].e;
+                for (int q = 0; q < c->cl[si->cls].k; q++) g += ei[q] * di[q] * ej[q];
+            }
+            w->G[i * nw + j] = g;
+        }
+    }
+}
+
+/* the end state from the solution theta: the interface increment, every span's basis, v1 and a1 */
+static void finish(cnm_t *w, double *y1, double *f1)
+{
+    ole_csys *cs = w->cs;
+    const ole_cms *c = &cs->c;
+    const ole_cfac *f = &w->f;
+    int nx = cs->nx, nB = c->nB, P = cs->P, nw = w->nw;
+    double *dB = w->DB, *x1 = y1, *v1 = y1 + nx, *a1 = f1 + nx;
+    memset(w->FB, 0, sizeof(double) * (size_t)nB);
+    for (int j = 0; j < nw; j++) {
+        const ole_cms_span *sj = &c->sp[w->wv[j].span];
+        for (int l = 0; l < sj->nb; l++) w->FB[sj->bif[l]] += w->X[j] * w->vh[(size_t)j * OLE_CMS_NB + l];
+    }
+    ole_band_solve(&f->band, f->L, w->FB);
+    for (int i = 0; i < nB; i++) dB[i] = w->PB[i] + w->FB[i];
+    for (int s = 0; s < c->n_spans; s++) span_state(w, s, dB, x1);
+    for (int j = 0; j < nw; j++) {   /* the members' own spans: + D^-1 theta e */
+        const ole_cms_span *sj = &c->sp[w->wv[j].span];
+        const double *di = f->Dinv[sj->cls], *e = w->wv[j].e;
+        double th = w->X[j], *xe = x1 + sj->eo;
+        for (int q = 0; q < c->cl[sj->cls].k; q++) xe[q] += th * di[q] * e[q];
+    }
+    rates(nx, w->ca, w->cv, x1, w->xt, w->vt, v1, f1, a1);
+    memcpy(y1 + 2 * nx, w->X + nw, sizeof(double) * 2 * (size_t)P);
+}
+
+/* the droppers' and contacts' states at the end state and its event functions g1; 1 if the set found
+ * is the one assumed.  The pantograph rows of f1 follow the contact law at the end. */
+static int check(cnm_t *w, double t1, double *y1, double *f1, double *g1)
+{
+    ole_csys *cs = w->cs;
+    const ole_system *s = cs->s;
+    int nx = cs->nx, P = cs->P, same = 1;
+    w->checks++;
+    ole_csys_droppers(cs, y1);
+    for (int d = 0; d < cs->nd; d++) {
+        double flin = s->d_flin0[d] + s->d_k[d] * cs->du[d];
+        w->slack_new[d] = !(flin > 0);
+        g1[d] = flin;
+        if (w->slack_new[d] != w->slack[d]) same = 0;
+    }
+    for (int p = 0; p < cs->np; p++) {
+        double u[4];
+        ole_mcontact mc;
+        ole_csys_contact_u(cs, &w->g[p], y1, u);
+        ole_csys_contact_eval(cs, p, t1, &w->g[p], u, y1 + 2 * nx, &mc);
+        w->on_new[p] = !s->moving_force && mc.c.force_N > 0;
+        g1[cs->nd + p] = s->moving_force ? 1.0 : mc.c.pen_m;
+        if (w->on_new[p] != w->on[p]) same = 0;
+        ole_system_pantograph_rhs(s, p, mc.c.force_N, y1 + 2 * nx, y1 + 2 * nx + P, f1 + 2 * nx, f1 + 2 * nx + P);
+    }
+    return same;
+}
+
+static int step(void *ctx, double t1, const double *y0, const double *f0, double *y1, double *f1, double *g1, int *cycled)
+{
+    cnm_t *w = ctx;
+    ole_csys *cs = w->cs;
+    int nx = cs->nx, P = cs->P;
+    predict(w, t1, y0, f0);
+    double *zr = w->zr;
+    ole_mcontact mc[OLE_MAX_PANTO];
+    for (int i = 0; i < P; i++) { zr[i] = y0[2 * nx + i] + w->h * y0[2 * nx + P + i]; zr[P + i] = y0[2 * nx + P + i]; }
+    for (int p = 0; p < cs->np; p++) {   /* the law at (xt + P, zr): its value and slope define it within the set */
+        span_state(w, w->g[p].span, w->PB, w->xp);
+        ole_csys_contact_u(cs, &w->g[p], w->xp, w->uP[p]);
+        ole_csys_contact_eval(cs, p, t1, &w->g[p], w->uP[p], zr, &mc[p]);
+    }
+    *cycled = 1;
+    for (int it = 0; it < CNM_MAXIT; it++) {
+        lowrank(w);
+        ole_lowrank_sys q = { .s = cs->s, .h = w->h, .nw = w->nw, .kind = w->kind, .G = w->G, .c = w->c,
+                              .z0 = y0 + 2 * nx, .zd0 = y0 + 2 * nx + P, .fzd0 = f0 + 2 * nx + P, .zr = zr, .mc = mc,
+                              .S = w->S, .X = w->X, .piv = w->piv };
+        w->solves++;
+        if (ole_lowrank_solve(&q)) return OLE_ENUM;
+        finish(w, y1, f1);
+        int same = check(w, t1, y1, f1, g1);
+        memcpy(w->slack, w->slack_new, (size_t)cs->nd);
+        memcpy(w->on, w->on_new, sizeof w->on);
+        if (same) { *cycled = 0; break; }
+    }
+    return OLE_OK;
+}
+
+static int start(void *ctx, double *y0, double *f0, double *g0)
+{
+    cnm_t *w = ctx;
+    ole_csys *cs = w->cs;
+    ole_csys_rhs(cs, &w->fm, 0.0, y0, f0);
+    ole_csys_roots(cs, 0.0, y0, g0);
+    memcpy(w->slack, cs->act, (size_t)cs->nd);
+    for (int p = 0; p < cs->np; p++) w->on[p] = cs->act[cs->nd + p];
+    return OLE_OK;
+}
+
+static void rhs(void *ctx, double t, const double *y, double *f) { cnm_t *w = ctx; ole_csys_rhs(w->cs, &w->fm, t, y, f); }
+
+static int sample(void *ctx, ole_results *r, size_t k, double t, const double *y, char *err, size_t errlen)
+{
+    return ole_csys_sample(((cnm_t *)ctx)->cs, r, k, t, y, err, errlen);
+}
+
+static int flush(void *ctx, ole_results *r, char *err, size_t errlen) { (void)ctx; (void)r; (void)err; (void)errlen; return OLE_OK; }
+
+static const double *contact_state(void *ctx, double t, const double *y)
+{
+    return ole_csys_contact_state(((cnm_t *)ctx)->cs, t, y);
+}
+
+int ole_csys_newmark(ole_csys *cs, const ole_run_opts *o, ole_results *r, char *err, size_t errlen)
+{
+    double h = o->newmark_dt_s > 0 ? o->newmark_dt_s : CNM_DT_S;
+    if (o->hht_alpha != 0.0) {
+        snprintf(err, errlen, "component-mode Newmark: HHT alpha is not available with --reduction cms (use 0)");
+        return OLE_EINPUT;
+    }
+    cnm_t w;
+    int rc = OLE_OK;
+    if (cnm_alloc(&w, cs, h)) {
+        snprintf(err, errlen, "component-mode Newmark: out of memory, or the interface's effective stiffness is not positive definite");
+        rc = OLE_ENUM;
+    }
+    ole_rnm q = { .ctx = &w, .name = "component-mode Newmark", .s = cs->s, .ny = cs->ny, .zoff = 2 * cs->nx, .start = start,
+                  .step = step, .rhs = rhs, .sample = sample, .flush = flush, .contact_state = contact_state };
+    if (!rc) rc = ole_rnm_run(&q, o, r, h, err, errlen);
+    r->res_evals += w.checks;
+    r->jac_evals = r->factorizations = w.solves;
+    cnm_free(&w);
+    return rc;
+}

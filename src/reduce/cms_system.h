@@ -1,0 +1,116 @@
+/* cms_system.h: the catenary-pantograph system on component modes (cms_system.c).  u = T x (cms.h);
+ * state y = [x (nx), v (nx), z (P), zd (P)]:
+ *   M_r v' + C_r v + K_r x + T^T (droppers' tension-only correction - contact forces) = 0,
+ *   C_r = alpha M_r + beta K_r (the model's Rayleigh damping), pantographs as system.c.
+ * The non-linear laws are those of the full model (system.c), evaluated on rows of T: a dropper's
+ * elongation b_d . x and the contact element's four DOFs touch one span's basis coordinates and its
+ * two masts' interface DOFs.  A span's rows are kept once per class (a pool: [Phi rows | Psi rows]
+ * combinations) and evaluated span by span, one small product per span.  The matrices
+ * cK K_r + cM M_r are solved by their Schur complement on the interface (ole_cfac): eliminating every
+ * span's diagonal modal block leaves a band matrix on the interface DOFs. */
+#ifndef OLE_CMS_SYSTEM_H
+#define OLE_CMS_SYSTEM_H
+#include "reduce/cms.h"
+#include "reduce/modal_system.h"
+#include "numeric/band.h"
+
+#define OLE_CMS_NB 32           /* the most boundary DOFs of one span (both masts' interfaces) */
+
+/* a linear functional of u = T x: parts in at most two spans (rows of their class's pool) and
+ * entries on interface DOFs (x positions, coefficients) */
+typedef struct {
+    int np, sp[2], row[2];
+    int ni, ix[OLE_MSYS_FUN_W];
+    double ic[OLE_MSYS_FUN_W];
+} ole_crow;
+
+/* a class's rows: row r is A[r * w .. r * w + w - 1] = [its values on the basis (k) | on the class's
+ * constraint columns (ncol)]; the first nd are droppers'; key: the local DOFs and coefficients it sums */
+typedef struct {
+    int n, cap, nd, w;
+    double *A;
+    int *kn, *kdof;
+    double *kcoef;
+} ole_cpool;
+
+/* a vector local to one span: e over its basis coordinates (k), b over its boundary DOFs (in the span's order) */
+typedef struct {
+    int span;
+    const double *e;
+    double b[OLE_CMS_NB];
+} ole_clvec;
+
+/* the contact element of a pantograph at a time */
+typedef struct {
+    ole_mgeom g;                /* dof, w (the law's shape values), rf, wFw = the residual compliance, a2w = 0 */
+    int span;                   /* the element's span (-1: no wire here) */
+    int loc[4], xi[4];          /* each DOF: local interior index, or x position (an interface DOF); -1 both: fixed */
+} ole_cgeom;
+
+/* cK K_r + cM M_r factorized: per class D = cK w^2 + cM, GD = G / D (row b: G_b,q / D_q), H = G^T D^-1 G;
+ * the interface's Schur complement cK K_B + cM M_B - cM^2 sum_s H_s by band Cholesky */
+typedef struct {
+    double cK, cM;
+    double **Dinv, **GD, **H;   /* n_cls each: k; ncol x k; ncol x ncol */
+    ole_band band;
+    int64_t *map, *spos;        /* KB's entries into the band; per span nb x nb positions in KB's pattern */
+    double *sval, *Sd, *L;      /* the Schur complement on KB's pattern; by diagonals; its factor */
+    double *rb;                 /* nB scratch */
+} ole_cfac;
+
+typedef struct {
+    const ole_system *s;
+    const ole_model *m;
+    ole_cms c;
+    int nx, P, np, ny, nd, n, kmax, maxpool;
+    ole_cpool *pool;            /* n_cls */
+    ole_crow *drow;             /* nd: dropper elongations u(d_m) - u(d_c) */
+    int n_fun, *fun_nc, *fun_dof;   /* the recovery's functionals (ole_recovery_functionals) */
+    double *fun_coef;
+    ole_crow *frow;             /* n_fun */
+    int n_rec, *rec_dof;        /* the contact wire's u at every mast (uplift_m, arm_N) */
+    ole_crow *rrow;
+    double *ypool;              /* n_spans x maxpool: the pool rows on the last evaluated state */
+    double *xc;                 /* kmax + the largest ncol: one span's [eta, class-column values] */
+    double *du, *du_x;          /* nd: B x at x = du_x (nx) */
+    double *kd, *rdu;           /* n_fun, nd: one sample's recovered values */
+    double *yfull;              /* 2n + 2P: full-layout scratch state */
+    double *umax;               /* nx: each coordinate's largest translational |T| (IDA's tolerances) */
+    unsigned char *act;         /* nd + np: slack droppers, closed contacts at the last ole_csys_rhs */
+    double *ce;                 /* np x kmax: the contact vectors' basis parts (ole_csys_contact_vec) */
+    double *rtmp;               /* 2 nx + 3 nB: ole_csys_rhs's scratch */
+} ole_csys;
+
+int ole_csys_init(ole_csys *cs, const ole_system *s, double fmax_hz, int static_correction, char *err, size_t errlen);
+void ole_csys_free(ole_csys *cs);
+/* the pool rows of every span on x into ypool (all: every row; else the droppers' only) */
+void ole_csys_pool_eval(ole_csys *cs, const double *x, int all);
+double ole_crow_value(const ole_csys *cs, const ole_crow *r, const double *x);
+/* du = every dropper's elongation at x (du_x = x) */
+void ole_csys_droppers(ole_csys *cs, const double *x);
+void ole_csys_contact_geom(ole_csys *cs, int p, double t, ole_cgeom *g);
+void ole_csys_contact_u(const ole_csys *cs, const ole_cgeom *g, const double *x, double u[4]);
+/* the contact vector T^T N^T of pantograph p (its e into cs->ce row p) */
+void ole_csys_contact_vec(ole_csys *cs, int p, const ole_cgeom *g, ole_clvec *v);
+/* dropper d's row as a local vector (e: kmax scratch) */
+void ole_csys_dropper_vec(const ole_csys *cs, int d, ole_clvec *v, double *e);
+double ole_clvec_dot(const ole_csys *cs, const ole_clvec *v, const double *x);
+/* x (nx) += a v */
+void ole_clvec_axpy(const ole_csys *cs, double a, const ole_clvec *v, double *x);
+void ole_csys_contact_eval(ole_csys *cs, int p, double t, const ole_cgeom *g, const double u[4], const double *zs,
+                           ole_mcontact *mc);
+/* f = y' at (t, y) (the mass solved with fm: cK = 0, cM = 1); the active set into act */
+void ole_csys_rhs(ole_csys *cs, const ole_cfac *fm, double t, const double *y, double *f);
+void ole_csys_roots(ole_csys *cs, double t, const double *y, double *g);
+const double *ole_csys_contact_state(ole_csys *cs, double t, const double *y);
+int ole_csys_sample(ole_csys *cs, ole_results *r, size_t k, double t, const double *y, char *err, size_t errlen);
+/* y = cK K_r x + cM M_r x (nx) */
+void ole_csys_apply(const ole_csys *cs, double cK, double cM, const double *x, double *y, double *scratchB);
+int ole_cfac_setup(const ole_csys *cs, ole_cfac *f, double cK, double cM);
+void ole_cfac_free(const ole_csys *cs, ole_cfac *f);
+/* x = (cK K_r + cM M_r)^-1 x */
+void ole_cfac_solve(const ole_csys *cs, const ole_cfac *f, double *x);
+/* the interface part of A^-1 v for a local v: vhat (nb) = b - cM GD^T e (the load it puts on the interface) */
+void ole_cfac_vhat(const ole_csys *cs, const ole_cfac *f, const ole_clvec *v, double *vhat);
+
+#endif
