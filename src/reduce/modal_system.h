@@ -79,8 +79,6 @@ typedef struct {
     /* the active set (slack droppers, closed contacts) at the last ole_msys_rhs (the modal
      * Newmark step starts from it) */
     unsigned char *act;
-    signed char *ev_side;      /* IDA / CVODE (integrate_modal.c): the event functions' sides and hysteresis bands */
-    double *ev_band;           /* (integrate.h: OLE_EVENT_BAND_N), set and freed there; NULL: no band */
     long setups;
 } ole_msys;
 
