@@ -41,7 +41,7 @@ deps:
 	@bash scripts/install-deps.sh
 
 # the vector kernels and the band solver are streaming loops: let the compiler vectorize them
-FAST_OBJ := numeric/nvector_ops.o numeric/band.o integrate/integrate_newmark.o integrate/cms_newmark.o reduce/cms_system.o
+FAST_OBJ := numeric/nvector_ops.o numeric/band.o integrate/integrate_newmark.o integrate/cms_newmark.o reduce/cms_system.o reduce/cms_newton.o
 $(addprefix $(BUILD)/obj/,$(FAST_OBJ)) $(addprefix $(BUILD)/pobj/,$(FAST_OBJ)): CFLAGS += -O3 -ffp-contract=fast
 # the build-time data folder (src/base/datadir.c); the stamp changes only when DATADIR does
 $(BUILD)/obj/base/datadir.o $(BUILD)/pobj/base/datadir.o: CFLAGS += -DOLESIM_DATADIR_DEFAULT='"$(DATADIR)"'

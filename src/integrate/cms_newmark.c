@@ -77,14 +77,12 @@ static int cnm_alloc(cnm_t *w, ole_csys *cs, double h)
     return OLE_OK;
 }
 
-/* ---- the span kernels (four basis coordinates at a time) */
+/* ---- the span kernels */
 
-/* the predictor of one span's nq basis coordinates: xt, vt, base = xt - D^-1 t (t = w^2 (xt + beta vt) + alpha vt),
- * and per boundary DOF j the sums a_j = G_j . vt, b_j = GD_j . t */
-OLE_SIMD static void span_predict(int nq, int nb, const double *restrict x0, const double *restrict v0,
-                                  const double *restrict a0, const double *restrict w2, const double *restrict di,
-                                  const double *c5, double *restrict xt, double *restrict vt, double *restrict tq,
-                                  double *restrict base, const double *const *g, const double *const *gd, double *ra, double *rb)
+/* the predictor of one span's nq basis coordinates: xt, vt, base = xt - D^-1 t (t = w^2 (xt + beta vt) + alpha vt) */
+OLE_SIMD static void span_predict(int nq, const double *restrict x0, const double *restrict v0, const double *restrict a0,
+                                  const double *restrict w2, const double *restrict di, const double *c5, double *restrict xt,
+                                  double *restrict vt, double *restrict tq, double *restrict base)
 {
     const double h = c5[0], h2 = c5[1], h4 = c5[2], be = c5[3], al = c5[4];
     for (int q = 0; q < nq; q++) {
@@ -93,38 +91,6 @@ OLE_SIMD static void span_predict(int nq, int nb, const double *restrict x0, con
         vt[q] = v;
         tq[q] = t;
         base[q] = x - di[q] * t;
-    }
-    for (int j0 = 0; j0 < nb; j0 += 4) {   /* four boundary DOFs at a time: eight independent sums */
-        int nj = nb - j0 < 4 ? nb - j0 : 4;
-        ole_v4 sa[4] = { { 0 } }, sb[4] = { { 0 } };
-        int q = 0;
-        for (; q + 4 <= nq; q += 4) {
-            ole_v4 V = OLE_LD(vt + q), T = OLE_LD(tq + q);
-            for (int j = 0; j < nj; j++) { sa[j] += OLE_LD(g[j0 + j] + q) * V; sb[j] += OLE_LD(gd[j0 + j] + q) * T; }
-        }
-        for (int j = 0; j < nj; j++) {
-            double a = (sa[j][0] + sa[j][1]) + (sa[j][2] + sa[j][3]), b = (sb[j][0] + sb[j][1]) + (sb[j][2] + sb[j][3]);
-            for (int r = q; r < nq; r++) { a += g[j0 + j][r] * vt[r]; b += gd[j0 + j][r] * tq[r]; }
-            ra[j0 + j] = a;
-            rb[j0 + j] = b;
-        }
-    }
-}
-
-/* one span's basis coordinates of a state: out = base - sum_j cj[j] GD_j */
-OLE_SIMD static void span_combine(int nq, int nb, const double *restrict base, const double *const *gd, const double *cj,
-                                  double *restrict out)
-{
-    int q = 0;
-    for (; q + 4 <= nq; q += 4) {
-        ole_v4 acc = OLE_LD(base + q);
-        for (int j = 0; j < nb; j++) acc -= cj[j] * OLE_LD(gd[j] + q);
-        OLE_ST(out + q, acc);
-    }
-    for (; q < nq; q++) {
-        double acc = base[q];
-        for (int j = 0; j < nb; j++) acc -= cj[j] * gd[j][q];
-        out[q] = acc;
     }
 }
 
@@ -170,8 +136,9 @@ static void predict(cnm_t *w, double t1, const double *y0, const double *f0)
             g[j] = k->G + (size_t)sp->bcol[j] * kk;
             gd[j] = f->GD[sp->cls] + (size_t)sp->bcol[j] * kk;
         }
-        span_predict(kk, nb, x0 + e, v0 + e, a0 + e, k->w2, f->Dinv[sp->cls], c5, w->xt + e, w->vt + e, w->tq + e,
-                     w->base + e, g, gd, ra, rb);
+        span_predict(kk, x0 + e, v0 + e, a0 + e, k->w2, f->Dinv[sp->cls], c5, w->xt + e, w->vt + e, w->tq + e, w->base + e);
+        ole_cms_dots(kk, nb, g, w->vt + e, ra);     /* G^T vt */
+        ole_cms_dots(kk, nb, gd, w->tq + e, rb);    /* GD^T t */
         for (int j = 0; j < nb; j++) {   /* -alpha G^T vt + gm GD^T t + gm alpha H vt_B on the interface */
             double hv = 0;
             const double *H = f->H[sp->cls] + (size_t)sp->bcol[j] * ncl;
@@ -197,20 +164,20 @@ static void span_state(cnm_t *w, int s, const double *dB, double *xp)
     for (int j = 0; j < sp->nb; j++) {
         int b = sp->bif[j];
         gd[j] = w->f.GD[sp->cls] + (size_t)sp->bcol[j] * kk;
-        cj[j] = al * w->vtB[b] + w->gm * dB[b];
+        cj[j] = -(al * w->vtB[b] + w->gm * dB[b]);
         xp[c->xB[b]] = w->xtB[b] + dB[b];
     }
-    span_combine(kk, sp->nb, w->base + sp->eo, gd, cj, xp + sp->eo);
+    memcpy(xp + sp->eo, w->base + sp->eo, sizeof(double) * (size_t)kk);
+    ole_cms_axpys(kk, sp->nb, gd, cj, xp + sp->eo);
 }
 
 /* the low-rank set of the assumed states: its vectors, their interface loads, G and c */
 static void lowrank(cnm_t *w)
 {
     ole_csys *cs = w->cs;
-    const ole_cms *c = &cs->c;
     const ole_system *s = cs->s;
     const ole_cfac *f = &w->f;
-    int nw = 0, nB = c->nB;
+    int nw = 0;
     for (int p = 0; p < cs->np; p++)
         if (s->moving_force || w->on[p]) { w->kind[nw] = p; ole_csys_contact_vec(cs, p, &w->g[p], &w->wv[nw]); nw++; }
     for (int d = 0; d < cs->nd; d++)
@@ -225,23 +192,7 @@ static void lowrank(cnm_t *w)
         span_state(w, w->wv[i].span, w->PB, w->xp);
         w->c[i] = ole_clvec_dot(cs, &w->wv[i], w->xp);
     }
-    double *z = w->FB;   /* scratch here: S^-1 vhat_j on the interface */
-    for (int j = 0; j < nw; j++) {
-        const ole_cms_span *sj = &c->sp[w->wv[j].span];
-        memset(z, 0, sizeof(double) * (size_t)nB);
-        for (int l = 0; l < sj->nb; l++) z[sj->bif[l]] += w->vh[(size_t)j * OLE_CMS_NB + l];
-        ole_band_solve(&f->band, f->L, z);
-        for (int i = 0; i < nw; i++) {
-            const ole_cms_span *si = &c->sp[w->wv[i].span];
-            double g = 0;
-            for (int l = 0; l < si->nb; l++) g += w->vh[(size_t)i * OLE_CMS_NB + l] * z[si->bif[l]];
-            if (w->wv[i].span == w->wv[j].span) {
-                const double *di = f->Dinv[si->cls], *ei = w->wv[i].e, *ej = w->wv[j].e;
-                for (int q = 0; q < c->cl[si->cls].k; q++) g += ei[q] * di[q] * ej[q];
-            }
-            w->G[i * nw + j] = g;
-        }
-    }
+    ole_cfac_gram(cs, f, nw, w->wv, w->vh, w->G, w->FB);
 }
 
 /* the end state from the solution theta: the interface increment, every span's basis, v1 and a1 */

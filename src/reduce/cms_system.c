@@ -6,12 +6,66 @@
 #include <stdlib.h>
 #include <string.h>
 #include <cblas.h>
+#include "base/simd.h"
 #include "reduce/cms_system.h"
 #include "system/record.h"
 #include "model/assemble.h"
 #include "model/mesh.h"
 
 #define W OLE_MSYS_FUN_W
+
+/* ---------------------------------------------------------------- span kernels */
+
+static inline double hsum(ole_v4 v) { return (v[0] + v[1]) + (v[2] + v[3]); }
+
+OLE_SIMD void ole_cms_dots(int nq, int nr, const double *const *row, const double *restrict x, double *out)
+{
+    int j = 0;
+    for (; j + 4 <= nr; j += 4) {   /* four rows at a time: four independent sums in registers */
+        const double *r0 = row[j], *r1 = row[j + 1], *r2 = row[j + 2], *r3 = row[j + 3];
+        ole_v4 a0 = { 0, 0, 0, 0 }, a1 = a0, a2 = a0, a3 = a0;
+        int q = 0;
+        for (; q + 4 <= nq; q += 4) {
+            ole_v4 X = OLE_LD(x + q);
+            a0 += OLE_LD(r0 + q) * X; a1 += OLE_LD(r1 + q) * X; a2 += OLE_LD(r2 + q) * X; a3 += OLE_LD(r3 + q) * X;
+        }
+        double s0 = hsum(a0), s1 = hsum(a1), s2 = hsum(a2), s3 = hsum(a3);
+        for (; q < nq; q++) { s0 += r0[q] * x[q]; s1 += r1[q] * x[q]; s2 += r2[q] * x[q]; s3 += r3[q] * x[q]; }
+        out[j] = s0; out[j + 1] = s1; out[j + 2] = s2; out[j + 3] = s3;
+    }
+    for (; j < nr; j++) {
+        const double *r0 = row[j];
+        ole_v4 a0 = { 0, 0, 0, 0 }, a1 = a0;
+        int q = 0;
+        for (; q + 8 <= nq; q += 8) { a0 += OLE_LD(r0 + q) * OLE_LD(x + q); a1 += OLE_LD(r0 + q + 4) * OLE_LD(x + q + 4); }
+        double s0 = hsum(a0 + a1);
+        for (; q < nq; q++) s0 += r0[q] * x[q];
+        out[j] = s0;
+    }
+}
+
+OLE_SIMD void ole_cms_axpys(int nq, int nr, const double *const *row, const double *c, double *restrict y)
+{
+    int q = 0;
+    for (; q + 4 <= nq; q += 4) {
+        ole_v4 acc = OLE_LD(y + q);
+        for (int j = 0; j < nr; j++) acc += c[j] * OLE_LD(row[j] + q);
+        OLE_ST(y + q, acc);
+    }
+    for (; q < nq; q++) {
+        double acc = y[q];
+        for (int j = 0; j < nr; j++) acc += c[j] * row[j][q];
+        y[q] = acc;
+    }
+}
+
+/* span s's rows of the class matrix A (ncol x k row-major) at its boundary columns */
+static void span_rows(const ole_cms *c, int s, const double *A, const double **row)
+{
+    const ole_cms_span *sp = &c->sp[s];
+    int kk = c->cl[sp->cls].k;
+    for (int j = 0; j < sp->nb; j++) row[j] = A + (size_t)sp->bcol[j] * kk;
+}
 
 /* ---------------------------------------------------------------- rows */
 
@@ -200,7 +254,7 @@ int ole_csys_init(ole_csys *cs, const ole_system *s, double fmax_hz, int static_
         cs->umax = calloc(nx + 1, sizeof(double));
         cs->act = calloc(nd + (size_t)cs->np, 1);
         cs->ce = calloc((size_t)(cs->np ? cs->np : 1) * ((size_t)cs->kmax + 1), sizeof(double));
-        cs->rtmp = calloc(2 * nx + 3 * (size_t)c->nB + 1, sizeof(double));
+        cs->rtmp = calloc(2 * nx + 4 * (size_t)c->nB + 1, sizeof(double));
         if (!cs->ypool || !cs->xc || !cs->du || !cs->du_x || !cs->kd || !cs->rdu || !cs->yfull || !cs->umax || !cs->act || !cs->ce ||
             !cs->rtmp)
             rc = OLE_ENUM;
@@ -359,29 +413,27 @@ void ole_csys_contact_eval(ole_csys *cs, int p, double t, const ole_cgeom *g, co
 
 /* ---------------------------------------------------------------- the equations */
 
-void ole_csys_apply(const ole_csys *cs, double cK, double cM, const double *x, double *y, double *sb)
+void ole_csys_km(const ole_csys *cs, const double *a, const double *b, double *y, double *sb)
 {
     const ole_cms *c = &cs->c;
     int nB = c->nB;
-    double *xb = sb, *yb = sb + nB, *mb = sb + 2 * nB;
-    for (int i = 0; i < nB; i++) xb[i] = x[c->xB[i]];
-    ole_csc_mul(&c->KB, xb, yb);
-    ole_csc_mul(&c->MB, xb, mb);
-    for (int i = 0; i < nB; i++) yb[i] = cK * yb[i] + cM * mb[i];
+    double *ab = sb, *bb = sb + nB, *yb = sb + 2 * nB, *tb = sb + 3 * nB;
+    for (int i = 0; i < nB; i++) { ab[i] = a[c->xB[i]]; bb[i] = b[c->xB[i]]; }
+    ole_csc_mul(&c->KB, ab, yb);
     for (int s = 0; s < c->n_spans; s++) {
         const ole_cms_span *sp = &c->sp[s];
         const ole_cms_class *k = &c->cl[sp->cls];
-        const double *xe = x + sp->eo;
-        double *ye = y + sp->eo;
-        for (int q = 0; q < k->k; q++) ye[q] = (cK * k->w2[q] + cM) * xe[q];
-        for (int j = 0; j < sp->nb && cM != 0.0; j++) {
-            const double *g = k->G + (size_t)sp->bcol[j] * k->k;
-            double xj = cM * xb[sp->bif[j]], acc = 0;
-            for (int q = 0; q < k->k; q++) { ye[q] += g[q] * xj; acc += g[q] * xe[q]; }
-            yb[sp->bif[j]] += cM * acc;
-        }
+        const double *row[OLE_CMS_NB], *ae = a + sp->eo, *be = b + sp->eo, *w2 = k->w2;
+        double cb[OLE_CMS_NB], gt[OLE_CMS_NB], *ye = y + sp->eo;
+        for (int q = 0; q < k->k; q++) ye[q] = w2[q] * ae[q] + be[q];
+        span_rows(c, s, k->G, row);
+        for (int j = 0; j < sp->nb; j++) cb[j] = bb[sp->bif[j]];
+        ole_cms_axpys(k->k, sp->nb, row, cb, ye);      /* + G b_B */
+        ole_cms_dots(k->k, sp->nb, row, be, gt);       /* G^T b_eta onto the interface */
+        for (int j = 0; j < sp->nb; j++) yb[sp->bif[j]] += gt[j];
     }
-    for (int i = 0; i < nB; i++) y[c->xB[i]] = yb[i];
+    ole_csc_mul(&c->MB, bb, tb);
+    for (int i = 0; i < nB; i++) y[c->xB[i]] = yb[i] + tb[i];
 }
 
 int ole_cfac_setup(const ole_csys *cs, ole_cfac *f, double cK, double cM)
@@ -464,25 +516,25 @@ void ole_cfac_solve(const ole_csys *cs, const ole_cfac *f, double *x)
     const ole_cms *c = &cs->c;
     double *rb = f->rb, cM = f->cM;
     for (int i = 0; i < c->nB; i++) rb[i] = x[c->xB[i]];
-    for (int s = 0; s < c->n_spans; s++) {
+    for (int s = 0; s < c->n_spans; s++) {   /* b_B - cM GD^T b_eta */
         const ole_cms_span *sp = &c->sp[s];
-        int kk = c->cl[sp->cls].k;
-        for (int j = 0; j < sp->nb; j++)
-            rb[sp->bif[j]] -= cM * ole_msys_dot(kk, f->GD[sp->cls] + (size_t)sp->bcol[j] * kk, x + sp->eo);
+        const double *row[OLE_CMS_NB];
+        double d[OLE_CMS_NB];
+        span_rows(c, s, f->GD[sp->cls], row);
+        ole_cms_dots(c->cl[sp->cls].k, sp->nb, row, x + sp->eo, d);
+        for (int j = 0; j < sp->nb; j++) rb[sp->bif[j]] -= cM * d[j];
     }
     ole_band_solve(&f->band, f->L, rb);
     for (int i = 0; i < c->nB; i++) x[c->xB[i]] = rb[i];
-    for (int s = 0; s < c->n_spans; s++) {
+    for (int s = 0; s < c->n_spans; s++) {   /* D^-1 b_eta - cM GD x_B */
         const ole_cms_span *sp = &c->sp[s];
         int kk = c->cl[sp->cls].k;
-        double *xe = x + sp->eo;
-        const double *di = f->Dinv[sp->cls];
+        const double *row[OLE_CMS_NB], *di = f->Dinv[sp->cls];
+        double cb[OLE_CMS_NB], *xe = x + sp->eo;
         for (int q = 0; q < kk; q++) xe[q] *= di[q];
-        for (int j = 0; j < sp->nb; j++) {
-            const double *gd = f->GD[sp->cls] + (size_t)sp->bcol[j] * kk;
-            double a = -cM * rb[sp->bif[j]];
-            for (int q = 0; q < kk; q++) xe[q] += a * gd[q];
-        }
+        span_rows(c, s, f->GD[sp->cls], row);
+        for (int j = 0; j < sp->nb; j++) cb[j] = -cM * rb[sp->bif[j]];
+        ole_cms_axpys(kk, sp->nb, row, cb, xe);
     }
 }
 
@@ -494,9 +546,30 @@ void ole_cfac_vhat(const ole_csys *cs, const ole_cfac *f, const ole_clvec *v, do
         vhat[j] = v->b[j] - f->cM * ole_msys_dot(kk, f->GD[sp->cls] + (size_t)sp->bcol[j] * kk, v->e);
 }
 
+void ole_cfac_gram(const ole_csys *cs, const ole_cfac *f, int nw, const ole_clvec *wv, const double *vh, double *G, double *z)
+{
+    const ole_cms *c = &cs->c;
+    for (int j = 0; j < nw; j++) {
+        const ole_cms_span *sj = &c->sp[wv[j].span];
+        memset(z, 0, sizeof(double) * (size_t)c->nB);
+        for (int l = 0; l < sj->nb; l++) z[sj->bif[l]] += vh[(size_t)j * OLE_CMS_NB + l];
+        ole_band_solve(&f->band, f->L, z);
+        for (int i = 0; i < nw; i++) {
+            const ole_cms_span *si = &c->sp[wv[i].span];
+            double g = 0;
+            for (int l = 0; l < si->nb; l++) g += vh[(size_t)i * OLE_CMS_NB + l] * z[si->bif[l]];
+            if (wv[i].span == wv[j].span) {
+                const double *di = f->Dinv[si->cls], *ei = wv[i].e, *ej = wv[j].e;
+                for (int q = 0; q < c->cl[si->cls].k; q++) g += ei[q] * di[q] * ej[q];
+            }
+            G[i * nw + j] = g;
+        }
+    }
+}
+
 /* the droppers' tension-only corrections and the contacts' forces on the right-hand side rv (nx),
  * each pantograph's force into fc; the active set into act */
-static void line_forces(ole_csys *cs, double t, const double *y, double *rv, double *fc)
+void ole_csys_line_forces(ole_csys *cs, double t, const double *y, double *rv, double *fc)
 {
     const ole_system *s = cs->s;
     const double *x = y;
@@ -534,12 +607,11 @@ void ole_csys_rhs(ole_csys *cs, const ole_cfac *fm, double t, const double *y, d
     int nx = cs->nx, P = cs->P;
     const double *x = y, *v = y + nx;
     double *a = f + nx, fc[OLE_MAX_PANTO];
-    double *q = cs->rtmp, *sb = cs->rtmp + nx;
-    for (int i = 0; i < nx; i++) { f[i] = v[i]; q[i] = x[i] + s->ray_b * v[i]; }
-    ole_csys_apply(cs, 1.0, 0.0, q, a, sb);          /* K (x + beta v) */
-    ole_csys_apply(cs, 0.0, s->ray_a, v, q, sb);     /* alpha M v */
-    for (int i = 0; i < nx; i++) a[i] = -(a[i] + q[i]);
-    line_forces(cs, t, y, a, fc);
+    double *q = cs->rtmp, *p = cs->rtmp + nx, *sb = cs->rtmp + 2 * nx;
+    for (int i = 0; i < nx; i++) { f[i] = v[i]; q[i] = x[i] + s->ray_b * v[i]; p[i] = s->ray_a * v[i]; }
+    ole_csys_km(cs, q, p, a, sb);                    /* K (x + beta v) + alpha M v */
+    for (int i = 0; i < nx; i++) a[i] = -a[i];
+    ole_csys_line_forces(cs, t, y, a, fc);
     ole_cfac_solve(cs, fm, a);
     for (int p = 0; p < cs->np; p++) ole_system_pantograph_rhs(s, p, fc[p], y + 2 * nx, y + 2 * nx + P, f + 2 * nx, f + 2 * nx + P);
 }

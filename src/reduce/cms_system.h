@@ -78,7 +78,7 @@ typedef struct {
     double *umax;               /* nx: each coordinate's largest translational |T| (IDA's tolerances) */
     unsigned char *act;         /* nd + np: slack droppers, closed contacts at the last ole_csys_rhs */
     double *ce;                 /* np x kmax: the contact vectors' basis parts (ole_csys_contact_vec) */
-    double *rtmp;               /* 2 nx + 3 nB: ole_csys_rhs's scratch */
+    double *rtmp;               /* 2 nx + 4 nB: ole_csys_rhs's scratch */
 } ole_csys;
 
 int ole_csys_init(ole_csys *cs, const ole_system *s, double fmax_hz, int static_correction, char *err, size_t errlen);
@@ -99,18 +99,49 @@ double ole_clvec_dot(const ole_csys *cs, const ole_clvec *v, const double *x);
 void ole_clvec_axpy(const ole_csys *cs, double a, const ole_clvec *v, double *x);
 void ole_csys_contact_eval(ole_csys *cs, int p, double t, const ole_cgeom *g, const double u[4], const double *zs,
                            ole_mcontact *mc);
+/* the droppers' tension-only corrections and the contacts' forces added into the right-hand side rv (nx) at
+ * (t, y), each pantograph's contact force into fc; the active set into act */
+void ole_csys_line_forces(ole_csys *cs, double t, const double *y, double *rv, double *fc);
 /* f = y' at (t, y) (the mass solved with fm: cK = 0, cM = 1); the active set into act */
 void ole_csys_rhs(ole_csys *cs, const ole_cfac *fm, double t, const double *y, double *f);
 void ole_csys_roots(ole_csys *cs, double t, const double *y, double *g);
 const double *ole_csys_contact_state(ole_csys *cs, double t, const double *y);
 int ole_csys_sample(ole_csys *cs, ole_results *r, size_t k, double t, const double *y, char *err, size_t errlen);
-/* y = cK K_r x + cM M_r x (nx) */
-void ole_csys_apply(const ole_csys *cs, double cK, double cM, const double *x, double *y, double *scratchB);
+/* y = K_r a + M_r b (nx; sb: 4 nB scratch) */
+void ole_csys_km(const ole_csys *cs, const double *a, const double *b, double *y, double *sb);
+/* the span kernels: out[j] = row[j] . x (nr rows of nq), y += sum_j c[j] row[j] */
+void ole_cms_dots(int nq, int nr, const double *const *row, const double *x, double *out);
+void ole_cms_axpys(int nq, int nr, const double *const *row, const double *c, double *y);
 int ole_cfac_setup(const ole_csys *cs, ole_cfac *f, double cK, double cM);
 void ole_cfac_free(const ole_csys *cs, ole_cfac *f);
 /* x = (cK K_r + cM M_r)^-1 x */
 void ole_cfac_solve(const ole_csys *cs, const ole_cfac *f, double *x);
+/* G_ij = w_i . A^-1 w_j of nw local vectors with their interface loads vh (nw x OLE_CMS_NB): a span's own
+ * e_i . D^-1 e_j and vh_i . S^-1 vh_j (z: nB scratch) */
+void ole_cfac_gram(const ole_csys *cs, const ole_cfac *f, int nw, const ole_clvec *wv, const double *vh, double *G, double *z);
 /* the interface part of A^-1 v for a local v: vhat (nb) = b - cM GD^T e (the load it puts on the interface) */
 void ole_cfac_vhat(const ole_csys *cs, const ole_cfac *f, const ole_clvec *v, double *vhat);
+
+/* IDA and CVODE on the component-mode system (cms_newton.c) */
+typedef struct {
+    ole_csys *cs;
+    int cvode;                  /* 1: CVODE (y' = f: its rate rows are accelerations), 0: IDA (F(t, y, y')) */
+    double cj, lin_scale;       /* the factorized A's cj; CVODE's 1/gamma, which scales b */
+    ole_cfac A, fm;             /* (1 + cj beta) K_r + (cj^2 + cj alpha) M_r; the mass (y' = f) */
+    int nw, cap, *kind;         /* the low-rank set: p (a contact) or -1 - d (a slack dropper) */
+    double *sig, *vh, *G, *S, *rhs, *ebuf;   /* cap; cap x OLE_CMS_NB; cap^2; (cap + 2P)^2; cap + 2P; cap x kmax */
+    ole_clvec *wv;
+    int *piv;
+    double kc[OLE_MAX_PANTO];
+    double *r, *t, *u, *sb;     /* nx scratch (3), 4 nB */
+    long setups;
+} ole_cnewton;
+int ole_cnewton_init(ole_cnewton *q, ole_csys *cs, int cvode);
+void ole_cnewton_free(ole_cnewton *q);
+void ole_cnewton_residual(ole_cnewton *q, double t, const double *y, const double *yp, double *res);
+int ole_cnewton_setup(ole_cnewton *q, double t, double cj, const double *y);
+int ole_cnewton_solve(ole_cnewton *q, double *b);
+/* absolute tolerances (ny): a basis coordinate's atol over its largest displacement, the interface's as the full model's */
+void ole_csys_atol(const ole_csys *cs, const ole_run_opts *o, double *a);
 
 #endif
