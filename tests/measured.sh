@@ -239,7 +239,7 @@ done
 check "sweep results.csv: contact_range_mm, head_mean_m, wire_uplift_max_mm as in summary.json" "$p"
 
 # the shipped SYNTHETIC example: make-record.sh regenerates the committed record and case byte
-# for byte, and the case gives the table in the README (sigma and uplift pass, range fails: exit 1)
+# for byte, and the case gives the table in docs/validation.md (sigma and uplift pass, range fails: exit 1)
 MAKE_RECORD_OUT="$TMP/regen" OLESIM_BUILD="${OLESIM_BUILD:-build}" bash "$ROOT/validation/measured/make-record.sh" > regen.txt 2>&1; rc=$?
 p=""; [ $rc -eq 0 ] || p+="make-record.sh exit $rc: $(head -c 200 regen.txt); "
 for f in record.csv melton-synthetic.yaml; do cmp -s "regen/$f" "$ROOT/validation/measured/$f" || p+="$f differs; "; done
@@ -253,8 +253,8 @@ for q in "std_N 23.87 20.03" "uplift_max_mm 36.90 31.82" "contact_range_mm 70.05
     set -- $q
     m=$(value ship.json "$1" measured); v=$(value ship.json "$1" value)
     awk -v m="$m" -v v="$v" -v M="$2" -v V="$3" 'BEGIN { exit !(m - M < 0.006 && M - m < 0.006 && v - V < 0.006 && V - v < 0.006) }' ||
-        p+="$1: measured $m model $v (README: $2, $3); "
+        p+="$1: measured $m model $v (docs/validation.md: $2, $3); "
 done
-check "shipped synthetic case: the README's table (sigma, uplift pass; contact range fails, exit 1)" "$p"
+check "shipped synthetic case: the table of docs/validation.md (sigma, uplift pass; contact range fails, exit 1)" "$p"
 echo "measured: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
