@@ -47,7 +47,7 @@ int ole_integrate_cms(const ole_system *s, const ole_run_opts *o, ole_results *r
     int nthreads = openblas_get_num_threads();
     openblas_set_num_threads(1);
     double t0 = ole_now_s();
-    int rc = ole_csys_init(&cs, s, o->fmax_hz, o->modal_static, err, errlen);
+    int rc = ole_csys_init(&cs, s, o->fmax_hz, o->modal_static, o->modes_cache_dir, err, errlen);
     r->t_eigen_s = ole_now_s() - t0;
     if (!rc) {
         const ole_cms *c = &cs.c;
@@ -59,6 +59,9 @@ int ole_integrate_cms(const ole_system *s, const ole_run_opts *o, ole_results *r
         r->modes_fmax_hz = sqrt(w2) / (2 * OLE_PI);
         r->cms_components = c->n_cls;
         r->cms_interface = c->nB;
+        r->cms_cache_hits = c->n_cached;
+        r->modes_cache = !o->modes_cache_dir ? OLE_MODES_CACHE_OFF : c->n_stale ? OLE_MODES_CACHE_STALE
+                       : c->n_cached == c->n_cls ? OLE_MODES_CACHE_HIT : OLE_MODES_CACHE_MISS;
         switch (o->integrator) {
         case OLE_INT_NEWMARK: rc = ole_csys_newmark(&cs, o, r, err, errlen); break;
         case OLE_INT_IDA: rc = integrate_sundials(&cs, o, r, 0, err, errlen); break;

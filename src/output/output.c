@@ -18,6 +18,11 @@
 
 #define OLE_WORST_SPANS 5   /* spans listed in worst_spans */
 
+static const char *ole_modes_cache_name(int c)
+{
+    return c == OLE_MODES_CACHE_HIT ? "hit" : c == OLE_MODES_CACHE_MISS ? "miss" : c == OLE_MODES_CACHE_STALE ? "stale" : "off";
+}
+
 static const char *integrator_name(int k) { return k == OLE_INT_NEWMARK ? "newmark" : k == OLE_INT_CVODE ? "cvode" : "ida"; }
 
 
@@ -34,12 +39,11 @@ int ole_write_summary_json(const ole_model *m, const ole_run_opts *o, const ole_
             o->reduction == OLE_RED_MODAL ? "modal" : o->reduction == OLE_RED_CMS ? "cms" : "none");
     if (o->reduction == OLE_RED_CMS)
         fprintf(f, "%d, \"modes_fmax_hz\": %.6g, \"cms_fmax_hz\": %.6g, \"static_vectors\": %d, \"components\": %d, "
-                "\"interface_unknowns\": %d, \"components_cached\": %d", r->n_modes, r->modes_fmax_hz, o->fmax_hz, r->n_static,
-                r->cms_components, r->cms_interface, r->cms_cache_hits);
+                "\"interface_unknowns\": %d, \"components_cached\": %d, \"modes_cache\": \"%s\"", r->n_modes, r->modes_fmax_hz,
+                o->fmax_hz, r->n_static, r->cms_components, r->cms_interface, r->cms_cache_hits, ole_modes_cache_name(r->modes_cache));
     else if (o->reduction == OLE_RED_MODAL)
         fprintf(f, "%d, \"modes_fmax_hz\": %.6g, \"static_vectors\": %d, \"modes_cache\": \"%s\"", r->n_modes,
-                r->modes_fmax_hz, r->n_static, r->modes_cache == OLE_MODES_CACHE_HIT ? "hit" : r->modes_cache == OLE_MODES_CACHE_MISS
-                ? "miss" : r->modes_cache == OLE_MODES_CACHE_STALE ? "stale" : "off");
+                r->modes_fmax_hz, r->n_static, ole_modes_cache_name(r->modes_cache));
     else fputs("null", f);
     fprintf(f, ", \"unknowns\": %d,\n", o->reduction == OLE_RED_MODAL ? r->n_modes + r->n_static
                                          : o->reduction == OLE_RED_CMS ? r->n_modes + r->n_static + r->cms_interface : m->n_dof);

@@ -18,6 +18,7 @@
 #include <lapacke.h>
 #include "reduce/cms.h"
 #include "reduce/modal_system.h"
+#include "reduce/modes_cache.h"
 #include "model/assemble.h"
 #include "numeric/band.h"
 #include "base/wallclock.h"
@@ -579,7 +580,14 @@ int ole_cms_build(const ole_model *m, const ole_system *s, const ole_cms_opts *o
     c->resflex = o->resflex;
     int rc = partition(c, err, errlen);
     if (!rc) rc = classify(c, s, err, errlen);
-    for (int k = 0; !rc && k < c->n_cls; k++) rc = class_basis(c, &c->cl[k], err, errlen);
+    for (int k = 0; !rc && k < c->n_cls; k++) {   /* each component from the cache, or computed (and saved) */
+        uint64_t key = o->cache_dir ? ole_cms_class_key(c, k) : 0;
+        int got = o->cache_dir ? ole_cms_cache_load(o->cache_dir, key, c->resflex, &c->cl[k]) : OLE_CACHE_ABSENT;
+        if (got == OLE_CACHE_HIT) { c->n_cached++; continue; }
+        c->n_stale += got == OLE_CACHE_INVALID;
+        rc = class_basis(c, &c->cl[k], err, errlen);
+        if (!rc && o->cache_dir) (void)ole_cms_cache_save(o->cache_dir, key, &c->cl[k]);   /* best effort */
+    }
     if (!rc && interface_matrices(c)) rc = fail(err, errlen, "out of memory");
     if (!rc) {
         layout(c);

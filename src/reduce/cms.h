@@ -63,12 +63,17 @@ typedef struct {
     double fmax_hz;             /* the modes kept: every fixed-interface mode up to this frequency */
     int static_vectors, resflex;
     int n_eig, n_static;        /* summed over the spans */
+    int n_cached, n_stale;      /* components read from the cache; entries found invalid (recomputed) */
     double t_build_s;           /* the whole build (wall s) */
 } ole_cms;
 
 /* what the components keep: every span's fixed-interface modes up to fmax_hz (INFINITY: all of them),
  * its droppers' static vectors (static_vectors), its contact-wire elements' residual flexibility (resflex) */
-typedef struct { double fmax_hz; int static_vectors, resflex; } ole_cms_opts;
+typedef struct {
+    double fmax_hz;
+    int static_vectors, resflex;
+    const char *cache_dir;      /* the basis cache (modes_cache.c's folder; NULL: none): a component found there is read, a new one saved */
+} ole_cms_opts;
 /* the components of m (s: its droppers' DOF pairs) */
 int ole_cms_build(const ole_model *m, const ole_system *s, const ole_cms_opts *o, ole_cms *c, char *err, size_t errlen);
 void ole_cms_free(ole_cms *c);
@@ -78,7 +83,10 @@ void ole_cms_add_row(const ole_cms *c, int dof, double coef, double *dense, int 
 void ole_cms_expand(const ole_cms *c, const double *x, double *u);
 /* the reduced matrices T^T M T, T^T K T on x (nx x nx, full storage) */
 int ole_cms_matrices(const ole_cms *c, ole_csc *Mr, ole_csc *Kr);
-/* a component's key for the cache (cms_cache.c): the hash of what determines its basis */
+/* the cache (cms_cache.c): a component's key (the hash of what determines its basis); its entry saved
+ * (0 or -1) or read into the class (OLE_CACHE_HIT / _ABSENT / _INVALID of modes_cache.h) */
 uint64_t ole_cms_class_key(const ole_cms *c, int cls);
+int ole_cms_cache_save(const char *dir, uint64_t key, const ole_cms_class *k);
+int ole_cms_cache_load(const char *dir, uint64_t key, int resflex, ole_cms_class *k);
 
 #endif

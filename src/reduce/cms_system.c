@@ -195,11 +195,12 @@ static void tolerance_scales(ole_csys *cs)
     }
 }
 
-int ole_csys_init(ole_csys *cs, const ole_system *s, double fmax_hz, int static_correction, char *err, size_t errlen)
+int ole_csys_init(ole_csys *cs, const ole_system *s, double fmax_hz, int static_correction, const char *cache_dir,
+                  char *err, size_t errlen)
 {
     const ole_model *m = s->m;
     memset(cs, 0, sizeof *cs);
-    ole_cms_opts co = { fmax_hz, static_correction, static_correction };
+    ole_cms_opts co = { fmax_hz, static_correction, static_correction, cache_dir };
     int rc = ole_cms_build(m, s, &co, &cs->c, err, errlen);
     if (rc) return rc;
     const ole_cms *c = &cs->c;

@@ -81,7 +81,9 @@ typedef struct {
     double *rtmp;               /* 2 nx + 4 nB: ole_csys_rhs's scratch */
 } ole_csys;
 
-int ole_csys_init(ole_csys *cs, const ole_system *s, double fmax_hz, int static_correction, char *err, size_t errlen);
+/* the components (cache_dir: the basis cache, NULL: none) and the rows */
+int ole_csys_init(ole_csys *cs, const ole_system *s, double fmax_hz, int static_correction, const char *cache_dir,
+                  char *err, size_t errlen);
 void ole_csys_free(ole_csys *cs);
 /* the pool rows of every span on x into ypool (all: every row; else the droppers' only) */
 void ole_csys_pool_eval(ole_csys *cs, const double *x, int all);

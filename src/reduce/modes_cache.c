@@ -301,3 +301,93 @@ int ole_modes_cache_save(const char *dir, uint64_t key, const ole_msys *ms)
     }
     return 0;
 }
+
+/* ---------------------------------------------------------------- generic entries */
+/* An entry of another kind (the component-mode cache, cms_cache.c): the same name (key.modes), the
+ * same header checks and checksums; its own magic, up to OLE_CACHE_MAXSEC sizes and sections of
+ * 8-byte words, read whole into memory. */
+typedef struct {
+    char magic[8];
+    char version[24];
+    uint64_t key;
+    int64_t n_sz, sz[OLE_CACHE_MAXSEC], n_sec, sec_words[OLE_CACHE_MAXSEC];
+    uint64_t checksum, head_sum;
+} blob_head;
+
+uint64_t ole_cache_fnv(uint64_t h, const void *p, size_t n) { return fnv_bytes(h ? h : FNV_OFF, p, n); }
+uint64_t ole_cache_fnv_words(uint64_t h, const double *p, size_t n) { return fnv_words(h ? h : FNV_OFF, p, n); }
+
+static uint64_t blob_head_sum(const blob_head *h) { return fnv_bytes(FNV_OFF, h, offsetof(blob_head, head_sum)); }
+
+static uint64_t blob_checksum(const ole_cache_blob *b)
+{
+    uint64_t l[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
+    for (int k = 0; k < b->n_sec; k++) {
+        uint64_t lk[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
+        sum4(lk, b->sec[k], b->len[k]);
+        for (int j = 0; j < 4; j++) l[j] = (l[j] ^ fold(lk)) * FNV_PRIME;
+    }
+    return fold(l);
+}
+
+int ole_cache_blob_save(const char *dir, uint64_t key, const char magic[8], const ole_cache_blob *b)
+{
+    if (b->n_sz > OLE_CACHE_MAXSEC || b->n_sec > OLE_CACHE_MAXSEC || make_dirs(dir) != 0) return -1;
+    char path[4200], tmp[4300];
+    entry_path(path, sizeof path, dir, key);
+    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid());
+    blob_head h;
+    memset(&h, 0, sizeof h);
+    memcpy(h.magic, magic, 8);
+    snprintf(h.version, sizeof h.version, "%s", OLESIM_VERSION);
+    h.key = key;
+    h.n_sz = b->n_sz;
+    memcpy(h.sz, b->sz, sizeof(int64_t) * (size_t)b->n_sz);
+    h.n_sec = b->n_sec;
+    for (int k = 0; k < b->n_sec; k++) h.sec_words[k] = (int64_t)b->len[k];
+    h.checksum = blob_checksum(b);
+    h.head_sum = blob_head_sum(&h);
+    FILE *f = fopen(tmp, "wb");
+    int ok = f && fwrite(&h, sizeof h, 1, f) == 1;
+    for (int k = 0; ok && k < b->n_sec; k++) ok = b->len[k] == 0 || fwrite(b->sec[k], 8, b->len[k], f) == b->len[k];
+    if (f) ok = fclose(f) == 0 && ok;
+    if (!ok || rename(tmp, path) != 0) { unlink(tmp); return -1; }
+    return 0;
+}
+
+int ole_cache_blob_load(const char *dir, uint64_t key, const char magic[8], ole_cache_blob *b)
+{
+    char path[4200];
+    entry_path(path, sizeof path, dir, key);
+    memset(b, 0, sizeof *b);
+    int fd = open(path, O_RDONLY | O_NONBLOCK);   /* a FIFO in its place must not block the run */
+    if (fd < 0) return errno == ENOENT ? OLE_CACHE_ABSENT : OLE_CACHE_INVALID;
+    struct stat st;
+    blob_head h;
+    int ok = fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size >= (off_t)sizeof h && read(fd, &h, sizeof h) == (ssize_t)sizeof h;
+    ok = ok && !memcmp(h.magic, magic, 8) && !strncmp(h.version, OLESIM_VERSION, sizeof h.version) && h.key == key &&
+         h.head_sum == blob_head_sum(&h) && h.n_sz >= 0 && h.n_sz <= OLE_CACHE_MAXSEC && h.n_sec >= 0 && h.n_sec <= OLE_CACHE_MAXSEC;
+    size_t words = 0;
+    for (int k = 0; ok && k < h.n_sec; k++) { ok = h.sec_words[k] >= 0; words += (size_t)h.sec_words[k]; }
+    ok = ok && (size_t)st.st_size == sizeof h + 8 * words;   /* truncated or too long */
+    double *buf = ok ? malloc(8 * words + 8) : NULL;
+    ok = ok && buf && (words == 0 || read(fd, buf, 8 * words) == (ssize_t)(8 * words));
+    close(fd);
+    if (ok) {
+        b->buf = buf;
+        b->n_sz = h.n_sz;
+        memcpy(b->sz, h.sz, sizeof(int64_t) * (size_t)h.n_sz);
+        b->n_sec = (int)h.n_sec;
+        double *p = buf;
+        for (int k = 0; k < b->n_sec; k++) { b->sec[k] = p; b->len[k] = (size_t)h.sec_words[k]; p += b->len[k]; }
+        ok = blob_checksum(b) == h.checksum;
+    }
+    if (!ok) { free(buf); memset(b, 0, sizeof *b); return OLE_CACHE_INVALID; }
+    return OLE_CACHE_HIT;
+}
+
+void ole_cache_blob_free(ole_cache_blob *b)
+{
+    free(b->buf);
+    memset(b, 0, sizeof *b);
+}

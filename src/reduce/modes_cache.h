@@ -14,4 +14,21 @@ int ole_modes_cache_load(const char *dir, uint64_t key, const ole_system *s, ole
  * via a temporary file renamed into place; 0 or -1 (nothing left behind) */
 int ole_modes_cache_save(const char *dir, uint64_t key, const ole_msys *ms);
 
+/* entries of another kind in the same folder (cms_cache.c): FNV-1a hashes (h 0: a new one) for their keys,
+ * and an entry of n_sz sizes and n_sec sections of 8-byte words under its own magic, written atomically
+ * (0 or -1) and read whole with every check of the modal entries (OLE_CACHE_HIT: b->buf holds it) */
+#define OLE_CACHE_MAXSEC 16
+uint64_t ole_cache_fnv(uint64_t h, const void *p, size_t n);
+uint64_t ole_cache_fnv_words(uint64_t h, const double *p, size_t n);
+typedef struct {
+    int64_t n_sz, sz[OLE_CACHE_MAXSEC];
+    int n_sec;
+    double *sec[OLE_CACHE_MAXSEC];
+    size_t len[OLE_CACHE_MAXSEC];
+    void *buf;
+} ole_cache_blob;
+int ole_cache_blob_save(const char *dir, uint64_t key, const char magic[8], const ole_cache_blob *b);
+int ole_cache_blob_load(const char *dir, uint64_t key, const char magic[8], ole_cache_blob *b);
+void ole_cache_blob_free(ole_cache_blob *b);
+
 #endif
