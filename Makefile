@@ -34,7 +34,7 @@ TEST_SRC := $(wildcard tests/*.c)
 TEST_OBJ := $(TEST_SRC:tests/%.c=$(BUILD)/tobj/%.o)
 BENCH_SRC := $(wildcard bench/*.c)
 
-.PHONY: bench-modal all test demo demo-all validate route-example bench clean deps sanitize fuzz shared install uninstall dist FORCE
+.PHONY: bench-cms bench-modal all test demo demo-all validate route-example bench clean deps sanitize fuzz shared install uninstall dist FORCE
 all: $(BUILD)/olesim
 
 deps:
@@ -100,6 +100,13 @@ validate: $(BUILD)/olesim
 
 bench: $(BUILD)/olesim $(BENCH_SRC:bench/%.c=$(BUILD)/bench_%)
 	@bash bench/run.sh
+
+# the component-mode benchmarks alone (bench/cms.sh): the targets against the full model, basis cost, long line, profile
+bench-cms: $(BUILD)/olesim $(BENCH_SRC:bench/%.c=$(BUILD)/bench_%)
+	@out=bench/results/$$(date -u +%Y%m%dT%H%MZ)-cms; \
+	{ echo "# olesim component-mode benchmark $$(basename $$out)"; echo; \
+	  echo "machine: $$(nproc) cores, $$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); one core per case"; } > $$out.md; \
+	bash bench/cms.sh $$out && cat $$out.md
 
 # the modal path's benchmarks alone (bench/modal.sh): eigen-solve, cache, modal against full, crossing
 bench-modal: $(BUILD)/olesim $(BENCH_SRC:bench/%.c=$(BUILD)/bench_%)

@@ -21,7 +21,7 @@ export OPENBLAS_NUM_THREADS=1
   awk -F, 'NR == 1 { print "| integrator | modes | rounds | full integration s | modal integration s | full / modal | full run s | modal run s | full / modal |"; print "|---|---|---|---|---|---|---|---|---|"; next }
            { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9 }' "$out-modal-summary.csv"; } >> "$out.md"
 ./build/bench_accuracy "$out-accuracy.csv" "$out-crossing.csv"
-bash bench/plot-accuracy.sh "$out-accuracy.csv" "$out-accuracy"
+bash bench/plot-accuracy.sh "$out-accuracy.csv" "$out-accuracy" "$out-crossing.csv"
 { echo; echo "accuracy against wall time (EN 50318, 300 km/h): $(basename "$out")-accuracy.csv, .png, -sigma.png"; echo;
   awk -F, 'NR == 1 { print "| run | rtol | step s | element m | modes | wall s | error of sigma | largest error | basis first s |"; print "|---|---|---|---|---|---|---|---|---|"; next }
            { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $13, $14, $4, $7, $5, $15 }' "$out-accuracy.csv"

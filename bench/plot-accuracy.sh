@@ -1,17 +1,24 @@
 #!/usr/bin/env bash
-# plot-accuracy.sh CSV OUTBASE: error against wall time, from bench_accuracy: the full model
-# with IDA (labelled by rtol) and Newmark (labelled by step) at 0.25 m and 0.5 m elements, and
-# the modal reduction (labelled by N, basis cached) with Newmark 1 ms and 2 ms (also on the 0.5 m
-# mesh) and IDA.  OUTBASE.png/svg:
-# the largest error of the 7 statistics; OUTBASE-sigma.png/svg: the error of sigma.
+# plot-accuracy.sh CSV OUTBASE [CROSSING.csv]: error against wall time, from bench_accuracy: the full
+# model with IDA (labelled by rtol) and Newmark (labelled by step) at 0.25 m and 0.5 m elements, the
+# modal reduction (labelled by N, basis cached) with Newmark 1 ms and 2 ms (also on the 0.5 m mesh) and
+# IDA, and the component-mode reduction (labelled by f_max, components cached) with Newmark and IDA;
+# with CROSSING.csv the crossing pairs of each reduction (its cheapest run within 0.5 N against the
+# fastest full run within it) are circled.  OUTBASE.png/svg: the largest error of the 7 statistics;
+# OUTBASE-sigma.png/svg: the error of sigma.
 set -eu
-csv=$1; out=$2
+csv=$1; out=$2; crossing=${3:-}
 command -v gnuplot > /dev/null || { echo "plot-accuracy: gnuplot is missing" >&2; exit 1; }
 gp=$(mktemp)
 trap 'rm -f "$gp"' EXIT
 # plot_one OUTFILE-BASE COLUMN YLABEL TITLE
 plot_one() {
-    local base=$1 c=$2 ylabel=$3 title=$4 term t
+    local base=$1 c=$2 ylabel=$3 title=$4 term t cross=""
+    # the crossing pairs of the metric (std_N: sigma, max: the largest error): circles at their wall time and error
+    local metric=std_N; [ "$c" = 5 ] && metric=max
+    if [ -n "$crossing" ] && [ -f "$crossing" ]; then
+        cross=", \"< awk -F, '\$1 == \\\"$metric\\\" && \$7 != \\\"\\\" { print \$7 \\\",\\\" \$9; print \$12 \\\",\\\" \$13 }' '$crossing'\" using 1:(abs(\$2) < 1e-4 ? 1e-4 : abs(\$2)) with points pt 6 ps 3 lw 2 lc rgb 'black' title 'crossing pairs (0.5 N)'"
+    fi
     for term in png svg; do
         if [ $term = png ]; then t="pngcairo size 1000,650"; else t="svg size 1000,650"; fi
         cat > "$gp" <<GP
@@ -21,7 +28,7 @@ set datafile separator ','
 set logscale xy
 set grid
 set key outside right
-set xlabel 'wall time of the run (s): EN 50318 reference, 300 km/h, one core; modal: cached basis'
+set xlabel 'wall time of the run (s): EN 50318 reference, 300 km/h, one core; reduced: cached basis'
 set ylabel '$ylabel'
 set title '$title'
 set arrow from graph 0, first 0.5 to graph 1, first 0.5 nohead dt 2 lc rgb 'gray40'
@@ -42,13 +49,20 @@ plot "< grep '^ida,' '$csv'" using 4:(e($c)) with linespoints pt 7 lw 2 title 'f
      "< grep '^modal-newmark-h0.5m,' '$csv'" using 4:(e($c)) with linespoints pt 10 dt 2 lc rgb 'salmon' title 'modal Newmark 1 ms, 0.5 m', \\
      "< grep '^modal-newmark-2ms-h0.5m,' '$csv'" using 4:(e($c)) with linespoints pt 12 dt 2 lc rgb 'brown' title 'modal Newmark 2 ms, 0.5 m', \\
      "< grep '^modal-ida,' '$csv'" using 4:(e($c)) with linespoints pt 11 lw 2 lc rgb 'dark-orange' title 'modal IDA', \\
-     "< grep '^modal-ida,' '$csv'" using 4:(e($c)):(sprintf('%d', column(14))) with labels offset 0,-1 font ',8' tc rgb 'dark-orange' notitle
+     "< grep '^modal-ida,' '$csv'" using 4:(e($c)):(sprintf('%d', column(14))) with labels offset 0,-1 font ',8' tc rgb 'dark-orange' notitle, \\
+     "< grep '^cms-newmark,' '$csv'" using 4:(e($c)) with linespoints pt 13 lw 2 lc rgb 'forest-green' title 'CMS Newmark 1 ms', \\
+     "< grep '^cms-newmark,' '$csv'" using 4:(e($c)):(sprintf('%g Hz', column(18))) with labels offset 0,1 font ',8' tc rgb 'forest-green' notitle, \\
+     "< grep '^cms-newmark-2ms,' '$csv'" using 4:(e($c)) with linespoints pt 12 lw 2 lc rgb 'dark-green' title 'CMS Newmark 2 ms', \\
+     "< grep '^cms-newmark-h0.5m,' '$csv'" using 4:(e($c)) with linespoints pt 14 dt 2 lc rgb 'olive' title 'CMS Newmark 1 ms, 0.5 m', \\
+     "< grep '^cms-newmark-2ms-h0.5m,' '$csv'" using 4:(e($c)) with linespoints pt 15 dt 2 lc rgb 'sea-green' title 'CMS Newmark 2 ms, 0.5 m', \\
+     "< grep '^cms-ida,' '$csv'" using 4:(e($c)) with linespoints pt 5 lw 2 lc rgb 'web-blue' title 'CMS IDA', \\
+     "< grep '^cms-ida,' '$csv'" using 4:(e($c)):(sprintf('%g Hz', column(18))) with labels offset 0,-1 font ',8' tc rgb 'web-blue' notitle$cross
 GP
         gnuplot "$gp"
         mv "$base.$term.tmp" "$base.$term"
     done
 }
 plot_one "$out" 5 'largest error of the 7 statistics (N, mm) against IDA rtol 1e-6' \
-    'Accuracy against cost: full (tolerance, step, element) and modal (N modes, labelled)'
+    'Accuracy against cost: full (tolerance, step, element), modal (N modes) and CMS (f_max), labelled'
 plot_one "$out-sigma" 7 'error of sigma (N) against IDA rtol 1e-6' \
-    'Accuracy of sigma against cost: full (tolerance, step, element) and modal (N modes, labelled)'
+    'Accuracy of sigma against cost: full (tolerance, step, element), modal (N modes) and CMS (f_max), labelled'

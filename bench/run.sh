@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # run.sh: `make bench`: runs the benchmark cases (bench/bench.c), the one-core
 # streaming rate (bench/membw.c), the modal path (bench/modal.sh: eigen-solve, basis cache,
-# modal against full side by side, the accuracy-against-cost curve with the crossing point), the cost of a route's
+# modal against full side by side, the accuracy-against-cost curve with the crossing point), component modes
+# (bench/cms.sh: against full in turn, basis cost against the line, a 100-span line, profile), the cost of a route's
 # outputs (bench/route_output.c) and of a route against its length (bench/route.c, Newmark and
 # IDA); writes bench/results/<date>.csv, -membw.csv, -eigen.csv, -cache.csv, -modal.csv,
-# -modal-summary.csv, -accuracy.csv, -crossing.csv, -route-output.csv, -route.csv
+# -modal-summary.csv, -accuracy.csv, -crossing.csv, -cms.csv, -cms-summary.csv, -cms-basis.csv, -cms-long.csv,
+# -cms-profile.csv, -route-output.csv, -route.csv
 # and .png, and a .md with the machine described.  Quote ratios from one run:
 # the machine is shared.  (The no-allocation-in-the-loop check is tests/valgrind.sh.)
 set -eu
@@ -26,6 +28,7 @@ out=bench/results/$stamp
   awk -F, 'NR == 1 { print "| unknowns | working set MB | GB/s | floor us / step |"; print "|---|---|---|---|"; next }
            { printf "| %s | %s | %s | %s |\n", $1, $2, $3, $4 }' "$out-membw.csv"; } >> "$out.md"
 bash bench/modal.sh "$out"   # the modal path: eigen-solve, cache, side by side, accuracy and crossing
+bash bench/cms.sh "$out"     # component modes: the targets, basis cost against the line, the 100-span line, profile
 ./build/bench_route_output "$out-route-output.csv"
 { echo; echo "a route run's outputs (post-processing, files, plots) on synthetic routes of 1300 m sections, two pantographs, 200 km/h, 1 kHz: $(basename "$out")-route-output.csv"; echo;
   awk -F, 'NR == 1 { print "| sections | length m | samples | postprocess s | write s | plot s | folder MB |"; print "|---|---|---|---|---|---|---|"; next }
@@ -35,4 +38,4 @@ bash bench/modal.sh "$out"   # the modal path: eigen-solve, cache, side by side,
   awk -F, 'NR == 1 { print "| case | integrator | sections | route m | simulated s | wall s | wall / simulated | ratio | most active | peak MB |"; print "|---|---|---|---|---|---|---|---|---|---|"; next }
            { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10 }' "$out-route.csv"; } >> "$out.md"
 cat "$out.md"
-echo "bench: wrote $out.csv, $out-membw.csv, $out-eigen.csv, $out-cache.csv, $out-modal.csv, $out-modal-summary.csv, $out-accuracy.csv, $out-crossing.csv, $out-route-output.csv, $out-route.csv and $out.md"
+echo "bench: wrote $out.csv, $out-membw.csv, $out-eigen.csv, $out-cache.csv, $out-modal.csv, $out-modal-summary.csv, $out-accuracy.csv, $out-crossing.csv, $out-cms*.csv, $out-route-output.csv, $out-route.csv and $out.md"

@@ -19,6 +19,12 @@
 
 #define CNM_DT_S 1e-3
 #define CNM_MAXIT 20
+/* A span ahead of the disturbance is at rest: its basis coordinates exactly 0, not computed.  It starts to
+ * move when the interface solve puts more than this on one of its two masts' DOFs (m, rad): the implicit
+ * step's coupling reaches every mast at once, decaying some 1e-2 to 1e-4 per span (measured on the
+ * reference catenary), so the spans a few ahead of the wave front receive 1e-20 and less; left at 0 they
+ * change no output digit (the outputs carry 1e-9 m, 1e-6 N).  A moving span never stops again. */
+#define CNM_REST_M 1e-20
 
 typedef struct {
     ole_csys *cs;
@@ -36,6 +42,7 @@ typedef struct {
     int on[OLE_MAX_PANTO], on_new[OLE_MAX_PANTO];
     ole_cgeom g[OLE_MAX_PANTO];
     double uP[OLE_MAX_PANTO][4];
+    unsigned char *active;          /* n_spans: the spans in motion (ole_csys.active points here) */
     long solves, checks;
 } cnm_t;
 
@@ -45,7 +52,8 @@ static void cnm_free(cnm_t *w)
     free(w->xt); free(w->vt); free(w->base); free(w->xp); free(w->tq);
     free(w->xtB); free(w->vtB); free(w->rB); free(w->PB); free(w->DB); free(w->FB); free(w->sb);
     free(w->kind); free(w->wv); free(w->vh); free(w->c); free(w->G); free(w->S); free(w->X); free(w->ebuf); free(w->piv);
-    free(w->zr); free(w->slack); free(w->slack_new);
+    free(w->zr); free(w->slack); free(w->slack_new); free(w->active);
+    if (w->cs) w->cs->active = NULL;
 }
 
 static int cnm_alloc(cnm_t *w, ole_csys *cs, double h)
@@ -58,8 +66,8 @@ static int cnm_alloc(cnm_t *w, ole_csys *cs, double h)
     size_t nx = (size_t)cs->nx + 1, nB = (size_t)cs->c.nB + 1;
     w->cap = cs->nd + cs->np;
     size_t cap = (size_t)w->cap + 1, n = cap + 2 * (size_t)cs->P;
-    w->xt = malloc(sizeof(double) * nx); w->vt = malloc(sizeof(double) * nx);
-    w->base = malloc(sizeof(double) * nx); w->xp = calloc(nx, sizeof(double)); w->tq = malloc(sizeof(double) * nx);
+    w->xt = calloc(nx, sizeof(double)); w->vt = calloc(nx, sizeof(double));   /* (0 on the spans at rest) */
+    w->base = calloc(nx, sizeof(double)); w->xp = calloc(nx, sizeof(double)); w->tq = calloc(nx, sizeof(double));
     w->xtB = malloc(sizeof(double) * nB); w->vtB = malloc(sizeof(double) * nB); w->rB = malloc(sizeof(double) * nB);
     w->PB = malloc(sizeof(double) * nB); w->DB = malloc(sizeof(double) * nB); w->FB = malloc(sizeof(double) * nB);
     w->sb = malloc(sizeof(double) * 3 * nB);
@@ -69,7 +77,9 @@ static int cnm_alloc(cnm_t *w, ole_csys *cs, double h)
     w->ebuf = calloc(cap * ((size_t)cs->kmax + 1), sizeof(double)); w->piv = malloc(sizeof(int) * n);
     w->zr = malloc(sizeof(double) * (2 * (size_t)cs->P + 1));
     w->slack = calloc((size_t)cs->nd + 1, 1); w->slack_new = calloc((size_t)cs->nd + 1, 1);
-    if (!w->xt || !w->vt || !w->base || !w->xp || !w->tq || !w->xtB || !w->vtB || !w->rB || !w->PB || !w->DB || !w->FB || !w->sb ||
+    w->active = calloc((size_t)cs->c.n_spans + 1, 1);
+    cs->active = w->active;
+    if (!w->active ||!w->xt || !w->vt || !w->base || !w->xp || !w->tq || !w->xtB || !w->vtB || !w->rB || !w->PB || !w->DB || !w->FB || !w->sb ||
         !w->kind || !w->wv || !w->vh || !w->c || !w->G || !w->S || !w->X || !w->ebuf || !w->piv || !w->zr || !w->slack ||
         !w->slack_new)
         return OLE_ENUM;
@@ -131,14 +141,16 @@ static void predict(cnm_t *w, double t1, const double *y0, const double *f0)
         const ole_cms_class *k = &c->cl[sp->cls];
         int kk = k->k, ncl = k->ncol, e = sp->eo, nb = sp->nb;
         const double *g[OLE_CMS_NB], *gd[OLE_CMS_NB];
-        double ra[OLE_CMS_NB], rb[OLE_CMS_NB];
+        double ra[OLE_CMS_NB] = { 0 }, rb[OLE_CMS_NB] = { 0 };
         for (int j = 0; j < nb; j++) {
             g[j] = k->G + (size_t)sp->bcol[j] * kk;
             gd[j] = f->GD[sp->cls] + (size_t)sp->bcol[j] * kk;
         }
-        span_predict(kk, x0 + e, v0 + e, a0 + e, k->w2, f->Dinv[sp->cls], c5, w->xt + e, w->vt + e, w->tq + e, w->base + e);
-        ole_cms_dots(kk, nb, g, w->vt + e, ra);     /* G^T vt */
-        ole_cms_dots(kk, nb, gd, w->tq + e, rb);    /* GD^T t */
+        if (w->active[s]) {   /* (at rest: xt, vt, base stay 0 and so do these sums) */
+            span_predict(kk, x0 + e, v0 + e, a0 + e, k->w2, f->Dinv[sp->cls], c5, w->xt + e, w->vt + e, w->tq + e, w->base + e);
+            ole_cms_dots(kk, nb, g, w->vt + e, ra);     /* G^T vt */
+            ole_cms_dots(kk, nb, gd, w->tq + e, rb);    /* GD^T t */
+        }
         for (int j = 0; j < nb; j++) {   /* -alpha G^T vt + gm GD^T t + gm alpha H vt_B on the interface */
             double hv = 0;
             const double *H = f->H[sp->cls] + (size_t)sp->bcol[j] * ncl;
@@ -148,7 +160,10 @@ static void predict(cnm_t *w, double t1, const double *y0, const double *f0)
     }
     memcpy(w->PB, w->rB, sizeof(double) * (size_t)nB);
     ole_band_solve(&f->band, f->L, w->PB);
-    for (int p = 0; p < cs->np; p++) ole_csys_contact_geom(cs, p, t1, &w->g[p]);
+    for (int p = 0; p < cs->np; p++) {
+        ole_csys_contact_geom(cs, p, t1, &w->g[p]);
+        w->active[w->g[p].span] = 1;
+    }
 }
 
 /* span s's segment of xp: the end state with interface displacement increment dB and no low-rank force:
@@ -210,7 +225,13 @@ static void finish(cnm_t *w, double *y1, double *f1)
     }
     ole_band_solve(&f->band, f->L, w->FB);
     for (int i = 0; i < nB; i++) dB[i] = w->PB[i] + w->FB[i];
-    for (int s = 0; s < c->n_spans; s++) span_state(w, s, dB, x1);
+    for (int s = 0; s < c->n_spans; s++) {
+        const ole_cms_span *sp = &c->sp[s];
+        for (int j = 0; j < sp->nb && !w->active[s]; j++)   /* a span at rest moves when its masts do */
+            w->active[s] = fabs(w->xtB[sp->bif[j]] + dB[sp->bif[j]]) > CNM_REST_M;
+        if (w->active[s]) span_state(w, s, dB, x1);
+        else for (int j = 0; j < sp->nb; j++) x1[c->xB[sp->bif[j]]] = w->xtB[sp->bif[j]] + dB[sp->bif[j]];
+    }
     for (int j = 0; j < nw; j++) {   /* the members' own spans: + D^-1 theta e */
         const ole_cms_span *sj = &c->sp[w->wv[j].span];
         const double *di = f->Dinv[sj->cls], *e = w->wv[j].e;
@@ -284,7 +305,18 @@ static int start(void *ctx, double *y0, double *f0, double *g0)
 {
     cnm_t *w = ctx;
     ole_csys *cs = w->cs;
+    for (int p = 0; p < cs->np; p++) {   /* in motion at first: the spans under the pantographs */
+        ole_cgeom g;
+        ole_csys_contact_geom(cs, p, 0.0, &g);
+        w->active[g.span] = 1;
+    }
     ole_csys_rhs(cs, &w->fm, 0.0, y0, f0);
+    const double *a0 = f0 + cs->nx;
+    for (int s = 0; s < cs->c.n_spans; s++) {   /* in motion too: every span the initial accelerations reach */
+        const ole_cms_span *sp = &cs->c.sp[s];
+        for (int i = sp->lo; i < sp->hi && !w->active[s]; i++) w->active[s] = fabs(a0[i]) * w->h4 > CNM_REST_M;
+        if (!w->active[s]) memset(f0 + cs->nx + sp->eo, 0, sizeof(double) * (size_t)cs->c.cl[sp->cls].k);
+    }
     ole_csys_roots(cs, 0.0, y0, g0);
     memcpy(w->slack, cs->act, (size_t)cs->nd);
     for (int p = 0; p < cs->np; p++) w->on[p] = cs->act[cs->nd + p];

@@ -132,7 +132,7 @@ void ole_csys_pool_eval(ole_csys *cs, const double *x, int all)
         const ole_cms_class *k = &c->cl[sp->cls];
         const ole_cpool *P = &cs->pool[sp->cls];
         int r0 = all == 2 ? P->nd : 0, r1 = all ? P->n : P->nd, kk = k->k;
-        if (r1 <= r0) continue;
+        if (r1 <= r0 || (cs->active && !cs->active[s])) continue;   /* a span at rest: its rows stay 0 */
         double *xc = cs->xc, *y = cs->ypool + (size_t)s * cs->maxpool;
         memset(xc, 0, sizeof(double) * (size_t)k->ncol);
         for (int j = 0; j < sp->nb; j++) xc[sp->bcol[j]] += x[c->xB[sp->bif[j]]];

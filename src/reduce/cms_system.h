@@ -79,13 +79,16 @@ typedef struct {
     unsigned char *act;         /* nd + np: slack droppers, closed contacts at the last ole_csys_rhs */
     double *ce;                 /* np x kmax: the contact vectors' basis parts (ole_csys_contact_vec) */
     double *rtmp;               /* 2 nx + 4 nB: ole_csys_rhs's scratch */
+    /* n_spans, or NULL (every span): the spans in motion.  A span at rest (0; cms_newmark.c) has its basis
+     * coordinates exactly 0 and its pool rows are not evaluated (they stay 0) */
+    const unsigned char *active;
 } ole_csys;
 
 /* the components (cache_dir: the basis cache, NULL: none) and the rows */
 int ole_csys_init(ole_csys *cs, const ole_system *s, double fmax_hz, int static_correction, const char *cache_dir,
                   char *err, size_t errlen);
 void ole_csys_free(ole_csys *cs);
-/* the pool rows of every span on x into ypool (all: every row; else the droppers' only) */
+/* the pool rows of every span in motion on x into ypool (all: 1 every row, 2 all but the droppers'; 0 the droppers' only) */
 void ole_csys_pool_eval(ole_csys *cs, const double *x, int all);
 double ole_crow_value(const ole_csys *cs, const ole_crow *r, const double *x);
 /* du = every dropper's elongation at x (du_x = x) */
