@@ -17,7 +17,7 @@ static int build(const ole_model *m, double fmax, int stat, ole_system *s, ole_c
     ole_run_opts o;
     ole_run_opts_default(&m->desc, &o);
     int rc = ole_system_init(s, m, &o, err, sizeof err);
-    ole_cms_opts co = { fmax, stat, stat };
+    ole_cms_opts co = { fmax, stat, stat, NULL };
     if (!rc) rc = ole_cms_build(m, s, &co, c, err, sizeof err);
     if (rc) printf("    %s\n", err);
     return rc;

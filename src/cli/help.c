@@ -9,15 +9,16 @@
 typedef struct { const char *name, *synopsis, *options; } cmd_help;
 
 #define O_SET        "  --set KEY=VALUE       override a model-file field (dotted path; repeatable)\n"
-#define O_INTEGRATOR "  --integrator NAME     ida, newmark or cvode (cvode: modal only); default simulation.integrator\n"
+#define O_INTEGRATOR "  --integrator NAME     ida, newmark or cvode (cvode: modal and cms only); default simulation.integrator\n"
 #define O_TOL        "  --rtol R, --atol M    IDA / CVODE tolerances; default simulation.rtol, simulation.atol_m\n"
 #define O_MODAL      "  --reduction modal     modal reduction (default none), with --modes N or --fmax HZ\n" \
+                     "  --reduction cms       component modes per span (Craig-Bampton), with --fmax HZ\n" \
                      "  --modes N             the N lowest modes\n" \
-                     "  --fmax HZ             every mode up to HZ\n" \
+                     "  --fmax HZ             modal: every mode up to HZ; cms: each span's fixed-interface modes up to HZ\n" \
                      "  --static-correction STEP_M  also a contact-wire correction vector every STEP_M m (default 0: none)\n" \
                      "  --no-static-correction      the modes alone (no dropper correction vectors)\n" \
-                     "  --modes-cache DIR     modal: where the basis is cached (default .modes/ beside the output folder)\n" \
-                     "  --no-modes-cache      modal: compute the basis, neither read nor write the cache\n"
+                     "  --modes-cache DIR     modal, cms: where the basis is cached (default .modes/ beside the output folder)\n" \
+                     "  --no-modes-cache      modal, cms: compute the basis, neither read nor write the cache\n"
 #define O_QUIET      "  --quiet               no summary line, no progress, no warnings on stderr\n"
 #define O_NOPLOTS    "  --no-plots            do not call scripts/plot-run.sh\n"
 #define O_SHORTWIN   "  --allow-short-window  accept a window the run does not cover whole (statistics over the part covered)\n"
@@ -28,6 +29,7 @@ static const cmd_help COMMANDS[] = {
       "                   [--rtol R] [--atol M] [--snapshot X[,X...]] [--allow-short-window] [--all-forces] [--quiet] [--json]\n"
       "                   [--no-plots] [--pantographs N]\n"
       "  olesim run MODEL --reduction modal (--modes N | --fmax HZ) [--static-correction STEP_M | --no-static-correction] ...\n"
+      "  olesim run MODEL --reduction cms --fmax HZ [--no-static-correction] ...\n"
       "  olesim run ROUTE [--speed KMH] [--set KEY=VALUE]... [--integrator newmark|ida] [--out DIR] [--rtol R] [--atol M]\n"
       "                   [--pantographs N] [--quiet] [--json] [--no-plots]\n",
       "  --speed KMH           train speed (default simulation.speed_kmh)\n"
@@ -44,7 +46,8 @@ static const cmd_help COMMANDS[] = {
     { "validate",
       "  olesim validate [CASE ...] [--json FILE] [--set KEY=VALUE]... [--integrator ida|newmark|cvode]\n"
       "                   [--rtol R] [--atol M] [--allow-short-window] [--quiet] [--no-plots]\n"
-      "  olesim validate [CASE ...] --reduction modal (--modes N | --fmax HZ) ...\n",
+      "  olesim validate [CASE ...] --reduction modal (--modes N | --fmax HZ) ...\n"
+      "  olesim validate [CASE ...] --reduction cms --fmax HZ ...\n",
       "  CASE                  a validation case file (default every validation/en50318/*.yaml);\n"
       "                        each runs into out/NAME/, NAME the case's name\n"
       "  --json FILE           write the table as JSON to FILE\n"
@@ -82,15 +85,18 @@ static const cmd_help COMMANDS[] = {
       "  --out DIR             the sweep folder (default out/sweep-MODEL)\n"
       "  --list                print one self-contained shell command per case, run nothing\n"
       "  --collect DIR         gather DIR/case-*/ into DIR/results.csv\n"
-      "  --speed KMH, --set KEY=VALUE, --integrator NAME, --reduction modal, --modes N, --fmax HZ,\n"
+      "  --speed KMH, --set KEY=VALUE, --integrator NAME, --reduction modal|cms, --modes N, --fmax HZ,\n"
       "  --rtol R, --atol M, --no-static-correction, --modes-cache DIR, --no-modes-cache,\n"
       "  --allow-short-window  passed to every case's run\n"
       "  --quiet               no progress lines\n" },
     { "compare",
       "  olesim compare MODEL [--speed KMH] --modes N1,N2,... [--integrator ida|cvode|newmark] [--out DIR]\n"
       "                   [--rtol R] [--atol M] [--set KEY=VALUE]... [--shared-basis] [--no-plots] [--quiet]\n"
-      "                   [--static-correction STEP_M | --no-static-correction]\n",
+      "                   [--static-correction STEP_M | --no-static-correction]\n"
+      "  olesim compare MODEL [--modes N1,N2,...] --reduction cms --fmax F1,F2,... [options]\n",
       "  --modes N1,N2,...     the numbers of modes to compare with the full model (up to 64)\n"
+      "  --reduction cms       also component-mode rows, one per --fmax value\n"
+      "  --fmax F1,F2,...      with --reduction cms: each span's fixed-interface modes up to F Hz (up to 64)\n"
       "  --speed KMH           train speed (default simulation.speed_kmh)\n"
       O_INTEGRATOR O_TOL O_SET
       "                        (the statistics are the chosen integrator's; the full model and every N\n"
