@@ -330,7 +330,12 @@ static int sample(void *ctx, ole_results *r, size_t k, double t, const double *y
     return ole_csys_sample(((cnm_t *)ctx)->cs, r, k, t, y, err, errlen);
 }
 
-static int flush(void *ctx, ole_results *r, char *err, size_t errlen) { (void)ctx; (void)r; (void)err; (void)errlen; return OLE_OK; }
+static int flush(void *ctx, ole_results *r, char *err, size_t errlen)
+{
+    (void)err; (void)errlen;
+    ole_csys_flush(((cnm_t *)ctx)->cs, r);
+    return OLE_OK;
+}
 
 static const double *contact_state(void *ctx, double t, const double *y)
 {

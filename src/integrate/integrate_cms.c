@@ -21,7 +21,12 @@ static int t_sample(void *c, ole_results *r, size_t k, double t, const double *y
 {
     return ole_csys_sample(((ole_cnewton *)c)->cs, r, k, t, y, err, errlen);
 }
-static int t_flush(void *c, ole_results *r, char *err, size_t errlen) { (void)c; (void)r; (void)err; (void)errlen; return OLE_OK; }
+static int t_flush(void *c, ole_results *r, char *err, size_t errlen)
+{
+    (void)err; (void)errlen;
+    ole_csys_flush(((ole_cnewton *)c)->cs, r);
+    return OLE_OK;
+}
 static const double *t_contact_state(void *c, double t, const double *y) { return ole_csys_contact_state(((ole_cnewton *)c)->cs, t, y); }
 
 static int integrate_sundials(ole_csys *cs, const ole_run_opts *o, ole_results *r, int cvode, char *err, size_t errlen)

@@ -174,6 +174,7 @@ void ole_csys_free(ole_csys *cs)
     free(cs->pool); free(cs->drow); free(cs->fun_nc); free(cs->fun_dof); free(cs->fun_coef); free(cs->frow);
     free(cs->rec_dof); free(cs->rrow); free(cs->ypool); free(cs->xc); free(cs->du); free(cs->du_x); free(cs->kd);
     free(cs->rdu); free(cs->yfull); free(cs->umax); free(cs->act); free(cs->ce); free(cs->rtmp);
+    free(cs->qdu); free(cs->qkd); free(cs->quc);
     ole_cms_free(&cs->c);
     memset(cs, 0, sizeof *cs);
 }
@@ -256,8 +257,11 @@ int ole_csys_init(ole_csys *cs, const ole_system *s, double fmax_hz, int static_
         cs->act = calloc(nd + (size_t)cs->np, 1);
         cs->ce = calloc((size_t)(cs->np ? cs->np : 1) * ((size_t)cs->kmax + 1), sizeof(double));
         cs->rtmp = calloc(2 * nx + 4 * (size_t)c->nB + 1, sizeof(double));
+        cs->qdu = malloc(sizeof(double) * nd * OLE_CMS_QCAP);
+        cs->qkd = malloc(sizeof(double) * ((size_t)cs->n_fun + 1) * OLE_CMS_QCAP);
+        cs->quc = malloc(sizeof(double) * ((size_t)m->n_masts + 1) * OLE_CMS_QCAP);
         if (!cs->ypool || !cs->xc || !cs->du || !cs->du_x || !cs->kd || !cs->rdu || !cs->yfull || !cs->umax || !cs->act || !cs->ce ||
-            !cs->rtmp)
+            !cs->rtmp || !cs->qdu || !cs->qkd || !cs->quc)
             rc = OLE_ENUM;
         else {
             for (size_t i = 0; i < nx; i++) cs->du_x[i] = NAN;   /* du is not B x of any state yet */
@@ -667,6 +671,27 @@ int ole_csys_sample(ole_csys *cs, ole_results *r, size_t k, double t, const doub
     contacts_into_yfull(cs, t, y, mc);
     for (int p = 0; p < cs->np; p++)
         if (mc[p].lift != 0.0) ole_recovery_lift(cs->s, cs->n_fun, cs->fun_nc, cs->fun_dof, cs->fun_coef, &mc[p], cs->kd, cs->rdu);
-    const ole_line_rec rq = { cs->rdu, cs->kd, cs->kd + nm, cs->kd + 2 * nm };
-    return ole_record_sample_rq(cs->s, r, k, t, cs->yfull, &rq, err, errlen);
+    if (cs->nq && cs->qk0 + (size_t)cs->nq != k) ole_csys_flush(cs, r);   /* (samples come in order) */
+    int rc = ole_record_sample_contacts(cs->s, r, k, t, cs->yfull, err, errlen);
+    if (rc) return rc;
+    int j = cs->nq++;
+    if (!j) cs->qk0 = k;
+    for (int d = 0; d < cs->nd; d++) cs->qdu[(size_t)d * OLE_CMS_QCAP + j] = cs->rdu[d];
+    for (int i = 0; i < cs->n_fun; i++) cs->qkd[(size_t)i * OLE_CMS_QCAP + j] = cs->kd[i];
+    for (int i = 0; i < nm; i++) {
+        int dof = cs->m->nodes[cs->m->mast_node_c[i]].dof_u;
+        cs->quc[(size_t)i * OLE_CMS_QCAP + j] = dof >= 0 ? cs->yfull[dof] : 0.0;
+    }
+    if (cs->nq == OLE_CMS_QCAP) ole_csys_flush(cs, r);
+    return OLE_OK;
+}
+
+void ole_csys_flush(ole_csys *cs, ole_results *r)
+{
+    if (!cs->nq) return;
+    int nm = cs->m->n_masts;
+    const ole_line_block b = { cs->nq, OLE_CMS_QCAP, cs->qdu, cs->qkd, cs->qkd + (size_t)nm * OLE_CMS_QCAP,
+                               cs->qkd + 2 * (size_t)nm * OLE_CMS_QCAP, cs->quc, NULL };
+    ole_record_block(cs->s, r, cs->qk0, &b);
+    cs->nq = 0;
 }

@@ -82,7 +82,12 @@ typedef struct {
     /* n_spans, or NULL (every span): the spans in motion.  A span at rest (0; cms_newmark.c) has its basis
      * coordinates exactly 0 and its pool rows are not evaluated (they stay 0) */
     const unsigned char *active;
+    /* the samples' line quantities queued and recorded as blocks (ole_record_block): [quantity][OLE_CMS_QCAP] */
+    int nq;
+    size_t qk0;                 /* the queue's first sample */
+    double *qdu, *qkd, *quc;    /* nd, n_fun, n_masts series */
 } ole_csys;
+#define OLE_CMS_QCAP 64
 
 /* the components (cache_dir: the basis cache, NULL: none) and the rows */
 int ole_csys_init(ole_csys *cs, const ole_system *s, double fmax_hz, int static_correction, const char *cache_dir,
@@ -111,7 +116,10 @@ void ole_csys_line_forces(ole_csys *cs, double t, const double *y, double *rv, d
 void ole_csys_rhs(ole_csys *cs, const ole_cfac *fm, double t, const double *y, double *f);
 void ole_csys_roots(ole_csys *cs, double t, const double *y, double *g);
 const double *ole_csys_contact_state(ole_csys *cs, double t, const double *y);
+/* sample k: its contact part recorded now, its line quantities queued (recorded when the queue is full,
+ * or by ole_csys_flush: before reading r) */
 int ole_csys_sample(ole_csys *cs, ole_results *r, size_t k, double t, const double *y, char *err, size_t errlen);
+void ole_csys_flush(ole_csys *cs, ole_results *r);
 /* y = K_r a + M_r b (nx; sb: 4 nB scratch) */
 void ole_csys_km(const ole_csys *cs, const double *a, const double *b, double *y, double *sb);
 /* the span kernels: out[j] = row[j] . x (nr rows of nq), y += sum_j c[j] row[j] */

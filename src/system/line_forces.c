@@ -113,25 +113,16 @@ static void from_dofs(const ole_system *s, ole_results *r, size_t k, const doubl
     }
 }
 
-/* the same quantities recovered by a reduced model */
-static void from_recovered(const ole_system *s, ole_results *r, size_t k, const ole_line_rec *rq)
-{
-    const ole_model *m = s->m;
-    size_t ns = r->n_samples;
-    for (int d = 0; d < s->nd; d++)
-        r->dropper_N[(size_t)d * ns + k] = fmax(0.0, s->d_flin0[d] + s->d_k[d] * rq->du[d]);
-    for (int i = 0; i < m->n_masts; i++) {
-        r->support_N[(size_t)i * ns + k] = ole_support_static_N(m, i) + rq->sup_dyn[i];
-        r->msg_kappa[(size_t)i * ns + k] = r->msg_node[i] < 0 ? 0.0 : r->kappa0[r->n_sloc + i] + rq->msg_kd[i];
-    }
-}
-
 void ole_line_forces_sample_rq(const ole_system *s, ole_results *r, size_t k, const double *y, const ole_line_rec *rq)
 {
     const ole_model *m = s->m;
     size_t ns = r->n_samples;
-    if (rq) from_recovered(s, r, k, rq);
-    else from_dofs(s, r, k, y);
+    if (rq) {   /* a reduced model's quantities: a block of one sample */
+        const ole_line_block b = { 1, 1, rq->du, rq->sup_dyn, rq->msg_kd, rq->cw_kd, NULL, y };
+        ole_line_forces_block(s, r, k, &b);
+        return;
+    }
+    from_dofs(s, r, k, y);
     double ka = m->desc.steady_arm_stiffness_N_m;
     for (int i = 0; i < m->n_masts; i++) {
         double uc = dofv(y, m->nodes[m->mast_node_c[i]].dof_u);
@@ -141,6 +132,39 @@ void ole_line_forces_sample_rq(const ole_system *s, ole_results *r, size_t k, co
     int np = r->force_N && r->x_m ? (r->n_panto < OLE_MAX_PANTO ? r->n_panto : OLE_MAX_PANTO) : 0;
     for (int p = 0; p < np; p++) { px[p] = r->x_m[(size_t)p * ns + k]; pf[p] = r->force_N[(size_t)p * ns + k]; }
     for (int i = 0; i < r->n_sloc; i++)   /* the static curvature plus the motion's */
-        r->cw_kappa[(size_t)i * ns + k] = r->kappa0[i] + (rq ? rq->cw_kd[i] + ole_node_curvature_of_loads(m, r->sloc_node[i], px, pf, np)
-                                                            : ole_node_curvature_loaded(m, r->sloc_node[i], y, px, pf, np));
+        r->cw_kappa[(size_t)i * ns + k] = r->kappa0[i] + ole_node_curvature_loaded(m, r->sloc_node[i], y, px, pf, np);
+}
+
+/* a block's quantities series by series: each series' nq samples are written together (a series is
+ * n_samples long: one value per series per sample would touch a page per series and sample) */
+void ole_line_forces_block(const ole_system *s, ole_results *r, size_t k0, const ole_line_block *b)
+{
+    const ole_model *m = s->m;
+    size_t ns = r->n_samples, nq = (size_t)b->nq, ld = (size_t)b->ld;
+    for (int d = 0; d < s->nd; d++) {
+        const double *du = b->du + (size_t)d * ld;
+        double *o = r->dropper_N + (size_t)d * ns + k0;
+        for (size_t j = 0; j < nq; j++) o[j] = fmax(0.0, s->d_flin0[d] + s->d_k[d] * du[j]);
+    }
+    double ka = m->desc.steady_arm_stiffness_N_m;
+    for (int i = 0; i < m->n_masts; i++) {
+        const double *sd = b->sup_dyn + (size_t)i * ld, *mk = b->msg_kd + (size_t)i * ld;
+        double *os = r->support_N + (size_t)i * ns + k0, *om = r->msg_kappa + (size_t)i * ns + k0, *oa = r->arm_N + (size_t)i * ns + k0;
+        for (size_t j = 0; j < nq; j++) {
+            double uc = b->uc ? b->uc[(size_t)i * ld + j] : dofv(b->y, m->nodes[m->mast_node_c[i]].dof_u);
+            os[j] = ole_support_static_N(m, i) + sd[j];
+            om[j] = r->msg_node[i] < 0 ? 0.0 : r->kappa0[r->n_sloc + i] + mk[j];
+            oa[j] = i > 0 && i + 1 < m->n_masts ? ole_arm_static_N(m, i) - ka * uc : 0.0;
+        }
+    }
+    int np = r->force_N && r->x_m ? (r->n_panto < OLE_MAX_PANTO ? r->n_panto : OLE_MAX_PANTO) : 0;
+    for (int i = 0; i < r->n_sloc; i++) {   /* the static curvature plus the motion's, with the contact forces of each sample */
+        const double *kd = b->cw_kd + (size_t)i * ld;
+        double *o = r->cw_kappa + (size_t)i * ns + k0;
+        for (size_t j = 0; j < nq; j++) {
+            double px[OLE_MAX_PANTO], pf[OLE_MAX_PANTO];   /* (record.c sets them first) */
+            for (int p = 0; p < np; p++) { px[p] = r->x_m[(size_t)p * ns + k0 + j]; pf[p] = r->force_N[(size_t)p * ns + k0 + j]; }
+            o[j] = r->kappa0[i] + (kd[j] + ole_node_curvature_of_loads(m, r->sloc_node[i], px, pf, np));
+        }
+    }
 }

@@ -22,6 +22,15 @@ typedef struct {
 /* the same with those quantities given (rq; NULL: from y): y is then read only at the contact
  * wire's node at every mast (steady arms) */
 void ole_line_forces_sample_rq(const ole_system *s, ole_results *r, size_t k, const double *y, const ole_line_rec *rq);
+/* nq consecutive samples k0 .. k0 + nq - 1 of a reduced model at once (ole_line_rec's quantities, each
+ * series' nq values together: [quantity][ld]); uc (n_masts x nq): the contact wire's u at every mast, or
+ * NULL with nq 1: from the full-layout state y.  The samples' contact forces must be recorded first */
+typedef struct {
+    int nq, ld;                 /* samples; the arrays' series stride (>= nq) */
+    const double *du, *sup_dyn, *msg_kd, *cw_kd, *uc;
+    const double *y;
+} ole_line_block;
+void ole_line_forces_block(const ole_system *s, ole_results *r, size_t k0, const ole_line_block *b);
 /* each mast's support reaction minus its static value as a linear functional of the free DOFs,
  * sum_j coef[j] u[dof[j]] (n_masts x OLE_SUP_ROW, dof -1 past the used entries): -k_s u_m when
  * spring-supported, the row of the full K at the support when fixed; OLE_ENUM: out of memory */

@@ -91,6 +91,28 @@ int ole_record_sample_rq(const ole_system *s, ole_results *r, size_t k, double t
 {
     const ole_model *m = s->m;
     size_t ns = r->n_samples;
+    int rc = ole_record_sample_contacts(s, r, k, t, y, err, errlen);
+    if (rc) return rc;
+    for (int i = 0; i < m->n_masts; i++) {
+        int dof = m->nodes[m->mast_node_c[i]].dof_u;
+        r->uplift_m[(size_t)i * ns + k] = dof >= 0 ? y[dof] : 0.0;
+    }
+    ole_snapshot_take(s, r, k, y);
+    ole_line_forces_sample_rq(s, r, k, y, rq);
+    return OLE_OK;
+}
+
+void ole_record_block(const ole_system *s, ole_results *r, size_t k0, const ole_line_block *b)
+{
+    size_t ns = r->n_samples, nq = (size_t)b->nq;
+    for (int i = 0; i < s->m->n_masts; i++)
+        memcpy(r->uplift_m + (size_t)i * ns + k0, b->uc + (size_t)i * (size_t)b->ld, sizeof(double) * nq);
+    ole_line_forces_block(s, r, k0, b);
+}
+
+int ole_record_sample_contacts(const ole_system *s, ole_results *r, size_t k, double t, const double *y, char *err, size_t errlen)
+{
+    size_t ns = r->n_samples;
     r->t_s[k] = t;
     for (int p = 0; p < s->np; p++) {
         ole_contact c;
@@ -119,12 +141,6 @@ int ole_record_sample_rq(const ole_system *s, ole_results *r, size_t k, double t
             return OLE_ENUM;
         }
     }
-    for (int i = 0; i < m->n_masts; i++) {
-        int dof = m->nodes[m->mast_node_c[i]].dof_u;
-        r->uplift_m[(size_t)i * ns + k] = dof >= 0 ? y[dof] : 0.0;
-    }
-    ole_snapshot_take(s, r, k, y);
-    ole_line_forces_sample_rq(s, r, k, y, rq);
     return OLE_OK;
 }
 

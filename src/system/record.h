@@ -18,6 +18,11 @@ int ole_record_sample(const ole_system *s, ole_results *r, size_t k, double t, c
  * and at the contact wire's node at every mast (uplift_m, arm_N) */
 int ole_record_sample_rq(const ole_system *s, ole_results *r, size_t k, double t, const double *y, const ole_line_rec *rq,
                          char *err, size_t errlen);
+/* its two parts: the pantographs' (contact point, force, head, wire; the divergence checks) of sample k,
+ * and for a reduced model a block of nq consecutive samples k0 .. of the rest (line_forces.h: b->uc the
+ * contact wire's u at every mast, the uplift) once their contact parts are recorded */
+int ole_record_sample_contacts(const ole_system *s, ole_results *r, size_t k, double t, const double *y, char *err, size_t errlen);
+void ole_record_block(const ole_system *s, ole_results *r, size_t k0, const ole_line_block *b);
 void ole_record_event(ole_results *r, double t, double x, int kind, int index);
 /* root i of ole_system_roots crossed in direction dir (+1 rising, -1 falling) */
 void ole_record_root(const ole_system *s, ole_results *r, double t, const double *y, int i, int dir);
