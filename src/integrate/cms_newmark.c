@@ -238,7 +238,15 @@ static void finish(cnm_t *w, double *y1, double *f1)
         double th = w->X[j], *xe = x1 + sj->eo;
         for (int q = 0; q < c->cl[sj->cls].k; q++) xe[q] += th * di[q] * e[q];
     }
-    rates(nx, w->ca, w->cv, x1, w->xt, w->vt, v1, f1, a1);
+    for (int i = 0; i < nB; i++) {   /* the rates of the interface, then of every span in motion (at rest: 0) */
+        int p = c->xB[i];
+        rates(1, w->ca, w->cv, x1 + p, w->xt + p, w->vt + p, v1 + p, f1 + p, a1 + p);
+    }
+    for (int s = 0; s < c->n_spans; s++)
+        if (w->active[s]) {
+            int e = c->sp[s].eo;
+            rates(c->cl[c->sp[s].cls].k, w->ca, w->cv, x1 + e, w->xt + e, w->vt + e, v1 + e, f1 + e, a1 + e);
+        }
     memcpy(y1 + 2 * nx, w->X + nw, sizeof(double) * 2 * (size_t)P);
 }
 

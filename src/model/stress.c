@@ -158,16 +158,23 @@ double ole_node_curvature_recovered(const ole_model *m, int i, const double *u)
     return ole_node_curvature_loaded(m, i, u, NULL, NULL, 0);
 }
 
+int ole_node_loaded(const ole_model *m, int i, const double *load_x, const double *load_N, int n_loads)
+{
+    int first, end;
+    ole_mesh_wire_range(m, m->nodes[i].wire, &first, &end);
+    double x0 = m->nodes[i > first ? i - 1 : i].x_m, x1 = m->nodes[i + 1 < end ? i + 1 : i].x_m;
+    for (int l = 0; l < n_loads; l++)
+        if (load_x[l] >= x0 && load_x[l] <= x1 && load_N[l] != 0.0) return 1;
+    return 0;
+}
+
 double ole_node_curvature_of_loads(const ole_model *m, int i, const double *load_x, const double *load_N, int n_loads)
 {
     const ole_wire_def *w = m->nodes[i].wire == OLE_WIRE_CONTACT ? &m->desc.contact : &m->desc.messenger;
     if (!(w->EI_Nm2 > 0) || !(w->tension_N > 0) || n_loads <= 0) return 0.0;
     int first, end, n = 0;
     ole_mesh_wire_range(m, m->nodes[i].wire, &first, &end);
-    double x0 = m->nodes[i > first ? i - 1 : i].x_m, x1 = m->nodes[i + 1 < end ? i + 1 : i].x_m;
-    int near = 0;   /* no load on the node's two elements: the loads' part is 0 (what the sum below gives) */
-    for (int l = 0; l < n_loads && !near; l++) near = load_x[l] >= x0 && load_x[l] <= x1 && load_N[l] != 0.0;
-    if (!near) return 0.0;
+    if (!ole_node_loaded(m, i, load_x, load_N, n_loads)) return 0.0;   /* (what the sum below gives) */
     double lam = sqrt(w->EI_Nm2 / w->tension_N), beta = 0.5 / sqrt(w->tension_N * w->EI_Nm2);
     double sum = 0;
     for (int side = -1; side <= 1; side += 2) {   /* ole_node_curvature_loaded's sides, with zero end values */

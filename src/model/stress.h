@@ -26,6 +26,8 @@ int ole_curvature_dofs(const ole_model *m, int node, int *dofs);
  *   ole_node_curvature_loaded(m, i, u, loads) = sum_c coef[c] u[dofs[c]] + ole_node_curvature_of_loads(m, i, loads)
  * (to rounding).  The loads' part (u = 0; exactly 0 when no load lies on an element at node i): */
 double ole_node_curvature_of_loads(const ole_model *m, int node, const double *load_x, const double *load_N, int n_loads);
+/* 1 when a load (N != 0) lies on one of the two elements at the node (else its loads' part is exactly 0) */
+int ole_node_loaded(const ole_model *m, int node, const double *load_x, const double *load_N, int n_loads);
 /* the coefficients of u (dofs, coef: <= 6 each; scratch: n_dof zeros, left zero); returns their count.
  * A reduced model recovers sum_c coef[c] u[dofs[c]] as one row of its basis (modal_system.c) */
 int ole_curvature_functional(const ole_model *m, int node, double *scratch, int *dofs, double *coef);

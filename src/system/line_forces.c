@@ -158,13 +158,20 @@ void ole_line_forces_block(const ole_system *s, ole_results *r, size_t k0, const
         }
     }
     int np = r->force_N && r->x_m ? (r->n_panto < OLE_MAX_PANTO ? r->n_panto : OLE_MAX_PANTO) : 0;
+    double lo = INFINITY, hi = -INFINITY;   /* where the block's contact points were: only the locations there carry loads */
+    for (int p = 0; p < np; p++)
+        for (size_t j = 0; j < nq; j++) { double x = r->x_m[(size_t)p * ns + k0 + j]; lo = fmin(lo, x); hi = fmax(hi, x); }
     for (int i = 0; i < r->n_sloc; i++) {   /* the static curvature plus the motion's, with the contact forces of each sample */
         const double *kd = b->cw_kd + (size_t)i * ld;
-        double *o = r->cw_kappa + (size_t)i * ns + k0;
+        double *o = r->cw_kappa + (size_t)i * ns + k0, xn = m->nodes[r->sloc_node[i]].x_m;
+        int far = !(xn + 2 * m->desc.element_max_m >= lo && xn - 2 * m->desc.element_max_m <= hi);   /* no load on its elements */
         for (size_t j = 0; j < nq; j++) {
-            double px[OLE_MAX_PANTO], pf[OLE_MAX_PANTO];   /* (record.c sets them first) */
-            for (int p = 0; p < np; p++) { px[p] = r->x_m[(size_t)p * ns + k0 + j]; pf[p] = r->force_N[(size_t)p * ns + k0 + j]; }
-            o[j] = r->kappa0[i] + (kd[j] + ole_node_curvature_of_loads(m, r->sloc_node[i], px, pf, np));
+            double px[OLE_MAX_PANTO], pf[OLE_MAX_PANTO], fl = 0.0;   /* (record.c sets them first) */
+            if (!far) {
+                for (int p = 0; p < np; p++) { px[p] = r->x_m[(size_t)p * ns + k0 + j]; pf[p] = r->force_N[(size_t)p * ns + k0 + j]; }
+                fl = ole_node_curvature_of_loads(m, r->sloc_node[i], px, pf, np);
+            }
+            o[j] = r->kappa0[i] + (kd[j] + fl);
         }
     }
 }
