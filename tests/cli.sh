@@ -191,6 +191,12 @@ usage_error "--speed 0: exit 2, must be > 0" "--speed must be > 0" run "$REF" --
 usage_error "--speed -250: exit 2, must be > 0" "--speed must be > 0" run "$REF" --speed -250
 usage_error "--integrator foo: exit 2, named" "--integrator.*foo" run "$REF" --integrator foo
 usage_error "--reduction foo: exit 2, named" "--reduction.*foo" run "$REF" --reduction foo
+usage_error "--reduction cms without --fmax: exit 2, named" "--reduction cms needs --fmax" run "$REF" --reduction cms --integrator newmark
+usage_error "--reduction cms with --modes: exit 2, named" "--reduction cms needs --fmax" run "$REF" --reduction cms --modes 100 --fmax 80
+usage_error "--reduction cms --snapshot: exit 2" "snapshot" run "$REF" --reduction cms --fmax 80 --snapshot 100 --no-modes-cache
+usage_error "--reduction cms, HHT: exit 2, named" "HHT" run "$REF" --reduction cms --fmax 30 --integrator newmark --set simulation.hht_alpha=-0.05 --set simulation.end_x_m=2 --set "simulation.window_m=[0,1]" --no-modes-cache --no-plots
+usage_error "compare --fmax without --reduction cms: exit 2" "with --reduction cms" compare "$REF" --fmax 80
+usage_error "compare --reduction cms without --fmax: exit 2" "needs --fmax" compare "$REF" --reduction cms
 usage_error "--count 0: exit 2" "--count" modes "$REF" --count 0
 usage_error "--count 2.5: exit 2" "--count" modes "$REF" --count 2.5
 usage_error "--fmax -1: exit 2" "--fmax" modes "$REF" --fmax -1

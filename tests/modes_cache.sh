@@ -3,7 +3,8 @@
 # then hits (another speed reuses the entry, the statistics and contact.csv of a hit equal
 # the miss's to the byte), a catenary change misses, a truncated / corrupted / other-version
 # entry is detected ("stale"), recomputed and rewritten, --no-modes-cache and --modes-cache
-# DIR, no temporary file left, two concurrent writers of one entry leave it valid.
+# DIR, no temporary file left, two concurrent writers of one entry leave it valid; the
+# component-mode reduction's entries (one per distinct component): hits, reuse, damage.
 # Writes only into a temporary directory.  Last line: "modes-cache: N passed, M failed".
 set -u
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -80,6 +81,36 @@ run c3 || p+="exit $?; "
 [ "$(cache_of c3)" = hit ] || p+="after two concurrent writers: '$(cache_of c3)' (want hit); "
 [ "$(stats miss)" = "$(stats c3)" ] || p+="statistics differ; "
 check "two concurrent runs writing one entry: one valid entry, no temporary file, then a hit" "$p"
+
+# the component-mode reduction keeps one entry per distinct span's component in the same cache
+crun() { local n=$1; shift; "$OLESIM" run "$SMALL" --reduction cms --fmax 60 --integrator newmark --quiet --no-plots --out "$TMP/c/$n" --set simulation.end_x_m=40 --set "simulation.window_m=[10, 35]" "$@" >"$TMP/$n.out" 2>&1; }
+ccache() { grep -o '"modes_cache": "[a-z]*"' "$TMP/c/$1/summary.json" | sed 's/.*: "//; s/"//'; }
+ccomp() { grep -o '"components[a-z_]*": [0-9]*' "$TMP/c/$1/summary.json" | tr '\n' ' '; }
+cstats() { tr '\n' ' ' <"$TMP/c/$1/summary.json" | sed -E 's/"wall_s": *[-+0-9.eE]+//; s/"timing_s": *\{[^}]*\}//; s/"modes_cache": "[a-z]*"//; s/"components_cached": [0-9]*//'; }
+p=""; crun cmiss || p+="exit $?; "
+[ "$(ccache cmiss)" = miss ] || p+="modes_cache '$(ccache cmiss)' (want miss); "
+ncomp=$(grep -o '"components": [0-9]*' "$TMP/c/cmiss/summary.json" | cut -d' ' -f2)
+[ "$(ls "$TMP/c/.modes"/*.modes 2>/dev/null | wc -l)" = "$ncomp" ] || p+="$(ls "$TMP/c/.modes" 2>/dev/null | wc -l) entries for $ncomp components; "
+crun chit || p+="exit $?; "
+[ "$(ccache chit)" = hit ] || p+="modes_cache '$(ccache chit)' (want hit); "
+case "$(ccomp chit)" in *"components_cached\": $ncomp"*) ;; *) p+="$(ccomp chit) (want every component cached); ";; esac
+[ "$(cstats cmiss)" = "$(cstats chit)" ] || p+="statistics differ; "
+cmp -s "$TMP/c/cmiss/contact.csv" "$TMP/c/chit/contact.csv" || p+="contact.csv differs; "
+crun cspeed --speed 200 --integrator ida || p+="exit $?; "
+[ "$(ccache cspeed)" = hit ] || p+="another speed and IDA: '$(ccache cspeed)' (want hit); "
+check "cms: one entry per component ($ncomp), then hits with byte-identical contact.csv and statistics, reused by another speed and IDA" "$p"
+
+p=""; e=$(ls "$TMP/c/.modes"/*.modes | head -1); sz=$(stat -c %s "$e")
+printf 'X' | dd of="$e" bs=1 seek=$((sz / 2)) conv=notrunc status=none
+crun cbad || p+="exit $?; "
+[ "$(ccache cbad)" = stale ] || p+="a corrupted component: '$(ccache cbad)' (want stale); "
+[ "$(cstats cmiss)" = "$(cstats cbad)" ] || p+="statistics differ after the recomputation; "
+crun cagain || p+="exit $?; "
+[ "$(ccache cagain)" = hit ] || p+="after the rewrite: '$(ccache cagain)' (want hit); "
+head -c $((sz - 8)) "$e" > "$e.cut" && mv "$e.cut" "$e"
+crun ccut || p+="exit $?; "
+[ "$(ccache ccut)" = stale ] || p+="a truncated component: '$(ccache ccut)' (want stale); "
+check "cms: a corrupted or truncated component entry is detected (stale), recomputed, rewritten (then a hit)" "$p"
 
 echo "modes-cache: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
