@@ -108,6 +108,41 @@ typedef struct {
                                  neutral section's mounting), about the static position; 0 = none */
 } ole_mass_def;
 
+/* A one-sided power spectral density of a height profile along the line (src/numeric/random.c):
+ * S(Omega) in m^2/(rad/m) over Omega = 2 pi / lambda (rad/m), either the rational form
+ * S = A Omega_c^2 / ((Omega^2 + Omega_r^2)(Omega^2 + Omega_c^2)) or a table of (lambda, S) points
+ * interpolated log-log; realized over the band [lambda_min, lambda_max] with its own seed. */
+typedef enum { OLE_PSD_NONE = 0, OLE_PSD_RATIONAL = 1, OLE_PSD_TABLE = 2 } ole_psd_kind;
+typedef struct {
+    ole_psd_kind kind;
+    double A_m_rad, omega_r_rad_m, omega_c_rad_m;   /* rational: A (m rad), Omega_r, Omega_c (rad/m) */
+    int n_table;
+    double *table_omega_rad_m, *table_S;            /* table: n_table points, Omega increasing, S > 0 (allocated) */
+    double wavelength_m[2];                         /* band: lambda_min < lambda_max (m) */
+    int64_t seed;
+} ole_psd_def;
+
+/* random geometry of a catenary as built (catenary.random_geometry; src/model/random_geometry.c) */
+typedef enum { OLE_RG_DESIGN = 0, OLE_RG_CONSTRUCTION = 1 } ole_rg_apply;
+typedef struct {
+    int on;                           /* 1: the model file gives catenary.random_geometry */
+    int64_t seed;                     /* the errors' seed (the profile's is psd.seed, the same number) */
+    ole_psd_def psd;                  /* the contact wire's height-error profile (kind NONE: none) */
+    ole_rg_apply apply;               /* design: built into the static design; construction: droppers made for the
+                                         ideal profile, then installed with the deviation */
+    double dropper_length_sd_m, support_height_sd_m, dropper_position_sd_m;   /* Gaussian construction errors (m) */
+} ole_rgeom_def;
+
+/* vertical motion of a pantograph's base (the car-body roof), driving the chain's lowest spring and damper */
+typedef enum { OLE_BASE_NONE = 0, OLE_BASE_TIME = 1, OLE_BASE_POSITION = 2, OLE_BASE_PSD = 3 } ole_base_kind;
+typedef struct {
+    ole_base_kind kind;
+    int n;                            /* TIME / POSITION: table points */
+    double *s, *z_m;                  /* n: time (s) or the pantograph's position along the line (m), increasing;
+                                         the base's height from its static place (m, up +) (allocated) */
+    ole_psd_def psd;                  /* PSD: over the pantograph's position, its own seed */
+} ole_base_def;
+
 typedef struct {
     int n_masses;                     /* >= 1; mass 0 is the head (in contact) */
     double mass_kg[OLE_MAX_PMASS];
@@ -119,6 +154,7 @@ typedef struct {
     int aero_mass;
     double contact_stiffness_N_m;     /* penalty spring, compression only */
     double offset_m;                  /* distance behind the leading pantograph */
+    ole_base_def base;                /* base excitation (kind NONE: the base stands still) */
 } ole_panto_def;
 
 /* Basquin S-N curve: N(S) = cycles (range / S)^slope at S >= knee; below the knee slope2
@@ -151,6 +187,7 @@ typedef struct {
     ole_mass_def *masses;             /* extra lumped masses */
     int n_irreg;                      /* contact-wire height irregularity table, 0 = none */
     double *irreg_x_m, *irreg_h_m;    /* n_irreg points: absolute x (increasing), height error (m, up +) */
+    ole_rgeom_def random_geometry;    /* random geometry as built (on = 0: none) */
     double rayleigh_alpha_1_s, rayleigh_beta_s;
     double gravity_m_s2;
     /* pantographs */
@@ -190,6 +227,11 @@ const ole_key_group *ole_model_file_keys(int *n_groups);
 /* load + overrides (array of "KEY=VALUE") + validate */
 int ole_desc_load(const char *path, const char *const *sets, int n_sets, ole_desc *d, char *err, size_t errlen);
 void ole_desc_free(ole_desc *d);
+/* the tables a PSD or a base definition owns: freed (the struct zeroed where they were), copied deep */
+void ole_psd_def_free(ole_psd_def *p);
+void ole_base_def_free(ole_base_def *b);
+int ole_psd_def_copy(ole_psd_def *dst, const ole_psd_def *src);
+int ole_base_def_copy(ole_base_def *dst, const ole_base_def *src);
 double ole_desc_line_length(const ole_desc *d);
 /* designed contact-wire height (m) at mast s (0 .. n_spans; the irregularity not included):
  * its mast_height_m - encumbrance_m + contact_lift_m */
@@ -238,6 +280,22 @@ typedef struct {
     int missing;
 } ole_dropper;
 
+/* the random geometry of a compiled model as realized from its description's random_geometry
+ * (src/model/random_geometry.c) */
+typedef struct ole_rgeom {
+    double dx_m;                  /* the height-error profile's grid: x = k dx_m from the first mast, k < n */
+    int64_t n;
+    double *h_m;                  /* n: the contact wire's height error (m, up +); NULL without a PSD */
+    double *surf_m;               /* n: the part of it the wire's held points (droppers, masts) do not carry: a
+                                     stress-free offset of its running surface in the contact law; NULL: none */
+    double sigma_m, psd_sigma_m;  /* the profile's RMS over the line; the PSD's sigma over its band */
+    int n_freq;                   /* frequencies of the spectral representation in the band */
+    double *dropper_dlen_m;       /* n_droppers: dropper length errors (made long +) */
+    double *dropper_dx_m;         /* n_droppers: dropper position errors along the line (as applied, m) */
+    double *mast_dh_m;            /* n_masts: support height errors (up +) */
+    double dlen_rms_m, dx_rms_m, dh_rms_m;   /* their RMS over the line */
+} ole_rgeom;
+
 typedef struct ole_model {
     ole_desc desc;                /* copy (owns its arrays) */
     int n_nodes;
@@ -262,6 +320,7 @@ typedef struct ole_model {
     int warn_compression;         /* droppers needing compression in statics */
     int compression_dropper;      /* the one needing the most (index into droppers), -1 none */
     double compression_N;         /* the compression it needs (N, > 0) */
+    ole_rgeom *rg;                /* realized random geometry; NULL: none (catenary.random_geometry absent) */
 } ole_model;
 
 int ole_model_compile(const ole_desc *d, ole_model **out, char *err, size_t errlen);
@@ -376,6 +435,7 @@ typedef struct {
     void *progress_ctx;
     int n_snapshots;            /* wire shapes at these positions of the leading contact point (src/system/snapshot.c) */
     double snapshot_x_m[OLE_MAX_SNAP];
+    int summary_only;           /* ole_write_outputs: 1 = summary.json alone (a Monte Carlo sample); 0 = every file */
     int allow_short_window;     /* 0 (default): a window the run does not cover whole is refused (OLE_EINPUT) before
                                    the run; 1: the statistics use the part covered (it must still overlap the run) */
 } ole_run_opts;

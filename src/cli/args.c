@@ -103,6 +103,8 @@ int ole_cli_args(int argc, char **argv, int first, ole_cli_opts *a, int want_mod
         } else if (!strcmp(o, "--quiet")) a->quiet = 1;
         else if (!strcmp(o, "--no-plots")) a->plots = 0;
         else if (!strcmp(o, "--all-forces")) a->forces_all = 1;
+        else if (!strcmp(o, "--summary-only")) a->summary_only = 1;
+        else if (!strcmp(o, "--ideal")) a->ideal = 1;
         else if (!strcmp(o, "--pantographs")) {
             if (!ole_cli_need(i, argc, argv) || !ole_cli_num(o, argv[++i], &v)) return 0;
             if (v < 1 || v > OLE_MAX_PANTO || v != floor(v)) return ole_cli_usage("%s must be a whole number from 1 to 8", o), 0;

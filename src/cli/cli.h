@@ -30,6 +30,8 @@ typedef struct {
     int n_snapshots;            /* --snapshot X[,X...] */
     double snapshot_x_m[OLE_MAX_SNAP];
     int n_panto;                /* --pantographs N: the first N of the file's (0: all) */
+    int summary_only;           /* --summary-only: the run writes summary.json alone */
+    int ideal;                  /* --ideal: the model without its random geometry and base excitation */
 } ole_cli_opts;
 
 /* args.c: "olesim: MESSAGE" with arg put into fmt, and the pointer to --help; returns OLE_EINPUT */
@@ -48,6 +50,9 @@ int ole_cli_print_cmd_help(const char *name);   /* 0: no such command */
 
 /* runner.c */
 extern int ole_cli_panto_limit;                /* --pantographs N: the first N of the file's (0: all) */
+extern int ole_cli_ideal;                      /* --ideal: the ideal line (ole_cli_make_ideal on every model loaded) */
+/* the description without its random geometry and its pantographs' base excitation */
+void ole_cli_make_ideal(ole_desc *d);
 extern const char *ole_cli_load_context;       /* "CASE: " while a validation case loads its model */
 int ole_cli_limit_pantographs(const char *path, int *n_panto);
 /* load, override, validate, compile; the times of reading and of compiling (may be NULL) */

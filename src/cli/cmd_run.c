@@ -78,13 +78,18 @@ static int run_route(const ole_cli_opts *a)
     double t0 = ole_now_s();
     int rc = ole_route_load(a->model, a->sets, a->n_sets, &rt, err, sizeof err);
     if (rc) { fprintf(stderr, "olesim: %s\n", err); return rc; }
-    if (a->reduction || a->n_snapshots || a->forces_all || a->short_window || a->integrator == OLE_INT_CVODE) {
+    if (a->reduction || a->n_snapshots || a->forces_all || a->short_window || a->integrator == OLE_INT_CVODE
+        || a->summary_only) {
         fprintf(stderr, "olesim: %s: a route runs on its full FE sections with --integrator newmark or ida; --reduction, "
-                "--snapshot, --all-forces, --allow-short-window and cvode are for single models\n", a->model);
+                "--snapshot, --all-forces, --allow-short-window, --summary-only and cvode are for single models\n", a->model);
         ole_route_free(&rt);
         return OLE_EINPUT;
     }
     if ((rc = ole_cli_limit_pantographs(a->model, &rt.d.n_panto))) { ole_route_free(&rt); return rc; }
+    if (a->ideal) {
+        ole_cli_make_ideal(&rt.d);
+        for (int i = 0; i < rt.n_sec; i++) ole_cli_make_ideal(&rt.sec[i].d);
+    }
     for (int i = 0; i < rt.n_sec; i++) rt.sec[i].d.n_panto = rt.d.n_panto;
     ole_route_opts o;
     ole_route_opts_default(&rt, &o);
@@ -138,6 +143,7 @@ int ole_cmd_run(int argc, char **argv)
     char dir[4096];
     if (!ole_cli_args(argc, argv, 2, &a, 1)) return OLE_EINPUT;
     ole_cli_panto_limit = a.n_panto;
+    ole_cli_ideal = a.ideal;
     if (is_route_file(a.model)) return run_route(&a);
     int rc = ole_cli_load(a.model, a.sets, a.n_sets, &d, &m, &ts, &tst);
     if (rc) return rc;

@@ -26,6 +26,15 @@ int ole_cli_limit_pantographs(const char *path, int *n_panto)
     return OLE_OK;
 }
 
+/* --ideal: the random inputs off */
+int ole_cli_ideal = 0;
+void ole_cli_make_ideal(ole_desc *d)
+{
+    d->random_geometry.on = 0;
+    d->random_geometry.psd.kind = OLE_PSD_NONE;
+    for (int p = 0; p < OLE_MAX_PANTO; p++) d->panto[p].base.kind = OLE_BASE_NONE;
+}
+
 /* load, override, validate, compile */
 const char *ole_cli_load_context = "";   /* "CASE: " while a validation case loads its model */
 
@@ -37,6 +46,7 @@ int ole_cli_load(const char *path, const char *const *sets, int n_sets, ole_desc
     int rc = ole_desc_load(path, sets, n_sets, d, err, sizeof err);
     if (rc) { fprintf(stderr, "olesim: %s%s\n", ole_cli_load_context, err); return rc; }
     if ((rc = ole_cli_limit_pantographs(path, &d->n_panto))) { ole_desc_free(d); return rc; }
+    if (ole_cli_ideal) ole_cli_make_ideal(d);
     double t1 = ole_now_s();
     rc = ole_check_memory(d, 0.0, err, sizeof err);   /* the model alone: before building it */
     if (!rc) rc = ole_model_compile(d, m, err, sizeof err);
@@ -138,6 +148,7 @@ int ole_cli_simulate(const ole_model *m, const ole_cli_opts *a, double speed, co
     o->fmax_hz = a->fmax_hz;
     if (a->no_static) o->modal_static = 0;
     o->allow_short_window = a->short_window;
+    o->summary_only = a->summary_only;
     o->modes_cache_dir = a->no_modes_cache ? NULL : a->modes_cache ? a->modes_cache : default_cache(a);
     if (!isnan(a->static_step_m)) o->modal_contact_step_m = a->static_step_m;
     o->n_snapshots = a->n_snapshots;

@@ -13,6 +13,7 @@
 #include "olesim.h"
 #include "input/fields.h"
 #include "input/model_file.h"
+#include "input/random_keys.h"
 
 #define MAX_SPANS 100000
 #define MAX_ITEMS 100000      /* extra masses, faults */
@@ -65,7 +66,7 @@ static const char *const cw_sn_keys[] = { "range_MPa", "cycles", "slope", "knee_
 static const char *const wear_keys[] = { "bin_m", "archard_k", "hardness_Pa", "arc_coeff_m3_As", "arc_current_A", NULL };
 static const char *const catenary_keys[] = { "encumbrance_m", "mast_height_m", "last_mast_height_m",
     "last_contact_height_m", "spans", "contact_wire", "messenger_wire", "droppers", "steady_arm", "messenger_support",
-    "masses", "damping", "gravity_m_s2", "irregularities", NULL };
+    "masses", "damping", "gravity_m_s2", "irregularities", "random_geometry", NULL };
 static const char *const span_keys[] = { "repeat", "length_m", "mast_height_m", "contact_height_m", "droppers_m",
                                          "presag_mm", "presag_ratio", NULL };
 static const char *const wire_keys[] = { "tension_N", "mass_kg_m", "EI_Nm2", "youngs_modulus_Pa", "area_m2", NULL };
@@ -78,7 +79,7 @@ static const char *const mass_keys[] = { "wire", "x_m", "mass_kg", "stiffness_N_
 static const char *const irregularity_keys[] = { "x_m", "height_mm", NULL };
 static const char *const fault_keys[] = { "type", "span", "dropper", "length_m", NULL };
 static const char *const panto_keys[] = { "masses_kg", "stiffness_N_m", "damping_Ns_m", "static_force_N",
-    "static_force_mass", "aero_coeff_Ns2_m2", "aero_mass", "contact_stiffness_N_m", "offset_m", NULL };
+    "static_force_mass", "aero_coeff_Ns2_m2", "aero_mass", "contact_stiffness_N_m", "offset_m", "base", NULL };
 static const char *const simulation_keys[] = { "speed_kmh", "start_x_m", "end_x_m", "sample_hz", "window_m",
     "filter", "cutoff_hz", "element_max_m", "rtol", "atol_m", "integrator", "newmark_dt_s", "hht_alpha", NULL };
 
@@ -349,7 +350,8 @@ static int panto_item(const mf_ctx *c, const ole_ynode *it, const char *f, doubl
         || mf_num(c, it, f, "aero_coeff_Ns2_m2", 0, 0.0, ANY, &p->aero_coeff_Ns2_m2)
         || mf_integer(c, it, f, "aero_mass", 0, 0, INDEX(p->n_masses), &p->aero_mass)
         || mf_num(c, it, f, "contact_stiffness_N_m", 1, 0.0, POS, &p->contact_stiffness_N_m)
-        || mf_num(c, it, f, "offset_m", 0, 0.0, (mf_rng){ 0, L, 0, 1, "(shorter than the line)" }, &p->offset_m))
+        || mf_num(c, it, f, "offset_m", 0, 0.0, (mf_rng){ 0, L, 0, 1, "(shorter than the line)" }, &p->offset_m)
+        || mf_panto_base(c, it, f, L, &p->base))
         return 1;
     return 0;
 }
@@ -486,7 +488,7 @@ int ole_desc_from_yaml_travel(const ole_ynode *root, const char *path, double tr
     }
     int bad = mf_check_keys(&c, root, "", keys) || not_a_route(&c, root) || model_name(&c, root, d->path, d)
            || catenary(&c, root, d) || faults(&c, root, d) || pantographs(&c, root, d) || simulation(&c, root, d)
-           || fatigue(&c, root, d) || wear(&c, root, d);
+           || fatigue(&c, root, d) || wear(&c, root, d) || mf_random_geometry(&c, root, d);
     if (bad) ole_desc_free(d);
     return bad ? OLE_EINPUT : OLE_OK;
 }
@@ -533,6 +535,8 @@ void ole_desc_free(ole_desc *d)
     free(d->masses);
     free(d->irreg_x_m);
     free(d->irreg_h_m);
+    ole_psd_def_free(&d->random_geometry.psd);
+    for (int p = 0; p < OLE_MAX_PANTO; p++) ole_base_def_free(&d->panto[p].base);
     d->spans = NULL;
     d->masses = NULL;
     d->irreg_x_m = d->irreg_h_m = NULL;
@@ -579,8 +583,12 @@ static const ole_key_group key_groups[] = {
     GROUP("catenary.masses[]", mass_keys),
     GROUP("catenary.damping", damping_keys),
     GROUP("catenary.irregularities", irregularity_keys),
+    { "catenary.random_geometry", mf_random_geometry_keys, MF_RG_NKEYS },
+    { "catenary.random_geometry.psd", mf_psd_keys, MF_PSD_NKEYS },
     GROUP("faults[]", fault_keys),
     GROUP("pantographs[]", panto_keys),
+    { "pantographs[].base", mf_base_keys, MF_BASE_NKEYS },
+    { "pantographs[].base.psd", mf_psd_keys, MF_PSD_NKEYS },
     GROUP("simulation", simulation_keys),
     GROUP("fatigue", fatigue_keys),
     GROUP("fatigue.contact_wire", section_keys),

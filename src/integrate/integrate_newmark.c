@@ -120,7 +120,7 @@ static void forces0(ole_nm *w, double t, int initial)
         sy = c->s;
         w->res_evals++;
     }
-    if (y) ole_system_panto_rows(sy, fc, y, zero, w->zF0);
+    if (y) ole_system_panto_rows(sy, t, fc, y, zero, w->zF0);
     else memset(w->zF0, 0, sizeof w->zF0);
 }
 
@@ -610,7 +610,7 @@ int ole_nm_step(ole_nm *w, double t1, char *err, size_t errlen)
         }
         /* pantograph rows (HHT-combined as the catenary's) with the sum of the contact forces */
         for (int i = 0; i < P; i++) zdd[i] = w->za1[i] / w->sc;
-        ole_system_panto_rows(w->cat[0]->s, fc, w->cat[0]->y1, zdd, w->Rz);
+        ole_system_panto_rows(w->cat[0]->s, t1, fc, w->cat[0]->y1, zdd, w->Rz);
         w->res_evals++;
         for (int i = 0; i < P && w->al != 0.0; i++) w->Rz[i] = w->sc * w->Rz[i] - w->al * w->zF0[i];
         memset(w->D, 0, sizeof(double) * (size_t)(nq * nq));

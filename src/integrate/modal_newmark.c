@@ -122,7 +122,7 @@ static void lowrank(nm_t *w)
 
 /* the small system in X = [theta (nw), z1 (P), zd1 (P)] and its solution; zr: the pantograph state
  * the contact law is linearized at (z0 + h zd0: the law is affine in it), mc the law there */
-static int solve_small(nm_t *w, const double *y0, const double *f0, const double *zr, const ole_mcontact *mc)
+static int solve_small(nm_t *w, double t1, const double *y0, const double *f0, const double *zr, const ole_mcontact *mc)
 {
     ole_msys *ms = w->ms;
     const ole_system *s = ms->s;
@@ -165,6 +165,8 @@ static int solve_small(nm_t *w, const double *y0, const double *f0, const double
             X[nw + a] = cj * z0[a] + zd0[a];
             X[nw + P + a] = cj * zd0[a] + fzd0[a];
         }
+        if (s->base[p])   /* the base's drive at the step's end: a known force on the lowest mass */
+            X[nw + P + o + pd->n_masses - 1] += ole_system_base_force(s, p, t1) / pd->mass_kg[pd->n_masses - 1];
         if (col_of[p] >= 0) S[(size_t)(nw + P + o) * n + col_of[p]] += 1.0 / pd->mass_kg[0];
         X[nw + P + o] += s->fc0_N[p] / pd->mass_kg[0];
     }
@@ -221,7 +223,7 @@ static int check(nm_t *w, double t1, double *y1, double *f1, double *g1)
         w->on_new[p] = !s->moving_force && mc.c.force_N > 0;
         g1[ms->nd + p] = s->moving_force ? 1.0 : mc.c.pen_m;
         if (w->on_new[p] != w->on[p]) same = 0;
-        ole_msys_pantograph_rhs(ms, p, mc.c.force_N, y1 + 2 * N, y1 + 2 * N + P, f1 + 2 * N, f1 + 2 * N + P);
+        ole_msys_pantograph_rhs(ms, p, t1, mc.c.force_N, y1 + 2 * N, y1 + 2 * N + P, f1 + 2 * N, f1 + 2 * N + P);
     }
     return same;
 }
@@ -240,7 +242,7 @@ static int step(nm_t *w, double t1, const double *y0, const double *f0, double *
     *cycled = 1;
     for (int it = 0; it < NM_MAXIT; it++) {
         lowrank(w);
-        if (solve_small(w, y0, f0, zr, mc)) return OLE_ENUM;
+        if (solve_small(w, t1, y0, f0, zr, mc)) return OLE_ENUM;
         finish(w, y1, f1);
         int same = check(w, t1, y1, f1, g1);
         memcpy(w->slack, w->slack_new, (size_t)ms->nd);

@@ -180,7 +180,10 @@ int ole_route_simulate(const ole_route *rt, const ole_route_opts *o, ole_route_r
     }
     R.ns = (size_t)ns_d;
     for (int p = 0; p < rt->d.n_panto; p++) R.x0[p] = rt->d.start_x_m - rt->d.panto[p].offset_m;
-    if ((rc = route_alloc(rt, res, R.ns, err, errlen))) return rc;
+    for (int p = 0; p < rt->d.n_panto && !rc; p++)
+        rc = ole_base_build(&rt->d.panto[p].base, p, R.x0[p], R.v, end - rt->d.start_x_m, &R.base[p], err, errlen);
+    if (!rc) rc = route_alloc(rt, res, R.ns, err, errlen);
+    if (rc) { for (int p = 0; p < OLE_MAX_PANTO; p++) ole_base_free(&R.base[p]); return rc; }
     R.sec = calloc((size_t)rt->n_sec, sizeof *R.sec);
     if (!R.sec) { snprintf(err, errlen, "out of memory (route of %d sections)", rt->n_sec); return OLE_ENUM; }
 #if defined(__SSE2__)
@@ -198,6 +201,7 @@ int ole_route_simulate(const ole_route *rt, const ole_route_opts *o, ole_route_r
     }
     for (int i = 0; i < rt->n_sec; i++)
         if (R.sec[i].m) { ole_results_free(&R.sec[i].r); ole_system_free(&R.sec[i].s); ole_model_free(R.sec[i].m); }
+    for (int p = 0; p < OLE_MAX_PANTO; p++) ole_base_free(&R.base[p]);
     ole_nm_free(w);
     free(R.sec);
 #if defined(__SSE2__)

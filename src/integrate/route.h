@@ -28,6 +28,7 @@ typedef struct {
     int have_ys0;
     size_t ns;
     double bytes_now;
+    ole_base_motion base[OLE_MAX_PANTO];     /* the pantographs' base motion over the route's chainage (every section's) */
 } rrun;
 
 /* pantograph p's chainage at t */

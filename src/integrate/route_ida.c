@@ -75,7 +75,7 @@ static int res_fn(realtype t, N_Vector yv, N_Vector ypv, N_Vector rv, void *ud)
     }
     int P = w->P, zo = w->zo;
     for (int i = 0; i < P; i++) r[zo + i] = yp[zo + i] - y[zo + P + i];
-    ole_system_panto_rows(w->c[0].s, fc, w->c[0].yc, yp + zo + P, r + zo + P);
+    ole_system_panto_rows(w->c[0].s, t, fc, w->c[0].yc, yp + zo + P, r + zo + P);
     w->res_evals++;
     return 0;
 }

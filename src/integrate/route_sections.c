@@ -64,12 +64,14 @@ int route_join(rrun *R, int i, double t_on, size_t k0, char *err, size_t errlen)
     d.window_m[0] = 0;
     d.window_m[1] = sc->length_m;
     d.integrator = R->o->o.integrator;
+    for (int p = 0; p < OLE_MAX_PANTO; p++) d.panto[p].base.kind = OLE_BASE_NONE;   /* the route's: R->base */
     int rc = ole_model_compile(&d, &q->m, err, errlen);
     ole_run_opts so = R->o->o;
     so.n_snapshots = 0;
     so.progress = NULL;
     so.newmark_step_fn = NULL;
     if (!rc) rc = ole_system_init(&q->s, q->m, &so, err, errlen);
+    if (!rc) ole_system_use_base(&q->s, R->base);   /* over the route's chainage, the same in every section */
     if (!rc) {
         q->s.no_contact_before = i > 0;
         q->s.no_contact_after = i + 1 < rt->n_sec;

@@ -9,10 +9,13 @@
 #include "model/mesh.h"
 #include "model/assemble.h"
 #include "model/static.h"
+#include "model/random_geometry.h"
 
 static int copy_desc(ole_desc *dst, const ole_desc *src)
 {
     *dst = *src;
+    int rc = ole_psd_def_copy(&dst->random_geometry.psd, &src->random_geometry.psd);   /* first: no pointer of src's stays */
+    for (int p = 0; p < OLE_MAX_PANTO; p++) rc |= ole_base_def_copy(&dst->panto[p].base, &src->panto[p].base);
     dst->spans = malloc(sizeof *dst->spans * (size_t)(src->n_spans ? src->n_spans : 1));
     dst->masses = malloc(sizeof *dst->masses * (size_t)(src->n_masses ? src->n_masses : 1));
     dst->irreg_x_m = malloc(sizeof *dst->irreg_x_m * (size_t)(src->n_irreg ? src->n_irreg : 1));
@@ -24,7 +27,7 @@ static int copy_desc(ole_desc *dst, const ole_desc *src)
         memcpy(dst->irreg_x_m, src->irreg_x_m, sizeof *dst->irreg_x_m * (size_t)src->n_irreg);
         memcpy(dst->irreg_h_m, src->irreg_h_m, sizeof *dst->irreg_h_m * (size_t)src->n_irreg);
     }
-    return OLE_OK;
+    return rc ? OLE_ENUM : OLE_OK;
 }
 
 static int dynamic_matrices(ole_model *m, char *err, size_t errlen)
@@ -76,7 +79,9 @@ int ole_model_compile(const ole_desc *d, ole_model **out, char *err, size_t errl
     int rc = OLE_ENUM;
     *out = NULL;
     if (!m || copy_desc(&m->desc, d)) { OLE_ERR(err, errlen, "out of memory"); goto fail; }
-    if ((rc = ole_mesh_build(m, err, errlen))) goto fail;
+    if ((rc = ole_rgeom_before_mesh(m, err, errlen)) || (rc = ole_mesh_build(m, err, errlen))
+        || (rc = ole_rgeom_after_mesh(m, err, errlen)))
+        goto fail;
     m->y_static = calloc(2 * (size_t)m->n_nodes, sizeof *m->y_static);
     m->keep = calloc(2 * (size_t)m->n_nodes, sizeof *m->keep);
     m->steady_arm_force_N = calloc((size_t)m->n_masts, sizeof *m->steady_arm_force_N);
@@ -86,7 +91,7 @@ int ole_model_compile(const ole_desc *d, ole_model **out, char *err, size_t errl
         OLE_ERR(err, errlen, "out of memory");
         goto fail;
     }
-    if ((rc = ole_static_solve(m, err, errlen))) goto fail;
+    if ((rc = ole_static_solve(m, err, errlen)) || (rc = ole_rgeom_surface(m, err, errlen))) goto fail;
     if ((rc = dynamic_matrices(m, err, errlen))) goto fail;
     m->wave_speed_m_s = sqrt(d->contact.tension_N / d->contact.mass_kg_m);
     *out = m;
@@ -103,6 +108,9 @@ void ole_model_free(ole_model *m)
     free(m->desc.masses);
     free(m->desc.irreg_x_m);
     free(m->desc.irreg_h_m);
+    ole_psd_def_free(&m->desc.random_geometry.psd);
+    for (int p = 0; p < OLE_MAX_PANTO; p++) ole_base_def_free(&m->desc.panto[p].base);
+    ole_rgeom_free(m->rg);
     free(m->nodes);
     free(m->mast_x_m);
     free(m->mast_node_c);

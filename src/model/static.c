@@ -14,6 +14,7 @@
 #include "model/assemble.h"
 #include "numeric/linsolve.h"
 #include "model/static.h"
+#include "model/random_geometry.h"
 
 typedef struct {
     int64_t n;            /* full DOFs: 2 per node */
@@ -37,10 +38,24 @@ static double contact_design_height(const ole_desc *d, int s, double x_in_span, 
     return (1 - a) * ole_desc_contact_height_m(d, s) + a * ole_desc_contact_height_m(d, s + 1) - presag;
 }
 
-/* designed contact-wire height at mast s, with the height irregularity there */
+/* designed contact-wire height at mast s, with the height irregularity there (and the random
+ * profile's when it is built into the design) */
 static double contact_mast_height(const ole_model *m, int s)
 {
-    return ole_desc_contact_height_m(&m->desc, s) + ole_desc_irregularity_m(&m->desc, m->mast_x_m[s]);
+    return ole_desc_contact_height_m(&m->desc, s) + ole_desc_irregularity_m(&m->desc, m->mast_x_m[s])
+         + ole_rgeom_design_m(m, m->mast_x_m[s]);
+}
+
+/* as installed (the actual stage): mast s stands ole_rgeom_mast_dh_m high, and a construction
+ * profile sets the contact wire's height at it */
+static double installed_mast_dh(const ole_model *m, int s, int installed)
+{
+    return installed ? ole_rgeom_mast_dh_m(m, s) : 0.0;
+}
+
+static double installed_contact_dh(const ole_model *m, int s, int installed)
+{
+    return installed ? ole_rgeom_mast_dh_m(m, s) + ole_rgeom_installed_m(m, m->mast_x_m[s]) : 0.0;
 }
 
 /* y = solution with y[p] given at prescribed DOFs; R = K y - f */
@@ -102,24 +117,27 @@ static int sys_init(sys_t *S, const ole_model *m, const unsigned char *on)
 }
 
 /* prescribe the supports both stages share: contact-wire ends, fixed messenger supports;
- * add the reference loads of the support springs (k * support height) */
-static void prescribe_supports(sys_t *S, const ole_model *m)
+ * add the reference loads of the support springs (k * support height); installed: the actual
+ * stage, with the masts' construction errors */
+static void prescribe_supports(sys_t *S, const ole_model *m, int installed)
 {
     const ole_desc *d = &m->desc;
     int c0 = m->mast_node_c[0], c1 = m->mast_node_c[m->n_masts - 1];
     S->presc[2 * c0] = S->presc[2 * c1] = 1;
-    S->y[2 * c0] = contact_mast_height(m, 0);
-    S->y[2 * c1] = contact_mast_height(m, d->n_spans);
+    S->y[2 * c0] = contact_mast_height(m, 0) + installed_contact_dh(m, 0, installed);
+    S->y[2 * c1] = contact_mast_height(m, d->n_spans) + installed_contact_dh(m, d->n_spans, installed);
     for (int s = 0; s < m->n_masts; s++) {
         int nm = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[s]);
+        double hm = mast_height(d, s) + installed_mast_dh(m, s, installed);
         if (d->messenger_support_stiffness_N_m > 0) {
-            S->f[2 * nm] += d->messenger_support_stiffness_N_m * mast_height(d, s);
+            S->f[2 * nm] += d->messenger_support_stiffness_N_m * hm;
         } else {
             S->presc[2 * nm] = 1;
-            S->y[2 * nm] = mast_height(d, s);
+            S->y[2 * nm] = hm;
         }
         if (s > 0 && s + 1 < m->n_masts)   /* steady-arm spring acts about the designed height */
-            S->f[2 * m->mast_node_c[s]] += d->steady_arm_stiffness_N_m * contact_mast_height(m, s);
+            S->f[2 * m->mast_node_c[s]] += d->steady_arm_stiffness_N_m * (contact_mast_height(m, s)
+                                                                          + installed_contact_dh(m, s, installed));
     }
 }
 
@@ -130,7 +148,7 @@ static int design(ole_model *m, char *err, size_t errlen)
     sys_t S;
     int rc = sys_init(&S, m, NULL);
     if (rc) { OLE_ERR(err, errlen, "out of memory"); goto done; }
-    prescribe_supports(&S, m);
+    prescribe_supports(&S, m, 0);
     for (int s = 1; s + 1 < m->n_masts; s++) {
         int c = m->mast_node_c[s];
         S.presc[2 * c] = 1;
@@ -141,7 +159,8 @@ static int design(ole_model *m, char *err, size_t errlen)
         const ole_span_def *sp = &d->spans[dr->span];
         S.presc[2 * dr->node_c] = 1;
         S.y[2 * dr->node_c] = contact_design_height(d, dr->span, sp->dropper_x_m[dr->k], sp->presag_m[dr->k])
-                            + ole_desc_irregularity_m(d, dr->x_m);   /* the error is built into the dropper lengths */
+                            + ole_desc_irregularity_m(d, dr->x_m)    /* the error is built into the dropper lengths */
+                            + ole_rgeom_design_m(m, dr->x_m);
     }
     if ((rc = solve_prescribed(&S, err, errlen))) goto done;
     for (int i = 0; i < m->n_droppers; i++) {       /* hang the dropper forces on the messenger */
@@ -180,6 +199,7 @@ static int design(ole_model *m, char *err, size_t errlen)
         }
         if (EA > 0) dr->stiffness_N_m = EA / dr->length_m;
     }
+    if (m->rg) memcpy(m->y_static, S.y, sizeof *S.y * (size_t)S.n);   /* the design's shape: ole_rgeom_install_droppers */
 done:
     sys_free(&S);
     return rc;
@@ -197,7 +217,7 @@ static int actual(ole_model *m, char *err, size_t errlen)
     for (iter = 0; iter < 100; iter++) {
         sys_free(&S);
         if (sys_init(&S, m, on)) { OLE_ERR(err, errlen, "out of memory"); goto done; }
-        prescribe_supports(&S, m);
+        prescribe_supports(&S, m, 1);
         for (int s = 1; s + 1 < m->n_masts; s++) S.f[2 * m->mast_node_c[s]] += m->steady_arm_force_N[s];
         for (int i = 0; i < m->n_droppers; i++) {
             const ole_dropper *dr = &m->droppers[i];
@@ -234,7 +254,7 @@ static int actual(ole_model *m, char *err, size_t errlen)
     for (int s = 0; s < m->n_masts; s++) {   /* messenger support reactions */
         int nm = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[s]);
         double ks = d->messenger_support_stiffness_N_m;
-        m->support_reaction_N[s] = ks > 0 ? ks * (mast_height(d, s) - S.y[2 * nm]) : S.R[2 * nm];
+        m->support_reaction_N[s] = ks > 0 ? ks * (mast_height(d, s) + installed_mast_dh(m, s, 1) - S.y[2 * nm]) : S.R[2 * nm];
     }
     m->contact_end_reaction_N[0] = S.R[2 * m->mast_node_c[0]];
     m->contact_end_reaction_N[1] = S.R[2 * m->mast_node_c[m->n_masts - 1]];
@@ -251,6 +271,7 @@ int ole_static_solve(ole_model *m, char *err, size_t errlen)
     for (int i = 0; i < m->n_droppers; i++) m->droppers[i].static_len_m = m->desc.encumbrance_m;
     int rc = design(m, err, errlen);
     if (!rc && m->desc.dropper_mass_kg_m > 0) rc = design(m, err, errlen);
+    if (!rc) rc = ole_rgeom_install_droppers(m, err, errlen);   /* the line as built (random_geometry.c) */
     if (!rc) rc = actual(m, err, errlen);
     return rc;
 }

@@ -15,6 +15,7 @@
 #include "output/line_output.h"
 #include "post/spans.h"
 #include "post/wear.h"
+#include "output/random_output.h"
 
 #define OLE_WORST_SPANS 5   /* spans listed in worst_spans */
 
@@ -69,6 +70,7 @@ int ole_write_summary_json(const ole_model *m, const ole_run_opts *o, const ole_
     fprintf(f, " ],\n  \"events\": { \"dropper_slack\": %ld, \"dropper_taut\": %ld, \"contact_loss\": %ld, \"contact_restore\": %ld },\n",
             r->ev_count[OLE_EV_DROPPER_SLACK], r->ev_count[OLE_EV_DROPPER_TAUT],
             r->ev_count[OLE_EV_CONTACT_LOSS], r->ev_count[OLE_EV_CONTACT_RESTORE]);
+    ole_random_summary_json(m, f);
     ole_line_summary_json(m, r, f);
     if (ole_spans_summary_json(m, r, OLE_WORST_SPANS, f)) return OLE_EIO;
     fprintf(f, "  \"solver\": { \"steps\": %ld, \"residual_evals\": %ld, \"jacobian_evals\": %ld, \"factorizations\": %ld } }\n",
@@ -160,7 +162,8 @@ int ole_write_outputs(const ole_model *m, const ole_run_opts *o, const ole_resul
         return OLE_EIO;
     }
     if (ole_mkdir_p(dir)) { snprintf(err, errlen, "%s: cannot create the output folder: %s", dir, strerror(errno)); return OLE_EIO; }
-    /* summary last: its presence marks a complete folder */
+    /* summary last: its presence marks a complete folder; summary_only: it alone (a Monte Carlo sample) */
+    if (o->summary_only) return write_atomic(dir, "summary.json", ole_write_summary_json, m, o, r, err, errlen);
     int rc = write_atomic(dir, "contact.csv", write_contact, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "supports.csv", write_supports, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "geometry.csv", write_geometry, m, o, r, err, errlen);
@@ -173,6 +176,8 @@ int ole_write_outputs(const ole_model *m, const ole_run_opts *o, const ole_resul
     if (!rc) rc = write_atomic(dir, "wear.csv", ole_write_wear_csv, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "contact_losses.csv", ole_write_contact_losses_csv, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "spans.csv", ole_write_spans_csv, m, o, r, err, errlen);
+    if (!rc && ole_has_irregularity_profile(m))
+        rc = write_atomic(dir, "irregularity.csv", ole_write_irregularity_csv, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "summary.json", ole_write_summary_json, m, o, r, err, errlen);
     return rc;
 }

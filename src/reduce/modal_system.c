@@ -383,7 +383,8 @@ void ole_msys_droppers(ole_msys *ms, const double *q)
     memcpy(ms->du_q, q, sizeof(double) * (size_t)ms->N);   /* ms->du is B q at this q (setups reuse it) */
 }
 
-void ole_msys_pantograph_rhs(const ole_msys *ms, int p, double fc, const double *z, const double *zd, double *fz, double *fzd)
+void ole_msys_pantograph_rhs(const ole_msys *ms, int p, double t, double fc, const double *z, const double *zd, double *fz,
+                             double *fzd)
 {
     const ole_system *s = ms->s;
     const ole_panto_def *pd = &ms->m->desc.panto[p];
@@ -396,6 +397,7 @@ void ole_msys_pantograph_rhs(const ole_msys *ms, int p, double fc, const double 
         fz[o + i] = zd[o + i];
         below_prev = ds;
     }
+    if (s->base[p]) fzd[o + nm - 1] += ole_system_base_force(s, p, t) / pd->mass_kg[nm - 1];   /* the base's drive */
 }
 
 static void linear_rhs(const ole_msys *ms, const double *y, double *f)
@@ -419,7 +421,7 @@ static void contacts_rhs(ole_msys *ms, double t, const double *y, double *f)
         contact_g(ms, p, t, y, &c, NULL, &g);
         if (c.c.force_N != 0.0) add_contact_force(N, c.c.force_N, &g, f + N);
         ms->act[ms->nd + p] = !s->moving_force && c.c.force_N > 0;
-        ole_msys_pantograph_rhs(ms, p, c.c.force_N, y + 2 * N, y + 2 * N + P, f + 2 * N, f + 2 * N + P);
+        ole_msys_pantograph_rhs(ms, p, t, c.c.force_N, y + 2 * N, y + 2 * N + P, f + 2 * N, f + 2 * N + P);
     }
 }
 

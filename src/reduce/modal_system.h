@@ -143,8 +143,10 @@ void ole_msys_contact_eval(ole_msys *ms, int p, double t, const ole_mgeom *g, co
 double ole_msys_dot(int n, const double *a, const double *b);
 /* ms->du = B q (every dropper's elongation), ms->du_q = q */
 void ole_msys_droppers(ole_msys *ms, const double *q);
-/* pantograph p's equations under the contact force fc: fz = zd, fzd (its masses' rows of z, zd) */
-void ole_msys_pantograph_rhs(const ole_msys *ms, int p, double fc, const double *z, const double *zd, double *fz, double *fzd);
+/* pantograph p's equations at t under the contact force fc: fz = zd, fzd (its masses' rows of z, zd; the base's
+ * drive on the lowest mass included) */
+void ole_msys_pantograph_rhs(const ole_msys *ms, int p, double t, double fc, const double *z, const double *zd, double *fz,
+                             double *fzd);
 /* cj I - J of the pantographs' own equations into rows and columns off .. off + 2P of the n x n
  * row-major S (z, then zd), added to what is there (the contact coupling is the caller's) */
 void ole_msys_pantograph_block(const ole_msys *ms, double cj, double *S, int n, int off);

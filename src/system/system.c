@@ -11,6 +11,7 @@
 #include "model/assemble.h"
 #include "numeric/band.h"
 #include "system/system.h"
+#include "model/random_geometry.h"
 
 static int64_t find_pos(const ole_csc *A, int64_t row, int64_t col)
 {
@@ -137,12 +138,19 @@ static double element_static_height(const ole_model *m, int i, int j, const doub
            N[2] * m->y_static[2 * j] + N[3] * m->y_static[2 * j + 1];
 }
 
+/* the running surface's height: the static wire and the random profile's offset between held points */
+static double surface_height(const ole_model *m, int i, int j, const double N[4], double x)
+{
+    double y = element_static_height(m, i, j, N);
+    return m->rg && m->rg->surf_m ? y + ole_rgeom_surface_m(m, x) : y;
+}
+
 static double static_height(const ole_model *m, double x)
 {
     int i, j;
     double N[4];
     ole_contact_element(m, x, &i, &j, N);
-    return element_static_height(m, i, j, N);
+    return surface_height(m, i, j, N, x);
 }
 
 static int init_band(ole_system *s)
@@ -195,6 +203,12 @@ int ole_system_init(ole_system *s, const ole_model *m, const ole_run_opts *o, ch
         }
     }
     s->N = 2 * s->n + 2 * s->P;
+    double end = isnan(d->end_x_m) ? s->line_m : d->end_x_m;
+    for (int p = 0; p < s->np; p++) {
+        int rc = ole_base_build(&d->panto[p].base, p, s->x0_m[p], s->v_m_s, end - d->start_x_m, &s->base_own[p], err, errlen);
+        if (rc) return rc;
+        s->base[p] = s->base_own[p].on ? &s->base_own[p] : NULL;
+    }
     if (init_droppers(s) || build_pattern(s) || map_pattern(s) || init_band(s)) {
         snprintf(err, errlen, "out of memory building the Jacobian pattern (%d unknowns)", s->N);
         return OLE_ENUM;
@@ -209,7 +223,25 @@ void ole_system_free(ole_system *s)
     free(s->pos_Kvu); free(s->pos_Kvv); free(s->pos_uu); free(s->pos_uv);
     free(s->pos_vz); free(s->pos_zu); free(s->pos_pp); free(s->pos_drop);
     free(s->band_map); free(s->Kd); free(s->Md); free(s->scr);
+    for (int p = 0; p < OLE_MAX_PANTO; p++) ole_base_free(&s->base_own[p]);
     memset(s, 0, sizeof *s);
+}
+
+void ole_system_use_base(ole_system *s, const ole_base_motion *b)
+{
+    for (int p = 0; p < s->np; p++) {
+        ole_base_free(&s->base_own[p]);
+        s->base[p] = b[p].on ? &b[p] : NULL;
+    }
+}
+
+double ole_system_base_force(const ole_system *s, int p, double t)
+{
+    if (!s->base[p]) return 0.0;
+    const ole_panto_def *pd = &s->m->desc.panto[p];
+    double z, zd;
+    ole_base_eval(s->base[p], t, &z, &zd);
+    return pd->k_N_m[pd->n_masses - 1] * z + pd->c_Ns_m[pd->n_masses - 1] * zd;
 }
 
 int ole_system_contact_where(const ole_system *s, int p, double t, ole_contact *c, int *ni, int *nj)
@@ -248,7 +280,7 @@ void ole_system_contact(const ole_system *s, int p, double t, const double *y, o
     for (int k = 0; k < 4; k++)
         if (c->dof[k] >= 0) c->wire_m += c->N[k] * y[c->dof[k]];
     double zh = y[2 * s->n + s->zoff[p]];
-    double ys = element_static_height(m, i, j, c->N) - s->ys0_m[p];
+    double ys = surface_height(m, i, j, c->N, clampx(c->x_m, s->line_m)) - s->ys0_m[p];
     c->pen_m = s->fc0_N[p] / pd->contact_stiffness_N_m + zh - ys - c->wire_m;
     if (s->moving_force) c->force_N = pd->static_force_N;
     else c->force_N = c->pen_m > 0 ? pd->contact_stiffness_N_m * c->pen_m : 0.0;
@@ -262,7 +294,7 @@ double ole_system_head_m(const ole_system *s, int p, const double *y)
 
 static double dofv(const double *u, int dof) { return dof >= 0 ? u[dof] : 0.0; }
 
-static void pantograph_residual(const ole_system *s, int p, double fc, const double *z, const double *zd,
+static void pantograph_residual(const ole_system *s, int p, double t, double fc, const double *z, const double *zd,
                                 const double *zdp, double *rz)
 {
     const ole_panto_def *pd = &s->m->desc.panto[p];
@@ -274,6 +306,7 @@ static void pantograph_residual(const ole_system *s, int p, double fc, const dou
         rz[o + i] = pd->mass_kg[i] * zdp[o + i] - (ds - below_prev);
         below_prev = ds;
     }
+    if (s->base[p]) rz[o + nm - 1] -= ole_system_base_force(s, p, t);   /* the base drives the lowest spring and damper */
 }
 
 void ole_system_catenary_forces(const ole_system *s, double t, const double *y, double *rv, double *fc)
@@ -295,10 +328,10 @@ void ole_system_catenary_forces(const ole_system *s, double t, const double *y, 
     }
 }
 
-void ole_system_panto_rows(const ole_system *s, const double *fc, const double *y, const double *zdd, double *rzd)
+void ole_system_panto_rows(const ole_system *s, double t, const double *fc, const double *y, const double *zdd, double *rzd)
 {
     int n = s->n, P = s->P;
-    for (int p = 0; p < s->np; p++) pantograph_residual(s, p, fc[p], y + 2 * n, y + 2 * n + P, zdd, rzd);
+    for (int p = 0; p < s->np; p++) pantograph_residual(s, p, t, fc[p], y + 2 * n, y + 2 * n + P, zdd, rzd);
 }
 
 void ole_system_sparse_forces(const ole_system *s, double t, const double *y, const double *zdd,
@@ -306,7 +339,7 @@ void ole_system_sparse_forces(const ole_system *s, double t, const double *y, co
 {
     double fc[OLE_MAX_PANTO];
     ole_system_catenary_forces(s, t, y, rv, fc);
-    ole_system_panto_rows(s, fc, y, zdd, rzd);
+    ole_system_panto_rows(s, t, fc, y, zdd, rzd);
 }
 
 void ole_system_catenary_rows(const ole_system *s, double t, const double *y, const double *a, double *rv, double *fc)
@@ -324,7 +357,7 @@ void ole_system_force_rows(const ole_system *s, double t, const double *y, const
 {
     double fc[OLE_MAX_PANTO];
     ole_system_catenary_rows(s, t, y, a, rv, fc);
-    ole_system_panto_rows(s, fc, y, zdd, rzd);
+    ole_system_panto_rows(s, t, fc, y, zdd, rzd);
 }
 
 void ole_system_residual(const ole_system *s, double t, const double *y, const double *yp, double *r)

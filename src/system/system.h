@@ -8,6 +8,7 @@
 #define OLE_SYSTEM_H
 #include "olesim.h"
 #include "numeric/band.h"
+#include "system/base_motion.h"
 
 typedef struct {
     const ole_model *m;
@@ -42,6 +43,10 @@ typedef struct {
     double *Kd, *Md;
     double ray_a, ray_b;
     double *scr;                    /* 2n: u + beta v, a + alpha v */
+    /* the pantographs' base motion: built by ole_system_init from the model's pantographs (over the model's
+       chainage and travel), or a route's shared ones (ole_system_use_base); base[p] NULL: the base stands still */
+    ole_base_motion base_own[OLE_MAX_PANTO];
+    const ole_base_motion *base[OLE_MAX_PANTO];
 } ole_system;
 
 int ole_system_init(ole_system *s, const ole_model *m, const ole_run_opts *o, char *err, size_t errlen);
@@ -66,7 +71,12 @@ void ole_system_sparse_forces(const ole_system *s, double t, const double *y, co
 void ole_system_catenary_forces(const ole_system *s, double t, const double *y, double *rv, double *fc);
 /* the catenary rows of ole_system_force_rows alone (fc: each pantograph's contact force) */
 void ole_system_catenary_rows(const ole_system *s, double t, const double *y, const double *a, double *rv, double *fc);
-void ole_system_panto_rows(const ole_system *s, const double *fc, const double *y, const double *zdd, double *rzd);
+void ole_system_panto_rows(const ole_system *s, double t, const double *fc, const double *y, const double *zdd, double *rzd);
+/* the force of pantograph p's base on its lowest mass through the chain's lowest spring and damper at t,
+ * beyond the static one: k zb + c zb' (N; 0 when the base stands still) */
+double ole_system_base_force(const ole_system *s, int p, double t);
+/* base[p] = b + p for every pantograph (b: np motions the caller keeps), the own ones freed */
+void ole_system_use_base(ole_system *s, const ole_base_motion *b);
 void ole_system_jacobian(const ole_system *s, double t, double cj, const double *y, double *Jval);
 /* g[0..nd-1]: dropper tension (N); g[nd + p]: contact penetration (m) */
 void ole_system_roots(const ole_system *s, double t, const double *y, double *g);
