@@ -87,6 +87,7 @@ int ole_cmd_check(int argc, char **argv);
 int ole_cmd_modes(int argc, char **argv);
 int ole_cmd_elasticity(int argc, char **argv);
 int ole_cmd_sweep(int argc, char **argv);      /* cmd_sweep.c */
+int ole_cmd_montecarlo(int argc, char **argv); /* cmd_montecarlo.c */
 int ole_cmd_compare(int argc, char **argv);    /* cmd_compare.c */
 int ole_cmd_rainflow(int argc, char **argv);   /* cmd_rainflow.c */
 #endif

@@ -99,6 +99,11 @@ static int parse_opts(int argc, char **argv, sw_opts *o)
 }
 
 /* ---------------------------------------------------------------- running */
+static int write_results(const sw_opts *o, const sw_plan *P, const sw_row *rows)
+{
+    return o->write_results ? o->write_results(o, P, rows) : sw_write_results(o->out, P, rows);
+}
+
 static volatile sig_atomic_t g_stop;
 static void on_signal(int sig) { g_stop = sig; }
 
@@ -108,7 +113,7 @@ static pid_t launch(const sw_opts *o, const sw_plan *P, int c, char *err, size_t
 {
     char dir[4200], path[4300];
     sw_strv args = { 0 };
-    sw_case_dir(o->out, P->num[c], dir, sizeof dir);
+    sw_case_dir(o->out, P, c, dir, sizeof dir);
     sw_sv_push(&args, o->exe);
     sw_case_args(o, P, c, &args);
     snprintf(path, sizeof path, "%s/stderr.txt", dir);
@@ -152,7 +157,7 @@ static void progress(int done, int total, int failed, double t0, int ran, int to
     fflush(stderr);
 }
 
-static int cmd_run_sweep(const sw_opts *o, sw_plan *P)
+int sw_run_cases(const sw_opts *o, sw_plan *P)
 {
     char dir[4200], path[4300], err[OLE_ERRLEN];
     int rc = OLE_OK, n = P->n_cases;
@@ -163,7 +168,7 @@ static int cmd_run_sweep(const sw_opts *o, sw_plan *P)
     int *todo = calloc((size_t)n, sizeof *todo), n_todo = 0, resumed = 0;
     if (!rows || !cmds || !todo) { fprintf(stderr, "olesim: sweep: out of memory\n"); return OLE_ENUM; }
     for (int c = 0; c < n; c++) {      /* resume: same command and a complete summary */
-        sw_case_dir(o->out, P->num[c], dir, sizeof dir);
+        sw_case_dir(o->out, P, c, dir, sizeof dir);
         cmds[c] = sw_case_command(o, P, c);
         snprintf(path, sizeof path, "%s/command.sh", dir);
         char *old = sw_read_file(path, 1 << 20);
@@ -173,23 +178,32 @@ static int cmd_run_sweep(const sw_opts *o, sw_plan *P)
         if (same && !sw_summary_load(dir, &rows[c].sum)) { rows[c].status = SW_OK; resumed++; continue; }
         todo[n_todo++] = c;
     }
-    if (o->list) {                     /* the cases not done yet, one command a line; folders made ready */
-        for (int i = 0; i < n_todo && !rc; i++) {
+    if (o->list || o->slurm) {         /* the cases not done yet, one command a line; folders made ready */
+        char **pend = calloc((size_t)n_todo + 1, sizeof *pend);
+        for (int i = 0; pend && i < n_todo && !rc; i++) {
             int c = todo[i];
-            sw_case_dir(o->out, P->num[c], dir, sizeof dir);
+            sw_case_dir(o->out, P, c, dir, sizeof dir);
             snprintf(path, sizeof path, "%s/command.sh", dir);
             sw_buf b = { 0 };
             sw_b_str(&b, cmds[c]);
             sw_b_str(&b, "\n");
             if (ole_mkdir_p(dir) || sw_write_file(path, b.s)) {
-                fprintf(stderr, "olesim: sweep: %s: %s\n", path, strerror(errno));
+                fprintf(stderr, "olesim: %s: %s: %s\n", o->cmd, path, strerror(errno));
                 rc = OLE_EIO;
-            } else printf("%s\n", cmds[c]);
+            } else if (o->slurm) pend[i] = cmds[c];
+            else printf("%s\n", cmds[c]);
             free(b.s);
         }
-        if (!rc && !o->quiet)
-            fprintf(stderr, "sweep: %d commands listed (%d of %d cases already done); after running them: "
-                    "olesim sweep --collect %s\n", n_todo, resumed, n, o->out);
+        if (!pend) rc = OLE_ENUM;
+        if (!rc && o->slurm) rc = sw_write_slurm(o, pend, n_todo, o->mem_mb > 0 ? o->mem_mb : sw_case_memory_mb(o));
+        free(pend);
+        if (!rc && !o->quiet && o->slurm)
+            fprintf(stderr, "%s: %d commands in %s/commands.txt (%d of %d cases already done); submit them with: "
+                    "sbatch %s/slurm.sh; when they are done: olesim %s --collect %s\n", o->cmd, n_todo, o->out, resumed, n,
+                    o->out, o->cmd, o->out);
+        else if (!rc && !o->quiet)
+            fprintf(stderr, "%s: %d commands listed (%d of %d cases already done); after running them: "
+                    "olesim %s --collect %s\n", o->cmd, n_todo, resumed, n, o->cmd, o->out);
         goto done;
     }
     struct sigaction sa, old_int, old_term;
@@ -202,8 +216,8 @@ static int cmd_run_sweep(const sw_opts *o, sw_plan *P)
     int tty = isatty(2) && !o->quiet, jobs = o->jobs < n_todo ? o->jobs : n_todo, running = 0, next = 0, ran = 0;
     job_t job[SW_MAX_JOBS];
     double t0 = ole_now_s();
-    if (!o->quiet && resumed) fprintf(stderr, "sweep: resuming: %d of %d cases already done\n", resumed, n);
-    if ((rc = sw_write_results(o->out, P, rows))) goto restore;
+    if (!o->quiet && resumed) fprintf(stderr, "%s: resuming: %d of %d cases already done\n", o->cmd, resumed, n);
+    if ((rc = write_results(o, P, rows))) goto restore;
     if (tty) progress(resumed, n, 0, t0, 0, n_todo);
     int killed = 0;
     while (next < n_todo || running) {
@@ -213,7 +227,7 @@ static int cmd_run_sweep(const sw_opts *o, sw_plan *P)
         }
         while (!g_stop && running < jobs && next < n_todo) {
             int c = todo[next++];
-            sw_case_dir(o->out, P->num[c], dir, sizeof dir);
+            sw_case_dir(o->out, P, c, dir, sizeof dir);
             char f1[4300], f2[4300];
             snprintf(f1, sizeof f1, "%s/summary.json", dir);
             snprintf(f2, sizeof f2, "%s/exit_code", dir);
@@ -248,7 +262,7 @@ static int cmd_run_sweep(const sw_opts *o, sw_plan *P)
         job[k] = job[--running];
         if (g_stop) continue;        /* stopped by us: no exit code, the case stays pending */
         int code = WIFEXITED(st) ? WEXITSTATUS(st) : WIFSIGNALED(st) ? 128 + WTERMSIG(st) : 255;
-        sw_case_dir(o->out, P->num[J.c], dir, sizeof dir);
+        sw_case_dir(o->out, P, J.c, dir, sizeof dir);
         snprintf(path, sizeof path, "%s/exit_code", dir);
         char cs[16];
         snprintf(cs, sizeof cs, "%d\n", code);
@@ -257,7 +271,7 @@ static int cmd_run_sweep(const sw_opts *o, sw_plan *P)
         if (rows[J.c].status == SW_PENDING) { rows[J.c].status = SW_FAILED; sw_failure_text(dir, code, rows[J.c].err); }
         if (rows[J.c].status == SW_FAILED) rows[J.c].wall_s = ole_now_s() - J.t0;
         ran++;
-        int wrc = sw_write_results(o->out, P, rows);
+        int wrc = write_results(o, P, rows);
         if (wrc) rc = wrc;
         int ok = sw_counts(rows, n, SW_OK), bad = sw_counts(rows, n, SW_FAILED);
         if (tty) progress(ok + bad, n, bad, t0, ran, n_todo);
@@ -270,7 +284,10 @@ static int cmd_run_sweep(const sw_opts *o, sw_plan *P)
                 sw_b_str(&b, "=");
                 sw_b_str(&b, sw_pval(P, J.c, q));
             }
-            fprintf(stderr, "sweep: case %d/%d %s (%.1f s)%s%s%s%s\n", P->num[J.c], n,
+            char what[64];
+            if (P->ideal && P->ideal[J.c] && P->prefix) snprintf(what, sizeof what, "the ideal line");
+            else snprintf(what, sizeof what, "%s %d/%d", P->prefix ? P->prefix : "case", P->num[J.c], n);
+            fprintf(stderr, "%s: %s %s (%.1f s)%s%s%s%s\n", o->cmd, what,
                     rows[J.c].status == SW_OK ? "ok" : "FAILED", ole_now_s() - J.t0, b.n ? ": " : "", b.s,
                     rows[J.c].status == SW_OK ? "" : ": ", rows[J.c].status == SW_OK ? "" : rows[J.c].err);
             free(b.s);
@@ -285,9 +302,10 @@ static int cmd_run_sweep(const sw_opts *o, sw_plan *P)
             rc = 128 + (int)g_stop;
         } else if (!rc) {
             if (!o->quiet)
-                fprintf(stderr, "sweep: %d cases: %d ok, %d failed, %d resumed; %.1f s; results in %s/results.csv\n", n,
+                fprintf(stderr, "%s: %d cases: %d ok, %d failed, %d resumed; %.1f s; results in %s/results.csv\n", o->cmd, n,
                         ok, bad, resumed, ole_now_s() - t0, o->out);
             rc = bad ? OLE_EVALID : OLE_OK;
+            if (o->finish) { int frc = o->finish(o, P, rows); if (frc) rc = frc; }
         }
     }
 restore:
@@ -346,9 +364,10 @@ int ole_cmd_sweep(int argc, char **argv)
     sw_opts o;
     sw_plan P = { 0 };
     memset(&o, 0, sizeof o);
+    o.cmd = "sweep";
     int rc = parse_opts(argc, argv, &o);
     if (!rc && o.collect) rc = sw_cmd_collect(&o);
-    else if (!rc && !(rc = sw_build_plan(&o, &P)) && !(rc = precheck(&o, &P))) rc = cmd_run_sweep(&o, &P);
+    else if (!rc && !(rc = sw_build_plan(&o, &P)) && !(rc = precheck(&o, &P))) rc = sw_run_cases(&o, &P);
     sw_plan_free(&P);
     sw_sv_free(&o.vary);
     sw_sv_free(&o.pass);

@@ -26,7 +26,7 @@ static const cmd_help COMMANDS[] = {
     { "run",
       "  olesim run MODEL [--speed KMH] [--set KEY=VALUE]... [--integrator ida|newmark|cvode] [--out DIR]\n"
       "                   [--rtol R] [--atol M] [--snapshot X[,X...]] [--allow-short-window] [--all-forces] [--quiet] [--json]\n"
-      "                   [--no-plots] [--pantographs N]\n"
+      "                   [--no-plots] [--pantographs N] [--ideal] [--summary-only]\n"
       "  olesim run MODEL --reduction modal (--modes N | --fmax HZ) [--static-correction STEP_M | --no-static-correction] ...\n"
       "  olesim run ROUTE [--speed KMH] [--set KEY=VALUE]... [--integrator newmark|ida] [--out DIR] [--rtol R] [--atol M]\n"
       "                   [--pantographs N] [--quiet] [--json] [--no-plots]\n",
@@ -38,6 +38,8 @@ static const cmd_help COMMANDS[] = {
       "                        snapshots.csv and its plot (at most 16 positions)\n"
       "  --all-forces          line_forces.csv for every dropper and mast (default: those inside the window)\n"
       "  --pantographs N       run with the first N of the file's pantographs (default all)\n"
+      "  --ideal               the ideal line: without catenary.random_geometry and the pantographs' base motion\n"
+      "  --summary-only        write summary.json alone (a Monte Carlo sample's folder)\n"
       "  ROUTE                 a route file (top-level route:): its tension sections integrated as the train\n"
       "                        reaches them, Newmark or IDA, the route's output folder (docs/commands.md)\n"
       O_SHORTWIN O_QUIET O_NOPLOTS },
@@ -75,16 +77,46 @@ static const cmd_help COMMANDS[] = {
     { "sweep",
       "  olesim sweep MODEL --vary KEY=FROM:TO:STEP|KEY=v1,v2,... [--vary ...] [--cases FILE.csv] [-j N]\n"
       "                   [--out DIR] [--set KEY=VALUE]... [--integrator ida] [--list] [--quiet]\n"
+      "                   [--samples N [--seed S] [--full-outputs]] [--slurm [--partition P] [--time T] [--mem MB]]\n"
       "  olesim sweep --collect DIR\n",
       "  --vary KEY=FROM:TO:STEP, --vary KEY=v1,v2,...  the values of one model key; several make a grid\n"
       "  --cases FILE.csv      the cases as a table: a header of keys, one case per row\n"
       "  -j N, --jobs N        cases run at the same time (default the CPUs online)\n"
       "  --out DIR             the sweep folder (default out/sweep-MODEL)\n"
       "  --list                print one self-contained shell command per case, run nothing\n"
-      "  --collect DIR         gather DIR/case-*/ into DIR/results.csv\n"
+      "  --collect DIR         gather DIR/case-*/ into DIR/results.csv (and bands.csv with --samples)\n"
+      "  --samples N           at every case the ideal line and N samples of the model's random inputs (seeds S + i):\n"
+      "                        bands.csv (p5, p50, p95 of every statistic) and its plot against the first varied key\n"
+      "  --seed S              the first sample's seed (default 1)\n"
+      "  --full-outputs        samples write every file (default summary.json alone)\n"
+      "  --slurm               write DIR/slurm.sh, a Slurm array job of the cases not done (DIR/commands.txt)\n"
+      "  --partition P, --time T, --mem MB  its partition, time limit per task and memory per case\n"
+      "                        (default memory: the model's estimate)\n"
       "  --speed KMH, --set KEY=VALUE, --integrator NAME, --reduction modal, --modes N, --fmax HZ,\n"
       "  --rtol R, --atol M, --no-static-correction, --modes-cache DIR, --no-modes-cache,\n"
       "  --allow-short-window  passed to every case's run\n"
+      "  --quiet               no progress lines\n" },
+    { "montecarlo",
+      "  olesim montecarlo MODEL --samples N [--seed S] [-j N] [--out DIR] [--set KEY=VALUE]... [--integrator NAME]\n"
+      "                   [--speed KMH] [--case CASE.yaml] [--list | --slurm [--partition P] [--time T] [--mem MB]]\n"
+      "                   [--full-outputs] [--no-plots] [--quiet]\n"
+      "  olesim montecarlo --collect DIR\n",
+      "  --samples N           the number of samples; sample i sets every seed of the model to S + i\n"
+      "  --seed S              the first sample's seed (default 1)\n"
+      "  -j N, --jobs N        samples run at the same time (default the CPUs online)\n"
+      "  --out DIR             the folder (default out/montecarlo-MODEL)\n"
+      "  --case CASE.yaml      a validation case: its speed and overrides for every sample, the share of samples\n"
+      "                        inside each band and inside all (the pass probability, 95 % Wilson interval)\n"
+      "  --list                print one self-contained shell command per sample not done, run nothing\n"
+      "  --slurm               write DIR/slurm.sh, a Slurm array job of the samples not done (DIR/commands.txt)\n"
+      "  --partition P, --time T, --mem MB  its partition, time limit per task and memory per sample\n"
+      "                        (default memory: the model's estimate)\n"
+      "  --collect DIR         gather DIR/sample-*/ and DIR/ideal/ into results.csv, summary.json and the plots\n"
+      "  --full-outputs        samples write every file (default summary.json alone)\n"
+      "  --speed KMH, --set KEY=VALUE, --integrator NAME, --reduction modal, --modes N, --fmax HZ,\n"
+      "  --rtol R, --atol M, --no-static-correction, --modes-cache DIR, --no-modes-cache,\n"
+      "  --allow-short-window  passed to every sample's run\n"
+      "  --no-plots            no histograms.png, running_mean.png\n"
       "  --quiet               no progress lines\n" },
     { "compare",
       "  olesim compare MODEL [--speed KMH] --modes N1,N2,... [--integrator ida|cvode|newmark] [--out DIR]\n"

@@ -30,6 +30,7 @@ int main(int argc, char **argv)
     if (!strcmp(c, "info")) return ole_cmd_info(argc, argv);
     if (!strcmp(c, "check")) return ole_cmd_check(argc, argv);
     if (!strcmp(c, "sweep")) return ole_cmd_sweep(argc, argv);
+    if (!strcmp(c, "montecarlo")) return ole_cmd_montecarlo(argc, argv);
     if (!strcmp(c, "compare")) return ole_cmd_compare(argc, argv);
     if (!strcmp(c, "rainflow")) return ole_cmd_rainflow(argc, argv);
     return ole_cli_usage("unknown command '%s'", c);

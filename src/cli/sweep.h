@@ -42,7 +42,11 @@ typedef struct {
     char *keys[SW_MAX_KEYS];
     int n_cases;
     char **vals;        /* n_cases x n_keys */
-    int *num;           /* case number (folder case-NNNN) */
+    int *num;           /* case number (folder PREFIX-NNNN) */
+    const char *prefix; /* the case folders' prefix: "case" (NULL) or "sample" (montecarlo) */
+    int n_seed_keys;    /* the last n_seed_keys keys are the random inputs' seeds (sweep --samples, montecarlo) */
+    unsigned char *ideal;   /* n_cases or NULL: 1 = the ideal line (run --ideal, its seeds not set; folder "ideal"
+                               in a montecarlo) */
 } sw_plan;
 int sw_plan_key(sw_plan *P, const char *key);
 /* every case times every value of a new key (the new key varies fastest) */
@@ -57,24 +61,38 @@ const char *sw_pval(const sw_plan *P, int c, int k);
 void sw_plan_free(sw_plan *P);
 
 /* ---------------------------------------------------------------- options (cmd_sweep.c) */
-typedef struct {
+typedef struct sw_opts sw_opts;
+typedef struct sw_row sw_row;
+struct sw_opts {
     const char *model, *out, *cases_csv, *collect;
     char outbuf[4096];
     sw_strv vary;
     sw_strv pass;          /* options passed through to run */
     int jobs, list, quiet;
     char exe[4096], cwd[4096];
-} sw_opts;
+    const char *cmd;       /* "sweep" or "montecarlo": in messages */
+    int samples;           /* sweep --samples N / montecarlo --samples N (0: none) */
+    long long seed;        /* --seed S: sample i has seed S + i */
+    int summary_only;      /* the cases run with --summary-only (samples, unless --full-outputs) */
+    int slurm;             /* --slurm: write DIR/slurm.sh (and DIR/commands.txt) instead of running */
+    const char *partition, *slurm_time;   /* --partition, --time */
+    double mem_mb;         /* --mem MB (0: from the model's memory estimate) */
+    const char *case_file; /* montecarlo --case CASE.yaml */
+    /* results.csv's writer (NULL: sw_write_results) and what is written at the end (NULL: nothing) */
+    int (*write_results)(const sw_opts *o, const sw_plan *P, const sw_row *rows);
+    int (*finish)(const sw_opts *o, const sw_plan *P, const sw_row *rows);
+};
 
 /* ---------------------------------------------------------------- cases (sweep_cases.c) */
 enum { SW_PENDING, SW_OK, SW_FAILED };
-typedef struct {
+struct sw_row {
     int status;
     sw_flat sum;        /* ok: the summary */
     double wall_s;      /* failed: the process wall time (NAN unknown) */
     char err[SW_ERR_MAX];
-} sw_row;
-void sw_case_dir(const char *out, int num, char *buf, size_t n);
+};
+/* case c's folder: OUT/PREFIX-NNNN, or OUT/ideal for a montecarlo's ideal line */
+void sw_case_dir(const char *out, const sw_plan *P, int c, char *buf, size_t n);
 /* the run's arguments after the program name */
 void sw_case_args(const sw_opts *o, const sw_plan *P, int c, sw_strv *args);
 /* the case as one shell command: runs from the sweep's folder, records stderr and the exit status */
@@ -83,6 +101,12 @@ char *sw_case_command(const sw_opts *o, const sw_plan *P, int c);
 void sw_failure_text(const char *dir, int code, char *err);
 /* read a case folder: ok (complete summary), failed (an exit code, no summary) or pending */
 void sw_row_collect(const char *dir, sw_row *r);
+/* the statistics' columns of results.csv for np pantographs: their names and summary.json paths */
+void sw_stat_columns(int np, sw_strv *names, sw_strv *paths);
+/* the most pantographs of an ok row (at least 1) */
+int sw_max_pantographs(const sw_plan *P, const sw_row *rows);
+/* ",value" for each path of an ok row (empty where absent or null); "," each otherwise */
+void sw_put_stats(FILE *f, const sw_row *r, const sw_strv *paths);
 /* results.csv: case, varied keys, status, statistics, wall time, error; whole or not at all */
 int sw_write_results(const char *out, const sw_plan *P, const sw_row *rows);
 /* cases.csv: the case table (what --collect reads back) */
@@ -90,4 +114,11 @@ int sw_write_cases(const char *out, const sw_plan *P);
 int sw_counts(const sw_row *rows, int n, int st);
 /* --collect DIR */
 int sw_cmd_collect(const sw_opts *o);
+/* run (or --list, --slurm) the plan's cases not done yet (cmd_sweep.c) */
+int sw_run_cases(const sw_opts *o, sw_plan *P);
+/* --slurm: DIR/commands.txt (the commands of the cases not done, one a line) and DIR/slurm.sh, a Slurm array
+ * job running them (sweep_slurm.c); mem_mb: memory per case */
+int sw_write_slurm(const sw_opts *o, char *const *cmds, int n, double mem_mb);
+/* the model's memory estimate of one case (MB, with a margin for the process) */
+double sw_case_memory_mb(const sw_opts *o);
 #endif

@@ -19,17 +19,25 @@ static const char *const sw_stats[] = { "mean_N", "std_N", "stat_max_N", "stat_m
                                      "contact_range_mm", "head_mean_m", "wire_uplift_max_mm", NULL };
 
 /* ---------------------------------------------------------------- cases */
-void sw_case_dir(const char *out, int num, char *buf, size_t n) { snprintf(buf, n, "%s/case-%04d", out, num); }
+void sw_case_dir(const char *out, const sw_plan *P, int c, char *buf, size_t n)
+{
+    if (P->ideal && P->ideal[c] && P->prefix) snprintf(buf, n, "%s/ideal", out);
+    else snprintf(buf, n, "%s/%s-%04d", out, P->prefix ? P->prefix : "case", P->num[c]);
+}
 
 /* the run's arguments after the program name */
 void sw_case_args(const sw_opts *o, const sw_plan *P, int c, sw_strv *args)
 {
     char dir[4200], kv[8192];
-    sw_case_dir(o->out, P->num[c], dir, sizeof dir);
+    int ideal = P->ideal && P->ideal[c];
+    sw_case_dir(o->out, P, c, dir, sizeof dir);
     sw_sv_push(args, "run");
     sw_sv_push(args, o->model);
     for (int i = 0; i < o->pass.n; i++) sw_sv_push(args, o->pass.v[i]);
+    if (ideal) sw_sv_push(args, "--ideal");
+    if (o->summary_only) sw_sv_push(args, "--summary-only");
     for (int k = 0; k < P->n_keys; k++) {
+        if (ideal && k >= P->n_keys - P->n_seed_keys) continue;   /* the ideal line: no seeds */
         snprintf(kv, sizeof kv, "%s=%s", P->keys[k], sw_pval(P, c, k));
         sw_sv_push(args, "--set");
         sw_sv_push(args, kv);
@@ -46,7 +54,7 @@ char *sw_case_command(const sw_opts *o, const sw_plan *P, int c)
     sw_strv args = { 0 };
     sw_buf b = { 0 };
     char dir[4200], f[4300];
-    sw_case_dir(o->out, P->num[c], dir, sizeof dir);
+    sw_case_dir(o->out, P, c, dir, sizeof dir);
     sw_case_args(o, P, c, &args);
     sw_b_str(&b, "cd ");
     sw_sh_word(&b, o->cwd);
@@ -118,54 +126,66 @@ void sw_row_collect(const char *dir, sw_row *r)
     sw_failure_text(dir, code, r->err);
 }
 
+/* ",value" for each path of an ok row (empty where absent or null); "," each otherwise */
+void sw_put_stats(FILE *f, const sw_row *r, const sw_strv *paths)
+{
+    const char *v;
+    for (int k = 0; k < paths->n; k++) {
+        fputc(',', f);
+        if (r->status == SW_OK && (v = sw_flat_get(&r->sum, paths->v[k])) && strcmp(v, "null")) fputs(v, f);
+    }
+}
+
+/* the statistics' columns of results.csv for np pantographs: names and summary.json paths (null: empty) */
+void sw_stat_columns(int np, sw_strv *names, sw_strv *paths)
+{
+    char n[96], k[96];
+    for (int p = 0; p < np; p++) {
+        for (int s = 0; sw_stats[s]; s++) {
+            if (p) snprintf(n, sizeof n, "p%d_%s", p, sw_stats[s]); else snprintf(n, sizeof n, "%s", sw_stats[s]);
+            snprintf(k, sizeof k, "pantographs[%d].%s", p, sw_stats[s]);
+            sw_sv_push(names, n);
+            sw_sv_push(paths, k);
+        }
+        if (!p) { sw_sv_push(names, "uplift_max_mm"); sw_sv_push(paths, "uplift_max_mm"); }
+    }
+    sw_sv_push(names, "contact_loss_events"); sw_sv_push(paths, "events.contact_loss");
+    sw_sv_push(names, "dropper_slack_events"); sw_sv_push(paths, "events.dropper_slack");
+    for (int j = 0; sw_line_keys[j]; j++) { sw_sv_push(names, sw_line_keys[j]); sw_sv_push(paths, sw_line_keys[j]); }
+}
+
+int sw_max_pantographs(const sw_plan *P, const sw_row *rows)
+{
+    int np = 1;
+    for (int c = 0; c < P->n_cases; c++)
+        if (rows[c].status == SW_OK && sw_n_pantographs(&rows[c].sum) > np) np = sw_n_pantographs(&rows[c].sum);
+    return np;
+}
+
 /* results.csv: case, varied keys, status, statistics, wall time, error; whole or not at all */
 int sw_write_results(const char *out, const sw_plan *P, const sw_row *rows)
 {
     char path[4200], tmp[4300];
-    int np = 1;
-    for (int c = 0; c < P->n_cases; c++)
-        if (rows[c].status == SW_OK && sw_n_pantographs(&rows[c].sum) > np) np = sw_n_pantographs(&rows[c].sum);
+    sw_strv names = { 0 }, paths = { 0 };
+    sw_stat_columns(sw_max_pantographs(P, rows), &names, &paths);
     snprintf(path, sizeof path, "%s/results.csv", out);
     FILE *f = ole_cli_open_tmp("sweep: ", path, tmp, sizeof tmp);
     if (!f) return OLE_EIO;
     fputs("case", f);
     for (int k = 0; k < P->n_keys; k++) { fputc(',', f); sw_csv_field(f, P->keys[k]); }
     fputs(",status,speed_kmh", f);
-    for (int p = 0; p < np; p++) {
-        for (int s = 0; sw_stats[s]; s++) {
-            if (p) fprintf(f, ",p%d_%s", p, sw_stats[s]); else fprintf(f, ",%s", sw_stats[s]);
-        }
-        if (!p) fputs(",uplift_max_mm", f);
-    }
-    fputs(",contact_loss_events,dropper_slack_events", f);
-    for (int k = 0; sw_line_keys[k]; k++) fprintf(f, ",%s", sw_line_keys[k]);
+    for (int k = 0; k < names.n; k++) fprintf(f, ",%s", names.v[k]);
     fputs(",wall_s,error\n", f);
     for (int c = 0; c < P->n_cases; c++) {
         const sw_row *r = &rows[c];
         const sw_flat *j = &r->sum;
-        char key[96];
         const char *v;
         fprintf(f, "%d", P->num[c]);
         for (int k = 0; k < P->n_keys; k++) { fputc(',', f); sw_csv_field(f, sw_pval(P, c, k)); }
         fprintf(f, ",%s,", sw_status_name[r->status]);
         int ok = r->status == SW_OK;
         if (ok && (v = sw_flat_get(j, "speed_kmh"))) fputs(v, f);
-        for (int p = 0; p < np; p++) {
-            for (int s = 0; sw_stats[s]; s++) {
-                snprintf(key, sizeof key, "pantographs[%d].%s", p, sw_stats[s]);
-                fputc(',', f);
-                if (ok && (v = sw_flat_get(j, key))) fputs(v, f);
-            }
-            if (!p) { fputc(',', f); if (ok && (v = sw_flat_get(j, "uplift_max_mm"))) fputs(v, f); }
-        }
-        fputc(',', f);
-        if (ok && (v = sw_flat_get(j, "events.contact_loss"))) fputs(v, f);
-        fputc(',', f);
-        if (ok && (v = sw_flat_get(j, "events.dropper_slack"))) fputs(v, f);
-        for (int k = 0; sw_line_keys[k]; k++) {   /* empty where the run has none (null) */
-            fputc(',', f);
-            if (ok && (v = sw_flat_get(j, sw_line_keys[k])) && strcmp(v, "null")) fputs(v, f);
-        }
+        sw_put_stats(f, r, &paths);
         fputc(',', f);
         if (ok && (v = sw_flat_get(j, "wall_s"))) fputs(v, f);
         else if (!ok && isfinite(r->wall_s)) fprintf(f, "%.3f", r->wall_s);
@@ -173,6 +193,8 @@ int sw_write_results(const char *out, const sw_plan *P, const sw_row *rows)
         if (r->status == SW_FAILED) sw_csv_field(f, r->err);
         fputc('\n', f);
     }
+    sw_sv_free(&names);
+    sw_sv_free(&paths);
     return ole_cli_commit_tmp("sweep: ", f, tmp, path);
 }
 
@@ -209,7 +231,7 @@ int sw_cmd_collect(const sw_opts *o)
     if (!rows) return OLE_ENUM;
     for (int c = 0; c < P.n_cases; c++) {
         char dir[4200];
-        sw_case_dir(o->collect, P.num[c], dir, sizeof dir);
+        sw_case_dir(o->collect, &P, c, dir, sizeof dir);
         sw_row_collect(dir, &rows[c]);
     }
     int rc = sw_write_results(o->collect, &P, rows);

@@ -152,6 +152,7 @@ void sw_plan_free(sw_plan *P)
     for (long i = 0; P->vals && i < (long)P->n_cases * P->n_keys; i++) free(P->vals[i]);
     free(P->vals);
     free(P->num);
+    free(P->ideal);
     memset(P, 0, sizeof *P);
 }
 
