@@ -36,6 +36,7 @@
 #include "olesim.h"
 #include "cli/cli.h"
 #include "cli/sweep.h"
+#include "cli/samples.h"
 #include "base/wallclock.h"
 
 /* ---------------------------------------------------------------- options */
@@ -52,11 +53,13 @@ static int parse_opts(int argc, char **argv, sw_opts *o)
     static const char *const pass1[] = { "--set", "--integrator", "--reduction", "--modes", "--fmax", "--rtol",
                                          "--atol", "--speed", "--modes-cache", NULL };
     long nproc = sysconf(_SC_NPROCESSORS_ONLN);
+    o->seed = 1;
     o->jobs = nproc > 0 ? (int)(nproc < SW_MAX_JOBS ? nproc : SW_MAX_JOBS) : 1;
     for (int i = 2; i < argc; i++) {
         const char *a = argv[i];
         int takes = !strcmp(a, "--vary") || !strcmp(a, "--cases") || !strcmp(a, "-j") || !strcmp(a, "--jobs") ||
-                    !strcmp(a, "--out") || !strcmp(a, "--collect");
+                    !strcmp(a, "--out") || !strcmp(a, "--collect") || !strcmp(a, "--samples") || !strcmp(a, "--seed") ||
+                    !strcmp(a, "--partition") || !strcmp(a, "--time") || !strcmp(a, "--mem");
         for (int k = 0; pass1[k]; k++) takes |= !strcmp(a, pass1[k]);
         if (takes && i + 1 >= argc) return usage("%s needs a value", a);
         if (!strcmp(a, "--vary")) sw_sv_push(&o->vary, argv[++i]);
@@ -68,7 +71,21 @@ static int parse_opts(int argc, char **argv, sw_opts *o)
             if (sw_parse_number(argv[++i], &v) || v < 1 || v > SW_MAX_JOBS || v != floor(v))
                 return usage("-j must be a whole number from 1 to 256, got '%s'", argv[i]);
             o->jobs = (int)v;
-        } else if (!strcmp(a, "--list")) o->list = 1;
+        } else if (!strcmp(a, "--samples") || !strcmp(a, "--seed")) {
+            double v, hi = !strcmp(a, "--seed") ? 9007199254740992.0 - SW_MAX_CASES : SW_MAX_CASES - 1;
+            if (sw_parse_number(argv[++i], &v) || v < (a[2] == 's' && a[3] == 'a') || v > hi || v != floor(v))
+                return usage("%s must be a whole number (samples >= 1, a seed >= 0), got '%s'", argv[i]);
+            if (!strcmp(a, "--seed")) o->seed = (long long)v; else o->samples = (int)v;
+        } else if (!strcmp(a, "--mem")) {
+            double v;
+            if (sw_parse_number(argv[++i], &v) || !(v >= 1)) return usage("--mem: megabytes per case, >= 1, got '%s'", argv[i]);
+            o->mem_mb = ceil(v);
+        } else if (!strcmp(a, "--partition")) o->partition = argv[++i];
+        else if (!strcmp(a, "--time")) o->slurm_time = argv[++i];
+        else if (!strcmp(a, "--slurm")) o->slurm = 1;
+        else if (!strcmp(a, "--full-outputs")) o->full_outputs = 1;
+        else if (!strcmp(a, "--no-plots")) o->no_plots = 1;
+        else if (!strcmp(a, "--list")) o->list = 1;
         else if (!strcmp(a, "--quiet")) o->quiet = 1;
         else if (!strcmp(a, "--no-modes-cache") || !strcmp(a, "--no-static-correction")) sw_sv_push(&o->pass, a);
         else if (!strcmp(a, "--allow-short-window")) sw_sv_push(&o->pass, a);   /* to every case's run */
@@ -77,9 +94,13 @@ static int parse_opts(int argc, char **argv, sw_opts *o)
         else if (!o->model) o->model = a;
         else return usage("unexpected argument '%s'", a);
     }
+    if ((o->partition || o->slurm_time || o->mem_mb > 0) && !o->slurm) return usage("%s", "--partition, --time and --mem are for --slurm");
+    if ((o->seed != 1 || o->full_outputs) && !o->samples) return usage("%s", "--seed and --full-outputs are for --samples");
+    if (o->list && o->slurm) return usage("%s", "--list and --slurm: give one");
+    o->summary_only = o->samples > 0 && !o->full_outputs;
     if (o->collect) {
-        if (o->model || o->vary.n || o->cases_csv || o->list)
-            return usage("%s", "--collect DIR takes no model, --vary, --cases or --list");
+        if (o->model || o->vary.n || o->cases_csv || o->list || o->slurm || o->samples)
+            return usage("%s", "--collect DIR takes no model, --vary, --cases, --list, --slurm or --samples");
         return 0;
     }
     if (!o->model) return usage("%s", "a MODEL file is needed");
@@ -356,7 +377,12 @@ static int sw_build_plan(const sw_opts *o, sw_plan *P)
         sw_sv_free(&vals);
         if (bad) return OLE_EINPUT;
     }
-    return OLE_OK;
+    if (!o->samples) return OLE_OK;
+    sw_strv seeds = { 0 };
+    int rc = sw_seed_keys(o, &seeds);
+    if (!rc && sw_plan_samples(P, &seeds, o->samples, o->seed)) rc = OLE_EINPUT;
+    sw_sv_free(&seeds);
+    return rc;
 }
 
 int ole_cmd_sweep(int argc, char **argv)
@@ -365,6 +391,7 @@ int ole_cmd_sweep(int argc, char **argv)
     sw_plan P = { 0 };
     memset(&o, 0, sizeof o);
     o.cmd = "sweep";
+    o.finish = sw_finish_samples;
     int rc = parse_opts(argc, argv, &o);
     if (!rc && o.collect) rc = sw_cmd_collect(&o);
     else if (!rc && !(rc = sw_build_plan(&o, &P)) && !(rc = precheck(&o, &P))) rc = sw_run_cases(&o, &P);

@@ -8,6 +8,7 @@
 #include <string.h>
 #include "olesim.h"
 #include "cli/cli.h"
+#include "cli/cli_files.h"
 #include "cli/sweep.h"
 #include "cli/samples.h"
 
@@ -97,4 +98,61 @@ void sw_json_stats(FILE *f, const ole_sample_stats *s)
     fputs(", ", f);
     ole_cli_json_num(f, s->ci95[1]);
     fputc(']', f);
+}
+
+/* ---------------------------------------------------------------- sweep --samples: bands.csv */
+static const char *const band_stats[] = { "mean_N", "std_N", "max_N", "min_N", "stat_max_N", "stat_min_N", "loss_pct",
+                                          "contact_range_mm", "uplift_max_mm", NULL };
+
+static int write_bands(const sw_opts *o, const sw_plan *P, const sw_row *rows)
+{
+    char path[4200], tmp[4300], key[64];
+    int ng = P->n_keys - P->n_seed_keys;
+    int *idx = malloc(sizeof *idx * (size_t)P->n_cases);
+    double *scr = malloc(sizeof *scr * 2 * (size_t)P->n_cases);
+    snprintf(path, sizeof path, "%s/bands.csv", o->out);
+    FILE *f = idx && scr ? ole_cli_open_tmp("sweep: ", path, tmp, sizeof tmp) : NULL;
+    if (!f) { free(idx); free(scr); return idx && scr ? OLE_EIO : OLE_ENUM; }
+    for (int k = 0; k < ng; k++) { sw_csv_field(f, P->keys[k]); fputc(',', f); }
+    fputs("samples", f);
+    for (int s = 0; band_stats[s]; s++) fprintf(f, ",%s_ideal,%s_p5,%s_p50,%s_p95", band_stats[s], band_stats[s], band_stats[s], band_stats[s]);
+    fputc('\n', f);
+    for (int c = 0; c < P->n_cases;) {          /* a grid point: its ideal line, then its samples */
+        int c1 = c + 1, id = P->ideal && P->ideal[c] ? c : -1, n = 0;
+        while (c1 < P->n_cases && !(P->ideal && P->ideal[c1])) c1++;
+        for (int q = c; q < c1; q++) if (q != id && rows[q].status == SW_OK) idx[n++] = q;
+        for (int k = 0; k < ng; k++) { sw_csv_field(f, sw_pval(P, c, k)); fputc(',', f); }
+        fprintf(f, "%d", n);
+        for (int s = 0; band_stats[s]; s++) {
+            ole_sample_stats st;
+            snprintf(key, sizeof key, strcmp(band_stats[s], "uplift_max_mm") ? "pantographs[0].%s" : "%s", band_stats[s]);
+            sw_column_stats(rows, idx, n, key, &st, scr);
+            double v[4] = { id >= 0 ? sw_row_value(&rows[id], key) : NAN, st.p5, st.p50, st.p95 };
+            for (int j = 0; j < 4; j++) { fputc(',', f); if (!isnan(v[j])) fprintf(f, "%.10g", v[j]); }
+        }
+        fputc('\n', f);
+        c = c1;
+    }
+    free(idx);
+    free(scr);
+    return ole_cli_commit_tmp("sweep: ", f, tmp, path);
+}
+
+int sw_finish_samples(const sw_opts *o, const sw_plan *P, const sw_row *rows)
+{
+    if (!P->n_seed_keys) return OLE_OK;
+    int rc = write_bands(o, P, rows);
+    if (rc || o->no_plots || P->n_keys - P->n_seed_keys < 1) return rc;
+    char data[4096], cmd[9000], csv[4300];
+    snprintf(csv, sizeof csv, "%s/bands.csv", o->out);
+    if (ole_datadir(data, sizeof data)) { fprintf(stderr, "olesim: sweep: no plot script at %s/scripts (--no-plots)\n", data); return OLE_EIO; }
+    sw_buf q = { 0 };
+    sw_b_add(&q, "", 0);
+    sw_sh_word(&q, csv);
+    sw_b_str(&q, " ");
+    sw_sh_word(&q, P->keys[0]);
+    snprintf(cmd, sizeof cmd, "bash '%s/scripts/plot-sweep-band.sh' %s std_N", data, q.s);
+    free(q.s);
+    if (system(cmd) != 0) { fprintf(stderr, "olesim: sweep: %s: the band plot was not written (--no-plots)\n", csv); return OLE_EIO; }
+    return OLE_OK;
 }

@@ -16,4 +16,7 @@ double sw_row_value(const sw_row *r, const char *path);
 void sw_column_stats(const sw_row *rows, const int *idx, int n, const char *path, ole_sample_stats *s, double *scratch);
 /* "n": .., "mean": .., "sd", "min", "p5", "p50", "p95", "max", "mean_ci95": [lo, hi] (no braces) */
 void sw_json_stats(FILE *f, const ole_sample_stats *s);
+/* sweep --samples: bands.csv (per grid point: every statistic's ideal value, p5, p50, p95) and its plot
+ * (scripts/plot-sweep-band.sh: std_N against the first varied key); nothing without samples */
+int sw_finish_samples(const sw_opts *o, const sw_plan *P, const sw_row *rows);
 #endif

@@ -78,6 +78,7 @@ struct sw_opts {
     const char *partition, *slurm_time;   /* --partition, --time */
     double mem_mb;         /* --mem MB (0: from the model's memory estimate) */
     const char *case_file; /* montecarlo --case CASE.yaml */
+    int full_outputs, no_plots;   /* sweep --full-outputs, --no-plots */
     /* results.csv's writer (NULL: sw_write_results) and what is written at the end (NULL: nothing) */
     int (*write_results)(const sw_opts *o, const sw_plan *P, const sw_row *rows);
     int (*finish)(const sw_opts *o, const sw_plan *P, const sw_row *rows);

@@ -235,6 +235,11 @@ int sw_cmd_collect(const sw_opts *o)
         sw_row_collect(dir, &rows[c]);
     }
     int rc = sw_write_results(o->collect, &P, rows);
+    if (!rc && o->finish) {
+        sw_opts oc = *o;
+        oc.out = o->collect;
+        rc = o->finish(&oc, &P, rows);
+    }
     int ok = sw_counts(rows, P.n_cases, SW_OK), bad = sw_counts(rows, P.n_cases, SW_FAILED);
     if (!rc && !o->quiet)
         fprintf(stderr, "sweep: collected %d cases: %d ok, %d failed, %d pending; results in %s/results.csv\n",

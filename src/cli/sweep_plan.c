@@ -159,6 +159,23 @@ void sw_plan_free(sw_plan *P)
 /* ---------------------------------------------------------------- collect */
 static int cmp_int(const void *a, const void *b) { return (*(const int *)a > *(const int *)b) - (*(const int *)a < *(const int *)b); }
 
+/* a sweep --samples' plan read back: its trailing seed keys, its ideal lines (the seeds empty) */
+static int plan_samples_back(sw_plan *P)
+{
+    int n = 0;
+    while (n < P->n_keys) {
+        const char *k = P->keys[P->n_keys - 1 - n];
+        size_t l = strlen(k);
+        if (l < 5 || strcmp(k + l - 5, ".seed")) break;
+        n++;
+    }
+    P->n_seed_keys = n;
+    if (!n) return 0;
+    P->ideal = sw_xrealloc(NULL, (size_t)(P->n_cases ? P->n_cases : 1));
+    for (int c = 0; c < P->n_cases; c++) P->ideal[c] = !sw_pval(P, c, P->n_keys - n)[0];
+    return 0;
+}
+
 /* the plan of an existing sweep folder: cases.csv, or else its case-NNNN folders */
 int sw_plan_from_dir(sw_plan *P, const char *dir)
 {
@@ -184,7 +201,7 @@ int sw_plan_from_dir(sw_plan *P, const char *dir)
         }
         free(t);
         if (rc || !t) { fprintf(stderr, "olesim: sweep: %s: not a case table written by olesim sweep\n", path); return -1; }
-        return 0;
+        return plan_samples_back(P);
     }
     DIR *dp = opendir(dir);
     if (!dp) { fprintf(stderr, "olesim: sweep: --collect %s: %s\n", dir, strerror(errno)); return -1; }
