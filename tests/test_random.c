@@ -101,7 +101,7 @@ TEST(random_fft_against_direct_sum)
         for (int j = 0; j < n; j++) s += x[j] * cexp(2 * OLE_PI * I * j * k / n);
         err = fmax(err, cabs(s - (re[k] + I * im[k])));
     }
-    CHECK(err < 1e-12);
+    CHECK(err < 1e-10);   /* sums of size ~200 */
 }
 
 TEST(random_profile_variance_over_seeds)
