@@ -35,10 +35,10 @@ static int split_fields(char *line, char **f, int max)
 {
     int n = 0;
     for (char *p = line; *p && n < max;) {
-        while (*p == ' ' || *p == '\t' || *p == ',' || *p == ';' || *p == '\r') p++;
+        while (*p && strchr(" \t,;\r\n", *p)) p++;
         if (!*p) break;
         f[n++] = p;
-        while (*p && !strchr(" \t,;\r", *p)) p++;
+        while (*p && !strchr(" \t,;\r\n", *p)) p++;
         if (*p) *p++ = 0;
     }
     return n;
