@@ -34,7 +34,7 @@ TEST_SRC := $(wildcard tests/*.c)
 TEST_OBJ := $(TEST_SRC:tests/%.c=$(BUILD)/tobj/%.o)
 BENCH_SRC := $(wildcard bench/*.c)
 
-.PHONY: bench-modal all test demo demo-all validate route-example bench clean deps sanitize fuzz shared install uninstall dist FORCE
+.PHONY: bench-montecarlo bench-modal all test demo demo-all validate route-example bench clean deps sanitize fuzz shared install uninstall dist FORCE
 all: $(BUILD)/olesim
 
 deps:
@@ -100,6 +100,10 @@ validate: $(BUILD)/olesim
 
 bench: $(BUILD)/olesim $(BENCH_SRC:bench/%.c=$(BUILD)/bench_%)
 	@bash bench/run.sh
+
+# the Monte Carlo's targets alone (bench/montecarlo.sh): per-sample overhead, 100 samples at -j 2, the ideal line's percentile
+bench-montecarlo: $(BUILD)/olesim
+	@bash bench/montecarlo.sh
 
 # the modal path's benchmarks alone (bench/modal.sh): eigen-solve, cache, modal against full, crossing
 bench-modal: $(BUILD)/olesim $(BENCH_SRC:bench/%.c=$(BUILD)/bench_%)
