@@ -102,7 +102,7 @@ bench: $(BUILD)/olesim $(BENCH_SRC:bench/%.c=$(BUILD)/bench_%)
 	@bash bench/run.sh
 
 # the Monte Carlo's targets alone (bench/montecarlo.sh): per-sample overhead, 100 samples at -j 2, the ideal line's percentile
-bench-montecarlo: $(BUILD)/olesim
+bench-montecarlo: $(BUILD)/olesim $(BUILD)/bench_generator
 	@bash bench/montecarlo.sh
 
 # the modal path's benchmarks alone (bench/modal.sh): eigen-solve, cache, modal against full, crossing

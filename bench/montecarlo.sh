@@ -6,7 +6,8 @@
 #     integration (start-up, model file, statics, post-processing, writing) over wall;
 #   - 100 samples at -j 2 against 100 single runs one after the other (the median single run's
 #     wall x the runs montecarlo makes: 100 samples and the ideal line);
-#   - where the ideal line falls in the samples' distribution (summary.json ideal_percentile).
+#   - where the ideal line falls in the samples' distribution (summary.json ideal_percentile);
+#   - the generator's figures (bench/generator.c, bench/plot-generator.sh): OUT-gen-psd.png, -profile.png.
 # Writes OUT.csv (default bench/results/<date>-montecarlo), OUT-runs.csv and OUT.md; the Monte Carlo's
 # folder (with its plots) is OUT-mc/.  The machine is shared: quote the ratios of one run.
 set -eu
@@ -34,7 +35,12 @@ t0=$(now)
 t1=$(now)
 mc=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }')
 ratio=$(awk -v m="$mc" -v s="$single" 'BEGIN { printf "%.3f", m / (101 * s) }')
-pct() { sed -n "s/.*\"$1\": { \"n\": [0-9]*, \"mean\": \([^,]*\),.*\"p5\": \([^,]*\), \"p50\": \([^,]*\), \"p95\": \([^,]*\),.*\"ideal\": \([^,]*\), \"ideal_percentile\": \([^ ]*\) }.*/\1,\2,\3,\4,\5,\6/p" "$out-mc/summary.json"; }
+pct() {  # STAT: mean,p5,p50,p95,ideal,ideal_percentile of summary.json's statistics
+    awk -v k="\"$1\": {" 'index($0, k) == 5 {
+        n = split("mean p5 p50 p95 ideal ideal_percentile", f, " "); s = ""
+        for (i = 1; i <= n; i++) { t = $0; j = index(t, "\"" f[i] "\": "); t = substr(t, j + length(f[i]) + 4); sub(/[,} ].*/, "", t); s = s (i > 1 ? "," : "") t }
+        print s; exit }' "$out-mc/summary.json"
+}
 {
     echo "quantity,value"
     echo "single_run_wall_median_s,$single"
@@ -59,4 +65,6 @@ pct() { sed -n "s/.*\"$1\": { \"n\": [0-9]*, \"mean\": \([^,]*\),.*\"p5\": \([^,
     echo "|---|---|---|---|---|---|---|"
     for k in mean_N std_N max_N min_N uplift_max_mm; do pct $k | awk -F, -v k="$k" '{ printf "| %s | %s | %s | %s | %s | %s | %s |\n", k, $1, $2, $3, $4, $5, $6 }'; done
 } > "$out.md"
+./build/bench_generator "$out-gen" | tee -a "$out.md"
+bash bench/plot-generator.sh "$out-gen"
 cat "$out.md"

@@ -62,25 +62,18 @@ static int parse_opts(int argc, char **argv, mc_t *m)
     for (int i = 2; i < argc; i++) {
         const char *a = argv[i];
         int takes = !strcmp(a, "--samples") || !strcmp(a, "--seed") || !strcmp(a, "-j") || !strcmp(a, "--jobs")
-                 || !strcmp(a, "--out") || !strcmp(a, "--collect") || !strcmp(a, "--case") || !strcmp(a, "--partition")
-                 || !strcmp(a, "--time") || !strcmp(a, "--mem");
+                 || !strcmp(a, "--out") || !strcmp(a, "--collect") || !strcmp(a, "--case");
         for (int k = 0; pass1[k]; k++) takes |= !strcmp(a, pass1[k]);
         if (takes && i + 1 >= argc) return usage("%s needs a value", a);
+        int so = sw_scheduler_opt(argc, argv, &i, o);
+        if (so < 0) return OLE_EINPUT;
+        if (so) continue;
         if (!strcmp(a, "--samples")) { if (whole(a, argv[++i], 1, SW_MAX_CASES - 1, &v)) return OLE_EINPUT; o->samples = (int)v; }
         else if (!strcmp(a, "--seed")) { if (whole(a, argv[++i], 0, 9007199254740992.0 - SW_MAX_CASES, &v)) return OLE_EINPUT; o->seed = (long long)v; }
         else if (!strcmp(a, "-j") || !strcmp(a, "--jobs")) { if (whole("-j", argv[++i], 1, SW_MAX_JOBS, &v)) return OLE_EINPUT; o->jobs = (int)v; }
-        else if (!strcmp(a, "--mem")) {
-            if (sw_parse_number(argv[++i], &v) || !(v >= 1)) return usage("--mem: megabytes per case, >= 1, got '%s'", argv[i]);
-            o->mem_mb = ceil(v);
-        }
         else if (!strcmp(a, "--out")) o->out = argv[++i];
         else if (!strcmp(a, "--collect")) o->collect = argv[++i];
         else if (!strcmp(a, "--case")) o->case_file = argv[++i];
-        else if (!strcmp(a, "--partition")) o->partition = argv[++i];
-        else if (!strcmp(a, "--time")) o->slurm_time = argv[++i];
-        else if (!strcmp(a, "--list")) o->list = 1;
-        else if (!strcmp(a, "--slurm")) o->slurm = 1;
-        else if (!strcmp(a, "--quiet")) o->quiet = 1;
         else if (!strcmp(a, "--no-plots")) m->plots = 0;
         else if (!strcmp(a, "--full-outputs")) o->summary_only = 0;
         else if (!strcmp(a, "--no-modes-cache") || !strcmp(a, "--no-static-correction") || !strcmp(a, "--allow-short-window"))
@@ -90,8 +83,7 @@ static int parse_opts(int argc, char **argv, mc_t *m)
         else if (!o->model) o->model = a;
         else return usage("unexpected argument '%s'", a);
     }
-    if ((o->partition || o->slurm_time || o->mem_mb > 0) && !o->slurm)
-        return usage("%s", "--partition, --time and --mem are for --slurm");
+    if (sw_scheduler_check(o)) return OLE_EINPUT;
     if (o->collect) {
         if (o->model || o->samples || o->list || o->slurm) return usage("%s", "--collect DIR takes no model, --samples, --list or --slurm");
         o->out = o->collect;
@@ -99,7 +91,6 @@ static int parse_opts(int argc, char **argv, mc_t *m)
     }
     if (!o->model) return usage("%s", "a MODEL file is needed");
     if (!o->samples) return usage("%s", "--samples N is needed");
-    if (o->list && o->slurm) return usage("%s", "--list and --slurm: give one");
     if (!o->out) {
         const char *b = strrchr(o->model, '/');
         b = b ? b + 1 : o->model;
@@ -162,14 +153,20 @@ static void build_plan(mc_t *m, sw_plan *P)
 /* ---------------------------------------------------------------- results */
 static mc_t *g_mc;   /* the run's (the writers' callbacks take the sweep's options only) */
 
+/* the statistics of results.csv and summary.json: the sweep's, and the realized profile's RMS */
+static void columns(const sw_plan *P, const sw_row *rows, sw_strv *names, sw_strv *paths)
+{
+    sw_stat_columns(sw_max_pantographs(P, rows), names, paths);
+    sw_sv_push(names, "geometry_sigma_mm");
+    sw_sv_push(paths, "random_geometry.sigma_mm");
+}
+
 static int write_results(const sw_opts *o, const sw_plan *P, const sw_row *rows)
 {
     char path[4200], tmp[4300];
     sw_strv names = { 0 }, paths = { 0 };
     static const char *const status[] = { "pending", "ok", "failed" };
-    sw_stat_columns(sw_max_pantographs(P, rows), &names, &paths);
-    sw_sv_push(&names, "geometry_sigma_mm");
-    sw_sv_push(&paths, "random_geometry.sigma_mm");
+    columns(P, rows, &names, &paths);
     snprintf(path, sizeof path, "%s/results.csv", o->out);
     FILE *f = ole_cli_open_tmp("montecarlo: ", path, tmp, sizeof tmp);
     if (!f) return OLE_EIO;
@@ -268,9 +265,7 @@ static int write_summary(const sw_opts *o, const sw_plan *P, const sw_row *rows,
     char path[4200], tmp[4300];
     const mc_t *m = g_mc;
     sw_strv names = { 0 }, paths = { 0 };
-    sw_stat_columns(sw_max_pantographs(P, rows), &names, &paths);
-    sw_sv_push(&names, "geometry_sigma_mm");
-    sw_sv_push(&paths, "random_geometry.sigma_mm");
+    columns(P, rows, &names, &paths);
     snprintf(path, sizeof path, "%s/summary.json", o->out);
     FILE *f = ole_cli_open_tmp("montecarlo: ", path, tmp, sizeof tmp);
     if (!f) return OLE_EIO;

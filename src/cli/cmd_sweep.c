@@ -58,9 +58,11 @@ static int parse_opts(int argc, char **argv, sw_opts *o)
     for (int i = 2; i < argc; i++) {
         const char *a = argv[i];
         int takes = !strcmp(a, "--vary") || !strcmp(a, "--cases") || !strcmp(a, "-j") || !strcmp(a, "--jobs") ||
-                    !strcmp(a, "--out") || !strcmp(a, "--collect") || !strcmp(a, "--samples") || !strcmp(a, "--seed") ||
-                    !strcmp(a, "--partition") || !strcmp(a, "--time") || !strcmp(a, "--mem");
+                    !strcmp(a, "--out") || !strcmp(a, "--collect") || !strcmp(a, "--samples") || !strcmp(a, "--seed");
         for (int k = 0; pass1[k]; k++) takes |= !strcmp(a, pass1[k]);
+        int so = sw_scheduler_opt(argc, argv, &i, o);
+        if (so < 0) return OLE_EINPUT;
+        if (so) continue;
         if (takes && i + 1 >= argc) return usage("%s needs a value", a);
         if (!strcmp(a, "--vary")) sw_sv_push(&o->vary, argv[++i]);
         else if (!strcmp(a, "--cases")) o->cases_csv = argv[++i];
@@ -76,17 +78,8 @@ static int parse_opts(int argc, char **argv, sw_opts *o)
             if (sw_parse_number(argv[++i], &v) || v < (a[2] == 's' && a[3] == 'a') || v > hi || v != floor(v))
                 return usage("%s must be a whole number (samples >= 1, a seed >= 0), got '%s'", argv[i]);
             if (!strcmp(a, "--seed")) o->seed = (long long)v; else o->samples = (int)v;
-        } else if (!strcmp(a, "--mem")) {
-            double v;
-            if (sw_parse_number(argv[++i], &v) || !(v >= 1)) return usage("--mem: megabytes per case, >= 1, got '%s'", argv[i]);
-            o->mem_mb = ceil(v);
-        } else if (!strcmp(a, "--partition")) o->partition = argv[++i];
-        else if (!strcmp(a, "--time")) o->slurm_time = argv[++i];
-        else if (!strcmp(a, "--slurm")) o->slurm = 1;
-        else if (!strcmp(a, "--full-outputs")) o->full_outputs = 1;
+        } else if (!strcmp(a, "--full-outputs")) o->full_outputs = 1;
         else if (!strcmp(a, "--no-plots")) o->no_plots = 1;
-        else if (!strcmp(a, "--list")) o->list = 1;
-        else if (!strcmp(a, "--quiet")) o->quiet = 1;
         else if (!strcmp(a, "--no-modes-cache") || !strcmp(a, "--no-static-correction")) sw_sv_push(&o->pass, a);
         else if (!strcmp(a, "--allow-short-window")) sw_sv_push(&o->pass, a);   /* to every case's run */
         else if (takes) { sw_sv_push(&o->pass, a); sw_sv_push(&o->pass, argv[++i]); }
@@ -94,9 +87,8 @@ static int parse_opts(int argc, char **argv, sw_opts *o)
         else if (!o->model) o->model = a;
         else return usage("unexpected argument '%s'", a);
     }
-    if ((o->partition || o->slurm_time || o->mem_mb > 0) && !o->slurm) return usage("%s", "--partition, --time and --mem are for --slurm");
+    if (sw_scheduler_check(o)) return OLE_EINPUT;
     if ((o->seed != 1 || o->full_outputs) && !o->samples) return usage("%s", "--seed and --full-outputs are for --samples");
-    if (o->list && o->slurm) return usage("%s", "--list and --slurm: give one");
     o->summary_only = o->samples > 0 && !o->full_outputs;
     if (o->collect) {
         if (o->model || o->vary.n || o->cases_csv || o->list || o->slurm || o->samples)

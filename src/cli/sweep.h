@@ -120,6 +120,11 @@ int sw_run_cases(const sw_opts *o, sw_plan *P);
 /* --slurm: DIR/commands.txt (the commands of the cases not done, one a line) and DIR/slurm.sh, a Slurm array
  * job running them (sweep_slurm.c); mem_mb: memory per case */
 int sw_write_slurm(const sw_opts *o, char *const *cmds, int n, double mem_mb);
+/* the options both sweep and montecarlo take for their schedulers: --list, --slurm, --partition P,
+ * --time T, --mem MB, --quiet (argv[*i]; *i moved past a value): 1 taken, 0 not one of them, -1 bad
+ * (a message printed); and their consistency (1 and a message when they do not go together) */
+int sw_scheduler_opt(int argc, char **argv, int *i, sw_opts *o);
+int sw_scheduler_check(const sw_opts *o);
 /* the model's memory estimate of one case (MB, with a margin for the process) */
 double sw_case_memory_mb(const sw_opts *o);
 #endif

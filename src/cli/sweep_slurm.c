@@ -16,6 +16,35 @@
 
 #define SLURM_MAX_TASKS 1000   /* Slurm's default MaxArraySize is 1001 (indices 0..1000) */
 
+int sw_scheduler_opt(int argc, char **argv, int *i, sw_opts *o)
+{
+    const char *a = argv[*i];
+    int takes = !strcmp(a, "--partition") || !strcmp(a, "--time") || !strcmp(a, "--mem");
+    if (takes && *i + 1 >= argc) { fprintf(stderr, "olesim: %s: %s needs a value\n", o->cmd, a); return -1; }
+    if (!strcmp(a, "--list")) o->list = 1;
+    else if (!strcmp(a, "--slurm")) o->slurm = 1;
+    else if (!strcmp(a, "--quiet")) o->quiet = 1;
+    else if (!strcmp(a, "--partition")) o->partition = argv[++*i];
+    else if (!strcmp(a, "--time")) o->slurm_time = argv[++*i];
+    else if (!strcmp(a, "--mem")) {
+        double v;
+        if (sw_parse_number(argv[++*i], &v) || !(v >= 1)) {
+            fprintf(stderr, "olesim: %s: --mem: megabytes per case, >= 1, got '%s'\n", o->cmd, argv[*i]);
+            return -1;
+        }
+        o->mem_mb = ceil(v);
+    } else return 0;
+    return 1;
+}
+
+int sw_scheduler_check(const sw_opts *o)
+{
+    const char *msg = (o->partition || o->slurm_time || o->mem_mb > 0) && !o->slurm ? "--partition, --time and --mem are for --slurm"
+                    : o->list && o->slurm ? "--list and --slurm: give one" : NULL;
+    if (msg) fprintf(stderr, "olesim: %s: %s\n(olesim %s --help for usage)\n", o->cmd, msg, o->cmd);
+    return msg != NULL;
+}
+
 double sw_case_memory_mb(const sw_opts *o)
 {
     sw_strv sets = { 0 };

@@ -12,8 +12,9 @@
 
 int ole_trip_add(ole_triplets *t, int64_t i, int64_t j, double v)
 {
+    if (!t) return OLE_OK;   /* a matrix not asked for */
     if (t->nt == t->cap) {
-        int64_t cap = t->cap ? 2 * t->cap : 1024;
+        int64_t cap = t->cap ? 2 * t->cap : t->reserve > 1024 ? t->reserve : 1024;
         int64_t *ni = realloc(t->i, sizeof *ni * (size_t)cap);
         if (ni) t->i = ni;
         int64_t *nj = realloc(t->j, sizeof *nj * (size_t)cap);
@@ -263,14 +264,17 @@ int ole_assemble_full(const ole_model *m, const unsigned char *dropper_on, int d
                       double *f_grav)
 {
     int64_t n = 2 * (int64_t)m->n_nodes;
-    ole_triplets tk = { .n = n }, tm = { .n = n };
+    /* room for every entry at once (16 per element, 4 per spring): growing by doubling copied them about once over */
+    int64_t ne = m->n_nodes + m->n_droppers + 3 * m->n_masts + m->desc.n_masses;
+    ole_triplets tk = { .n = n, .reserve = 16 * ne + 64 }, tm = { .n = n, .reserve = 16 * ne + 64 };
     memset(f_grav, 0, sizeof *f_grav * (size_t)n);
-    int rc = add_wire(m, OLE_WIRE_CONTACT, &tk, &tm, f_grav);
-    rc |= add_wire(m, OLE_WIRE_MESSENGER, &tk, &tm, f_grav);
-    rc |= add_masses(m, &tm, f_grav);
+    ole_triplets *pm = M ? &tm : NULL;
+    int rc = add_wire(m, OLE_WIRE_CONTACT, &tk, pm, f_grav);
+    rc |= add_wire(m, OLE_WIRE_MESSENGER, &tk, pm, f_grav);
+    rc |= add_masses(m, pm, f_grav);
     rc |= add_springs(m, dropper_on, dynamic, &tk);
     if (!rc) rc = ole_csc_from_triplets(&tk, K);
-    if (!rc) rc = ole_csc_from_triplets(&tm, M);
+    if (!rc && M) rc = ole_csc_from_triplets(&tm, M);
     ole_trip_free(&tk);
     ole_trip_free(&tm);
     return rc ? OLE_ENUM : OLE_OK;

@@ -5,6 +5,7 @@
 
 typedef struct {
     int64_t n, nt, cap;
+    int64_t reserve;          /* the first allocation's entries (0: 1024), then doubled */
     int64_t *i, *j;
     double *v;
 } ole_triplets;
@@ -14,7 +15,7 @@ void ole_trip_free(ole_triplets *t);
 int ole_csc_from_triplets(const ole_triplets *t, ole_csc *A);
 /* for every entry of A, its position in B (B's pattern must contain A's); map[A->nnz] */
 int ole_csc_map(const ole_csc *A, const ole_csc *B, int64_t *map);
-/* full-DOF (2 per node, no constraint) mass and stiffness.  dropper_on[i]: dropper
+/* full-DOF (2 per node, no constraint) mass and stiffness (M NULL: K and the loads only).  dropper_on[i]: dropper
  * spring i included (NULL: none); support and steady-arm springs always; dynamic != 0:
  * also the lumped masses' own springs to ground (section insulators), which act about
  * the static position and so carry no static load (left out of the statics) */

@@ -23,6 +23,8 @@ typedef struct {
     double *y;            /* heights / rotations */
     double *R;            /* K y - f: reactions at prescribed DOFs */
     int *presc;           /* 1 = prescribed DOF */
+    int *keep;            /* the free DOFs' numbers (-1 prescribed) and the factor of K on them, kept for */
+    ole_klu *F;           /* the next solve with the same K and prescribed set (the design's second) */
 } sys_t;
 
 static double mast_height(const ole_desc *d, int s)
@@ -58,14 +60,17 @@ static double installed_contact_dh(const ole_model *m, int s, int installed)
     return installed ? ole_rgeom_mast_dh_m(m, s) + ole_rgeom_installed_m(m, m->mast_x_m[s]) : 0.0;
 }
 
-/* y = solution with y[p] given at prescribed DOFs; R = K y - f */
+/* y = solution with y[p] given at prescribed DOFs; R = K y - f (K's factor on the free DOFs kept in S:
+ * a later call must have the same K and prescribed set) */
 static int solve_prescribed(sys_t *S, char *err, size_t errlen)
 {
-    int *keep = malloc(sizeof *keep * (size_t)S->n);
+    int first = !S->F;
+    int *keep = first ? malloc(sizeof *keep * (size_t)S->n) : S->keep;
     double *b = malloc(sizeof *b * (size_t)S->n);
     ole_csc Kff = { 0 };
-    ole_klu *F = NULL;
+    ole_klu *F = S->F;
     int rc = OLE_ENUM;
+    S->keep = keep;
     if (!keep || !b) { OLE_ERR(err, errlen, "out of memory"); goto done; }
     int64_t nf = 0;
     for (int64_t i = 0; i < S->n; i++) keep[i] = S->presc[i] ? -1 : (int)nf++;
@@ -77,18 +82,15 @@ static int solve_prescribed(sys_t *S, char *err, size_t errlen)
             if (r >= 0) b[r] -= S->K.val[p] * S->y[j];
         }
     }
-    if (ole_csc_sub(&S->K, keep, nf, &Kff)) { OLE_ERR(err, errlen, "out of memory"); goto done; }
-    F = ole_klu_factor(&Kff, err, errlen);
-    if (!F) goto done;
+    if (first && ole_csc_sub(&S->K, keep, nf, &Kff)) { OLE_ERR(err, errlen, "out of memory"); goto done; }
+    if (first && !(F = S->F = ole_klu_factor(&Kff, err, errlen))) goto done;
     if (ole_klu_solve(F, b, 1)) { OLE_ERR(err, errlen, "static solve failed"); goto done; }
     for (int64_t i = 0; i < S->n; i++) if (keep[i] >= 0) S->y[i] = b[keep[i]];
     ole_csc_mul(&S->K, S->y, S->R);
     for (int64_t i = 0; i < S->n; i++) S->R[i] -= S->f[i];
     rc = OLE_OK;
 done:
-    ole_klu_free(F);
     ole_csc_free(&Kff);
-    free(keep);
     free(b);
     return rc;
 }
@@ -101,6 +103,8 @@ static void sys_free(sys_t *S)
     free(S->y);
     free(S->R);
     free(S->presc);
+    free(S->keep);
+    ole_klu_free(S->F);
     memset(S, 0, sizeof *S);
 }
 
@@ -113,7 +117,7 @@ static int sys_init(sys_t *S, const ole_model *m, const unsigned char *on)
     S->R = calloc((size_t)S->n, sizeof *S->R);
     S->presc = calloc((size_t)S->n, sizeof *S->presc);
     if (!S->f || !S->y || !S->R || !S->presc) return OLE_ENUM;
-    return ole_assemble_full(m, on, 0, &S->K, &S->M, S->f);
+    return ole_assemble_full(m, on, 0, &S->K, NULL, S->f);   /* the statics need no mass matrix */
 }
 
 /* prescribe the supports both stages share: contact-wire ends, fixed messenger supports;
