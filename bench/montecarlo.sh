@@ -65,6 +65,9 @@ pct() {  # STAT: mean,p5,p50,p95,ideal,ideal_percentile of summary.json's statis
     echo "|---|---|---|---|---|---|---|"
     for k in mean_N std_N max_N min_N uplift_max_mm; do pct $k | awk -F, -v k="$k" '{ printf "| %s | %s | %s | %s | %s | %s | %s |\n", k, $1, $2, $3, $4, $5, $6 }'; done
 } > "$out.md"
+bash scripts/plot-montecarlo.sh "$out-mc"   # the histograms and the running mean (the samples ran without plots)
+echo "load average during the run: $(cut -d' ' -f1-3 /proc/loadavg) ($(nproc) cores)" >> "$out.md"
+rm -rf "$out-mc"/sample-* "$out-mc"/ideal   # the samples' folders: their numbers are in results.csv
 ./build/bench_generator "$out-gen" | tee -a "$out.md"
 bash bench/plot-generator.sh "$out-gen"
 cat "$out.md"
