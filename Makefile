@@ -34,7 +34,7 @@ TEST_SRC := $(wildcard tests/*.c)
 TEST_OBJ := $(TEST_SRC:tests/%.c=$(BUILD)/tobj/%.o)
 BENCH_SRC := $(wildcard bench/*.c)
 
-.PHONY: bench-cms bench-modal all test demo demo-all validate route-example bench clean deps sanitize fuzz shared install uninstall dist FORCE
+.PHONY: bench-cms bench-montecarlo bench-modal all test demo demo-all validate route-example bench clean deps sanitize fuzz shared install uninstall dist FORCE
 all: $(BUILD)/olesim
 
 deps:
@@ -107,6 +107,10 @@ bench-cms: $(BUILD)/olesim $(BENCH_SRC:bench/%.c=$(BUILD)/bench_%)
 	{ echo "# olesim component-mode benchmark $$(basename $$out)"; echo; \
 	  echo "machine: $$(nproc) cores, $$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); one core per case"; } > $$out.md; \
 	bash bench/cms.sh $$out && cat $$out.md
+
+# the Monte Carlo's targets alone (bench/montecarlo.sh): per-sample overhead, 100 samples at -j 2, the ideal line's percentile
+bench-montecarlo: $(BUILD)/olesim $(BUILD)/bench_generator
+	@bash bench/montecarlo.sh
 
 # the modal path's benchmarks alone (bench/modal.sh): eigen-solve, cache, modal against full, crossing
 bench-modal: $(BUILD)/olesim $(BENCH_SRC:bench/%.c=$(BUILD)/bench_%)

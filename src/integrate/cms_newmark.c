@@ -273,7 +273,7 @@ static int check(cnm_t *w, double t1, double *y1, double *f1, double *g1)
         w->on_new[p] = !s->moving_force && mc.c.force_N > 0;
         g1[cs->nd + p] = s->moving_force ? 1.0 : mc.c.pen_m;
         if (w->on_new[p] != w->on[p]) same = 0;
-        ole_system_pantograph_rhs(s, p, mc.c.force_N, y1 + 2 * nx, y1 + 2 * nx + P, f1 + 2 * nx, f1 + 2 * nx + P);
+        ole_system_pantograph_rhs(s, p, t1, mc.c.force_N, y1 + 2 * nx, y1 + 2 * nx + P, f1 + 2 * nx, f1 + 2 * nx + P);
     }
     return same;
 }
@@ -295,7 +295,7 @@ static int step(void *ctx, double t1, const double *y0, const double *f0, double
     *cycled = 1;
     for (int it = 0; it < CNM_MAXIT; it++) {
         lowrank(w);
-        ole_lowrank_sys q = { .s = cs->s, .h = w->h, .nw = w->nw, .kind = w->kind, .G = w->G, .c = w->c,
+        ole_lowrank_sys q = { .s = cs->s, .h = w->h, .t1 = t1, .nw = w->nw, .kind = w->kind, .G = w->G, .c = w->c,
                               .z0 = y0 + 2 * nx, .zd0 = y0 + 2 * nx + P, .fzd0 = f0 + 2 * nx + P, .zr = zr, .mc = mc,
                               .S = w->S, .X = w->X, .piv = w->piv };
         w->solves++;

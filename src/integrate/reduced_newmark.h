@@ -12,7 +12,7 @@
  * them), the theta_j and the pantographs' end states solve one small dense system. */
 typedef struct {
     const ole_system *s;
-    double h;
+    double h, t1;               /* the step, its end (the pantographs' base drive) */
     int nw;
     const int *kind;            /* nw: p (the contact of pantograph p) or -1 - d (slack dropper d) */
     const double *G, *c;        /* nw x nw row-major; nw */

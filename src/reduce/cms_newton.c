@@ -59,7 +59,7 @@ void ole_cnewton_residual(ole_cnewton *q, double t, const double *y, const doubl
     ole_csys_line_forces(cs, t, y, a, fc);                /* the laws' forces on the right-hand side */
     for (int i = 0; i < nx; i++) res[nx + i] -= a[i];
     double fz[OLE_MAX_PANTO * OLE_MAX_PMASS], fzd[OLE_MAX_PANTO * OLE_MAX_PMASS];
-    for (int p = 0; p < cs->np; p++) ole_system_pantograph_rhs(s, p, fc[p], y + 2 * nx, y + 2 * nx + P, fz, fzd);
+    for (int p = 0; p < cs->np; p++) ole_system_pantograph_rhs(s, p, t, fc[p], y + 2 * nx, y + 2 * nx + P, fz, fzd);
     for (int i = 0; i < P; i++) { res[2 * nx + i] = yp[2 * nx + i] - fz[i]; res[2 * nx + P + i] = yp[2 * nx + P + i] - fzd[i]; }
 }
 

@@ -618,7 +618,7 @@ void ole_csys_rhs(ole_csys *cs, const ole_cfac *fm, double t, const double *y, d
     for (int i = 0; i < nx; i++) a[i] = -a[i];
     ole_csys_line_forces(cs, t, y, a, fc);
     ole_cfac_solve(cs, fm, a);
-    for (int p = 0; p < cs->np; p++) ole_system_pantograph_rhs(s, p, fc[p], y + 2 * nx, y + 2 * nx + P, f + 2 * nx, f + 2 * nx + P);
+    for (int p = 0; p < cs->np; p++) ole_system_pantograph_rhs(s, p, t, fc[p], y + 2 * nx, y + 2 * nx + P, f + 2 * nx, f + 2 * nx + P);
 }
 
 void ole_csys_roots(ole_csys *cs, double t, const double *y, double *g)

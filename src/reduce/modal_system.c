@@ -417,7 +417,7 @@ static void contacts_rhs(ole_msys *ms, double t, const double *y, double *f)
         contact_g(ms, p, t, y, &c, NULL, &g);
         if (c.c.force_N != 0.0) add_contact_force(N, c.c.force_N, &g, f + N);
         ms->act[ms->nd + p] = !s->moving_force && c.c.force_N > 0;
-        ole_system_pantograph_rhs(ms->s, p, c.c.force_N, y + 2 * N, y + 2 * N + P, f + 2 * N, f + 2 * N + P);
+        ole_system_pantograph_rhs(ms->s, p, t, c.c.force_N, y + 2 * N, y + 2 * N + P, f + 2 * N, f + 2 * N + P);
     }
 }
 
