@@ -78,6 +78,28 @@ for k in 00-S1 01-S2 02-S3; do [ -s "$TMP/run/sections/$k/droppers.csv" ] || p+=
 head -1 "$TMP/run/contact.csv" | grep -q "wire1_0,force1_N_0,wire2_0,force2_N_0" || p+="contact.csv lacks the wires' columns; "
 check "run on a route file: the route's files and each section's folder" "$p"
 
+# the route on component modes: with every mode kept its statistics and events are the full route's (route_3sections,
+# Newmark, the run above); with the spans' modes up to 120 Hz within 0.5 N; one cached component serves every section
+x run models/route_3sections.yaml --integrator newmark --reduction cms --fmax 1e9 --no-modes-cache --out "$TMP/rcall" --no-plots --quiet
+r1=$RC
+x run models/route_3sections.yaml --integrator newmark --reduction cms --fmax 120 --modes-cache "$TMP/rcache" --out "$TMP/rc120" --no-plots --quiet
+p=""
+[ $r1 -eq 0 ] && [ $RC -eq 0 ] || p+="exit $r1 / $RC: $(errtxt); "
+x run models/route_3sections.yaml --integrator newmark --out "$TMP/rfull" --no-plots --quiet
+rst() { python3 -c "
+import json, sys
+a = json.load(open(sys.argv[1])); b = json.load(open(sys.argv[2]))
+d = max(abs(a['pantographs'][0][k] - b['pantographs'][0][k]) for k in ('mean_N', 'std_N', 'stat_max_N', 'stat_min_N', 'max_N', 'min_N'))
+print('%.6f %s' % (d, 'same-events' if a['events'] == b['events'] else 'other-events'))" "$1" "$2"; }
+read -r dall eall <<<"$(rst "$TMP/rfull/summary.json" "$TMP/rcall/summary.json")"
+read -r d120 e120 <<<"$(rst "$TMP/rfull/summary.json" "$TMP/rc120/summary.json")"
+awk -v d="$dall" 'BEGIN { exit !(d < 1e-5) }' || p+="every mode: statistics differ by $dall N; "
+[ "$eall" = same-events ] || p+="every mode: other events; "
+awk -v d="$d120" 'BEGIN { exit !(d < 0.5) }' || p+="120 Hz: statistics differ by $d120 N; "
+[ "$(ls "$TMP/rcache"/*.modes 2>/dev/null | wc -l)" = 1 ] || p+="$(ls "$TMP/rcache" | wc -l) cache entries (want the one component of its identical spans); "
+grep -q '"reduction": "cms"' "$TMP/rc120/summary.json" || p+="summary.json: reduction not cms; "
+check "route on component modes: every mode kept = the full route ($dall N, $eall); 120 Hz within $d120 N; one cached component for 3 sections" "$p"
+
 # a one-section route of the reference model gives the model's statistics to the printed digits
 awk '/^catenary:/ { skip = 1; next } /^[a-z]/ { skip = 0 } !skip' models/en50318_2002.yaml >"$TMP/one.yaml"
 printf 'route:\n  sections:\n    - include: %s\n' "$PWD/models/en50318_2002.yaml" >>"$TMP/one.yaml"

@@ -70,6 +70,8 @@ int ole_cli_plot(const char *dir, const char *script);
 /* the run's options from the command line's, the run and its post-processing */
 int ole_cli_simulate(const ole_model *m, const ole_cli_opts *a, double speed, const char *label,
                      ole_run_opts *o, ole_results *r);
+/* the basis cache's folder when no --modes-cache is given: .modes beside the output folder */
+const char *ole_cli_default_cache(const ole_cli_opts *a);
 /* out/MODEL-SPEEDkmh */
 void ole_cli_default_out(char *buf, size_t n, const ole_desc *d, double speed);
 /* snapshots, the output folder, the plots */

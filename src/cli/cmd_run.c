@@ -78,10 +78,11 @@ static int run_route(const ole_cli_opts *a)
     double t0 = ole_now_s();
     int rc = ole_route_load(a->model, a->sets, a->n_sets, &rt, err, sizeof err);
     if (rc) { fprintf(stderr, "olesim: %s\n", err); return rc; }
-    if (a->reduction || a->n_snapshots || a->forces_all || a->short_window || a->integrator == OLE_INT_CVODE
-        || a->summary_only) {
-        fprintf(stderr, "olesim: %s: a route runs on its full FE sections with --integrator newmark or ida; --reduction, "
-                "--snapshot, --all-forces, --allow-short-window, --summary-only and cvode are for single models\n", a->model);
+    if ((a->reduction && !(a->reduction == OLE_RED_CMS && a->integrator == OLE_INT_NEWMARK)) || a->n_snapshots || a->forces_all ||
+        a->short_window || a->integrator == OLE_INT_CVODE || a->summary_only) {
+        fprintf(stderr, "olesim: %s: a route runs on its full FE sections with --integrator newmark or ida, or on component "
+                "modes with --reduction cms --fmax HZ --integrator newmark; --reduction modal, --snapshot, --all-forces, "
+                "--allow-short-window, --summary-only and cvode are for single models\n", a->model);
         ole_route_free(&rt);
         return OLE_EINPUT;
     }
@@ -98,6 +99,17 @@ static int run_route(const ole_cli_opts *a)
     if (a->integrator >= 0) o.o.integrator = a->integrator;
     if (!isnan(a->rtol)) o.o.rtol = a->rtol;
     if (!isnan(a->atol_m)) o.o.atol_m = a->atol_m;
+    if (a->reduction == OLE_RED_CMS) {   /* every section on component modes */
+        o.o.reduction = OLE_RED_CMS;
+        o.o.fmax_hz = a->fmax_hz;
+        if (a->no_static) o.o.modal_static = 0;
+        o.o.modes_cache_dir = a->no_modes_cache ? NULL : a->modes_cache ? a->modes_cache : ole_cli_default_cache(a);
+        if (!(a->fmax_hz > 0) || a->n_modes) {
+            fprintf(stderr, "olesim: --reduction cms needs --fmax HZ (each span's fixed-interface modes up to HZ), not --modes\n");
+            ole_route_free(&rt);
+            return OLE_EINPUT;
+        }
+    }
     o.no_plots = !a->plots;
     if (a->out) snprintf(dir, sizeof dir, "%s", a->out); else ole_cli_default_out(dir, sizeof dir, &rt.d, speed);
     ole_route_writer wr;

@@ -31,7 +31,8 @@ static const cmd_help COMMANDS[] = {
       "  olesim run MODEL --reduction modal (--modes N | --fmax HZ) [--static-correction STEP_M | --no-static-correction] ...\n"
       "  olesim run MODEL --reduction cms --fmax HZ [--no-static-correction] ...\n"
       "  olesim run ROUTE [--speed KMH] [--set KEY=VALUE]... [--integrator newmark|ida] [--out DIR] [--rtol R] [--atol M]\n"
-      "                   [--pantographs N] [--quiet] [--json] [--no-plots]\n",
+      "                   [--pantographs N] [--quiet] [--json] [--no-plots]\n"
+      "  olesim run ROUTE --reduction cms --fmax HZ --integrator newmark ...\n",
       "  --speed KMH           train speed (default simulation.speed_kmh)\n"
       O_SET O_INTEGRATOR O_TOL O_MODAL
       "  --out DIR             output folder (default out/MODEL-SPEEDkmh, MODEL the file's base name)\n"
@@ -43,7 +44,8 @@ static const cmd_help COMMANDS[] = {
       "  --ideal               the ideal line: without catenary.random_geometry and the pantographs' base motion\n"
       "  --summary-only        write summary.json alone (a Monte Carlo sample's folder)\n"
       "  ROUTE                 a route file (top-level route:): its tension sections integrated as the train\n"
-      "                        reaches them, Newmark or IDA, the route's output folder (docs/commands.md)\n"
+      "                        reaches them, Newmark or IDA (or Newmark on component modes), the route's output folder\n"
+      "                        (docs/commands.md)\n"
       O_SHORTWIN O_QUIET O_NOPLOTS },
     { "validate",
       "  olesim validate [CASE ...] [--json FILE] [--set KEY=VALUE]... [--integrator ida|newmark|cvode]\n"

@@ -122,7 +122,7 @@ int ole_cli_plot(const char *dir, const char *script)
 
 /* ---------------------------------------------------------------- run */
 /* the modal basis cache under the output root: DIR/../.modes for --out DIR, else out/.modes */
-static const char *default_cache(const ole_cli_opts *a)
+const char *ole_cli_default_cache(const ole_cli_opts *a)
 {
     static char buf[4200];
     const char *s = a->out ? strrchr(a->out, '/') : NULL;
@@ -149,7 +149,7 @@ int ole_cli_simulate(const ole_model *m, const ole_cli_opts *a, double speed, co
     if (a->no_static) o->modal_static = 0;
     o->allow_short_window = a->short_window;
     o->summary_only = a->summary_only;
-    o->modes_cache_dir = a->no_modes_cache ? NULL : a->modes_cache ? a->modes_cache : default_cache(a);
+    o->modes_cache_dir = a->no_modes_cache ? NULL : a->modes_cache ? a->modes_cache : ole_cli_default_cache(a);
     if (!isnan(a->static_step_m)) o->modal_contact_step_m = a->static_step_m;
     o->n_snapshots = a->n_snapshots;
     memcpy(o->snapshot_x_m, a->snapshot_x_m, sizeof o->snapshot_x_m);

@@ -141,29 +141,27 @@ int ole_lowrank_solve(const ole_lowrank_sys *q)
     int P = s->P, nw = q->nw, n = nw + 2 * P;
     double *S = q->S, *X = q->X, cj = 2.0 / q->h;
     const double *z0 = q->z0, *zd0 = q->zd0, *fzd0 = q->fzd0, *zr = q->zr;
-    const ole_mcontact *mc = q->mc;
     memset(S, 0, sizeof(double) * (size_t)n * (size_t)n);
-    int col_of[OLE_MAX_PANTO];
-    for (int p = 0; p < s->np; p++) col_of[p] = -1;
     for (int i = 0; i < nw; i++) {
         double *row = S + (size_t)i * n;
         int kd = q->kind[i];
-        if (kd >= 0 && s->moving_force) { row[i] = 1.0; X[i] = de->panto[kd].static_force_N; col_of[kd] = i; continue; }
+        if (kd >= 0 && s->moving_force) { row[i] = 1.0; X[i] = de->panto[kd].static_force_N; continue; }
         if (kd >= 0) {   /* Fc = kcs (pen(P, zr) + z1_head - zr_head - a . (q1 - P)), q1 - P = beta sum theta_j w_j */
-            double kcs = de->panto[kd].contact_stiffness_N_m * mc[kd].kc_scale;
-            double pen = mc[kd].c.pen_m + mc[kd].rx * mc[kd].c.force_N;   /* the modal penetration (before the series compliance) */
+            const ole_mcontact *mc = q->mcw ? q->mcw[i] : &q->mc[kd];
+            double kcs = de->panto[kd].contact_stiffness_N_m * mc->kc_scale;
+            double pen = mc->c.pen_m + mc->rx * mc->c.force_N;   /* the modal penetration (before the series compliance) */
             int hz = s->zoff[kd];
             for (int j = 0; j < nw; j++) row[j] = kcs * q->G[i * nw + j];
             row[i] += 1.0;
             row[nw + hz] = -kcs;
             X[i] = kcs * (pen - zr[hz]);
-            col_of[kd] = i;
         } else {         /* slack dropper: theta = f0+ + k_d (b_d . P + sum_j G_dj theta_j) */
+            const ole_system *sd = q->sysw ? q->sysw[i] : s;
             int d = -1 - kd;
-            double kdd = s->d_k[d];
+            double kdd = sd->d_k[d];
             for (int j = 0; j < nw; j++) row[j] = -kdd * q->G[i * nw + j];
             row[i] += 1.0;
-            X[i] = fmax(s->d_flin0[d], 0.0) + kdd * q->c[i];
+            X[i] = fmax(sd->d_flin0[d], 0.0) + kdd * q->c[i];
         }
     }
     /* the trapezoidal rule on each mass, times 2/h: cj z1 - zd1 = cj z0 + zd0, cj zd1 - fzd1 = cj zd0 + fzd0,
@@ -179,7 +177,8 @@ int ole_lowrank_solve(const ole_lowrank_sys *q)
         }
         if (s->base[p])   /* the base's drive at the step's end: a known force on the lowest mass */
             X[nw + P + o + pd->n_masses - 1] += ole_system_base_force(s, p, q->t1) / pd->mass_kg[pd->n_masses - 1];
-        if (col_of[p] >= 0) S[(size_t)(nw + P + o) * n + col_of[p]] += 1.0 / pd->mass_kg[0];
+        for (int i = 0; i < nw; i++)   /* the head carries every contact of its pantograph (one per wire over it) */
+            if (q->kind[i] == p) S[(size_t)(nw + P + o) * n + i] += 1.0 / pd->mass_kg[0];
         X[nw + P + o] += s->fc0_N[p] / pd->mass_kg[0];
     }
     if (ole_lu_factor(n, S, q->piv)) return OLE_ENUM;
@@ -313,6 +312,34 @@ int ole_msys_newmark(ole_msys *ms, const ole_run_opts *o, ole_results *r, char *
     return rc;
 }
 
+void ole_rnm_events(const ole_system *s, int ny, double h, double t0, const double *y0, const double *y1, const double *g0,
+                    const double *g1, double *yi, ole_cnm_event_fn fn, void *ctx, int k)
+{
+    int nr = ole_system_nroots(s);
+    for (int i = 0; i < nr; i++) {   /* (in index order within a step) */
+        if ((g0[i] > 0) == (g1[i] > 0)) continue;
+        double th = g0[i] / (g0[i] - g1[i]);
+        for (int j = 0; j < ny; j++) yi[j] = (1 - th) * y0[j] + th * y1[j];
+        fn(ctx, k, t0 + th * h, yi, i, g1[i] > 0 ? 1 : -1);
+    }
+}
+
+void ole_rnm_interp(int ny, double th, double h, const double *y0, const double *f0, const double *y1, const double *f1, double *yi)
+{
+    double t2 = th * th, t3 = t2 * th;
+    double h00 = 2 * t3 - 3 * t2 + 1, h10 = (t3 - 2 * t2 + th) * h, h01 = 3 * t2 - 2 * t3, h11 = (t3 - t2) * h;
+    for (int j = 0; j < ny; j++) yi[j] = h00 * y0[j] + h10 * f0[j] + h01 * y1[j] + h11 * f1[j];
+}
+
+/* an event of the one-model loop: recorded with the model's contact state there */
+typedef struct { const ole_rnm *q; ole_results *r; } rnm_ev;
+static void rnm_root(void *ctx, int k, double t, const double *y, int i, int dir)
+{
+    (void)k;
+    const rnm_ev *e = ctx;
+    ole_record_root(e->q->s, e->r, t, e->q->contact_state(e->q->ctx, t, y), i, dir);
+}
+
 /* the time loop of a reduced model's Newmark stepper: the initial state and its samples, the steps
  * (events: sign changes of the event functions within a step, located by linear interpolation, in
  * index order; samples: cubic Hermite interpolation in time from the states and their derivatives) */
@@ -350,20 +377,14 @@ int ole_rnm_run(const ole_rnm *q, const ole_run_opts *o, ole_results *r, double 
         }
         r->steps++;
         if (o->newmark_step_fn) o->newmark_step_fn(t1, y1, o->newmark_step_ctx);
-        for (int i = 0; i < nr; i++) {   /* events (in index order within a step) */
-            if ((g0[i] > 0) == (g1[i] > 0)) continue;
-            double th = g0[i] / (g0[i] - g1[i]);
-            for (int j = 0; j < ny; j++) yi[j] = (1 - th) * y0[j] + th * y1[j];
-            ole_record_root(s, r, t0 + th * h, q->contact_state(q->ctx, t0 + th * h, yi), i, g1[i] > 0 ? 1 : -1);
-        }
+        rnm_ev ec = { q, r };
+        ole_rnm_events(s, ny, h, t0, y0, y1, g0, g1, yi, rnm_root, &ec, 0);
         for (; (size_t)k < r->n_samples && !rc; k++) {
             double tk = (size_t)k + 1 == r->n_samples ? t_end : (double)k / r->sample_hz, th = (tk - t0) / h;
             if (th > 1 + 1e-9) break;
             const double *ys = y1;   /* a sample at the step's end (to 1e-9 of a step) is the end state itself */
-            if (fabs(th - 1) > 1e-9) {   /* cubic Hermite in time from the states and their derivatives at both ends */
-                double t2 = th * th, t3 = t2 * th;
-                double h00 = 2 * t3 - 3 * t2 + 1, h10 = (t3 - 2 * t2 + th) * h, h01 = 3 * t2 - 2 * t3, h11 = (t3 - t2) * h;
-                for (int j = 0; j < ny; j++) yi[j] = h00 * y0[j] + h10 * f0[j] + h01 * y1[j] + h11 * f1[j];
+            if (fabs(th - 1) > 1e-9) {
+                ole_rnm_interp(ny, th, h, y0, f0, y1, f1, yi);
                 ys = yi;
             }
             rc = q->sample(q->ctx, r, (size_t)k, tk, ys, err, errlen);

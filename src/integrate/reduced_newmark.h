@@ -19,6 +19,10 @@ typedef struct {
     const double *z0, *zd0, *fzd0;   /* P each: the pantographs at the step's start (z, zd, zd') */
     const double *zr;           /* 2P: the pantograph state the contact law is linearized at (z0 + h zd0, zd0) */
     const ole_mcontact *mc;     /* np: the contact law there */
+    /* members from several catenaries (a route's sections; NULL: all of s, the law mc[p]): each member's
+     * contact law (contacts) and its catenary's system (droppers: k_d, f0) */
+    const ole_mcontact *const *mcw;
+    const ole_system *const *sysw;
     double *S, *X;              /* (nw + 2P)^2 scratch; nw + 2P: the solution [theta, z1, zd1] */
     int *piv;
 } ole_lowrank_sys;
@@ -41,7 +45,32 @@ typedef struct {
 } ole_rnm;
 int ole_rnm_run(const ole_rnm *q, const ole_run_opts *o, ole_results *r, double h, char *err, size_t errlen);
 
+/* a step's events (sign changes of the event functions g0 -> g1, located by linear interpolation, in index
+ * order; yi: ny scratch) to fn with the state there; and a state inside the step (cubic Hermite in time) */
+typedef void (*ole_cnm_event_fn)(void *ctx, int k, double t, const double *y, int i, int dir);
+void ole_rnm_events(const ole_system *s, int ny, double h, double t0, const double *y0, const double *y1, const double *g0,
+                    const double *g1, double *yi, ole_cnm_event_fn fn, void *ctx, int k);
+void ole_rnm_interp(int ny, double th, double h, const double *y0, const double *f0, const double *y1, const double *f1, double *yi);
+
 /* the component-mode system stepped by Newmark (cms_newmark.c) */
 int ole_csys_newmark(ole_csys *cs, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
+/* the stepper over several component-mode catenaries coupled through the same pantographs (a route's
+ * active sections, as newmark.h for the full ones): create, add (own: the catenary's own state arrays,
+ * at rest), start; per step: (add), step, events, state (samples), accept, (remove) */
+typedef struct ole_cnm ole_cnm;
+int ole_cnm_create(ole_cnm **q, const ole_run_opts *o, char *err, size_t errlen);
+void ole_cnm_free(ole_cnm *q);
+int ole_cnm_add(ole_cnm *q, ole_csys *cs, void *owner, int own, char *err, size_t errlen);
+void ole_cnm_remove(ole_cnm *q, int k);
+int ole_cnm_start(ole_cnm *q, double panto_z0_m);
+int ole_cnm_step(ole_cnm *q, double t1, char *err, size_t errlen);
+void ole_cnm_events(ole_cnm *q, int k, double t0, ole_cnm_event_fn fn, void *ctx);
+/* catenary k's reduced state y = [x, v, z, zd] at t0 + th h within the last step */
+const double *ole_cnm_state(ole_cnm *q, int k, double th);
+void ole_cnm_accept(ole_cnm *q);
+int ole_cnm_count(const ole_cnm *q);
+void *ole_cnm_owner(const ole_cnm *q, int k);
+double ole_cnm_step_s(const ole_cnm *q);
+void ole_cnm_counters(const ole_cnm *q, long *solves, long *checks);
 
 #endif

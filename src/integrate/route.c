@@ -59,10 +59,12 @@ static int route_check(const ole_route *rt, const ole_route_opts *o, double *end
         return OLE_EINPUT;
     }
     if (!(o->o.speed_kmh > 0)) { snprintf(err, errlen, "speed must be > 0 km/h (got %g)", o->o.speed_kmh); return OLE_EINPUT; }
-    if (o->o.reduction != OLE_RED_NONE || (o->o.integrator != OLE_INT_NEWMARK && o->o.integrator != OLE_INT_IDA) ||
+    int cms = o->o.reduction == OLE_RED_CMS && o->o.integrator == OLE_INT_NEWMARK && o->o.fmax_hz > 0;
+    if ((o->o.reduction != OLE_RED_NONE && !cms) || (o->o.integrator != OLE_INT_NEWMARK && o->o.integrator != OLE_INT_IDA) ||
         o->o.moving_force || o->o.ida_full_jacobian) {
         snprintf(err, errlen, "a route is integrated on the full FE sections with Newmark or IDA (--integrator newmark or "
-                 "ida, no --reduction): CVODE and modal reduction are not available for routes");
+                 "ida, no --reduction), or on component modes with Newmark (--reduction cms --fmax HZ --integrator "
+                 "newmark): CVODE and the modal reduction are not available for routes");
         return OLE_EINPUT;
     }
     *end = isnan(d->end_x_m) ? rt->length_m : d->end_x_m;
@@ -193,14 +195,15 @@ int ole_route_simulate(const ole_route *rt, const ole_route_opts *o, ole_route_r
     R.h = o->o.newmark_dt_s > 0 ? o->o.newmark_dt_s : 1e-3;
     R.margin = 2 * R.v * R.h + 2 * rt->d.element_max_m;
     ole_nm *w = NULL;
-    rc = o->o.integrator == OLE_INT_IDA ? route_ida_run(&R, err, errlen) : route_run(&R, &w, err, errlen);
+    rc = o->o.integrator == OLE_INT_IDA ? route_ida_run(&R, err, errlen)
+       : o->o.reduction == OLE_RED_CMS ? route_cms_run(&R, err, errlen) : route_run(&R, &w, err, errlen);
     if (w) {
         long a, b, c;
         ole_nm_counters(w, &a, &b, &c);
         res->factorizations = c;
     }
     for (int i = 0; i < rt->n_sec; i++)
-        if (R.sec[i].m) { ole_results_free(&R.sec[i].r); ole_system_free(&R.sec[i].s); ole_model_free(R.sec[i].m); }
+        if (R.sec[i].m) route_sec_free(&R.sec[i]);
     for (int p = 0; p < OLE_MAX_PANTO; p++) ole_base_free(&R.base[p]);
     ole_nm_free(w);
     free(R.sec);

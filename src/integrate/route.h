@@ -12,6 +12,7 @@ typedef struct {
     ole_results r;
     size_t k0, cap;           /* its first route sample; samples its record holds */
     size_t nrec;              /* samples recorded */
+    void *red;                /* a section reduced by component modes: its ole_csys (cms_system.h); NULL: the full FE model */
 } rsec;
 
 #define ROUTE_MAX_ACTIVE 8
@@ -44,5 +45,9 @@ int route_sample(rrun *R, size_t k, double tk, const double *const *y, char *err
 /* the head reference from the sections active at t = 0, set in each of their systems */
 void route_head_reference(rrun *R);
 int route_ida_run(rrun *R, char *err, size_t errlen);
+/* the run with every section reduced by component modes, Newmark (route_cms.c) */
+int route_cms_run(rrun *R, char *err, size_t errlen);
+/* a section's storage freed (its reduced system, record, system, model) */
+void route_sec_free(rsec *q);
 
 #endif

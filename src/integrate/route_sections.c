@@ -8,6 +8,7 @@
 #include <string.h>
 #include "system/record.h"
 #include "integrate/route.h"
+#include "reduce/cms_system.h"
 #include "base/wallclock.h"
 
 /* pantograph p's chainage at t */
@@ -72,6 +73,11 @@ int route_join(rrun *R, int i, double t_on, size_t k0, char *err, size_t errlen)
     so.newmark_step_fn = NULL;
     if (!rc) rc = ole_system_init(&q->s, q->m, &so, err, errlen);
     if (!rc) ole_system_use_base(&q->s, R->base);   /* over the route's chainage, the same in every section */
+    if (!rc && so.reduction == OLE_RED_CMS) {   /* its components: identical spans of every section share them (the cache) */
+        q->red = calloc(1, sizeof(ole_csys));
+        rc = !q->red ? OLE_ENUM : ole_csys_init(q->red, &q->s, so.fmax_hz, so.modal_static, so.modes_cache_dir, err, errlen);
+        if (rc) { free(q->red); q->red = NULL; if (!*err) snprintf(err, errlen, "out of memory (components)"); }
+    }
     if (!rc) {
         q->s.no_contact_before = i > 0;
         q->s.no_contact_after = i + 1 < rt->n_sec;
@@ -94,7 +100,7 @@ int route_join(rrun *R, int i, double t_on, size_t k0, char *err, size_t errlen)
     }
     if (rc) {
         in_section(R, i, err, errlen);
-        ole_results_free(&q->r); ole_system_free(&q->s); ole_model_free(q->m); q->m = NULL;
+        route_sec_free(q);
         return rc;
     }
     q->active = 1;
@@ -179,9 +185,16 @@ int route_leave(rrun *R, int i, double t_off, char *err, size_t errlen)
     for (int c = 0; c < R->n_act; c++)
         if (R->act[c] == q) { for (int j = c + 1; j < R->n_act; j++) R->act[j - 1] = R->act[j]; R->n_act--; break; }
     R->bytes_now -= out->bytes;
-    ole_results_free(r); ole_system_free(&q->s); ole_model_free(q->m);
-    q->m = NULL; q->active = 0; q->done = 1;
+    route_sec_free(q);
+    q->active = 0; q->done = 1;
     return rc;
+}
+
+void route_sec_free(rsec *q)
+{
+    if (q->red) { ole_csys_free(q->red); free(q->red); q->red = NULL; }
+    ole_results_free(&q->r); ole_system_free(&q->s); ole_model_free(q->m);
+    q->m = NULL;
 }
 
 /* sample k at tk: every active section's record, then the route's: the sum of the shares */
@@ -202,7 +215,10 @@ int route_sample(rrun *R, size_t k, double tk, const double *const *y, char *err
         int i = (int)(q - R->sec);
         if (k < q->k0 || q->nrec >= q->cap) continue;
         size_t j = q->nrec;
-        rc = ole_record_sample(&q->s, &q->r, j, tk, y[c], err, errlen);
+        if (q->red) {   /* y[c]: its reduced state; recorded at once (the route reads the sample back) */
+            rc = ole_csys_sample(q->red, &q->r, j, tk, y[c], err, errlen);
+            ole_csys_flush(q->red, &q->r);
+        } else rc = ole_record_sample(&q->s, &q->r, j, tk, y[c], err, errlen);
         if (rc) {
             in_section(R, i, err, errlen);
             break;

@@ -361,7 +361,11 @@ static void summary_head(const route_out *c, FILE *f)
     ole_jstr(f, c->rt->path);
     fputs(", \"name\": ", f); ole_jstr(f, c->rt->name);
     fputs(", \"speed_kmh\": ", f); ole_jnum(f, o->speed_kmh);
-    fprintf(f, ",\n  \"integrator\": \"%s\", \"reduction\": \"none\", \"modes\": null, \"unknowns\": ", integrator_name(o->integrator));
+    if (o->reduction == OLE_RED_CMS)   /* every section on component modes: their sums over the sections are in sections[] */
+        fprintf(f, ",\n  \"integrator\": \"%s\", \"reduction\": \"cms\", \"cms_fmax_hz\": %.6g, \"modes\": null, \"unknowns\": ",
+                integrator_name(o->integrator), o->fmax_hz);
+    else
+        fprintf(f, ",\n  \"integrator\": \"%s\", \"reduction\": \"none\", \"modes\": null, \"unknowns\": ", integrator_name(o->integrator));
     if (unk >= 0) fprintf(f, "%ld,\n", unk); else fputs("null,\n", f);
     fprintf(f, "  \"rtol\": %.3g, \"atol_m\": %.3g, \"newmark_dt_s\": %.4g, \"hht_alpha\": %.4g, \"element_max_m\": %.4g,\n",
             o->rtol, o->atol_m, o->newmark_dt_s, o->hht_alpha, d->element_max_m);
