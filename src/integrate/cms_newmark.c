@@ -417,11 +417,8 @@ static int set_start(ole_cnm *q, double t)
         for (int p = 0; p < cs->np; p++) {
             w->on[p] = cs->act[cs->nd + p];
             ole_cgeom g;
-            double u[4];
             ole_mcontact mc;
-            ole_csys_contact_geom(cs, p, t, &g);
-            ole_csys_contact_u(cs, &g, w->y0, u);
-            ole_csys_contact_eval(cs, p, t, &g, u, w->y0 + 2 * cs->nx, &mc);
+            ole_csys_contact_at(cs, p, t, w->y0, &g, &mc);
             fc[p] += mc.c.force_N;
         }
     }

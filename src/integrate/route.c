@@ -83,8 +83,9 @@ static int nm_index(const ole_nm *w, const rsec *q)
     return -1;
 }
 
-static int nm_join(rrun *R, ole_nm **w, int i, double t_on, size_t k0, char *err, size_t errlen)
+static int nm_join(rrun *R, void **wp, int i, double t_on, size_t k0, char *err, size_t errlen)
 {
+    ole_nm **w = (ole_nm **)wp;
     int rc = route_join(R, i, t_on, k0, err, errlen);
     rsec *q = &R->sec[i];
     if (!rc && !*w) rc = ole_nm_create(w, &q->s, &R->o->o, err, errlen);
@@ -92,7 +93,7 @@ static int nm_join(rrun *R, ole_nm **w, int i, double t_on, size_t k0, char *err
     return rc;
 }
 
-static int nm_leave(rrun *R, ole_nm *w, int i, double t_off, char *err, size_t errlen)
+static int nm_leave(rrun *R, void *w, int i, double t_off, char *err, size_t errlen)
 {
     int k = nm_index(w, &R->sec[i]);
     int rc = route_leave(R, i, t_off, err, errlen);
@@ -100,62 +101,83 @@ static int nm_leave(rrun *R, ole_nm *w, int i, double t_off, char *err, size_t e
     return rc;
 }
 
-static int nm_sample(rrun *R, ole_nm *w, size_t k, double tk, double th, char *err, size_t errlen)
+static int nm_sample(rrun *R, void *w, size_t k, double tk, double th, char *err, size_t errlen)
 {
     const double *y[ROUTE_MAX_ACTIVE];
     for (int c = 0; c < R->n_act; c++) y[c] = ole_nm_state(w, nm_index(w, R->act[c]), th);
     return route_sample(R, k, tk, y, err, errlen);
 }
 
-static int route_run(rrun *R, ole_nm **wp, char *err, size_t errlen)
+static int nm_start(rrun *R, void *w, char *err, size_t errlen) { (void)R; return ole_nm_start(w, err, errlen); }
+
+static int nm_step(rrun *R, void *w, double t1, char *err, size_t errlen)
+{
+    (void)R;
+    int rc = ole_nm_step(w, t1, err, errlen);
+    return rc ? rc : ole_nm_check_finite(w, t1, err, errlen);
+}
+
+static void nm_events(rrun *R, void *w, double t0)
+{
+    (void)R;
+    for (int c = 0; c < ole_nm_count(w); c++) ole_nm_events(w, c, t0, nm_root, w);
+}
+
+static void nm_accept(void *w, double t1) { ole_nm_accept(w, t1); }
+static double nm_step_s(const void *w) { return ole_nm_step_s(w); }
+
+static const route_stepper nm_stepper = { nm_join, nm_leave, nm_start, nm_step, nm_events, nm_sample, nm_accept, nm_step_s };
+
+/* the route's time loop: the sections join as the pantographs reach them and leave once passed */
+int route_loop(rrun *R, const route_stepper *st, void **wp, char *err, size_t errlen)
 {
     const ole_route *rt = R->rt;
     ole_route_results *res = R->res;
     const ole_run_opts *o = &R->o->o;
     int rc = OLE_OK;
     for (int i = 0; i < rt->n_sec && !rc; i++)
-        if (R->o->all_active || (route_reached(R, i, 0.0) && !route_passed(R, i, 0.0))) rc = nm_join(R, wp, i, 0.0, 0, err, errlen);
+        if (R->o->all_active || (route_reached(R, i, 0.0) && !route_passed(R, i, 0.0))) rc = st->join(R, wp, i, 0.0, 0, err, errlen);
     if (rc) return rc;
-    ole_nm *w = *wp;
+    void *w = *wp;
     if (!R->n_act) { snprintf(err, errlen, "no section lies under the pantographs at the start"); return OLE_EINPUT; }
     route_head_reference(R);
-    if ((rc = ole_nm_start(w, err, errlen))) return rc;
-    R->h = ole_nm_step_s(w);
+    if ((rc = st->start(R, w, err, errlen))) return rc;
+    R->h = st->step_s(w);
     double t_int = ole_now_s(), t_end = (double)(R->ns - 1) / res->sample_hz;
-    rc = nm_sample(R, w, 0, 0.0, 1.0, err, errlen);
-    for (long st = 0, k = 1; !rc && (size_t)k < R->ns; st++) {
-        double t0 = (double)st * R->h, t1 = (double)(st + 1) * R->h;
+    rc = st->sample(R, w, 0, 0.0, 1.0, err, errlen);
+    for (long stp = 0, k = 1; !rc && (size_t)k < R->ns; stp++) {
+        double t0 = (double)stp * R->h, t1 = (double)(stp + 1) * R->h;
         for (int i = 0; i < rt->n_sec && !rc; i++)
             if (!R->sec[i].active && !R->sec[i].done && route_reached(R, i, t1)) {
                 double tc = ole_now_s();
-                rc = nm_join(R, wp, i, t0, (size_t)k, err, errlen);
+                rc = st->join(R, wp, i, t0, (size_t)k, err, errlen);
                 t_int += ole_now_s() - tc;     /* compile time is not integration time */
             }
         if (rc) break;
-        if ((rc = ole_nm_step(w, t1, err, errlen)) || (rc = ole_nm_check_finite(w, t1, err, errlen))) {
+        if ((rc = st->step(R, w, t1, err, errlen))) {
             size_t len = strlen(err);   /* the stepper's positions are a section's own: the route's chainage too */
             if (rc == OLE_ENUM && len < errlen)
                 snprintf(err + len, errlen - len, " (route: t = %.6f s, pantograph 0 at chainage %.2f m)", t1, route_xp(R, 0, t1));
             break;
         }
         res->steps++;
-        for (int c = 0; c < ole_nm_count(w); c++) ole_nm_events(w, c, t0, nm_root, w);
+        st->events(R, w, t0);
         for (; (size_t)k < R->ns && !rc; k++) {
             double tk = (size_t)k + 1 == R->ns ? t_end : (double)k / res->sample_hz, th = (tk - t0) / R->h;
             if (th > 1 + 1e-9) break;
-            rc = nm_sample(R, w, (size_t)k, tk, th, err, errlen);
+            rc = st->sample(R, w, (size_t)k, tk, th, err, errlen);
             if (o->progress) o->progress((double)k / (double)(R->ns - 1), o->progress_ctx);
         }
-        ole_nm_accept(w, t1);
+        st->accept(w, t1);
         for (int i = 0; i < rt->n_sec && !rc; i++)
             if (R->sec[i].active && !R->o->all_active && route_passed(R, i, t1)) {
                 double tc = ole_now_s();
-                rc = nm_leave(R, w, i, t1, err, errlen);
+                rc = st->leave(R, w, i, t1, err, errlen);
                 t_int += ole_now_s() - tc;
             }
     }
     for (int i = 0; i < rt->n_sec && !rc; i++)
-        if (R->sec[i].active) rc = nm_leave(R, w, i, t_end, err, errlen);
+        if (R->sec[i].active) rc = st->leave(R, w, i, t_end, err, errlen);
     res->t_integration_s = ole_now_s() - t_int;
     res->simulated_s = t_end;
     return rc;
@@ -194,10 +216,12 @@ int ole_route_simulate(const ole_route *rt, const ole_route_opts *o, ole_route_r
 #endif
     R.h = o->o.newmark_dt_s > 0 ? o->o.newmark_dt_s : 1e-3;
     R.margin = 2 * R.v * R.h + 2 * rt->d.element_max_m;
-    ole_nm *w = NULL;
+    void *w = NULL;
+    int cms = o->o.reduction == OLE_RED_CMS;
     rc = o->o.integrator == OLE_INT_IDA ? route_ida_run(&R, err, errlen)
-       : o->o.reduction == OLE_RED_CMS ? route_cms_run(&R, err, errlen) : route_run(&R, &w, err, errlen);
-    if (w) {
+       : route_loop(&R, cms ? &route_cms_stepper : &nm_stepper, &w, err, errlen);
+    if (w && cms) route_cms_free(w, res);
+    else if (w) {
         long a, b, c;
         ole_nm_counters(w, &a, &b, &c);
         res->factorizations = c;
@@ -205,7 +229,7 @@ int ole_route_simulate(const ole_route *rt, const ole_route_opts *o, ole_route_r
     for (int i = 0; i < rt->n_sec; i++)
         if (R.sec[i].m) route_sec_free(&R.sec[i]);
     for (int p = 0; p < OLE_MAX_PANTO; p++) ole_base_free(&R.base[p]);
-    ole_nm_free(w);
+    if (!cms) ole_nm_free(w);
     free(R.sec);
 #if defined(__SSE2__)
     _mm_setcsr(csr);

@@ -45,8 +45,22 @@ int route_sample(rrun *R, size_t k, double tk, const double *const *y, char *err
 /* the head reference from the sections active at t = 0, set in each of their systems */
 void route_head_reference(rrun *R);
 int route_ida_run(rrun *R, char *err, size_t errlen);
-/* the run with every section reduced by component modes, Newmark (route_cms.c) */
-int route_cms_run(rrun *R, char *err, size_t errlen);
+/* a Newmark stepper over the active sections, for the route's time loop (route.c: the full sections' newmark.h,
+ * route_cms.c: component modes); w is the stepper, created by the first join */
+typedef struct {
+    int (*join)(rrun *R, void **w, int i, double t_on, size_t k0, char *err, size_t errlen);
+    int (*leave)(rrun *R, void *w, int i, double t_off, char *err, size_t errlen);
+    int (*start)(rrun *R, void *w, char *err, size_t errlen);
+    int (*step)(rrun *R, void *w, double t1, char *err, size_t errlen);
+    void (*events)(rrun *R, void *w, double t0);
+    int (*sample)(rrun *R, void *w, size_t k, double tk, double th, char *err, size_t errlen);
+    void (*accept)(void *w, double t1);
+    double (*step_s)(const void *w);
+} route_stepper;
+int route_loop(rrun *R, const route_stepper *st, void **w, char *err, size_t errlen);
+/* the stepper of the sections reduced by component modes (route_cms.c) */
+extern const route_stepper route_cms_stepper;
+void route_cms_free(void *w, ole_route_results *res);
 /* a section's storage freed (its reduced system, record, system, model) */
 void route_sec_free(rsec *q);
 

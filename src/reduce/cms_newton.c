@@ -74,11 +74,8 @@ int ole_cnewton_setup(ole_cnewton *q, double t, double cj, const double *y)
     q->cj = cj;
     for (int p = 0; p < cs->np; p++) {
         ole_cgeom g;
-        double u[4];
         ole_mcontact mc;
-        ole_csys_contact_geom(cs, p, t, &g);
-        ole_csys_contact_u(cs, &g, y, u);
-        ole_csys_contact_eval(cs, p, t, &g, u, y + 2 * cs->nx, &mc);
+        ole_csys_contact_at(cs, p, t, y, &g, &mc);
         q->kc[p] = (!s->moving_force && mc.c.force_N > 0) ? d->panto[p].contact_stiffness_N_m * mc.kc_scale : 0.0;
         if (q->kc[p] > 0) { ole_csys_contact_vec(cs, p, &g, &q->wv[nw]); q->kind[nw] = p; q->sig[nw] = -q->kc[p]; nw++; }
     }

@@ -416,6 +416,14 @@ void ole_csys_contact_eval(ole_csys *cs, int p, double t, const ole_cgeom *g, co
     ole_reduced_contact_law(cs->s, cs->yfull, p, t, &g->g, u, zs, mc);
 }
 
+void ole_csys_contact_at(ole_csys *cs, int p, double t, const double *y, ole_cgeom *g, ole_mcontact *mc)
+{
+    double u[4];
+    ole_csys_contact_geom(cs, p, t, g);
+    ole_csys_contact_u(cs, g, y, u);
+    ole_csys_contact_eval(cs, p, t, g, u, y + 2 * cs->nx, mc);
+}
+
 /* ---------------------------------------------------------------- the equations */
 
 void ole_csys_km(const ole_csys *cs, const double *a, const double *b, double *y, double *sb)
@@ -592,11 +600,8 @@ void ole_csys_line_forces(ole_csys *cs, double t, const double *y, double *rv, d
     }
     for (int p = 0; p < cs->np; p++) {
         ole_cgeom g;
-        double u[4];
         ole_mcontact mc;
-        ole_csys_contact_geom(cs, p, t, &g);
-        ole_csys_contact_u(cs, &g, x, u);
-        ole_csys_contact_eval(cs, p, t, &g, u, y + 2 * cs->nx, &mc);
+        ole_csys_contact_at(cs, p, t, x, &g, &mc);
         fc[p] = mc.c.force_N;
         cs->act[cs->nd + p] = !s->moving_force && mc.c.force_N > 0;
         if (mc.c.force_N == 0.0) continue;
@@ -628,11 +633,8 @@ void ole_csys_roots(ole_csys *cs, double t, const double *y, double *g)
     for (int d = 0; d < cs->nd; d++) g[d] = s->d_flin0[d] + s->d_k[d] * cs->du[d];
     for (int p = 0; p < cs->np; p++) {
         ole_cgeom cg;
-        double u[4];
         ole_mcontact mc;
-        ole_csys_contact_geom(cs, p, t, &cg);
-        ole_csys_contact_u(cs, &cg, y, u);
-        ole_csys_contact_eval(cs, p, t, &cg, u, y + 2 * cs->nx, &mc);
+        ole_csys_contact_at(cs, p, t, y, &cg, &mc);
         g[cs->nd + p] = s->moving_force ? 1.0 : mc.c.pen_m;
     }
 }
@@ -642,10 +644,7 @@ static void contacts_into_yfull(ole_csys *cs, double t, const double *y, ole_mco
 {
     for (int p = 0; p < cs->np; p++) {
         ole_cgeom g;
-        double u[4];
-        ole_csys_contact_geom(cs, p, t, &g);
-        ole_csys_contact_u(cs, &g, y, u);
-        ole_csys_contact_eval(cs, p, t, &g, u, y + 2 * cs->nx, &mc[p]);
+        ole_csys_contact_at(cs, p, t, y, &g, &mc[p]);
     }
     memcpy(cs->yfull + 2 * cs->n, y + 2 * cs->nx, sizeof(double) * 2 * (size_t)cs->P);
 }

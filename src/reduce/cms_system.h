@@ -109,6 +109,8 @@ double ole_clvec_dot(const ole_csys *cs, const ole_clvec *v, const double *x);
 void ole_clvec_axpy(const ole_csys *cs, double a, const ole_clvec *v, double *x);
 void ole_csys_contact_eval(ole_csys *cs, int p, double t, const ole_cgeom *g, const double u[4], const double *zs,
                            ole_mcontact *mc);
+/* the three at once: pantograph p's contact at (t, y) (its geometry into g, the law into mc) */
+void ole_csys_contact_at(ole_csys *cs, int p, double t, const double *y, ole_cgeom *g, ole_mcontact *mc);
 /* the droppers' tension-only corrections and the contacts' forces added into the right-hand side rv (nx) at
  * (t, y), each pantograph's contact force into fc; the active set into act */
 void ole_csys_line_forces(ole_csys *cs, double t, const double *y, double *rv, double *fc);

@@ -259,6 +259,22 @@ static int make_dirs(const char *dir)
     return mkdir(p, 0777) != 0 && errno != EEXIST ? -1 : 0;
 }
 
+/* an entry: its header and sections of 8-byte words into tmp, renamed to path when all is written (0; else
+ * -1 and nothing left behind) */
+static int write_entry(const char *path, const char *tmp, const void *head, size_t head_len, void *const *p, const size_t *n,
+                       int nsec)
+{
+    FILE *f = fopen(tmp, "wb");
+    int ok = f && fwrite(head, head_len, 1, f) == 1;
+    for (int k = 0; ok && k < nsec; k++) ok = n[k] == 0 || fwrite(p[k], 8, n[k], f) == n[k];
+    if (f) ok = fclose(f) == 0 && ok;
+    if (!ok || rename(tmp, path) != 0) {
+        unlink(tmp);
+        return -1;
+    }
+    return 0;
+}
+
 int ole_modes_cache_save(const char *dir, uint64_t key, const ole_msys *ms)
 {
     size_t nids;
@@ -290,16 +306,9 @@ int ole_modes_cache_save(const char *dir, uint64_t key, const ole_msys *ms)
     }
     h.checksum = fold(l);
     h.head_sum = head_sum(&h);
-    FILE *f = fopen(tmp, "wb");
-    int ok = f && fwrite(&h, sizeof h, 1, f) == 1;
-    for (int k = 0; ok && k < NSEC; k++) ok = sc.n[k] == 0 || fwrite(sc.p[k], 8, sc.n[k], f) == sc.n[k];
-    if (f) ok = fclose(f) == 0 && ok;
+    int rc = write_entry(path, tmp, &h, sizeof h, (void *const *)sc.p, sc.n, NSEC);
     free(ids);
-    if (!ok || rename(tmp, path) != 0) {
-        unlink(tmp);
-        return -1;
-    }
-    return 0;
+    return rc;
 }
 
 /* ---------------------------------------------------------------- generic entries */
@@ -347,12 +356,7 @@ int ole_cache_blob_save(const char *dir, uint64_t key, const char magic[8], cons
     for (int k = 0; k < b->n_sec; k++) h.sec_words[k] = (int64_t)b->len[k];
     h.checksum = blob_checksum(b);
     h.head_sum = blob_head_sum(&h);
-    FILE *f = fopen(tmp, "wb");
-    int ok = f && fwrite(&h, sizeof h, 1, f) == 1;
-    for (int k = 0; ok && k < b->n_sec; k++) ok = b->len[k] == 0 || fwrite(b->sec[k], 8, b->len[k], f) == b->len[k];
-    if (f) ok = fclose(f) == 0 && ok;
-    if (!ok || rename(tmp, path) != 0) { unlink(tmp); return -1; }
-    return 0;
+    return write_entry(path, tmp, &h, sizeof h, (void *const *)b->sec, b->len, b->n_sec);
 }
 
 int ole_cache_blob_load(const char *dir, uint64_t key, const char magic[8], ole_cache_blob *b)
