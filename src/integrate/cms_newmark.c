@@ -33,7 +33,7 @@ typedef struct {
     ole_cfac f, fm;                 /* K_eff; the mass matrix (the initial accelerations) */
     double h, h2, h4, ca, cv, gm;   /* step, h/2, h^2/4, 4/h^2, 2/h, K_eff's mass coefficient c_a + c_v alpha */
     double *xt, *vt, *base, *xp;    /* nx: predictor, xt - D^-1 (w^2 (xt + beta vt) + alpha vt), a member span's xt + P */
-    double *tq;                     /* nx: w^2 (xt + beta vt) + alpha vt on the basis coordinates */
+    double *tq;                     /* nx: gm D^-1 t - alpha vt on the basis coordinates (t below) */
     double *xtB, *vtB, *rB, *PB, *DB, *FB, *sb;   /* nB (sb: 3 nB) */
     int nw, cap, m0, *kind;         /* its low-rank members, the first at m0 in the stepper's list */
     ole_clvec *wv;
@@ -116,18 +116,19 @@ static cnm_t *cnm_alloc(ole_csys *cs, double h, int own)
 
 /* ---- the span kernels */
 
-/* the predictor of one span's nq basis coordinates: xt, vt, base = xt - D^-1 t (t = w^2 (xt + beta vt) + alpha vt) */
+/* the predictor of one span's nq basis coordinates: xt, vt, base = xt - D^-1 t (t = w^2 (xt + beta vt) + alpha vt)
+ * and z = gm D^-1 t - alpha vt, the vector whose G^T product is the span's load on its interface */
 OLE_SIMD static void span_predict(int nq, const double *restrict x0, const double *restrict v0, const double *restrict a0,
-                                  const double *restrict w2, const double *restrict di, const double *c5, double *restrict xt,
-                                  double *restrict vt, double *restrict tq, double *restrict base)
+                                  const double *restrict w2, const double *restrict di, const double *c6, double *restrict xt,
+                                  double *restrict vt, double *restrict z, double *restrict base)
 {
-    const double h = c5[0], h2 = c5[1], h4 = c5[2], be = c5[3], al = c5[4];
+    const double h = c6[0], h2 = c6[1], h4 = c6[2], be = c6[3], al = c6[4], gm = c6[5];
     for (int q = 0; q < nq; q++) {
-        double x = x0[q] + h * v0[q] + h4 * a0[q], v = v0[q] + h2 * a0[q], t = w2[q] * (x + be * v) + al * v;
+        double x = x0[q] + h * v0[q] + h4 * a0[q], v = v0[q] + h2 * a0[q], dt = di[q] * (w2[q] * (x + be * v) + al * v);
         xt[q] = x;
         vt[q] = v;
-        tq[q] = t;
-        base[q] = x - di[q] * t;
+        z[q] = gm * dt - al * v;
+        base[q] = x - dt;
     }
 }
 
@@ -151,7 +152,7 @@ static void predict(cnm_t *w, double t1)
     ole_csys *cs = w->cs;
     const ole_cms *c = &cs->c;
     const ole_cfac *f = &w->f;
-    const double al = cs->s->ray_a, be = cs->s->ray_b, gm = w->gm, c5[5] = { w->h, w->h2, w->h4, be, al };
+    const double al = cs->s->ray_a, be = cs->s->ray_b, gm = w->gm, c6[6] = { w->h, w->h2, w->h4, be, al, gm };
     int nx = cs->nx, nB = c->nB;
     const double *x0 = y0, *v0 = y0 + nx, *a0 = f0 + nx;
     for (int i = 0; i < nB; i++) {   /* the interface's predictor */
@@ -168,22 +169,18 @@ static void predict(cnm_t *w, double t1)
         const ole_cms_span *sp = &c->sp[s];
         const ole_cms_class *k = &c->cl[sp->cls];
         int kk = k->k, ncl = k->ncol, e = sp->eo, nb = sp->nb;
-        const double *g[OLE_CMS_NB], *gd[OLE_CMS_NB];
-        double ra[OLE_CMS_NB] = { 0 }, rb[OLE_CMS_NB] = { 0 };
-        for (int j = 0; j < nb; j++) {
-            g[j] = k->G + (size_t)sp->bcol[j] * kk;
-            gd[j] = f->GD[sp->cls] + (size_t)sp->bcol[j] * kk;
+        const double *g[OLE_CMS_NB];
+        double rz[OLE_CMS_NB] = { 0 };
+        for (int j = 0; j < nb; j++) g[j] = k->G + (size_t)sp->bcol[j] * kk;
+        if (w->active[s]) {   /* (at rest: xt, vt, base stay 0 and so does G^T z) */
+            span_predict(kk, x0 + e, v0 + e, a0 + e, k->w2, f->Dinv[sp->cls], c6, w->xt + e, w->vt + e, w->tq + e, w->base + e);
+            ole_cms_dots(kk, nb, g, w->tq + e, rz);     /* G^T z = -alpha G^T vt + gm GD^T t */
         }
-        if (w->active[s]) {   /* (at rest: xt, vt, base stay 0 and so do these sums) */
-            span_predict(kk, x0 + e, v0 + e, a0 + e, k->w2, f->Dinv[sp->cls], c5, w->xt + e, w->vt + e, w->tq + e, w->base + e);
-            ole_cms_dots(kk, nb, g, w->vt + e, ra);     /* G^T vt */
-            ole_cms_dots(kk, nb, gd, w->tq + e, rb);    /* GD^T t */
-        }
-        for (int j = 0; j < nb; j++) {   /* -alpha G^T vt + gm GD^T t + gm alpha H vt_B on the interface */
+        for (int j = 0; j < nb; j++) {   /* G^T z + gm alpha H vt_B on the interface */
             double hv = 0;
             const double *H = f->H[sp->cls] + (size_t)sp->bcol[j] * ncl;
             for (int l = 0; l < nb; l++) hv += H[sp->bcol[l]] * w->vtB[sp->bif[l]];
-            w->rB[sp->bif[j]] += -al * ra[j] + gm * rb[j] + gm * al * hv;
+            w->rB[sp->bif[j]] += rz[j] + gm * al * hv;
         }
     }
     memcpy(w->PB, w->rB, sizeof(double) * (size_t)nB);
@@ -247,6 +244,7 @@ static void finish(cnm_t *w, const double *X, const double *zend)
     const ole_cfac *f = &w->f;
     int nx = cs->nx, nB = c->nB, P = cs->P, nw = w->nw;
     double *dB = w->DB, *x1 = w->y1, *v1 = w->y1 + nx, *a1 = w->f1 + nx, *f1 = w->f1;
+    cs->du_src = NULL;   /* (y1 changes) */
     memset(w->FB, 0, sizeof(double) * (size_t)nB);
     for (int j = 0; j < nw; j++) {
         const ole_cms_span *sj = &c->sp[w->wv[j].span];
@@ -286,7 +284,7 @@ static int check(cnm_t *w, double t1, double *fc)
     ole_csys *cs = w->cs;
     const ole_system *s = cs->s;
     int nx = cs->nx, same = 1;
-    ole_csys_droppers(cs, w->y1);
+    ole_csys_droppers(cs, w->y1, 1);
     for (int d = 0; d < cs->nd; d++) {
         double flin = s->d_flin0[d] + s->d_k[d] * cs->du[d];
         w->slack_new[d] = !(flin > 0);
@@ -552,6 +550,7 @@ int ole_cnm_start(ole_cnm *q, double panto_z0_m)
         cnm_t *w = q->cat[k];
         memcpy(w->y1, w->y0, sizeof(double) * (size_t)w->cs->ny);
         memcpy(w->f1, w->f0, sizeof(double) * (size_t)w->cs->ny);
+        w->cs->du_src = NULL;
     }
     return rc;
 }

@@ -79,7 +79,7 @@ int ole_cnewton_setup(ole_cnewton *q, double t, double cj, const double *y)
         q->kc[p] = (!s->moving_force && mc.c.force_N > 0) ? d->panto[p].contact_stiffness_N_m * mc.kc_scale : 0.0;
         if (q->kc[p] > 0) { ole_csys_contact_vec(cs, p, &g, &q->wv[nw]); q->kind[nw] = p; q->sig[nw] = -q->kc[p]; nw++; }
     }
-    if (memcmp(cs->du_x, y, sizeof(double) * (size_t)cs->nx)) ole_csys_droppers(cs, y);
+    if (memcmp(cs->du_x, y, sizeof(double) * (size_t)cs->nx)) ole_csys_droppers(cs, y, 0);
     for (int dd = 0; dd < cs->nd; dd++) {
         if (s->d_flin0[dd] + s->d_k[dd] * cs->du[dd] > 0) continue;   /* taut: in K_r */
         ole_csys_dropper_vec(cs, dd, &q->wv[nw], q->ebuf + (size_t)nw * (size_t)(cs->kmax + 1));

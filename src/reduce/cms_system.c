@@ -156,11 +156,13 @@ double ole_crow_value(const ole_csys *cs, const ole_crow *r, const double *x)
     return v;
 }
 
-void ole_csys_droppers(ole_csys *cs, const double *x)
+void ole_csys_droppers(ole_csys *cs, const double *x, int held)
 {
     ole_csys_pool_eval(cs, x, 0);
     for (int d = 0; d < cs->nd; d++) cs->du[d] = ole_crow_value(cs, &cs->drow[d], x);
-    memcpy(cs->du_x, x, sizeof(double) * (size_t)cs->nx);
+    cs->du_src = held ? x : NULL;
+    if (held) cs->du_x[0] = NAN;   /* (no state: memcmp differs at once) */
+    else memcpy(cs->du_x, x, sizeof(double) * (size_t)cs->nx);
 }
 
 /* ---------------------------------------------------------------- set-up */
@@ -587,7 +589,7 @@ void ole_csys_line_forces(ole_csys *cs, double t, const double *y, double *rv, d
     const ole_system *s = cs->s;
     const double *x = y;
     double e[1];
-    ole_csys_droppers(cs, x);
+    ole_csys_droppers(cs, x, 0);
     for (int d = 0; d < cs->nd; d++) {
         double du = cs->du[d], flin = s->d_flin0[d] + s->d_k[d] * du;
         double corr = (fmax(flin, 0.0) - fmax(s->d_flin0[d], 0.0)) - s->d_k[d] * du;
@@ -629,7 +631,7 @@ void ole_csys_rhs(ole_csys *cs, const ole_cfac *fm, double t, const double *y, d
 void ole_csys_roots(ole_csys *cs, double t, const double *y, double *g)
 {
     const ole_system *s = cs->s;
-    ole_csys_droppers(cs, y);
+    ole_csys_droppers(cs, y, 0);
     for (int d = 0; d < cs->nd; d++) g[d] = s->d_flin0[d] + s->d_k[d] * cs->du[d];
     for (int p = 0; p < cs->np; p++) {
         ole_cgeom cg;
@@ -660,7 +662,7 @@ int ole_csys_sample(ole_csys *cs, ole_results *r, size_t k, double t, const doub
 {
     int nm = cs->m->n_masts;
     /* at the state of the last dropper product (a Newmark step's end): its elongations, the other rows only */
-    int hit = !memcmp(cs->du_x, y, sizeof(double) * (size_t)cs->nx);
+    int hit = (cs->du_src && y == cs->du_src) || !memcmp(cs->du_x, y, sizeof(double) * (size_t)cs->nx);
     ole_csys_pool_eval(cs, y, hit ? 2 : 1);
     for (int d = 0; d < cs->nd; d++) cs->rdu[d] = hit ? cs->du[d] : ole_crow_value(cs, &cs->drow[d], y);
     for (int i = 0; i < cs->n_fun; i++) cs->kd[i] = ole_crow_value(cs, &cs->frow[i], y);

@@ -72,7 +72,8 @@ typedef struct {
     ole_crow *rrow;
     double *ypool;              /* n_spans x maxpool: the pool rows on the last evaluated state */
     double *xc;                 /* kmax + the largest ncol: one span's [eta, class-column values] */
-    double *du, *du_x;          /* nd: B x at x = du_x (nx) */
+    double *du, *du_x;          /* nd: B x at x = du_x (nx), or at x = du_src */
+    const double *du_src;       /* the state du was taken at when its owner keeps it unchanged (ole_csys_droppers) */
     double *kd, *rdu;           /* n_fun, nd: one sample's recovered values */
     double *yfull;              /* 2n + 2P: full-layout scratch state */
     double *umax;               /* nx: each coordinate's largest translational |T| (IDA's tolerances) */
@@ -96,8 +97,9 @@ void ole_csys_free(ole_csys *cs);
 /* the pool rows of every span in motion on x into ypool (all: 1 every row, 2 all but the droppers'; 0 the droppers' only) */
 void ole_csys_pool_eval(ole_csys *cs, const double *x, int all);
 double ole_crow_value(const ole_csys *cs, const ole_crow *r, const double *x);
-/* du = every dropper's elongation at x (du_x = x) */
-void ole_csys_droppers(ole_csys *cs, const double *x);
+/* du = every dropper's elongation at x: du_x = x (a copy), or with held du_src = x, its owner clearing du_src
+ * before it writes x again (a Newmark stepper's end state: the sample there takes du as it is) */
+void ole_csys_droppers(ole_csys *cs, const double *x, int held);
 void ole_csys_contact_geom(ole_csys *cs, int p, double t, ole_cgeom *g);
 void ole_csys_contact_u(const ole_csys *cs, const ole_cgeom *g, const double *x, double u[4]);
 /* the contact vector T^T N^T of pantograph p (its e into cs->ce row p) */

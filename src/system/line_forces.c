@@ -13,6 +13,7 @@
 #include <string.h>
 #include "model/assemble.h"
 #include "model/mesh.h"
+#include "base/series_alloc.h"
 #include "system/line_forces.h"
 #include "model/stress.h"
 
@@ -59,16 +60,16 @@ int ole_line_forces_alloc(const ole_model *m, ole_results *r)
     if (!r->live_dropper) return OLE_ENUM;
     for (int i = 0; i < m->n_droppers; i++)   /* the order of system.c's droppers */
         if (!m->droppers[i].missing) r->live_dropper[r->n_live++] = i;
-    r->dropper_N = malloc(sizeof *r->dropper_N * ns * (size_t)(r->n_live ? r->n_live : 1));
-    r->support_N = malloc(sizeof *r->support_N * ns * nm);
-    r->arm_N = malloc(sizeof *r->arm_N * ns * nm);
+    r->dropper_N = ole_series_alloc(sizeof *r->dropper_N * ns * (size_t)(r->n_live ? r->n_live : 1));
+    r->support_N = ole_series_alloc(sizeof *r->support_N * ns * nm);
+    r->arm_N = ole_series_alloc(sizeof *r->arm_N * ns * nm);
     r->sup_dof = malloc(sizeof *r->sup_dof * nm * OLE_SUP_ROW);
     r->sup_k = malloc(sizeof *r->sup_k * nm * OLE_SUP_ROW);
     r->n_sloc = ole_stress_nodes(m, NULL);
     r->sloc_node = malloc(sizeof *r->sloc_node * (size_t)(r->n_sloc + 1));
-    r->cw_kappa = malloc(sizeof *r->cw_kappa * ns * (size_t)(r->n_sloc + 1));
+    r->cw_kappa = ole_series_alloc(sizeof *r->cw_kappa * ns * (size_t)(r->n_sloc + 1));
     r->msg_node = malloc(sizeof *r->msg_node * nm);
-    r->msg_kappa = malloc(sizeof *r->msg_kappa * ns * nm);
+    r->msg_kappa = ole_series_alloc(sizeof *r->msg_kappa * ns * nm);
     r->kappa0 = malloc(sizeof *r->kappa0 * ((size_t)r->n_sloc + nm + 1));
     if (!r->dropper_N || !r->support_N || !r->arm_N || !r->sup_dof || !r->sup_k || !r->sloc_node || !r->cw_kappa ||
         !r->msg_node || !r->msg_kappa || !r->kappa0)

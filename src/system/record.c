@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "base/error.h"
+#include "base/series_alloc.h"
 #include "system/record.h"
 #include "system/snapshot.h"
 #include "system/line_forces.h"
@@ -48,13 +49,13 @@ int ole_results_alloc_n(const ole_model *m, const ole_run_opts *o, size_t n_samp
     r->simulated_s = (double)(r->n_samples - 1) / r->sample_hz;
     size_t ns = r->n_samples, np = (size_t)(r->n_panto ? r->n_panto : 1);
     r->cap_events = 4096 + 64 * (size_t)m->n_droppers;
-    r->t_s = malloc(sizeof *r->t_s * ns);
-    r->x_m = malloc(sizeof *r->x_m * ns * np);
-    r->force_N = malloc(sizeof *r->force_N * ns * np);
-    r->force_filt_N = malloc(sizeof *r->force_filt_N * ns * np);
-    r->head_m = malloc(sizeof *r->head_m * ns * np);
-    r->wire_m = malloc(sizeof *r->wire_m * ns * np);
-    r->uplift_m = malloc(sizeof *r->uplift_m * ns * (size_t)r->n_masts);
+    r->t_s = ole_series_alloc(sizeof *r->t_s * ns);
+    r->x_m = ole_series_alloc(sizeof *r->x_m * ns * np);
+    r->force_N = ole_series_alloc(sizeof *r->force_N * ns * np);
+    r->force_filt_N = ole_series_alloc(sizeof *r->force_filt_N * ns * np);
+    r->head_m = ole_series_alloc(sizeof *r->head_m * ns * np);
+    r->wire_m = ole_series_alloc(sizeof *r->wire_m * ns * np);
+    r->uplift_m = ole_series_alloc(sizeof *r->uplift_m * ns * (size_t)r->n_masts);
     r->support_uplift_max_m = calloc((size_t)r->n_masts, sizeof *r->support_uplift_max_m);
     r->events = malloc(sizeof *r->events * r->cap_events);
     if (!r->t_s || !r->x_m || !r->force_N || !r->force_filt_N || !r->head_m || !r->wire_m ||
