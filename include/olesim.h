@@ -265,6 +265,9 @@ typedef struct ole_model {
 } ole_model;
 
 int ole_model_compile(const ole_desc *d, ole_model **out, char *err, size_t errlen);
+/* d checked against the machine's memory, then compiled; a dropper that would need compression to
+ * hold the designed profile is a failure (OLE_ENUM, naming it): what every run builds (model_build.c) */
+int ole_model_build(const ole_desc *d, ole_model **out, char *err, size_t errlen);
 void ole_model_free(ole_model *m);
 /* contact-wire element containing x: returns the node pair index (into nodes) and
  * Hermite shape values N[4] for (u_i, r_i, u_j, r_j) and the element length */
@@ -304,7 +307,16 @@ int ole_eig_slice(const ole_csc *K, const ole_csc *M, int nev, double lambda_max
                   char *err, size_t errlen);
 void ole_slice_info_free(ole_slice_info *info);
 
-enum { OLE_MODES_CACHE_OFF = 0, OLE_MODES_CACHE_MISS, OLE_MODES_CACHE_HIT, OLE_MODES_CACHE_STALE };
+enum { OLE_MODES_CACHE_OFF = 0, OLE_MODES_CACHE_MISS, OLE_MODES_CACHE_HIT, OLE_MODES_CACHE_STALE,
+       OLE_MODES_CACHE_FOREIGN };   /* FOREIGN: the entry was written on a machine of the other byte order: not read,
+                                       the basis computed here, the entry left as it is */
+/* the cache's size limit (bytes; 0: none): after a run writes an entry, the least recently used entries are
+ * removed while the cache's folder holds more (modes_cache_limit.c) */
+#define OLE_MODES_CACHE_MAX_DEFAULT 4294967296.0   /* 4 GiB: about 55 bases of 1800 modes of the reference model */
+/* SIZE: bytes, or a number with K, M, G or T (x 1024^k), e.g. "4G", "500M"; 0: no limit */
+int ole_modes_cache_parse_size(const char *s, double *bytes, char *err, size_t errlen);
+/* $OLESIM_MODES_CACHE_MAX when set (a bad value: OLE_EINPUT with a message naming it), else the default */
+int ole_modes_cache_max_env(double *bytes, char *err, size_t errlen);
 
 /* modal basis of the catenary (droppers taut, pantographs excluded; src/reduce/modal.c):
  * the lowest modes of K x = w^2 M x, M-normalised (phi^T M phi = I) */
@@ -366,6 +378,7 @@ typedef struct {
     double fmax_hz;             /* modal: every mode up to this frequency when n_modes == 0 */
     const ole_modes *modes;     /* modal: precomputed basis (NULL: computed in ole_simulate); its first modes are used */
     const char *modes_cache_dir;/* modal, modes == NULL: the basis cache's directory (NULL: no cache; modes_cache.c) */
+    double modes_cache_max_bytes;/* its size limit (0: none; ole_run_opts_default: OLE_MODES_CACHE_MAX_DEFAULT) */
     void (*eigen_progress)(double fraction, void *ctx);  /* modal: called during the eigen-solve (may be NULL) */
     void *eigen_progress_ctx;
     int modal_static;           /* modal: 1 (default) = static correction: the droppers' correction vectors in the basis and
@@ -432,7 +445,7 @@ typedef struct {
                                    supports (1/m; line_forces.c, once before the time loop) */
     int *sup_dof;               /* n_masts x OLE_SUP_ROW: free DOFs of each support's dynamic reaction (ole_support_functionals: a fixed support's row of K, or -k_s at a spring's DOF; -1: unused) */
     double *sup_k;              /* n_masts x OLE_SUP_ROW: their coefficients (N/m) */
-    int modes_cache;            /* modal run: OLE_MODES_CACHE_OFF / _MISS / _HIT / _STALE (an invalid entry recomputed) */
+    int modes_cache;            /* modal run: OLE_MODES_CACHE_OFF / _MISS / _HIT / _STALE (an invalid entry recomputed) / _FOREIGN */
 } ole_results;
 #define OLE_SUP_ROW 8
 
@@ -441,15 +454,21 @@ void ole_run_opts_default(const ole_desc *d, ole_run_opts *o);
 int ole_simulate(const ole_model *m, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
 /* filter and EN 50318 statistics over the model's window */
 int ole_postprocess(const ole_model *m, ole_results *r, char *err, size_t errlen);
+/* a run as every front end makes it: the memory the run needs checked (OLE_EINPUT), ole_simulate,
+ * ole_postprocess; r->t_integration_s (less a modal run's t_eigen_s) and r->t_post_s set */
+int ole_run_model(const ole_model *m, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
 void ole_results_free(ole_results *r);
 /* output folder: summary.json, contact.csv, supports.csv, geometry.csv, events.csv (atomic writes) */
 int ole_write_outputs(const ole_model *m, const ole_run_opts *o, const ole_results *r,
                       const char *dir, char *err, size_t errlen);
 int ole_write_summary_json(const ole_model *m, const ole_run_opts *o, const ole_results *r,
                            FILE *f);
+/* the whole folder of a run (olesim run's, without the plots): snapshots.csv when taken, then ole_write_outputs */
+int ole_write_run(const ole_model *m, const ole_run_opts *o, const ole_results *r, const char *dir, char *err, size_t errlen);
 /* mkdir -p DIR: 0 on success (or if it exists), -1 with errno set */
 int ole_mkdir_p(const char *dir);
-/* before a run into dir: removes dir/summary.json of an earlier run (absent: fine) */
+/* before a run into dir: removes every file an earlier run wrote there (its ledger, olesim-outputs.txt, and a
+ * summary.json of an olesim without one), nothing else (docs/commands.md, "Output folder of run") */
 int ole_output_prepare(const char *dir, char *err, size_t errlen);
 
 /* ---------------------------------------------------------------- elasticity */
@@ -477,6 +496,8 @@ void ole_case_free(ole_case *c);
 const ole_key_group *ole_case_file_keys(int *n_groups);
 /* the 8 row values of pantograph 0 in the order of ole_quantity_names */
 void ole_case_values(const ole_results *r, double v[OLE_NQ]);
+/* a row's verdict: 1 when the band is NAN (none) or v lies in it (1e-9 of slack) */
+int ole_case_row_pass(const double band[2], double v);
 
 /* ---------------------------------------------------------------- data folder */
 /* The folder of the shipped data (scripts/plot-run.sh, scripts/plots/, models/,

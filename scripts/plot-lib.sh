@@ -1,7 +1,9 @@
 # plot-lib.sh: sourced by the plot scripts (plot-run.sh, plot-comparison.sh, plot-fatigue.sh):
 # one way to render a plot to OUTDIR/NAME.png and OUTDIR/NAME.svg, each written under a
 # temporary name, checked whole (a PNG ends with its IEND chunk, an SVG with </svg>) and
-# renamed, so a plot is whole or absent.  OLESIM_GNUPLOT names the gnuplot program (tests).
+# renamed, so a plot is whole or absent, and entered in OUTDIR's ledger (olesim-outputs.txt: the
+# files olesim wrote there, removed by the next run into OUTDIR; src/base/ledger.c).  OLESIM_GNUPLOT names the gnuplot
+# program (tests).
 
 GNUPLOT=${OLESIM_GNUPLOT:-gnuplot}
 
@@ -23,6 +25,15 @@ plot_complete() {
     else tail -c 64 "$1" | grep -q '</svg>'; fi
 }
 
+# OUTDIR NAME: NAME entered in OUTDIR's ledger (its first line as src/base/ledger.h writes it)
+LEDGER_HEAD="# olesim: the files olesim wrote in this folder; the next run into it removes them"
+ledger_add() {
+    local f="$1/olesim-outputs.txt"
+    if [ ! -s "$f" ]; then printf '%s\n' "$LEDGER_HEAD" > "$f" || return 1
+    elif [ "$(head -n 1 "$f")" != "$LEDGER_HEAD" ]; then echo "$f: not olesim's list of outputs" >&2; return 1; fi
+    printf '%s\n' "$2" >> "$f"
+}
+
 # OUTDIR NAME WIDTH HEIGHT COMMANDS [SCRIPT]: gnuplot runs COMMANDS (after the terminal and the
 # output are set), then SCRIPT when given; a message on stderr and status 1 when a plot is not
 # written whole (nothing of it is left).  Each file written whole is added to plot_written
@@ -39,7 +50,8 @@ plot_render() {
         [ -s "$part" ] || { rm -f "$part"; echo "gnuplot wrote nothing for $name.$ext (file system full?)" >&2; return 1; }
         plot_complete "$part" "$ext" ||
             { rm -f "$part"; echo "gnuplot wrote an incomplete $name.$ext (file system full?)" >&2; return 1; }
-        mv -f "$part" "$out/$name.$ext" || { rm -f "$part"; echo "cannot rename $part to $out/$name.$ext" >&2; return 1; }
+        ledger_add "$out" "$name.$ext" && mv -f "$part" "$out/$name.$ext" ||
+            { rm -f "$part"; echo "cannot rename $part to $out/$name.$ext" >&2; return 1; }
         plot_written="$plot_written$name.$ext "
     done
 }

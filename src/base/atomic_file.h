@@ -1,6 +1,7 @@
 /* atomic_file.h: library files written whole or not at all (atomic_file.c): a file is
  * written under a temporary sibling name and renamed when complete, so a reader never
- * sees half a file and a failed write leaves nothing behind. */
+ * sees half a file and a failed write leaves nothing behind; the folder's ledger (ledger.h)
+ * lists every file so written. */
 #ifndef OLE_ATOMIC_FILE_H
 #define OLE_ATOMIC_FILE_H
 #include <stdio.h>
@@ -8,6 +9,7 @@
 
 typedef struct {
     FILE *f;
+    char dir[4096], name[256];
     char path[4200], tmp[4300];
 } ole_afile;
 

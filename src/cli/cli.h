@@ -30,7 +30,20 @@ typedef struct {
     int n_snapshots;            /* --snapshot X[,X...] */
     double snapshot_x_m[OLE_MAX_SNAP];
     int n_panto;                /* --pantographs N: the first N of the file's (0: all) */
+    double modes_cache_max_bytes; /* --modes-cache-max SIZE (NAN: $OLESIM_MODES_CACHE_MAX, else the default) */
 } ole_cli_opts;
+
+/* a command (help.c): its help and the options it accepts ("--name" or "--name VALUE"), NULL-ended */
+typedef struct {
+    const char *name, *synopsis, *options;
+    const char *const *accepts;
+    int want_model;             /* 1: the first other argument is the MODEL; 0: they are cases (validate) */
+} ole_cli_cmd;
+const ole_cli_cmd *ole_cli_command(const char *name);
+/* -1: command cmd does not accept option o; 0: it does, a flag; 1: it does, with a value */
+int ole_cli_takes(const char *cmd, const char *o);
+/* 1 when o is an option of any command */
+int ole_cli_option_of_any(const char *o);
 
 /* args.c: "olesim: MESSAGE" with arg put into fmt, and the pointer to --help; returns OLE_EINPUT */
 int ole_cli_usage(const char *fmt, const char *arg);
@@ -38,9 +51,12 @@ int ole_cli_usage(const char *fmt, const char *arg);
 int ole_cli_need(int i, int argc, char **argv);
 /* 1 and *v when s is a finite number, else a message naming the option and 0 */
 int ole_cli_num(const char *opt, const char *s, double *v);
-/* the options from argv[first]; want_model: the first other argument is the MODEL (else they are
- * the cases of validate); 1 on success, 0 after a usage error */
-int ole_cli_args(int argc, char **argv, int first, ole_cli_opts *a, int want_model);
+/* the options of command cmd from argv[first]: an option cmd does not accept is a usage error
+ * naming it; 1 on success, 0 after a usage error */
+int ole_cli_args(int argc, char **argv, int first, ole_cli_opts *a, const ole_cli_cmd *cmd);
+/* "olesim: CMD: option 'O' does not apply to CMD" (an option of another command) or "unknown
+ * option 'O'"; returns OLE_EINPUT */
+int ole_cli_bad_option(const char *cmd, const char *o);
 
 /* help.c */
 void ole_cli_print_help(FILE *f);
@@ -53,8 +69,8 @@ int ole_cli_limit_pantographs(const char *path, int *n_panto);
 /* load, override, validate, compile; the times of reading and of compiling (may be NULL) */
 int ole_cli_load(const char *path, const char *const *sets, int n_sets, ole_desc *d, ole_model **m,
                  double *t_setup, double *t_static);
-/* parse a command's arguments and compile its MODEL */
-int ole_cli_open_model(int argc, char **argv, ole_cli_opts *a, ole_desc *d, ole_model **m);
+/* parse command cmd's arguments and compile its MODEL */
+int ole_cli_open_model(int argc, char **argv, const char *cmd, ole_cli_opts *a, ole_desc *d, ole_model **m);
 void ole_cli_close_model(ole_desc *d, ole_model *m);
 /* a progress bar on stderr (callers give it only when stderr is a terminal) */
 typedef struct { double t0, last; const char *label; int shown; } ole_cli_progress_t;

@@ -39,7 +39,7 @@ int ole_cmd_check(int argc, char **argv)
     ole_cli_opts a;
     ole_route rt;
     char err[OLE_ERRLEN];
-    if (!ole_cli_args(argc, argv, 2, &a, 1)) return OLE_EINPUT;
+    if (!ole_cli_args(argc, argv, 2, &a, ole_cli_command("check"))) return OLE_EINPUT;
     int rc = ole_route_load(a.model, a.sets, a.n_sets, &rt, err, sizeof err);
     if (rc) { fprintf(stderr, "olesim: %s\n", err); return rc; }
     print_route(&rt);

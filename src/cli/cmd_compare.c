@@ -107,7 +107,7 @@ static int parse(int argc, char **argv, cargs *a)
         else if (!strcmp(o, "--shared-basis")) a->shared = 1;
         else if (!strcmp(o, "--no-plots")) a->plots = 0;
         else if (!strcmp(o, "--quiet")) a->quiet = 1;
-        else if (o[0] == '-') return usage("unknown option '%s'", o);
+        else if (o[0] == '-') return ole_cli_bad_option("compare", o);
         else if (!a->model) a->model = o;
         else return usage("unexpected argument '%s'", o);
     }

@@ -15,7 +15,7 @@ int ole_cmd_elasticity(int argc, char **argv)
     ole_desc d;
     ole_model *m;
     char err[OLE_ERRLEN], tmp[4200];
-    int rc = ole_cli_open_model(argc, argv, &a, &d, &m);
+    int rc = ole_cli_open_model(argc, argv, "elasticity", &a, &d, &m);
     if (rc) return rc;
     int span = a.span > 0 ? a.span : (d.n_spans + 1) / 2;
     if (span > d.n_spans) {

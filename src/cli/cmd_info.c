@@ -13,7 +13,7 @@ int ole_cmd_info(int argc, char **argv)
     ole_cli_opts a;
     ole_desc d;
     ole_model *m;
-    int rc = ole_cli_open_model(argc, argv, &a, &d, &m);
+    int rc = ole_cli_open_model(argc, argv, "info", &a, &d, &m);
     if (rc) return rc;
     double L = m->mast_x_m[m->n_masts - 1];
     printf("model        %s (%s)\n", d.name, d.path);

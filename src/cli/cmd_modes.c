@@ -17,7 +17,7 @@ int ole_cmd_modes(int argc, char **argv)
     ole_desc d;
     ole_model *m;
     char err[OLE_ERRLEN], tmp[4200];
-    int rc = ole_cli_open_model(argc, argv, &a, &d, &m);
+    int rc = ole_cli_open_model(argc, argv, "modes", &a, &d, &m);
     if (rc) return rc;
     int nev = a.count ? a.count : (a.fmax_hz > 0 ? 0 : 10), got = 0;
     double *lam = NULL, *res = NULL, t0 = ole_now_s();

@@ -97,8 +97,7 @@ int ole_cmd_rainflow(int argc, char **argv)
             if (i + 1 >= argc) { fprintf(stderr, "olesim: rainflow: --column needs a value\n"); return OLE_EINPUT; }
             name = argv[++i];
         } else if (argv[i][0] == '-' && argv[i][1]) {
-            fprintf(stderr, "olesim: rainflow: unknown option '%s'\n", argv[i]);
-            return OLE_EINPUT;
+            return ole_cli_bad_option("rainflow", argv[i]);
         } else if (!path) path = argv[i];
         else { fprintf(stderr, "olesim: rainflow: unexpected argument '%s'\n", argv[i]); return OLE_EINPUT; }
     }

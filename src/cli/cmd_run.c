@@ -1,7 +1,5 @@
 /* cmd_run.c: olesim run MODEL | ROUTE: the static equilibrium, the dynamic run and the output
  * folder of a model, or a route's tension sections integrated as the train reaches them. */
-#include <ctype.h>
-#include <dirent.h>
 #include <unistd.h>
 #include <errno.h>
 #include <math.h>
@@ -51,26 +49,6 @@ static void route_summary_line(const ole_route *rt, const ole_route_results *res
                 res->stats[p].loss_pct);
 }
 
-/* DIR/sections/NN-NAME/ of an earlier route run: its files and folders removed (one level) */
-static void clear_sections(const char *dir)
-{
-    char top[4200], sub[4600], f[5000];
-    snprintf(top, sizeof top, "%s/sections", dir);
-    DIR *dp = opendir(top);
-    struct dirent *e;
-    while (dp && (e = readdir(dp))) {
-        if (!isdigit((unsigned char)e->d_name[0]) || !isdigit((unsigned char)e->d_name[1]) || e->d_name[2] != '-') continue;
-        snprintf(sub, sizeof sub, "%s/%s", top, e->d_name);
-        DIR *ds = opendir(sub);
-        struct dirent *g;
-        while (ds && (g = readdir(ds)))
-            if (g->d_name[0] != '.') { snprintf(f, sizeof f, "%s/%s", sub, g->d_name); unlink(f); }
-        if (ds) closedir(ds);
-        rmdir(sub);
-    }
-    if (dp) closedir(dp);
-}
-
 static int run_route(const ole_cli_opts *a)
 {
     char err[OLE_ERRLEN], dir[4096];
@@ -105,8 +83,7 @@ static int run_route(const ole_cli_opts *a)
     if (!a->quiet && isatty(2)) { o.o.progress = ole_cli_progress; o.o.progress_ctx = &pr; }
     ole_route_results res;
     memset(&res, 0, sizeof res);
-    if (!rc) rc = ole_output_prepare(dir, err, sizeof err);
-    if (!rc) clear_sections(dir);
+    if (!rc) rc = ole_output_prepare(dir, err, sizeof err);   /* an earlier run's files, its sections/ too */
     if (!rc) rc = ole_route_simulate(&rt, &o, &res, err, sizeof err);
     ole_cli_progress_end(&pr);
     if (!rc) {
@@ -136,7 +113,7 @@ int ole_cmd_run(int argc, char **argv)
     ole_results r;
     double ts, tst;
     char dir[4096];
-    if (!ole_cli_args(argc, argv, 2, &a, 1)) return OLE_EINPUT;
+    if (!ole_cli_args(argc, argv, 2, &a, ole_cli_command("run"))) return OLE_EINPUT;
     ole_cli_panto_limit = a.n_panto;
     if (is_route_file(a.model)) return run_route(&a);
     int rc = ole_cli_load(a.model, a.sets, a.n_sets, &d, &m, &ts, &tst);

@@ -15,7 +15,7 @@ int ole_cmd_static(int argc, char **argv)
     ole_desc d;
     ole_model *m;
     char tmp[4200];
-    int rc = ole_cli_open_model(argc, argv, &a, &d, &m);
+    int rc = ole_cli_open_model(argc, argv, "static", &a, &d, &m);
     if (rc) return rc;
     printf("%s: static equilibrium, weight %.3f N\n", d.name, m->total_weight_N);
     printf("  %6s %4s %10s %12s %12s %12s\n", "span", "drop", "x_m", "length_m", "force_N", "contact_y_m");

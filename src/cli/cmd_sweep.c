@@ -3,9 +3,9 @@
  * first varying slowest) and/or the rows of a --cases CSV (a header of keys).
  * Each case is one `olesim run MODEL --set KEY=VALUE... --out DIR/case-NNNN
  * --quiet --no-plots` process (fork + exec of /proc/self/exe), at most -j at a
- * time (default: the CPUs online); --set, --integrator, --reduction, --modes,
- * --fmax, --rtol, --atol and --speed pass through to every case, before the
- * case's own --set.  Default DIR: out/sweep-<model>.  A case folder holds the run's output plus
+ * time (default: the CPUs online); every option of run but --out, --json, --quiet
+ * and --no-plots (--set, --integrator, --speed, ...) passes through to every case,
+ * before the case's own --set.  Default DIR: out/sweep-<model>.  A case folder holds the run's output plus
  *   command.sh   the case as one self-contained shell command (--list prints it)
  *   stderr.txt   what the run printed on stderr (the error of a failed case)
  *   exit_code    the run's exit status (128 + signal when killed)
@@ -49,15 +49,14 @@ static int usage(const char *msg, const char *arg)
 
 static int parse_opts(int argc, char **argv, sw_opts *o)
 {
-    static const char *const pass1[] = { "--set", "--integrator", "--reduction", "--modes", "--fmax", "--rtol",
-                                         "--atol", "--speed", "--modes-cache", NULL };
     long nproc = sysconf(_SC_NPROCESSORS_ONLN);
     o->jobs = nproc > 0 ? (int)(nproc < SW_MAX_JOBS ? nproc : SW_MAX_JOBS) : 1;
     for (int i = 2; i < argc; i++) {
         const char *a = argv[i];
-        int takes = !strcmp(a, "--vary") || !strcmp(a, "--cases") || !strcmp(a, "-j") || !strcmp(a, "--jobs") ||
-                    !strcmp(a, "--out") || !strcmp(a, "--collect");
-        for (int k = 0; pass1[k]; k++) takes |= !strcmp(a, pass1[k]);
+        int own = !strcmp(a, "--vary") || !strcmp(a, "--cases") || !strcmp(a, "-j") || !strcmp(a, "--jobs") ||
+                  !strcmp(a, "--out") || !strcmp(a, "--collect");
+        int run = own || !strcmp(a, "--json") || !strcmp(a, "--no-plots") ? -1 : ole_cli_takes("run", a);  /* passed to every run */
+        int takes = own || run == 1;
         if (takes && i + 1 >= argc) return usage("%s needs a value", a);
         if (!strcmp(a, "--vary")) sw_sv_push(&o->vary, argv[++i]);
         else if (!strcmp(a, "--cases")) o->cases_csv = argv[++i];
@@ -70,10 +69,9 @@ static int parse_opts(int argc, char **argv, sw_opts *o)
             o->jobs = (int)v;
         } else if (!strcmp(a, "--list")) o->list = 1;
         else if (!strcmp(a, "--quiet")) o->quiet = 1;
-        else if (!strcmp(a, "--no-modes-cache") || !strcmp(a, "--no-static-correction")) sw_sv_push(&o->pass, a);
-        else if (!strcmp(a, "--allow-short-window")) sw_sv_push(&o->pass, a);   /* to every case's run */
-        else if (takes) { sw_sv_push(&o->pass, a); sw_sv_push(&o->pass, argv[++i]); }
-        else if (a[0] == '-' && a[1]) return usage("unknown option '%s'", a);
+        else if (run == 0) sw_sv_push(&o->pass, a);   /* a flag of run: to every case's run */
+        else if (run == 1) { sw_sv_push(&o->pass, a); sw_sv_push(&o->pass, argv[++i]); }
+        else if (a[0] == '-' && a[1]) return ole_cli_bad_option("sweep", a);
         else if (!o->model) o->model = a;
         else return usage("unexpected argument '%s'", a);
     }

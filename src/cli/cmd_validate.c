@@ -38,11 +38,6 @@ static int case_files(ole_cli_opts *a, char names[][1024], int max)
     return n;
 }
 
-static int row_pass(const double band[2], double v)
-{
-    if (isnan(band[0])) return 1;
-    return isfinite(v) && v >= band[0] - 1e-9 && v <= band[1] + 1e-9;
-}
 
 
 static void print_alignment(const char *what, const char *unit, double scale, const ole_alignment *al, double search_m)
@@ -158,7 +153,7 @@ static int run_case(const char *file, ole_cli_opts *a, FILE *js, int first, int 
         printf("  %-14s %10s   %-16s %s\n", "quantity", "value", "band", "verdict");
         if (js) fprintf(js, "%s\n    { \"name\": \"%s\", \"speed_kmh\": %g, \"rows\": [", first ? "" : ",", c.name, c.speed_kmh);
         for (int q = 0; q < OLE_NQ; q++) {
-            int ok = row_pass(c.band[q], v[q]);
+            int ok = ole_case_row_pass(c.band[q], v[q]);
             pass &= ok;
             printf("  %-14s %10.2f   [%6.1f, %6.1f]   %s\n", ole_quantity_names[q], v[q], c.band[q][0], c.band[q][1],
                    ok ? "pass" : "FAIL");
@@ -193,7 +188,7 @@ int ole_cmd_validate(int argc, char **argv)
     ole_cli_opts a;
     static char names[64][1024];
     char tmp[2048];
-    if (!ole_cli_args(argc, argv, 2, &a, 0)) return OLE_EINPUT;
+    if (!ole_cli_args(argc, argv, 2, &a, ole_cli_command("validate"))) return OLE_EINPUT;
     int n = case_files(&a, names, 64), all = 1, rc = OLE_OK;
     if (n <= 0) {
         char data[4096];

@@ -1,12 +1,26 @@
-/* help.c: olesim --help and olesim CMD --help: one entry per command, its synopsis lines and
- * its options as docs/olesim.1 gives them (tests/docs.sh checks that every synopsis line and
- * option is in the man page). */
+/* help.c: the commands: one entry per command with its synopsis lines, its options' help as
+ * docs/olesim.1 gives them (tests/docs.sh checks that every synopsis line and option is in the
+ * man page) and the options it accepts (args.c refuses the others; tests/options.sh checks the
+ * lists against the help).  olesim --help and olesim CMD --help. */
 #include <stdio.h>
 #include <string.h>
 #include "olesim.h"
 #include "cli/cli.h"
 
-typedef struct { const char *name, *synopsis, *options; } cmd_help;
+/* the options accepted, by group ("NAME VALUE" for an option that takes a value) */
+#define A_RUNOPTS    "--set KEY=VALUE", "--integrator NAME", "--rtol R", "--atol M"
+#define A_MODAL      "--reduction NAME", "--modes N", "--fmax HZ", "--static-correction STEP_M", "--no-static-correction", \
+                     "--modes-cache DIR", "--no-modes-cache", "--modes-cache-max SIZE"
+static const char *const ACCEPT_RUN[] = { "--speed KMH", A_RUNOPTS, A_MODAL, "--out DIR", "--json", "--snapshot X",
+                                          "--all-forces", "--pantographs N", "--allow-short-window", "--quiet", "--no-plots", NULL };
+static const char *const ACCEPT_VALIDATE[] = { "--json FILE", A_RUNOPTS, A_MODAL, "--allow-short-window", "--quiet", "--no-plots", NULL };
+static const char *const ACCEPT_STATIC[] = { "--csv FILE", "--set KEY=VALUE", NULL };
+static const char *const ACCEPT_MODES[] = { "--count N", "--fmax HZ", "--csv FILE", "--set KEY=VALUE", NULL };
+static const char *const ACCEPT_ELASTICITY[] = { "--span K", "--force N", "--csv FILE", "--set KEY=VALUE", NULL };
+static const char *const ACCEPT_SET[] = { "--set KEY=VALUE", NULL };
+static const char *const ACCEPT_OWN[] = { NULL };   /* sweep, compare, rainflow: their own parsers */
+
+typedef ole_cli_cmd cmd_help;
 
 #define O_SET        "  --set KEY=VALUE       override a model-file field (dotted path; repeatable)\n"
 #define O_INTEGRATOR "  --integrator NAME     ida, newmark or cvode (cvode: modal only); default simulation.integrator\n"
@@ -17,7 +31,9 @@ typedef struct { const char *name, *synopsis, *options; } cmd_help;
                      "  --static-correction STEP_M  also a contact-wire correction vector every STEP_M m (default 0: none)\n" \
                      "  --no-static-correction      the modes alone (no dropper correction vectors)\n" \
                      "  --modes-cache DIR     modal: where the basis is cached (default .modes/ beside the output folder)\n" \
-                     "  --no-modes-cache      modal: compute the basis, neither read nor write the cache\n"
+                     "  --no-modes-cache      modal: compute the basis, neither read nor write the cache\n" \
+                     "  --modes-cache-max SIZE  modal: the cache's size limit, least recently used entries removed beyond it\n" \
+                     "                        (bytes, or with K, M, G, T; 0: none; default $OLESIM_MODES_CACHE_MAX, else 4G)\n"
 #define O_QUIET      "  --quiet               no summary line, no progress, no warnings on stderr\n"
 #define O_NOPLOTS    "  --no-plots            do not call scripts/plot-run.sh\n"
 #define O_SHORTWIN   "  --allow-short-window  accept a window the run does not cover whole (statistics over the part covered)\n"
@@ -40,7 +56,8 @@ static const cmd_help COMMANDS[] = {
       "  --pantographs N       run with the first N of the file's pantographs (default all)\n"
       "  ROUTE                 a route file (top-level route:): its tension sections integrated as the train\n"
       "                        reaches them, Newmark or IDA, the route's output folder (docs/commands.md)\n"
-      O_SHORTWIN O_QUIET O_NOPLOTS },
+      O_SHORTWIN O_QUIET O_NOPLOTS,
+      ACCEPT_RUN, 1 },
     { "validate",
       "  olesim validate [CASE ...] [--json FILE] [--set KEY=VALUE]... [--integrator ida|newmark|cvode]\n"
       "                   [--rtol R] [--atol M] [--allow-short-window] [--quiet] [--no-plots]\n"
@@ -48,30 +65,36 @@ static const cmd_help COMMANDS[] = {
       "  CASE                  a validation case file (default every validation/en50318/*.yaml);\n"
       "                        each runs into out/NAME/, NAME the case's name\n"
       "  --json FILE           write the table as JSON to FILE\n"
-      O_SET O_INTEGRATOR O_TOL O_MODAL O_SHORTWIN O_QUIET O_NOPLOTS },
+      O_SET O_INTEGRATOR O_TOL O_MODAL O_SHORTWIN O_QUIET O_NOPLOTS,
+      ACCEPT_VALIDATE, 0 },
     { "static",
       "  olesim static MODEL [--csv FILE] [--set KEY=VALUE]...\n",
       "  --csv FILE            write the static wire heights (wire,x_m,height_m) to FILE\n"
-      O_SET },
+      O_SET,
+      ACCEPT_STATIC, 1 },
     { "modes",
       "  olesim modes MODEL [--count N | --fmax HZ] [--csv FILE] [--set KEY=VALUE]...\n",
       "  --count N             the N lowest natural frequencies (default 10)\n"
       "  --fmax HZ             every natural frequency up to HZ\n"
       "  --csv FILE            write mode,frequency_hz to FILE\n"
-      O_SET },
+      O_SET,
+      ACCEPT_MODES, 1 },
     { "elasticity",
       "  olesim elasticity MODEL [--span K] [--force N] [--csv FILE] [--set KEY=VALUE]...\n",
       "  --span K              the span, counted from 1 (default the middle one, (spans + 1) / 2)\n"
       "  --force N             the static upward force, N (default 100)\n"
       "  --csv FILE            write x_m,elasticity_mm_N every 0.5 m to FILE\n"
-      O_SET },
+      O_SET,
+      ACCEPT_ELASTICITY, 1 },
     { "info",
       "  olesim info MODEL [--set KEY=VALUE]...\n",
-      O_SET },
+      O_SET,
+      ACCEPT_SET, 1 },
     { "check",
       "  olesim check MODEL [--set KEY=VALUE]...\n",
       "  --set KEY=VALUE       override a model-file field (dotted path; repeatable;\n"
-      "                        route.sections.K.catenary... for section K of a route, counted from 0)\n" },
+      "                        route.sections.K.catenary... for section K of a route, counted from 0)\n",
+      ACCEPT_SET, 1 },
     { "sweep",
       "  olesim sweep MODEL --vary KEY=FROM:TO:STEP|KEY=v1,v2,... [--vary ...] [--cases FILE.csv] [-j N]\n"
       "                   [--out DIR] [--set KEY=VALUE]... [--integrator ida] [--list] [--quiet]\n"
@@ -83,9 +106,12 @@ static const cmd_help COMMANDS[] = {
       "  --list                print one self-contained shell command per case, run nothing\n"
       "  --collect DIR         gather DIR/case-*/ into DIR/results.csv\n"
       "  --speed KMH, --set KEY=VALUE, --integrator NAME, --reduction modal, --modes N, --fmax HZ,\n"
-      "  --rtol R, --atol M, --no-static-correction, --modes-cache DIR, --no-modes-cache,\n"
+      "  --rtol R, --atol M, --no-static-correction, --static-correction STEP_M, --modes-cache DIR,\n"
+      "  --no-modes-cache, --modes-cache-max SIZE, --snapshot X[,X...], --all-forces, --pantographs N,\n"
       "  --allow-short-window  passed to every case's run\n"
-      "  --quiet               no progress lines\n" },
+      "                        (every option of run but --out, --json, --quiet and --no-plots)\n"
+      "  --quiet               no progress lines\n",
+      ACCEPT_OWN, 1 },
     { "compare",
       "  olesim compare MODEL [--speed KMH] --modes N1,N2,... [--integrator ida|cvode|newmark] [--out DIR]\n"
       "                   [--rtol R] [--atol M] [--set KEY=VALUE]... [--shared-basis] [--no-plots] [--quiet]\n"
@@ -101,11 +127,13 @@ static const cmd_help COMMANDS[] = {
       "  --no-plots            no compare.png / compare.svg\n"
       "  --quiet               no progress lines\n"
       "wall-time columns: eigen first time (basis computed, stored in a private cache DIR/.modes-*,\n"
-      "removed after), eigen from the cache (the next run of that N), integration with Newmark and IDA\n" },
+      "removed after), eigen from the cache (the next run of that N), integration with Newmark and IDA\n",
+      ACCEPT_OWN, 1 },
     { "rainflow",
       "  olesim rainflow FILE.csv --column NAME\n",
       "  --column NAME         the CSV column to count (header name)\n"
-      "                        prints range,mean,count (ASTM E1049-85; 0.5 for a half cycle) in closing order\n" },
+      "                        prints range,mean,count (ASTM E1049-85; 0.5 for a half cycle) in closing order\n",
+      ACCEPT_OWN, 1 },
 };
 #define N_COMMANDS ((int)(sizeof COMMANDS / sizeof COMMANDS[0]))
 
@@ -131,5 +159,36 @@ int ole_cli_print_cmd_help(const char *name)
             fputs("exit codes: 0 ok, 1 validation failed, 2 bad input, 3 numerical failure, 4 I/O error\n", stdout);
             return 1;
         }
+    return 0;
+}
+
+const ole_cli_cmd *ole_cli_command(const char *name)
+{
+    for (int i = 0; i < N_COMMANDS; i++)
+        if (!strcmp(COMMANDS[i].name, name)) return &COMMANDS[i];
+    return NULL;
+}
+
+int ole_cli_takes(const char *cmd, const char *o)
+{
+    const ole_cli_cmd *c = ole_cli_command(cmd);
+    size_t n = strlen(o);
+    for (int k = 0; c && c->accepts[k]; k++)
+        if (!strncmp(c->accepts[k], o, n) && (c->accepts[k][n] == ' ' || !c->accepts[k][n])) return c->accepts[k][n] == ' ';
+    return -1;
+}
+
+/* o is an option of some command: in an accepted list or at the start of a line of some
+ * command's options help (sweep's --vary, compare's --shared-basis, rainflow's --column) */
+int ole_cli_option_of_any(const char *o)
+{
+    size_t n = strlen(o);
+    for (int i = 0; i < N_COMMANDS; i++) {
+        if (ole_cli_takes(COMMANDS[i].name, o) >= 0) return 1;
+        for (const char *l = COMMANDS[i].options; l && *l; l = strchr(l, '\n') ? strchr(l, '\n') + 1 : "") {
+            while (*l == ' ') l++;
+            if (!strncmp(l, o, n) && (l[n] == ' ' || l[n] == ',' || l[n] == '\n')) return 1;
+        }
+    }
     return 0;
 }

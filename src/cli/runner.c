@@ -9,7 +9,6 @@
 #include <string.h>
 #include "olesim.h"
 #include "cli/cli.h"
-#include "system/snapshot.h"
 #include "base/wallclock.h"
 
 /* --pantographs N: the first N of the file's */
@@ -38,28 +37,17 @@ int ole_cli_load(const char *path, const char *const *sets, int n_sets, ole_desc
     if (rc) { fprintf(stderr, "olesim: %s%s\n", ole_cli_load_context, err); return rc; }
     if ((rc = ole_cli_limit_pantographs(path, &d->n_panto))) { ole_desc_free(d); return rc; }
     double t1 = ole_now_s();
-    rc = ole_check_memory(d, 0.0, err, sizeof err);   /* the model alone: before building it */
-    if (!rc) rc = ole_model_compile(d, m, err, sizeof err);
+    rc = ole_model_build(d, m, err, sizeof err);
     if (rc) { fprintf(stderr, "olesim: %s: %s\n", path, err); ole_desc_free(d); return rc; }
-    if ((*m)->warn_compression) {
-        const ole_dropper *dr = &(*m)->droppers[(*m)->compression_dropper];
-        fprintf(stderr, "olesim: %s: static equilibrium: dropper %d of span %d (x = %.3f m) would need a compression "
-                "of %.1f N to hold the designed profile (%d dropper(s) in all); droppers take tension only: "
-                "check the pre-sag (presag_mm / presag_ratio), the masses and the heights\n",
-                path, dr->k + 1, dr->span + 1, dr->x_m, (*m)->compression_N, (*m)->warn_compression);
-        ole_model_free(*m);
-        ole_desc_free(d);
-        return OLE_ENUM;
-    }
     if (t_setup) *t_setup = t1 - t0;
     if (t_static) *t_static = ole_now_s() - t1;
     return OLE_OK;
 }
 
 /* parse a command's arguments and compile its MODEL */
-int ole_cli_open_model(int argc, char **argv, ole_cli_opts *a, ole_desc *d, ole_model **m)
+int ole_cli_open_model(int argc, char **argv, const char *cmd, ole_cli_opts *a, ole_desc *d, ole_model **m)
 {
-    if (!ole_cli_args(argc, argv, 2, a, 1)) return OLE_EINPUT;
+    if (!ole_cli_args(argc, argv, 2, a, ole_cli_command(cmd))) return OLE_EINPUT;
     return ole_cli_load(a->model, a->sets, a->n_sets, d, m, NULL, NULL);
 }
 
@@ -139,16 +127,17 @@ int ole_cli_simulate(const ole_model *m, const ole_cli_opts *a, double speed, co
     if (a->no_static) o->modal_static = 0;
     o->allow_short_window = a->short_window;
     o->modes_cache_dir = a->no_modes_cache ? NULL : a->modes_cache ? a->modes_cache : default_cache(a);
+    if (!isnan(a->modes_cache_max_bytes)) o->modes_cache_max_bytes = a->modes_cache_max_bytes;
+    else if (ole_modes_cache_max_env(&o->modes_cache_max_bytes, err, sizeof err)) {
+        fprintf(stderr, "olesim: %s\n", err);
+        memset(r, 0, sizeof *r);
+        return OLE_EINPUT;
+    }
     if (!isnan(a->static_step_m)) o->modal_contact_step_m = a->static_step_m;
     o->n_snapshots = a->n_snapshots;
     memcpy(o->snapshot_x_m, a->snapshot_x_m, sizeof o->snapshot_x_m);
     if (o->reduction == OLE_RED_MODAL && !o->n_modes && !(o->fmax_hz > 0)) {
         fprintf(stderr, "olesim: --reduction modal needs --modes N or --fmax HZ\n");
-        memset(r, 0, sizeof *r);
-        return OLE_EINPUT;
-    }
-    if (ole_check_memory(&m->desc, speed, err, sizeof err)) {   /* the run: before starting it */
-        fprintf(stderr, "olesim: %s: %s\n", m->desc.path, err);
         memset(r, 0, sizeof *r);
         return OLE_EINPUT;
     }
@@ -162,17 +151,14 @@ int ole_cli_simulate(const ole_model *m, const ole_cli_opts *a, double speed, co
     if (speed / 3.6 >= 0.7 * m->wave_speed_m_s && !a->quiet)
         fprintf(stderr, "olesim: warning: %g km/h is %.0f %% of the contact wire's wave speed (%.1f m/s); "
                 "EN 50119 design practice stays below 70 %%\n", speed, 100 * speed / 3.6 / m->wave_speed_m_s, m->wave_speed_m_s);
-    double t0 = ole_now_s();
-    int rc = ole_simulate(m, o, r, err, sizeof err);
+    int rc = ole_run_model(m, o, r, err, sizeof err);
     ole_cli_progress_end(&pe);
     ole_cli_progress_end(&pr);
-    r->t_integration_s = ole_now_s() - t0 - r->t_eigen_s;   /* a modal run's eigen-solve is reported apart */
-    if (!rc) {
-        t0 = ole_now_s();
-        rc = ole_postprocess(m, r, err, sizeof err);
-        r->t_post_s = ole_now_s() - t0;
-    }
     if (rc) fprintf(stderr, "olesim: %s: %s\n", m->desc.path, err);
+    if (!rc && r->modes_cache == OLE_MODES_CACHE_FOREIGN && !a->quiet)
+        fprintf(stderr, "olesim: warning: the modes cache %s holds this basis written on a machine of the other byte "
+                "order; a cache entry is read only on a machine of the byte order that wrote it: the basis was computed "
+                "here and the entry left as it is (give each machine its own --modes-cache DIR)\n", o->modes_cache_dir);
     return rc;
 }
 
@@ -187,12 +173,7 @@ void ole_cli_default_out(char *buf, size_t n, const ole_desc *d, double speed)
 int ole_cli_finish_run(const ole_model *m, const ole_cli_opts *a, const ole_run_opts *o, ole_results *r, const char *dir)
 {
     char err[OLE_ERRLEN];
-    int rc = OLE_OK;
-    if (r->n_snap) {   /* before the summary, whose presence marks a complete folder */
-        if (ole_mkdir_p(dir)) { fprintf(stderr, "olesim: %s: cannot create the output folder: %s\n", dir, strerror(errno)); return OLE_EIO; }
-        rc = ole_write_snapshots(m, r, dir, err, sizeof err);
-    }
-    if (!rc) rc = ole_write_outputs(m, o, r, dir, err, sizeof err);
+    int rc = ole_write_run(m, o, r, dir, err, sizeof err);
     if (rc) { fprintf(stderr, "olesim: %s\n", err); return rc; }
     return a->plots ? ole_cli_plot(dir, "plot-run.sh") : OLE_OK;
 }

@@ -342,7 +342,7 @@ static int modal_setup(const ole_system *s, const ole_run_opts *o, ole_results *
         key = ole_modes_cache_key(m, o->n_modes, o->fmax_hz, o->modal_static, o->modal_contact_step_m);
         int c = ole_modes_cache_load(o->modes_cache_dir, key, s, ms);
         r->modes_cache = c == OLE_CACHE_HIT ? OLE_MODES_CACHE_HIT : c == OLE_CACHE_INVALID ? OLE_MODES_CACHE_STALE
-                                                                                           : OLE_MODES_CACHE_MISS;
+                       : c == OLE_CACHE_FOREIGN ? OLE_MODES_CACHE_FOREIGN : OLE_MODES_CACHE_MISS;
         if (c == OLE_CACHE_HIT) {
             if (o->modal_static && !ms->Fel && (rc = ole_msys_resflex(ms, err, errlen))) ole_msys_free(ms);
             r->t_eigen_s = since(&t0);
@@ -355,8 +355,9 @@ static int modal_setup(const ole_system *s, const ole_run_opts *o, ole_results *
     basis_free(&B);   /* the system holds the rows it reads */
     if (rc) { r->t_eigen_s = since(&t0); return rc; }
     if (o->modal_static) rc = ole_msys_resflex(ms, err, errlen);
-    if (!rc && r->modes_cache != OLE_MODES_CACHE_OFF)   /* best effort */
-        (void)ole_modes_cache_save(o->modes_cache_dir, key, ms);
+    if (!rc && r->modes_cache != OLE_MODES_CACHE_OFF && r->modes_cache != OLE_MODES_CACHE_FOREIGN &&   /* best effort */
+        !ole_modes_cache_save(o->modes_cache_dir, key, ms))
+        (void)ole_modes_cache_trim(o->modes_cache_dir, o->modes_cache_max_bytes, key);
     if (rc) ole_msys_free(ms);
     r->t_eigen_s = since(&t0);
     return rc;

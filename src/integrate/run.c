@@ -4,10 +4,12 @@
  * analysis window; the head height filtered the same way, its mean and range
  * (max - min: EN 50318's "range of the contact point's vertical position") and the
  * wire's largest uplift at the contact point over the window.  The samples and
- * events are recorded by record.c. */
+ * events are recorded by record.c.  ole_run_model: the whole of a run as the command line and
+ * the handle API (src/api/) make it. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "base/wallclock.h"
 #include "system/record.h"
 #include "integrate/integrate.h"
 #if defined(__SSE2__)
@@ -26,6 +28,7 @@ void ole_run_opts_default(const ole_desc *d, ole_run_opts *o)
     o->hht_alpha = d->hht_alpha;
     o->modal_static = 1;            /* modal: droppers' static correction vectors, contact residual flexibility */
     o->modal_contact_step_m = 0.0;
+    o->modes_cache_max_bytes = OLE_MODES_CACHE_MAX_DEFAULT;
 }
 
 /* every pantograph p runs over [start - offset_p, end - offset_p]: it must reach the window
@@ -157,4 +160,21 @@ int ole_postprocess(const ole_model *m, ole_results *r, char *err, size_t errlen
             r->uplift_max_m = fmax(r->uplift_max_m, mx);
     }
     return OLE_OK;
+}
+
+int ole_run_model(const ole_model *m, const ole_run_opts *o, ole_results *r, char *err, size_t errlen)
+{
+    if (ole_check_memory(&m->desc, o->speed_kmh, err, errlen)) {   /* the run: before starting it */
+        memset(r, 0, sizeof *r);
+        return OLE_EINPUT;
+    }
+    double t0 = ole_now_s();
+    int rc = ole_simulate(m, o, r, err, errlen);
+    r->t_integration_s = ole_now_s() - t0 - r->t_eigen_s;   /* a modal run's eigen-solve is reported apart */
+    if (!rc) {
+        t0 = ole_now_s();
+        rc = ole_postprocess(m, r, err, errlen);
+        r->t_post_s = ole_now_s() - t0;
+    }
+    return rc;
 }

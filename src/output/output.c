@@ -11,10 +11,12 @@
 #include "base/json_write.h"
 #include "olesim.h"
 #include "base/atomic_file.h"
+#include "base/ledger.h"
 #include "post/contact_loss.h"
 #include "output/line_output.h"
 #include "post/spans.h"
 #include "post/wear.h"
+#include "system/snapshot.h"
 
 #define OLE_WORST_SPANS 5   /* spans listed in worst_spans */
 
@@ -35,7 +37,8 @@ int ole_write_summary_json(const ole_model *m, const ole_run_opts *o, const ole_
     if (o->reduction == OLE_RED_MODAL)
         fprintf(f, "%d, \"modes_fmax_hz\": %.6g, \"static_vectors\": %d, \"modes_cache\": \"%s\"", r->n_modes,
                 r->modes_fmax_hz, r->n_static, r->modes_cache == OLE_MODES_CACHE_HIT ? "hit" : r->modes_cache == OLE_MODES_CACHE_MISS
-                ? "miss" : r->modes_cache == OLE_MODES_CACHE_STALE ? "stale" : "off");
+                ? "miss" : r->modes_cache == OLE_MODES_CACHE_STALE ? "stale"
+                : r->modes_cache == OLE_MODES_CACHE_FOREIGN ? "other-byte-order" : "off");
     else fputs("null", f);
     fprintf(f, ", \"unknowns\": %d,\n", o->reduction == OLE_RED_MODAL ? r->n_modes + r->n_static : m->n_dof);
     fprintf(f, "  \"rtol\": %.3g, \"atol_m\": %.3g, \"newmark_dt_s\": %.4g, \"hht_alpha\": %.4g, \"element_max_m\": %.4g,\n",
@@ -177,12 +180,25 @@ int ole_write_outputs(const ole_model *m, const ole_run_opts *o, const ole_resul
     return rc;
 }
 
-/* before a run into dir: remove a summary.json left there by an earlier run, so that a run
- * that then fails does not leave the folder looking complete (its CSVs without a summary
- * are incomplete by definition) */
+int ole_write_run(const ole_model *m, const ole_run_opts *o, const ole_results *r, const char *dir, char *err, size_t errlen)
+{
+    if (r->n_snap) {   /* before the summary, whose presence marks a complete folder */
+        if (ole_mkdir_p(dir)) { snprintf(err, errlen, "%s: cannot create the output folder: %s", dir, strerror(errno)); return OLE_EIO; }
+        int rc = ole_write_snapshots(m, r, dir, err, errlen);
+        if (rc) return rc;
+    }
+    return ole_write_outputs(m, o, r, dir, err, errlen);
+}
+
+/* before a run into dir: the files an earlier run wrote there go (its ledger, ledger.c: the CSV
+ * files, summary.json, the plots, a route's section folders), the user's own stay; and a
+ * summary.json of an earlier olesim without a ledger, so that a run that then fails does not
+ * leave the folder looking complete (its CSVs without a summary are incomplete by definition) */
 int ole_output_prepare(const char *dir, char *err, size_t errlen)
 {
     char path[4096];
+    int rc = ole_ledger_clear(dir, err, errlen);
+    if (rc) return rc;
     snprintf(path, sizeof path, "%s/summary.json", dir);
     if (remove(path) == 0 || errno == ENOENT || errno == ENOTDIR) return OLE_OK;
     snprintf(err, errlen, "%s: cannot remove the summary of an earlier run: %s", path, strerror(errno));

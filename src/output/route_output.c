@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 #include "base/json_write.h"
 #include "base/atomic_file.h"
+#include "base/ledger.h"
 #include "output/line_output.h"
 #include "output/route_output.h"
 #include "post/wear.h"
@@ -680,7 +681,12 @@ int ole_route_section_writer(void *ctx, int sec, const ole_model *m, const ole_r
         return OLE_EINPUT;
     }
     section_dir(w, sec, dir, sizeof dir);
-    if (ole_mkdir_p(dir)) { snprintf(err, errlen, "%s: cannot create the section's folder: %s", dir, strerror(errno)); return OLE_EIO; }
+    char rel[4500];
+    snprintf(rel, sizeof rel, "%s/", dir + strlen(w->dir) + 1);   /* "sections/NN-NAME/": a folder of this run's */
+    if (ole_mkdir_p(dir) || ole_ledger_add(w->dir, rel)) {
+        snprintf(err, errlen, "%s: cannot create the section's folder: %s", dir, strerror(errno));
+        return OLE_EIO;
+    }
     int rc = write_model_file(dir, "droppers.csv", ole_write_droppers_csv, m, r, err, errlen);
     if (!rc) rc = write_model_file(dir, "damage.csv", ole_write_damage_csv, m, r, err, errlen);
     if (!rc) rc = write_model_file(dir, "support_forces.csv", ole_write_support_forces_csv, m, r, err, errlen);

@@ -64,7 +64,8 @@ void ole_msys_free(ole_msys *ms)
     memset(ms, 0, sizeof *ms);
 }
 
-/* the DOF rows: the contact wire's u at every mast (uplift_m and arm_N read it from yfull) */
+/* the DOF rows: the contact wire's u at every mast (uplift_m and arm_N read it from yfull), each
+ * DOF once (masts that share a node share its row) */
 static int mast_rows(ole_msys *ms)
 {
     const ole_model *m = ms->m;
@@ -72,8 +73,9 @@ static int mast_rows(ole_msys *ms)
     if (!ms->rec_dof) return OLE_ENUM;
     ms->n_rec = 0;
     for (int i = 0; i < m->n_masts; i++) {
-        int dof = m->nodes[m->mast_node_c[i]].dof_u;
-        if (dof >= 0) ms->rec_dof[ms->n_rec++] = dof;
+        int dof = m->nodes[m->mast_node_c[i]].dof_u, seen = 0;
+        for (int j = 0; j < ms->n_rec && !seen; j++) seen = ms->rec_dof[j] == dof;
+        if (dof >= 0 && !seen) ms->rec_dof[ms->n_rec++] = dof;
     }
     return OLE_OK;
 }

@@ -12,7 +12,11 @@
  * version, key, sizes, its own checksum), payload, payload checksum: a hit reads every byte
  * it uses once and checks it; anything that does not match is a miss and is recomputed.
  * Written to a temporary file and renamed: concurrent writers of one entry cannot corrupt
- * it (the last rename wins, each file whole).  Host byte order: a cache is per machine. */
+ * it (the last rename wins, each file whole).  The key does not depend on the byte order (every
+ * integer hashed as a 64-bit value), the entry is in the writer's: an entry of the other byte
+ * order is found under its name and refused (OLE_CACHE_FOREIGN), never read -- its header
+ * checksum, a hash of the header's bytes, is then the byte-swapped value of this machine's.  A hit marks the
+ * entry used (its modification time), for the size limit's eviction (modes_cache_limit.c). */
 #include <errno.h>
 #include <stddef.h>
 #include <math.h>
@@ -60,11 +64,14 @@ static uint64_t fnv_words(uint64_t h, const double *p, size_t n)
     return h;
 }
 
+/* integers by value, as 64-bit words: the same hash on either byte order */
+static uint64_t fnv_int(uint64_t h, int64_t v) { return (h ^ (uint64_t)v) * FNV_PRIME; }
+
 static uint64_t hash_csc(uint64_t h, const ole_csc *A)
 {
-    h = fnv_bytes(h, &A->n, sizeof A->n);
-    h = fnv_bytes(h, A->colptr, sizeof *A->colptr * (size_t)(A->n + 1));
-    h = fnv_bytes(h, A->rowind, sizeof *A->rowind * (size_t)A->nnz);
+    h = fnv_int(h, A->n);
+    for (int64_t j = 0; j <= A->n; j++) h = fnv_int(h, A->colptr[j]);
+    for (int64_t p = 0; p < A->nnz; p++) h = fnv_int(h, A->rowind[p]);
     return fnv_words(h, A->val, (size_t)A->nnz);
 }
 
@@ -75,15 +82,16 @@ uint64_t ole_modes_cache_key(const ole_model *m, int n_modes, double fmax_hz, in
     h = hash_csc(h, &m->M);
     for (int i = 0; i < m->n_droppers; i++) {
         const ole_dropper *dr = &m->droppers[i];
-        int v[3] = { dr->missing, m->nodes[dr->node_c].dof_u, m->nodes[dr->node_m].dof_u };
-        h = fnv_bytes(h, v, sizeof v);
+        h = fnv_int(h, dr->missing);
+        h = fnv_int(h, m->nodes[dr->node_c].dof_u);
+        h = fnv_int(h, m->nodes[dr->node_m].dof_u);
     }
     double L = m->mast_x_m[m->n_masts - 1], fm = n_modes > 0 ? 0 : fmax_hz, cs = modal_static ? contact_step_m : 0;
-    int req[2] = { n_modes > 0 ? n_modes : 0, modal_static };
     h = fnv_words(h, &L, 1);
     h = fnv_words(h, &fm, 1);
     h = fnv_words(h, &cs, 1);
-    return fnv_bytes(h, req, sizeof req);
+    h = fnv_int(h, n_modes > 0 ? n_modes : 0);
+    return fnv_int(h, modal_static);
 }
 
 /* checksum: FNV-1a on four interleaved lanes of 64-bit words (one lane's multiply chain is
@@ -235,6 +243,10 @@ int ole_modes_cache_load(const char *dir, uint64_t key, const ole_system *s, ole
     if (map == MAP_FAILED) return OLE_CACHE_INVALID;
     cache_head h;
     memcpy(&h, map, sizeof h);
+    if (!memcmp(h.magic, MAGIC, 8) && h.head_sum != head_sum(&h) && __builtin_bswap64(h.head_sum) == head_sum(&h)) {
+        munmap(map, len);
+        return OLE_CACHE_FOREIGN;   /* of the other byte order: never read */
+    }
     int ok = head_ok(&h, key, s) && ole_msys_alloc(ms, s, (int)h.n_eig, (int)h.ns, 0, err, sizeof err) == OLE_OK;
     if (ok && !use_payload(map, len, &h, ms)) {
         if (ms->map) ms->map = NULL;   /* unmapped below, once */
@@ -242,6 +254,7 @@ int ole_modes_cache_load(const char *dir, uint64_t key, const ole_system *s, ole
         ok = 0;
     }
     if (!ok) munmap(map, len);
+    else utimensat(AT_FDCWD, path, NULL, 0);   /* used now (the size limit evicts the least recently used); best effort */
     return ok ? OLE_CACHE_HIT : OLE_CACHE_INVALID;
 }
 

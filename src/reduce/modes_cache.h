@@ -4,14 +4,20 @@
 #include "olesim.h"
 #include "reduce/modal_system.h"
 
-enum { OLE_CACHE_HIT = 0, OLE_CACHE_ABSENT = 1, OLE_CACHE_INVALID = 2 };
+enum { OLE_CACHE_HIT = 0, OLE_CACHE_ABSENT = 1, OLE_CACHE_INVALID = 2, OLE_CACHE_FOREIGN = 3 };
 /* hash of everything that determines the basis and its static correction vectors */
 uint64_t ole_modes_cache_key(const ole_model *m, int n_modes, double fmax_hz, int modal_static, double contact_step_m);
-/* OLE_CACHE_HIT (ms set up as by ole_msys_init and ole_msys_resflex, ready to integrate),
- * _ABSENT, or _INVALID (truncated, corrupt, other version or other model: nothing allocated) */
+/* OLE_CACHE_HIT (ms set up as by ole_msys_init and ole_msys_resflex, ready to integrate; the
+ * entry's modification time set to now), _ABSENT, _INVALID (truncated, corrupt, other version or
+ * other model) or _FOREIGN (written on a machine of the other byte order); nothing allocated but
+ * on a hit */
 int ole_modes_cache_load(const char *dir, uint64_t key, const ole_system *s, ole_msys *ms);
 /* the modal system's basis rows, frequencies and residual flexibility (ms->Fel; may be NULL),
  * via a temporary file renamed into place; 0 or -1 (nothing left behind) */
 int ole_modes_cache_save(const char *dir, uint64_t key, const ole_msys *ms);
+/* the size limit (modes_cache_limit.c): while dir's entries (*.modes) take more than max_bytes
+ * (> 0), the least recently used (oldest modification time) is removed, entry `keep` last;
+ * returns the entries removed, -1 when dir cannot be read */
+int ole_modes_cache_trim(const char *dir, double max_bytes, uint64_t keep);
 
 #endif

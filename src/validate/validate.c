@@ -130,6 +130,12 @@ void ole_case_free(ole_case *c)
     c->n_sets = 0;
 }
 
+int ole_case_row_pass(const double band[2], double v)
+{
+    if (isnan(band[0])) return 1;
+    return isfinite(v) && v >= band[0] - 1e-9 && v <= band[1] + 1e-9;
+}
+
 void ole_case_values(const ole_results *r, double v[OLE_NQ])
 {
     const ole_force_stats *s = &r->stats[0];
