@@ -21,9 +21,10 @@ INCLUDEDIR ?= $(PREFIX)/include
 DATADIR ?= $(PREFIX)/share/olesim
 MANDIR  ?= $(PREFIX)/share/man/man1
 PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
+PYTHONDIR ?= $(PREFIX)/lib/python3/dist-packages
 
 # src/ in folders by layer (docs/architecture.md), lowest first; a folder includes only from those before it
-LAYERS  := base numeric input model system reduce integrate post validate output cli
+LAYERS  := base numeric input model system reduce integrate post validate output api cli
 SRC_HDR := $(foreach l,$(LAYERS),$(wildcard src/$(l)/*.h))
 LIB_SRC := $(filter-out src/cli/%,$(foreach l,$(LAYERS),$(wildcard src/$(l)/*.c)))
 CLI_SRC := $(wildcard src/cli/*.c)
@@ -78,7 +79,7 @@ $(BUILD)/unit_tests: $(TEST_OBJ) $(BUILD)/libolesim.a
 $(BUILD)/bench_%: bench/%.c $(BUILD)/libolesim.a
 	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
 
-test: deps $(BUILD)/olesim $(BUILD)/unit_tests
+test: deps $(BUILD)/olesim $(BUILD)/unit_tests $(BUILD)/libolesim.so.$(VERSION)
 	@bash scripts/run-tests.sh
 
 demo: deps $(BUILD)/olesim
@@ -131,6 +132,7 @@ DATA_FILES := $(wildcard scripts/plot-*.sh) $(wildcard scripts/plots/*.gp) $(wil
               $(wildcard validation/en50318/*.yaml) validation/en50318/answers.csv \
               $(wildcard validation/measured/*.yaml) $(wildcard validation/measured/*.csv) $(wildcard validation/measured/*.sh)
 MAN_PAGE := $(wildcard docs/olesim.1)
+PY_FILES := $(wildcard python/olesim/*.py)
 D := $(DESTDIR)
 install: $(BUILD)/olesim $(BUILD)/libolesim.a $(BUILD)/libolesim.so.$(VERSION) $(BUILD)/olesim.pc
 	install -d $(D)$(BINDIR) $(D)$(LIBDIR) $(D)$(INCLUDEDIR) $(D)$(PKGCONFIGDIR)
@@ -143,11 +145,17 @@ install: $(BUILD)/olesim $(BUILD)/libolesim.a $(BUILD)/libolesim.so.$(VERSION) $
 	install -m 644 $(BUILD)/olesim.pc $(D)$(PKGCONFIGDIR)/olesim.pc
 	for f in $(DATA_FILES); do install -D -m $$(test -x $$f && echo 755 || echo 644) $$f $(D)$(DATADIR)/$$f || exit 1; done
 	$(if $(MAN_PAGE),install -D -m 644 $(MAN_PAGE) $(D)$(MANDIR)/olesim.1)
+	for f in $(PY_FILES); do install -D -m 644 $$f $(D)$(PYTHONDIR)/$${f#python/} || exit 1; done
+	printf '# written by make install: where this install put the library and its data\nLIBRARY = "%s"\nDATADIR = "%s"\n' \
+	    '$(LIBDIR)/libolesim.so.$(SOMAJOR)' '$(DATADIR)' > $(D)$(PYTHONDIR)/olesim/_install.py
 uninstall:
 	rm -f $(D)$(BINDIR)/olesim $(D)$(LIBDIR)/libolesim.a $(D)$(LIBDIR)/libolesim.so.$(VERSION) \
 	    $(D)$(LIBDIR)/libolesim.so.$(SOMAJOR) $(D)$(LIBDIR)/libolesim.so $(D)$(INCLUDEDIR)/olesim.h \
 	    $(D)$(PKGCONFIGDIR)/olesim.pc $(D)$(MANDIR)/olesim.1
 	rm -f $(addprefix $(D)$(DATADIR)/,$(DATA_FILES))
+	rm -f $(addprefix $(D)$(PYTHONDIR)/,$(PY_FILES:python/%=%)) $(D)$(PYTHONDIR)/olesim/_install.py
+	rm -rf $(D)$(PYTHONDIR)/olesim/__pycache__
+	-rmdir $(D)$(PYTHONDIR)/olesim 2> /dev/null
 	-rmdir $(D)$(DATADIR)/scripts/plots $(D)$(DATADIR)/scripts $(D)$(DATADIR)/models/route $(D)$(DATADIR)/models \
 	    $(D)$(DATADIR)/validation/en50318 $(D)$(DATADIR)/validation/measured $(D)$(DATADIR)/validation $(D)$(DATADIR) 2> /dev/null
 # the source tarball: every file git tracks, from the working tree

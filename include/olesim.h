@@ -630,4 +630,55 @@ int ole_route_section_writer(void *ctx, int sec, const ole_model *m, const ole_r
 /* DATADIR/scripts/plot-route.sh DIR (ole_datadir); OLE_EIO with the script's message when a plot is not written */
 int ole_route_plot(const char *dir, char *err, size_t errlen);
 
+/* ---------------------------------------------------------------- handles (src/api/handle.c)
+ * The library through opaque handles, "KEY=VALUE" text and flat arrays, for bindings that cannot
+ * mirror the structs above (Python's ctypes: python/olesim, docs/python.md).  The functions that open
+ * a handle return OLE_OK and set *out, or an OLE_E* code with a message in err (*out NULL).  Whoever opens a handle frees it; the strings
+ * and arrays a handle returns are its own and live as long as it.  A run handle made from a model
+ * handle needs that model handle alive; one made from a case handle owns its model. */
+/* OLESIM_VERSION of the library (a binding checks it against its own) */
+const char *ole_version(void);
+typedef struct ole_hmodel ole_hmodel;   /* a model file read, its keys set, built as every run's (ole_model_build) */
+typedef struct ole_hrun ole_hrun;       /* a post-processed run (ole_run_model) */
+typedef struct ole_hcase ole_hcase;     /* a validation case file */
+
+/* model file path with n_sets "KEY=VALUE" overrides in order, its first n_panto pantographs (0: all) */
+int ole_hmodel_open(const char *path, const char *const *sets, int n_sets, int n_panto, ole_hmodel **out, char *err,
+                    size_t errlen);
+void ole_hmodel_free(ole_hmodel *h);
+/* JSON: name, path, speed_kmh, integrator, window_m, pantographs, spans, unknowns, line_m, wave_speed_m_s,
+ * mast_x_m [..], dropper_x_m [..] (the droppers present) */
+const char *ole_hmodel_info(const ole_hmodel *h);
+/* a run with the n_opts "KEY=VALUE" options, each as olesim run's option of that meaning (the defaults are
+ * run's, but no modes cache): speed_kmh, integrator (ida | newmark | cvode), reduction (none | modal), modes,
+ * fmax_hz, static_correction_m (--static-correction), modal_static (0: --no-static-correction), modes_cache
+ * (a folder), modes_cache_max (SIZE), rtol, atol_m, all_forces (0 | 1), allow_short_window (0 | 1),
+ * snapshots (X,X,...); an unknown key is OLE_EINPUT */
+int ole_hrun_new(const ole_hmodel *h, const char *const *opts, int n_opts, ole_hrun **out, char *err, size_t errlen);
+void ole_hrun_free(ole_hrun *r);
+/* summary.json of the run, as olesim run writes it */
+const char *ole_hrun_summary(const ole_hrun *r);
+/* a recorded quantity as a rows x cols row-major array (NULL: no such name): t_s (1 x samples); x_m, force_N,
+ * force_filtered_N, head_m, head_filtered_m, wire_m (pantographs x samples); uplift_m, support_N, arm_N
+ * (masts x samples); mast_x_m (1 x masts); dropper_N (droppers present x samples); dropper_x_m (1 x droppers
+ * present); events (events x 4: t_s, x_m, kind OLE_EV_*, index); case_values (1 x OLE_NQ, ole_case_values) */
+const double *ole_hrun_array(const ole_hrun *r, const char *name, int *rows, long *cols);
+/* the names ole_hrun_array knows, comma-separated */
+const char *ole_hrun_arrays(void);
+/* the run's folder as olesim run writes it, without the plots (an earlier run's files there removed first) */
+int ole_hrun_write(const ole_hrun *r, const char *dir, char *err, size_t errlen);
+
+int ole_hcase_open(const char *path, ole_hcase **out, char *err, size_t errlen);
+void ole_hcase_free(ole_hcase *c);
+/* JSON: name, model (resolved), speed_kmh, sets [..], measured (the record's file or null), bands { QUANTITY: [min, max]
+ * or null } */
+const char *ole_hcase_info(const ole_hcase *c);
+/* the case run as olesim validate runs it (its model with its keys, then the n_sets given; its speed; the options as
+ * ole_hrun_new's), with its verdict */
+int ole_hcase_run(const ole_hcase *c, const char *const *sets, int n_sets, const char *const *opts, int n_opts,
+                  ole_hrun **out, char *err, size_t errlen);
+/* a case run's verdict, JSON as a case of olesim validate --json: name, speed_kmh, rows [{ quantity, value, min, max, pass }
+ * (a measured record's: also measured, diff_pct, assessed)], contact_range_mm or the alignments, pass; NULL for a plain run */
+const char *ole_hrun_verdict(const ole_hrun *r);
+
 #endif

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# install-deps.sh: installs the Debian packages olesim needs, when missing.
+# install-deps.sh: installs the Debian packages olesim needs, when missing (python3-numpy: the
+# Python package python/olesim and its test; python3-matplotlib, optional, for its example's plot).
 # As root it runs apt-get non-interactively; otherwise it prints what it would install.
 set -eu
 PKGS="build-essential make pkg-config libsundials-dev libsuitesparse-dev liblapacke-dev libopenblas-dev
-      libarpack2-dev libfftw3-dev libyaml-dev gnuplot-nox"
+      libarpack2-dev libfftw3-dev libyaml-dev gnuplot-nox python3-numpy"
 missing=""
 for p in $PKGS; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -30,12 +30,14 @@ p=""
 for f in bin/olesim lib/libolesim.a "lib/libolesim.so.$V" lib/libolesim.so.0 lib/libolesim.so include/olesim.h \
          lib/pkgconfig/olesim.pc share/olesim/scripts/plot-run.sh share/olesim/scripts/plot-sweep.sh \
          share/olesim/scripts/plots/common.gp share/olesim/models/en50318_2002.yaml \
-         share/olesim/validation/en50318/en50318-2002-250.yaml share/olesim/validation/en50318/en50318-2002-300.yaml; do
+         share/olesim/validation/en50318/en50318-2002-250.yaml share/olesim/validation/en50318/en50318-2002-300.yaml \
+         lib/python3/dist-packages/olesim/__init__.py lib/python3/dist-packages/olesim/_lib.py \
+         lib/python3/dist-packages/olesim/_install.py; do
     [ -e "$P/$f" ] || p+="$f missing; "
 done
 [ -f docs/olesim.1 ] && { [ -f "$P/share/man/man1/olesim.1" ] || p+="share/man/man1/olesim.1 missing; "; }
 [ -x "$P/bin/olesim" ] && [ -x "$P/share/olesim/scripts/plot-run.sh" ] || p+="program or plot script not executable; "
-check "every file in place (program, libraries, header, olesim.pc, scripts, models, cases)" "$p"
+check "every file in place (program, libraries, header, olesim.pc, scripts, models, cases, Python package)" "$p"
 so=$(readelf -d "$P/lib/libolesim.so.$V" 2>/dev/null | sed -n 's/.*(SONAME).*\[\(.*\)\]/\1/p')
 check "libolesim.so.$V has the soname libolesim.so.0" "$([ "$so" = libolesim.so.0 ] || echo "soname '$so'")"
 check "libolesim.so -> libolesim.so.0 -> libolesim.so.$V" \
@@ -83,6 +85,27 @@ else
     fail "example builds against libolesim.a" "$(tail -5 "$TMP/ex.log" | tr '\n' ' ')"
 fi
 
+# the Python package, installed under PREFIX/lib/python3/dist-packages, on the installed library
+PY=""
+for c in /usr/bin/python3 python3; do command -v "$c" > /dev/null && "$c" -c "import numpy" 2> /dev/null && { PY=$c; break; }; done
+if [ -n "$PY" ]; then
+    (cd "$TMP/work" && env -u OLESIM_LIBRARY PYTHONPATH="$P/lib/python3/dist-packages" "$PY" -c "
+import sys, olesim
+r = olesim.run(sys.argv[1], integrator='newmark', set={'simulation.element_max_m': 0.5})
+print(olesim.__file__); print(olesim._lib.lib._name); print(olesim.datadir()); print(len(olesim.cases()))
+print('std_N %.4f' % r.pantographs[0]['std_N'])" "$P/share/olesim/models/en50318_2002.yaml") > "$TMP/py.out" 2> "$TMP/py.err"
+    rc=$?
+    echo "  Python package:"; sed 's/^/    /' "$TMP/py.out"
+    p=""; [ $rc -eq 0 ] || p+="exit $rc: $(tail -3 "$TMP/py.err" | tr '\n' ' '); "
+    [ "$(sed -n 1p "$TMP/py.out")" = "$P/lib/python3/dist-packages/olesim/__init__.py" ] || p+="not the installed package; "
+    [ "$(sed -n 2p "$TMP/py.out")" = "$P/lib/libolesim.so.0" ] || p+="not the installed library; "
+    [ "$(sed -n 3p "$TMP/py.out")" = "$P/share/olesim" ] && [ "$(sed -n 4p "$TMP/py.out")" = 2 ] || p+="not the installed cases; "
+    grep -qE '^std_N [0-9]+\.[0-9]+$' "$TMP/py.out" || p+="no statistics; "
+    check "the installed Python package (PREFIX/lib/python3/dist-packages) runs on the installed library and data" "$p"
+else
+    fail "the installed Python package" "no Python 3 with numpy (apt-get install python3-numpy)"
+fi
+
 # DESTDIR: staged under its root, nothing under PREFIX
 make -s install DESTDIR="$TMP/stage" PREFIX=/opt/olesim > "$TMP/make.log" 2>&1
 check "make install DESTDIR=... PREFIX=/opt/olesim stages under DESTDIR" \
@@ -91,7 +114,7 @@ check "make install DESTDIR=... PREFIX=/opt/olesim stages under DESTDIR" \
 make -s uninstall PREFIX="$P" > "$TMP/make.log" 2>&1
 left=$(find "$P" -type f -o -type l 2>/dev/null)
 check "make uninstall PREFIX=$P removes every installed file" "$([ -z "$left" ] || echo "left: $left")"
-make -s build/olesim > /dev/null 2>&1     # the checkout's program back to the default data folder
+make -s build/olesim "build/libolesim.so.$V" > /dev/null 2>&1     # the checkout's program and library back to the default data folder
 
 echo "install: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
