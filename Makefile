@@ -76,10 +76,13 @@ $(BUILD)/test_list.h: $(TEST_SRC) | $(BUILD)/obj
 	grep -ho '^TEST([a-z0-9_]*)' $(TEST_SRC) | sed 's/^TEST(\(.*\))/T(\1)/' > $@.tmp && mv $@.tmp $@
 $(BUILD)/unit_tests: $(TEST_OBJ) $(BUILD)/libolesim.a
 	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
+# the step API's co-simulation example (examples/cosim.c), against this build's library
+$(BUILD)/cosim: examples/cosim.c examples/outside_pantograph.h include/olesim.h $(BUILD)/libolesim.a
+	$(CC) $(CFLAGS) -o $@ examples/cosim.c $(BUILD)/libolesim.a $(LDLIBS)
 $(BUILD)/bench_%: bench/%.c $(BUILD)/libolesim.a
 	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
 
-test: deps $(BUILD)/olesim $(BUILD)/unit_tests $(BUILD)/libolesim.so.$(VERSION)
+test: deps $(BUILD)/olesim $(BUILD)/unit_tests $(BUILD)/libolesim.so.$(VERSION) $(BUILD)/cosim
 	@bash scripts/run-tests.sh
 
 demo: deps $(BUILD)/olesim

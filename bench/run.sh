@@ -4,7 +4,8 @@
 # modal against full side by side, the accuracy-against-cost curve with the crossing point), the cost of a route's
 # outputs (bench/route_output.c) and of a route against its length (bench/route.c, Newmark and
 # IDA); writes bench/results/<date>.csv, -membw.csv, -eigen.csv, -cache.csv, -modal.csv,
-# -modal-summary.csv, -accuracy.csv, -crossing.csv, -route-output.csv, -route.csv
+# -modal-summary.csv, -accuracy.csv, -crossing.csv, -route-output.csv, -route.csv, -step.csv (the
+# step API's time per step, bench/step.c)
 # and .png, and a .md with the machine described.  Quote ratios from one run:
 # the machine is shared.  (The no-allocation-in-the-loop check is tests/valgrind.sh.)
 set -eu
@@ -34,5 +35,9 @@ bash bench/modal.sh "$out"   # the modal path: eigen-solve, cache, side by side,
 { echo; echo "route length against cost (tension sections of 20 x 60 m, 3-span overlaps, 200 km/h, one pantograph; ratio: cost per simulated second against the one-section route of the same integrator): $(basename "$out")-route.csv"; echo;
   awk -F, 'NR == 1 { print "| case | integrator | sections | route m | simulated s | wall s | wall / simulated | ratio | most active | peak MB |"; print "|---|---|---|---|---|---|---|---|---|---|"; next }
            { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10 }' "$out-route.csv"; } >> "$out.md"
+./build/bench_step "$out-step.csv" --rt --paced   # the step API against a 1 kHz rig's budget, as a rig runs it
+{ echo; echo "the step API (olesim.h, stepping from outside): each ole_step of the reference model's whole run timed, full Newmark 1 ms, one core: $(basename "$out")-step.csv"; echo;
+  awk -F, 'NR == 1 { print "| case | km/h | steps | median us | 99th us | 99.9th us | worst us | 99.9th / 1 ms | allocations |"; print "|---|---|---|---|---|---|---|---|---|"; next }
+           { printf "| %s | %s | %s | %s | %s | %s | %s | %.1f %% | %s |\n", $1, $3, $4, $5, $6, $7, $8, 100 * $10, $11 }' "$out-step.csv"; } >> "$out.md"
 cat "$out.md"
-echo "bench: wrote $out.csv, $out-membw.csv, $out-eigen.csv, $out-cache.csv, $out-modal.csv, $out-modal-summary.csv, $out-accuracy.csv, $out-crossing.csv, $out-route-output.csv, $out-route.csv and $out.md"
+echo "bench: wrote $out.csv, $out-membw.csv, $out-eigen.csv, $out-cache.csv, $out-modal.csv, $out-modal-summary.csv, $out-accuracy.csv, $out-crossing.csv, $out-route-output.csv, $out-route.csv, $out-step.csv and $out.md"

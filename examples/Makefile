@@ -1,4 +1,5 @@
-# examples/Makefile: build the example against an installed olesim through pkg-config.
+# examples/Makefile: build the examples against an installed olesim through pkg-config
+# (run_model: the library's run; cosim: the step API with a pantograph written outside it).
 #   make -C examples                      # olesim installed where pkg-config looks
 #   PKG_CONFIG_PATH=PREFIX/lib/pkgconfig make -C examples
 #   make -C examples STATIC=1             # link libolesim.a (pkg-config --static)
@@ -17,5 +18,8 @@ endif
 run_model: run_model.c
 	$(CC) -std=c11 $(CFLAGS) $(OLESIM_CFLAGS) -o $@ $< $(OLESIM_LIBS)
 
+cosim: cosim.c outside_pantograph.h
+	$(CC) -std=c11 $(CFLAGS) $(OLESIM_CFLAGS) -o $@ $< $(OLESIM_LIBS) -lm
+
 clean:
-	rm -f run_model
+	rm -f run_model cosim

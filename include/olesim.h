@@ -630,6 +630,69 @@ int ole_route_section_writer(void *ctx, int sec, const ole_model *m, const ole_r
 /* DATADIR/scripts/plot-route.sh DIR (ole_datadir); OLE_EIO with the script's message when a plot is not written */
 int ole_route_plot(const char *dir, char *err, size_t errlen);
 
+/* ---------------------------------------------------------------- stepping from outside (src/integrate/step.c)
+ * The catenary stepped by a caller at a fixed step, for hardware-in-the-loop rigs and co-simulation with an
+ * outside pantograph or multibody model (docs/stepping.md).  The physics of a full Newmark run (ole_simulate
+ * with OLE_INT_NEWMARK): the same system (penalty contact, tension-only droppers, Rayleigh damping), the same
+ * Newmark / HHT step; each pantograph of the model is moved from outside or by its own mass chain.  Each
+ * step: every head's end-of-step state in (ole_head_in), every contact's force and the wire's height out
+ * (ole_head_out).  Nothing is allocated and no file is touched in a step; a step's work is bounded (at most 8
+ * active-set passes, a band refactorization from the first changed row when a dropper slackens or tautens). */
+enum {
+    OLE_HEAD_CHAIN = 0,     /* the model's own pantograph (its mass chain), as a run */
+    OLE_HEAD_MOTION,        /* the head's end-of-step displacement given (a rig's measured head; an outside model stepped
+                               with the force it predicts, force_next_N) */
+    OLE_HEAD_COMPLIANT,     /* z(t1) = z_m - compliance_m_N F(t1): an outside model's response to the end-of-step contact
+                               force, solved with the catenary's step (no coupling lag) */
+    OLE_HEAD_FORCE          /* the contact force given (a rig's measured force); out: the wire's height to follow */
+};
+typedef struct {
+    int mode;               /* OLE_HEAD_* */
+    double z_m;             /* the head's displacement from its static position at the step's end (m, up +);
+                               COMPLIANT: the displacement it would have were the end-of-step contact force 0 */
+    double zd_m_s;          /* its velocity (m/s; MOTION, COMPLIANT: the one force_next_N extrapolates with) */
+    double compliance_m_N;  /* COMPLIANT: dz(t1) / dF(t1) of the head, taken > 0 for a head the force pushes down */
+    double force_N;         /* FORCE: the contact force on the wire (N, upward; 0: no contact) */
+} ole_head_in;
+typedef struct {
+    double x_m;             /* the contact point at the step's end */
+    double force_N;         /* the contact force at the step's end (N) */
+    double force_next_N;    /* the contact force extrapolated to the next step's end, F + h dF/dt (dF/dt from the head's
+                               velocity and the wire's under the moving point; >= 0): what an explicit coupling applies */
+    double wire_m;          /* the contact wire's height at the contact point (m, absolute) */
+    double wire_rate_m_s;   /* its rate along the moving contact point: N(x) v + V d(height)/dx (m/s) */
+    double head_m;          /* the head's height used (m, absolute; FORCE: the wire's plus the penalty spring's) */
+    int contact;            /* 1: in contact (force > 0) */
+} ole_head_out;
+typedef struct {
+    double dt_s;            /* the fixed step (s); <= 0: simulation.newmark_dt_s (1 ms) */
+    double speed_kmh;       /* <= 0: simulation.speed_kmh */
+} ole_step_opts;
+typedef struct {
+    int n_panto;
+    double dt_s, speed_m_s;
+    double duration_s;      /* the duration of ole_simulate's run of this model at this speed */
+    double x0_m[OLE_MAX_PANTO];            /* each contact point at t = 0 (simulation.start_x_m - offset_m) */
+    double static_force_N[OLE_MAX_PANTO];  /* the static contact force (the static force and the aerodynamic uplift) */
+    double head_static_m[OLE_MAX_PANTO];   /* the head's height at z = 0 */
+    double contact_stiffness_N_m[OLE_MAX_PANTO];
+} ole_step_info;
+typedef struct ole_stepper ole_stepper;
+void ole_step_opts_default(ole_step_opts *o);
+/* the stepper at t = 0: the catenary in its static equilibrium, every head at z = 0 (static); m must outlive it */
+int ole_step_open(const ole_model *m, const ole_step_opts *o, ole_stepper **out, char *err, size_t errlen);
+void ole_step_free(ole_stepper *st);
+void ole_step_get_info(const ole_stepper *st, ole_step_info *info);
+/* one step t -> t + dt: in[p], out[p] for every pantograph p; OLE_ENUM with when and where on a numerical failure
+ * (the stepper then stays at t), OLE_EINPUT for a bad mode or value */
+int ole_step(ole_stepper *st, const ole_head_in *in, ole_head_out *out, char *err, size_t errlen);
+/* the time reached (s) and the steps taken */
+double ole_step_time_s(const ole_stepper *st);
+long ole_step_count(const ole_stepper *st);
+/* the work so far: active-set passes (each: the catenary's two sweeps) and band (re)factorizations (a dropper
+ * slackened or tautened: the rows from its DOF on) */
+void ole_step_counters(const ole_stepper *st, long *passes, long *factorizations);
+
 /* ---------------------------------------------------------------- handles (src/api/handle.c)
  * The library through opaque handles, "KEY=VALUE" text and flat arrays, for bindings that cannot
  * mirror the structs above (Python's ctypes: python/olesim, docs/python.md).  The functions that open

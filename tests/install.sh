@@ -85,6 +85,17 @@ else
     fail "example builds against libolesim.a" "$(tail -5 "$TMP/ex.log" | tr '\n' ' ')"
 fi
 
+# the step API's example against the installed library (its pantograph outside the library)
+cp examples/cosim.c examples/outside_pantograph.h "$TMP/"
+if make -s -C "$TMP" cosim > "$TMP/ex.log" 2>&1; then
+    (cd "$TMP/work" && LD_LIBRARY_PATH="$P/lib" "$TMP/cosim" "$P/share/olesim/models/en50318_2002.yaml" simulation.element_max_m=0.5) \
+        > "$TMP/cosim.out" 2> "$TMP/ex.err"; rc=$?
+    check "examples/cosim.c built against the installed library: the compliant coupling within 0.1 N of the built-in pantograph" \
+        "$([ $rc -eq 0 ] || echo "exit $rc: $(tail -3 "$TMP/cosim.out" "$TMP/ex.err" | tr '\n' ' ')")"
+else
+    fail "examples/cosim.c builds against the installed library" "$(tail -5 "$TMP/ex.log" | tr '\n' ' ')"
+fi
+
 # the Python package, installed under PREFIX/lib/python3/dist-packages, on the installed library
 PY=""
 for c in /usr/bin/python3 python3; do command -v "$c" > /dev/null && "$c" -c "import numpy" 2> /dev/null && { PY=$c; break; }; done

@@ -54,6 +54,7 @@ struct ole_nm {
     double *D, *db;                         /* the condensed system: contacts of every catenary, then pantograph masses */
     nm_cat *cat[NM_MAXCAT];
     long res_evals, jac_evals, factorizations;
+    const ole_nm_heads *heads;              /* heads moved from outside (newmark_heads.c), NULL: none */
 };
 
 static int dense_solve(int n, double *A, double *b)
@@ -78,7 +79,6 @@ static int dense_solve(int n, double *A, double *b)
     }
     return 0;
 }
-
 
 /* blocks of a catenary's y: b = 0 catenary, 1 pantographs: displacement / velocity offsets in y, offset in A, length */
 static void blk(const nm_cat *c, int P, int b, int *q, int *v, int *a, int *len)
@@ -128,25 +128,26 @@ static void forces0(ole_nm *w, double t, int initial)
 static int factor(ole_nm *w, nm_cat *c, int first, char *err, size_t errlen)
 {
     const ole_band *b = &c->s->band;
-    int64_t n = b->n, r0 = first ? 0 : n;
-    for (int d = 0; d < c->nd && !first; d++)           /* the first row a changed dropper touches */
+    int64_t n = b->n, r0 = first ? 0 : n, r1 = first ? n - 1 : -1;
+    for (int d = 0; d < c->nd && !first; d++)           /* the rows a changed dropper touches */
         if (c->sl_u[d] != c->sl_f[d])
             for (int j = 0; j < 2; j++) {
                 int dof = j ? c->s->d_m[d] : c->s->d_c[d];
                 if (dof >= 0 && dof < r0) r0 = dof;
+                if (dof > r1) r1 = dof;
             }
-    for (int64_t d = 0; d < b->wd && r0 < n; d++)
-        memcpy(c->Dk + d * n + r0, c->Db + d * n + r0, sizeof(double) * (size_t)(n - r0));
+    for (int64_t d = 0; d < b->wd && r0 <= r1; d++)     /* the other rows of Dk are as they were */
+        memcpy(c->Dk + d * n + r0, c->Db + d * n + r0, sizeof(double) * (size_t)(r1 + 1 - r0));
     for (int d = 0; d < c->nd; d++) {
         if (!c->sl_u[d]) continue;
         const int64_t *q = &c->dpos[3 * d];
         double k = w->sc * c->s->d_k[d];
-        for (int j = 0; j < 3; j++) if (q[j] >= 0 && q[j] % n >= r0) c->Dk[q[j]] += j < 2 ? -k : k;
+        for (int j = 0; j < 3; j++) if (q[j] >= 0 && q[j] % n >= r0 && q[j] % n <= r1) c->Dk[q[j]] += j < 2 ? -k : k;
     }
     w->jac_evals++;
     w->factorizations++;
     memcpy(c->sl_f, c->sl_u, (size_t)c->nd);
-    int64_t bad = ole_band_factor(b, c->Dk, c->L, r0);
+    int64_t bad = ole_band_refactor(b, c->Dk, c->L, r0, r1);   /* rows past r1: as far as the change reaches */
     if (!bad) return OLE_OK;
     snprintf(err, errlen, "Newmark: the effective stiffness is not positive definite (unknown %lld)", (long long)bad - 1);
     return OLE_ENUM;
@@ -218,6 +219,7 @@ int ole_nm_create(ole_nm **out, const ole_system *s, const ole_run_opts *o, char
     return OLE_OK;
 }
 
+void ole_nm_set_heads(ole_nm *w, const ole_nm_heads *h) { w->heads = h; }
 double ole_nm_step_s(const ole_nm *w) { return w->h; }
 int ole_nm_count(const ole_nm *w) { return w->ncat; }
 void *ole_nm_owner(const ole_nm *w, int k) { return w->cat[k]->owner; }
@@ -352,7 +354,6 @@ typedef struct {
     double h, hh, ca, bh, ka, g0, g1, sc, qa, pa, al;
 } nm_pass;
 
-
 /* q, p of rows [lo, hi) into qb, pb (qb[j] is row lo + j): from the predictor (first pass
  * of a step) or from the current iterate */
 static inline __attribute__((always_inline)) void nm_prep(const nm_pass *k, int64_t lo, int64_t hi,
@@ -471,7 +472,6 @@ OLE_SIMD static double pass2(const nm_pass *k)
     return chk;
 }
 
-
 static void nm_pass_init(const ole_nm *w, const nm_cat *c, nm_pass *k, int predict, const double *F0)
 {
     const ole_system *s = c->s;
@@ -510,6 +510,7 @@ static void panto_update(ole_nm *w, const double *dz)
         w->za1[j] = acc;
         w->z1[P + j] = w->z0[P + j] + g0 * w->za0[j] + g1 * acc;
     }
+    if (w->heads) ole_nm_heads_state(w->heads, w->s0, !dz, w->z1, w->za1);
     for (int k = 0; k < w->ncat; k++) {
         nm_cat *c = w->cat[k];
         memcpy(c->y1 + 2 * c->n, w->z1, sizeof(double) * (size_t)(2 * P));
@@ -531,7 +532,7 @@ static int active_sets(ole_nm *w, double t1, int it)
             c->sl_u[d] = sl;
         }
         for (int p = 0; p < w->np; p++) {
-            unsigned char on = !s->moving_force && c->g1[c->nd + p] > 0;
+            unsigned char on = !s->moving_force && !ole_system_force_given(s, p) && c->g1[c->nd + p] > 0;
             same &= on == c->on_u[p];
             c->on_u[p] = on;
         }
@@ -646,6 +647,7 @@ int ole_nm_step(ole_nm *w, double t1, char *err, size_t errlen)
         }
         for (int k = 0; k < nc; k++)
             for (int p = 0; p < np; p++) w->D[(size_t)(nc * np + s0->zoff[p]) * nq + k * np + p] = -1;
+        if (w->heads) ole_nm_heads_rows(w->heads, s0, nc, nq, fc, w->z1, w->D, w->db);
         if (dense_solve(nq, w->D, w->db)) {
             snprintf(err, errlen, "Newmark: singular pantograph-contact system at t = %.6f s", t1);
             return OLE_ENUM;

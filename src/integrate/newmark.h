@@ -32,4 +32,24 @@ int ole_nm_count(const ole_nm *w);
 void *ole_nm_owner(const ole_nm *w, int k);
 void ole_nm_counters(const ole_nm *w, long *res, long *jac, long *fact);
 
+/* heads moved from outside (the step API, step.c; newmark_heads.c): per pantograph its mode, OLE_HEAD_CHAIN
+ * (its own mass chain, as a run), OLE_HEAD_MOTION (the head's end-of-step displacement z_m given), OLE_HEAD_COMPLIANT
+ * (z = z_m - compliance_m_N F, F the end-of-step contact force: an outside model's step, solved with the
+ * catenary's) or OLE_HEAD_FORCE (the contact force given: the system's force_given_N); the other masses of a
+ * pantograph moved from outside stay at rest.  z_pred: the predictor of the head's displacement. */
+typedef struct {
+    int mode[OLE_MAX_PANTO];
+    double z_m[OLE_MAX_PANTO], zd_m_s[OLE_MAX_PANTO], compliance_m_N[OLE_MAX_PANTO], z_pred[OLE_MAX_PANTO];
+} ole_nm_heads;
+/* the heads the next steps use (NULL: every pantograph its chain); h must outlive them */
+void ole_nm_set_heads(ole_nm *w, const ole_nm_heads *h);
+/* newmark_heads.c: the pantograph state z = [z (P), zd (P)] and accelerations za of the pantographs moved from
+ * outside: the head at its predictor (predict) or as solved, with its given velocity; the rest at rest */
+void ole_nm_heads_state(const ole_nm_heads *h, const ole_system *s, int predict, double *z, double *za);
+/* their rows of the condensed system (nq unknowns: nc catenaries' contacts np each, then the P pantograph
+ * masses) in place of the chains': the head's end-of-step condition, given the contact forces fc (summed
+ * over the catenaries) and the head's displacement z of the current iterate */
+void ole_nm_heads_rows(const ole_nm_heads *h, const ole_system *s, int nc, int nq, const double *fc, const double *z,
+                       double *D, double *db);
+
 #endif

@@ -53,16 +53,21 @@ void ole_band_gather(const ole_band *b, const ole_csc *A, const int64_t *map, co
 }
 
 /* A = U D U^T, U unit lower: row i: t_j = A_ij - sum_{k<j} t_k U_jk, U_ij = t_j / D_j,
- * D_i = A_ii - sum_j t_j U_ij, over the band.  Rows before r0 depend on rows before r0 alone. */
+ * D_i = A_ii - sum_j t_j U_ij, over the band.  Rows before r0 depend on rows before r0 alone.
+ * Row i depends on A's row i and the factor's w - 1 rows before it alone: past r_last (the last
+ * row of A that changed), once w - 1 rows in a row come out bit for bit as L held them, every
+ * later row would too, and the factorization stops (L then is the whole new factor). */
 #define BAND_LDLT(NAME, W)                                                                     \
-static int64_t ldlt_##NAME(const ole_band *b, const double *D, double *L, int64_t r0)          \
+static int64_t ldlt_##NAME(const ole_band *b, const double *D, double *L, int64_t r0, int64_t r_last) \
 {                                                                                              \
     const int64_t n = b->n, w = (W);                                                           \
-    double t[64];                                                                              \
+    double t[64], old[64];                                                                     \
+    int64_t same = 0;                                                                          \
     for (int64_t i = r0 > 0 ? r0 : 0; i < n; i++) {                                            \
         double *Li = L + i * w - (i - w + 1);           /* Li[j] = U_ij, Li[i] = 1 / D_i */    \
         double *ti = t - (i - w + 1);                                                          \
         double di = D[i];                                                                      \
+        if (i > r_last) memcpy(old, L + i * w, sizeof(double) * (size_t)w);                    \
         if (i >= w - 1) {                 /* a full window: every loop bound a constant */     \
             for (int64_t j = i - w + 1; j < i; j++) {                                          \
                 const double *Lj = L + j * w - (j - w + 1);                                    \
@@ -85,6 +90,10 @@ static int64_t ldlt_##NAME(const ole_band *b, const double *D, double *L, int64_
         }                                                                                      \
         if (!(di > 0)) return i + 1;                    /* not positive definite (or NaN) */   \
         Li[i] = 1.0 / di;                                                                      \
+        if (i > r_last) {                                                                      \
+            same = memcmp(old, L + i * w, sizeof(double) * (size_t)w) ? 0 : same + 1;          \
+            if (same >= w - 1) return 0;                                                       \
+        }                                                                                      \
     }                                                                                          \
     return 0;                                                                                  \
 }
@@ -97,24 +106,29 @@ BAND_LDLT(7, 7)
 BAND_LDLT(8, 8)
 BAND_LDLT(any, b->w)
 
-int64_t ole_band_factor(const ole_band *b, const double *D, double *L, int64_t r0)
+int64_t ole_band_refactor(const ole_band *b, const double *D, double *L, int64_t r0, int64_t r_last)
 {
     switch (b->w) {
     case 1:
-        for (int64_t i = r0 > 0 ? r0 : 0; i < b->n; i++) {
+        for (int64_t i = r0 > 0 ? r0 : 0; i < b->n && i <= r_last; i++) {
             if (!(D[i] > 0)) return i + 1;
             L[i] = 1.0 / D[i];
         }
         return 0;
-    case 2: return ldlt_2(b, D, L, r0);
-    case 3: return ldlt_3(b, D, L, r0);
-    case 4: return ldlt_4(b, D, L, r0);
-    case 5: return ldlt_5(b, D, L, r0);
-    case 6: return ldlt_6(b, D, L, r0);
-    case 7: return ldlt_7(b, D, L, r0);
-    case 8: return ldlt_8(b, D, L, r0);
-    default: return b->w <= 64 ? ldlt_any(b, D, L, r0) : -1;
+    case 2: return ldlt_2(b, D, L, r0, r_last);
+    case 3: return ldlt_3(b, D, L, r0, r_last);
+    case 4: return ldlt_4(b, D, L, r0, r_last);
+    case 5: return ldlt_5(b, D, L, r0, r_last);
+    case 6: return ldlt_6(b, D, L, r0, r_last);
+    case 7: return ldlt_7(b, D, L, r0, r_last);
+    case 8: return ldlt_8(b, D, L, r0, r_last);
+    default: return b->w <= 64 ? ldlt_any(b, D, L, r0, r_last) : -1;
     }
+}
+
+int64_t ole_band_factor(const ole_band *b, const double *D, double *L, int64_t r0)
+{
+    return ole_band_refactor(b, D, L, r0, INT64_MAX);
 }
 
 /* the same factor of a symmetric matrix that need not be positive definite (K - sigma M

@@ -19,6 +19,10 @@ void ole_band_gather(const ole_band *b, const ole_csc *A, const int64_t *map, co
  * 1 + the first row where the matrix is not positive definite.  Rows before r0 are kept: a
  * refactorization after a change of D in rows >= r0 only.  w <= 64 */
 int64_t ole_band_factor(const ole_band *b, const double *D, double *L, int64_t r0);
+/* the same after a change of D in rows r0 .. r_last only, L the factor before it: the rows after r_last are
+ * recomputed only until w - 1 of them in a row come out unchanged (then every later one would: the factor is
+ * the whole new one, bit for bit, at the cost of the rows the change reaches) */
+int64_t ole_band_refactor(const ole_band *b, const double *D, double *L, int64_t r0, int64_t r_last);
 /* the same without the positive-definite requirement (no pivoting): *neg = number of
  * negative pivots = eigenvalues below the shift (Sylvester), *dmin = min |D_i| / |A_ii|;
  * 0, or 1 + the first row with a zero or non-finite pivot */

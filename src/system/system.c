@@ -251,6 +251,7 @@ void ole_system_contact(const ole_system *s, int p, double t, const double *y, o
     double ys = element_static_height(m, i, j, c->N) - s->ys0_m[p];
     c->pen_m = s->fc0_N[p] / pd->contact_stiffness_N_m + zh - ys - c->wire_m;
     if (s->moving_force) c->force_N = pd->static_force_N;
+    else if (ole_system_force_given(s, p)) c->force_N = s->force_given_N[p];
     else c->force_N = c->pen_m > 0 ? pd->contact_stiffness_N_m * c->pen_m : 0.0;
 }
 

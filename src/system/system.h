@@ -20,6 +20,8 @@ typedef struct {
     double fc0_N[OLE_MAX_PANTO];   /* static contact force */
     double ext_N[OLE_MAX_PANTO * OLE_MAX_PMASS]; /* constant forces on pantograph masses */
     int moving_force;
+    const double *force_given_N;   /* NULL, or per pantograph the contact force given from outside (NAN: the
+                                      penalty law; the step API's force-driven heads, integrate/step.c) */
     double line_m;
     /* off the line (x < 0, x > line_m) the wire is rigid and level (0, a single section: the run's approach) or
        absent (1: a route's tension section, whose wire another section's continues) */
@@ -71,6 +73,11 @@ void ole_system_jacobian(const ole_system *s, double t, double cj, const double 
 /* g[0..nd-1]: dropper tension (N); g[nd + p]: contact penetration (m) */
 void ole_system_roots(const ole_system *s, double t, const double *y, double *g);
 int ole_system_nroots(const ole_system *s);
+/* 1 when pantograph p's contact force is given from outside (force_given_N), not the penalty law's */
+static inline int ole_system_force_given(const ole_system *s, int p)
+{
+    return s->force_given_N && s->force_given_N[p] == s->force_given_N[p];
+}
 /* absolute head height of pantograph p */
 double ole_system_head_m(const ole_system *s, int p, const double *y);
 
