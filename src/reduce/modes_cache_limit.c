@@ -92,7 +92,7 @@ int ole_modes_cache_trim(const char *dir, double max_bytes, uint64_t keep)
             if (!g) break;
             e = g;
         }
-        snprintf(e[n].name, sizeof e[n].name, "%s", de->d_name);
+        snprintf(e[n].name, sizeof e[n].name, "%.22s", de->d_name);   /* is_entry: 22 characters */
         e[n].size = (double)st.st_size;
         e[n].mt = st.st_mtim;
         e[n].keep = !strcmp(de->d_name, keep_name);
