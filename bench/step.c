@@ -112,7 +112,7 @@ static int run_case(FILE *csv, const char *sched, const ole_model *m, double spe
     qsort(t_us, (size_t)n, sizeof *t_us, by_value);
     double med = t_us[n / 2], p99 = t_us[(long)floor(0.99 * (double)(n - 1))], p999 = t_us[(long)floor(0.999 * (double)(n - 1))];
     double worst = t_us[n - 1], budget = 1e6 * info.dt_s;
-    const char *name = motion ? "full newmark, motion (rig head replayed)" : "full newmark, compliant (outside pantograph)";
+    const char *name = motion ? "full newmark; motion (rig head replayed)" : "full newmark; compliant (outside pantograph)";
     printf("%-46s %4.0f km/h %6ld steps: median %6.1f us, 99th %6.1f, 99.9th %6.1f, worst %7.1f, mean %6.1f us; "
            "99.9th = %.1f %% of the %.0f us step; %ld allocations\n", name, speed, n, med, p99, p999, worst, sum / (double)n,
            100 * p999 / budget, budget, n_alloc);
@@ -138,7 +138,7 @@ int main(int argc, char **argv)
     if (rt) {
         struct sched_param sp = { .sched_priority = 10 };
         int locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0, fifo = sched_setscheduler(0, SCHED_FIFO, &sp) == 0;
-        mode = fifo && locked ? "SCHED_FIFO 10, memory locked" : fifo ? "SCHED_FIFO 10 (mlockall refused)"
+        mode = fifo && locked ? "SCHED_FIFO 10; memory locked" : fifo ? "SCHED_FIFO 10 (mlockall refused)"
              : "real-time priority refused: time-shared";
     }
     cpu_set_t one;
@@ -156,7 +156,7 @@ int main(int argc, char **argv)
     if (!csv) { perror(csv_path); return 1; }
     fprintf(csv, "case,scheduling,speed_kmh,steps,median_us,p99_us,p999_us,worst_us,mean_us,p999_of_budget,allocations\n");
     char sched[200];
-    snprintf(sched, sizeof sched, "%s%s", mode, paced ? ", paced at 1 kHz" : ", back to back");
+    snprintf(sched, sizeof sched, "%s%s", mode, paced ? "; paced at 1 kHz" : "; back to back");   /* no comma: a CSV field */
     printf("%s: %d unknowns, step %g ms; one core, %s\n", path, m->n_dof, 1e3 * m->desc.newmark_dt_s, sched);
     int rc = 0;
     const double speeds[2] = { 250, 300 };
