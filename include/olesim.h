@@ -128,6 +128,12 @@ typedef struct { double range, cycles, slope, knee, slope2; } ole_sn_def;
 typedef enum { OLE_FILTER_FFT = 0, OLE_FILTER_BUTTER = 1 } ole_filter_kind;
 typedef enum { OLE_INT_IDA = 0, OLE_INT_NEWMARK = 1, OLE_INT_CVODE = 2 } ole_integrator_kind;
 typedef enum { OLE_RED_NONE = 0, OLE_RED_MODAL = 1 } ole_reduction_kind;
+/* the names of the integrators and reductions (the command line's --integrator / --reduction, the handle API's
+ * integrator= / reduction=; run.c): the kind, or -1 for an unknown name; the names as a list for messages */
+int ole_integrator_of_name(const char *name);
+int ole_reduction_of_name(const char *name);
+const char *ole_integrator_names(void);   /* "ida, newmark, cvode" */
+const char *ole_reduction_names(void);    /* "none, modal" */
 
 typedef struct {
     char name[128];

@@ -137,8 +137,8 @@ static int opt_choice(const char *k, const char *v, const char *const *names, co
 /* one "KEY=VALUE" into o (the defaults of the command line's run before it) */
 static int run_option(ole_run_opts *o, const char *kv, char *err, size_t errlen)
 {
-    static const char *const integ[] = { "ida", "newmark", "cvode" }, *const red[] = { "none", "modal" }, *const yn[] = { "0", "1" };
-    static const int integ_v[] = { OLE_INT_IDA, OLE_INT_NEWMARK, OLE_INT_CVODE }, red_v[] = { OLE_RED_NONE, OLE_RED_MODAL }, yn_v[] = { 0, 1 };
+    static const char *const yn[] = { "0", "1" };
+    static const int yn_v[] = { 0, 1 };
     char k[64];
     const char *eq = strchr(kv, '=');
     if (!eq || eq == kv || (size_t)(eq - kv) >= sizeof k) { snprintf(err, errlen, "run option '%s': KEY=VALUE is needed", kv); return OLE_EINPUT; }
@@ -148,8 +148,14 @@ static int run_option(ole_run_opts *o, const char *kv, char *err, size_t errlen)
     double x = 0;
     int i = 0, rc;
     if (!strcmp(k, "speed_kmh")) { rc = opt_num(k, v, 1e-300, &o->speed_kmh, err, errlen); }
-    else if (!strcmp(k, "integrator")) { rc = opt_choice(k, v, integ, integ_v, 3, &i, err, errlen); o->integrator = i; }
-    else if (!strcmp(k, "reduction")) rc = opt_choice(k, v, red, red_v, 2, &o->reduction, err, errlen);
+    else if (!strcmp(k, "integrator") || !strcmp(k, "reduction")) {   /* the library's names, as the command line's */
+        int red = !strcmp(k, "reduction");
+        i = red ? ole_reduction_of_name(v) : ole_integrator_of_name(v);
+        rc = i < 0 ? OLE_EINPUT : OLE_OK;
+        if (rc) snprintf(err, errlen, "run option %s: unknown '%s' (%s)", k, v, red ? ole_reduction_names() : ole_integrator_names());
+        else if (red) o->reduction = i;
+        else o->integrator = i;
+    }
     else if (!strcmp(k, "modes")) {
         rc = opt_num(k, v, 1, &x, err, errlen);
         if (!rc && (x != floor(x) || x > 1e6)) { snprintf(err, errlen, "run option modes: a whole number >= 1, got '%s'", v); rc = OLE_EINPUT; }

@@ -88,21 +88,23 @@ static int add_set(ole_cli_opts *a, const char *o, const char *s, size_t f)
     a->sets[a->n_sets++] = s;
     return 1;
 }
+/* a name of the library's list (ole_integrator_of_name, ole_reduction_of_name) */
+static int set_kind(int k, const char *o, const char *s, const char *names, int *dst)
+{
+    if (k < 0) {
+        fprintf(stderr, "olesim: %s: unknown '%s' (%s)\n(olesim --help for usage)\n", o, s, names);
+        return 0;
+    }
+    *dst = k;
+    return 1;
+}
 static int set_integrator(ole_cli_opts *a, const char *o, const char *s, size_t f)
 {
-    (void)o;
-    int k = !strcmp(s, "ida") ? OLE_INT_IDA : !strcmp(s, "newmark") ? OLE_INT_NEWMARK : !strcmp(s, "cvode") ? OLE_INT_CVODE : -1;
-    if (k < 0) return ole_cli_usage("--integrator: unknown '%s' (ida, newmark, cvode)", s), 0;
-    FIELD(int, a, f) = k;
-    return 1;
+    return set_kind(ole_integrator_of_name(s), o, s, ole_integrator_names(), &FIELD(int, a, f));
 }
 static int set_reduction(ole_cli_opts *a, const char *o, const char *s, size_t f)
 {
-    (void)o;
-    int k = !strcmp(s, "none") ? OLE_RED_NONE : !strcmp(s, "modal") ? OLE_RED_MODAL : -1;
-    if (k < 0) return ole_cli_usage("--reduction: unknown '%s' (none, modal)", s), 0;
-    FIELD(int, a, f) = k;
-    return 1;
+    return set_kind(ole_reduction_of_name(s), o, s, ole_reduction_names(), &FIELD(int, a, f));
 }
 static int set_static_step(ole_cli_opts *a, const char *o, const char *s, size_t f)
 {

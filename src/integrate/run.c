@@ -11,6 +11,21 @@
 #endif
 
 
+static const char *const INTEGRATORS[] = { "ida", "newmark", "cvode" };   /* by ole_integrator_kind */
+static const char *const REDUCTIONS[] = { "none", "modal" };              /* by ole_reduction_kind */
+
+static int kind_of(const char *const *names, int n, const char *name)
+{
+    for (int i = 0; name && i < n; i++)
+        if (!strcmp(name, names[i])) return i;
+    return -1;
+}
+
+int ole_integrator_of_name(const char *name) { return kind_of(INTEGRATORS, 3, name); }
+int ole_reduction_of_name(const char *name) { return kind_of(REDUCTIONS, 2, name); }
+const char *ole_integrator_names(void) { return "ida, newmark, cvode"; }
+const char *ole_reduction_names(void) { return "none, modal"; }
+
 void ole_run_opts_default(const ole_desc *d, ole_run_opts *o)
 {
     memset(o, 0, sizeof *o);
