@@ -159,6 +159,8 @@ static const opt_def OPTS[] = {
     { "--json", 1, set_text, F(json_file) },     /* validate: the table to FILE */
     { "--snapshot", 1, set_snapshots, 0 },
     { "--all-forces", 0, set_flag, F(forces_all) },
+    { "--summary-only", 0, set_flag, F(summary_only) },
+    { "--ideal", 0, set_flag, F(ideal) },
     { "--pantographs", 1, set_panto, F(n_panto) },
     { "--quiet", 0, set_flag, F(quiet) },
     { "--no-plots", 0, clear_flag, F(plots) },

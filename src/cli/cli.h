@@ -31,6 +31,8 @@ typedef struct {
     double snapshot_x_m[OLE_MAX_SNAP];
     int n_panto;                /* --pantographs N: the first N of the file's (0: all) */
     double modes_cache_max_bytes; /* --modes-cache-max SIZE (NAN: $OLESIM_MODES_CACHE_MAX, else the default) */
+    int summary_only;           /* --summary-only: the run writes summary.json alone */
+    int ideal;                  /* --ideal: the model without its random geometry and base excitation */
 } ole_cli_opts;
 
 /* a command (help.c): its help and the options it accepts ("--name" or "--name VALUE"), NULL-ended */
@@ -42,6 +44,9 @@ typedef struct {
 const ole_cli_cmd *ole_cli_command(const char *name);
 /* -1: command cmd does not accept option o; 0: it does, a flag; 1: it does, with a value */
 int ole_cli_takes(const char *cmd, const char *o);
+/* the same for run's option o passed on by sweep or montecarlo to every run they start, -1 for one of kept (a
+ * NULL-ended list: the options they take for themselves or that do not apply to their runs) */
+int ole_cli_run_passes(const char *o, const char *const *kept);
 /* 1 when o is an option of any command */
 int ole_cli_option_of_any(const char *o);
 
@@ -64,6 +69,9 @@ int ole_cli_print_cmd_help(const char *name);   /* 0: no such command */
 
 /* runner.c */
 extern int ole_cli_panto_limit;                /* --pantographs N: the first N of the file's (0: all) */
+extern int ole_cli_ideal;                      /* --ideal: the ideal line (ole_cli_make_ideal on every model loaded) */
+/* the description without its random geometry and its pantographs' base excitation */
+void ole_cli_make_ideal(ole_desc *d);
 extern const char *ole_cli_load_context;       /* "CASE: " while a validation case loads its model */
 int ole_cli_limit_pantographs(const char *path, int *n_panto);
 /* load, override, validate, compile; the times of reading and of compiling (may be NULL) */
@@ -98,6 +106,7 @@ int ole_cmd_check(int argc, char **argv);
 int ole_cmd_modes(int argc, char **argv);
 int ole_cmd_elasticity(int argc, char **argv);
 int ole_cmd_sweep(int argc, char **argv);      /* cmd_sweep.c */
+int ole_cmd_montecarlo(int argc, char **argv); /* cmd_montecarlo.c */
 int ole_cmd_compare(int argc, char **argv);    /* cmd_compare.c */
 int ole_cmd_rainflow(int argc, char **argv);   /* cmd_rainflow.c */
 #endif

@@ -12,13 +12,14 @@
 #define A_MODAL      "--reduction NAME", "--modes N", "--fmax HZ", "--static-correction STEP_M", "--no-static-correction", \
                      "--modes-cache DIR", "--no-modes-cache", "--modes-cache-max SIZE"
 static const char *const ACCEPT_RUN[] = { "--speed KMH", A_RUNOPTS, A_MODAL, "--out DIR", "--json", "--snapshot X",
-                                          "--all-forces", "--pantographs N", "--allow-short-window", "--quiet", "--no-plots", NULL };
+                                          "--all-forces", "--pantographs N", "--ideal", "--summary-only", "--allow-short-window",
+                                          "--quiet", "--no-plots", NULL };
 static const char *const ACCEPT_VALIDATE[] = { "--json FILE", A_RUNOPTS, A_MODAL, "--allow-short-window", "--quiet", "--no-plots", NULL };
 static const char *const ACCEPT_STATIC[] = { "--csv FILE", "--set KEY=VALUE", NULL };
 static const char *const ACCEPT_MODES[] = { "--count N", "--fmax HZ", "--csv FILE", "--set KEY=VALUE", NULL };
 static const char *const ACCEPT_ELASTICITY[] = { "--span K", "--force N", "--csv FILE", "--set KEY=VALUE", NULL };
 static const char *const ACCEPT_SET[] = { "--set KEY=VALUE", NULL };
-static const char *const ACCEPT_OWN[] = { NULL };   /* sweep, compare, rainflow: their own parsers */
+static const char *const ACCEPT_OWN[] = { NULL };   /* sweep, montecarlo, compare, rainflow: their own parsers */
 
 typedef ole_cli_cmd cmd_help;
 
@@ -42,7 +43,7 @@ static const cmd_help COMMANDS[] = {
     { "run",
       "  olesim run MODEL [--speed KMH] [--set KEY=VALUE]... [--integrator ida|newmark|cvode] [--out DIR]\n"
       "                   [--rtol R] [--atol M] [--snapshot X[,X...]] [--allow-short-window] [--all-forces] [--quiet] [--json]\n"
-      "                   [--no-plots] [--pantographs N]\n"
+      "                   [--no-plots] [--pantographs N] [--ideal] [--summary-only]\n"
       "  olesim run MODEL --reduction modal (--modes N | --fmax HZ) [--static-correction STEP_M | --no-static-correction] ...\n"
       "  olesim run ROUTE [--speed KMH] [--set KEY=VALUE]... [--integrator newmark|ida] [--out DIR] [--rtol R] [--atol M]\n"
       "                   [--pantographs N] [--quiet] [--json] [--no-plots]\n",
@@ -54,6 +55,8 @@ static const cmd_help COMMANDS[] = {
       "                        snapshots.csv and its plot (at most 16 positions)\n"
       "  --all-forces          line_forces.csv for every dropper and mast (default: those inside the window)\n"
       "  --pantographs N       run with the first N of the file's pantographs (default all)\n"
+      "  --ideal               the ideal line: without catenary.random_geometry and the pantographs' base motion\n"
+      "  --summary-only        write summary.json alone (a Monte Carlo sample's folder)\n"
       "  ROUTE                 a route file (top-level route:): its tension sections integrated as the train\n"
       "                        reaches them, Newmark or IDA, the route's output folder (docs/commands.md)\n"
       O_SHORTWIN O_QUIET O_NOPLOTS,
@@ -98,18 +101,52 @@ static const cmd_help COMMANDS[] = {
     { "sweep",
       "  olesim sweep MODEL --vary KEY=FROM:TO:STEP|KEY=v1,v2,... [--vary ...] [--cases FILE.csv] [-j N]\n"
       "                   [--out DIR] [--set KEY=VALUE]... [--integrator ida] [--list] [--quiet]\n"
+      "                   [--samples N [--seed S] [--full-outputs]] [--slurm [--partition P] [--time T] [--mem MB]]\n"
       "  olesim sweep --collect DIR\n",
       "  --vary KEY=FROM:TO:STEP, --vary KEY=v1,v2,...  the values of one model key; several make a grid\n"
       "  --cases FILE.csv      the cases as a table: a header of keys, one case per row\n"
       "  -j N, --jobs N        cases run at the same time (default the CPUs online)\n"
       "  --out DIR             the sweep folder (default out/sweep-MODEL)\n"
       "  --list                print one self-contained shell command per case, run nothing\n"
-      "  --collect DIR         gather DIR/case-*/ into DIR/results.csv\n"
+      "  --collect DIR         gather DIR/case-*/ into DIR/results.csv (and bands.csv with --samples)\n"
+      "  --samples N           at every case the ideal line and N samples of the model's random inputs (seeds S + i):\n"
+      "                        bands.csv (p5, p50, p95 of every statistic) and its plot against the first varied key\n"
+      "  --seed S              the first sample's seed (default 1)\n"
+      "  --full-outputs        samples write every file (default summary.json alone)\n"
+      "  --slurm               write DIR/slurm.sh, a Slurm array job of the cases not done (DIR/commands.txt)\n"
+      "  --partition P, --time T, --mem MB  its partition, time limit per task and memory per case\n"
+      "                        (default memory: the model's estimate)\n"
       "  --speed KMH, --set KEY=VALUE, --integrator NAME, --reduction modal, --modes N, --fmax HZ,\n"
       "  --rtol R, --atol M, --no-static-correction, --static-correction STEP_M, --modes-cache DIR,\n"
       "  --no-modes-cache, --modes-cache-max SIZE, --snapshot X[,X...], --all-forces, --pantographs N,\n"
-      "  --allow-short-window  passed to every case's run\n"
-      "                        (every option of run but --out, --json, --quiet and --no-plots)\n"
+      "  --ideal, --allow-short-window  passed to every case's run\n"
+      "                        (every option of run but --out, --json, --quiet, --no-plots and --summary-only)\n"
+      "  --no-plots            with --samples: no band plot\n"
+      "  --quiet               no progress lines\n",
+      ACCEPT_OWN, 1 },
+    { "montecarlo",
+      "  olesim montecarlo MODEL --samples N [--seed S] [-j N] [--out DIR] [--set KEY=VALUE]... [--integrator NAME]\n"
+      "                   [--speed KMH] [--case CASE.yaml] [--list | --slurm [--partition P] [--time T] [--mem MB]]\n"
+      "                   [--full-outputs] [--no-plots] [--quiet]\n"
+      "  olesim montecarlo --collect DIR\n",
+      "  --samples N           the number of samples; sample i sets every seed of the model to S + i\n"
+      "  --seed S              the first sample's seed (default 1)\n"
+      "  -j N, --jobs N        samples run at the same time (default the CPUs online)\n"
+      "  --out DIR             the folder (default out/montecarlo-MODEL)\n"
+      "  --case CASE.yaml      a validation case: its speed and overrides for every sample, the share of samples\n"
+      "                        inside each band and inside all (the pass probability, 95 % Wilson interval)\n"
+      "  --list                print one self-contained shell command per sample not done, run nothing\n"
+      "  --slurm               write DIR/slurm.sh, a Slurm array job of the samples not done (DIR/commands.txt)\n"
+      "  --partition P, --time T, --mem MB  its partition, time limit per task and memory per sample\n"
+      "                        (default memory: the model's estimate)\n"
+      "  --collect DIR         gather DIR/sample-*/ and DIR/ideal/ into results.csv, summary.json and the plots\n"
+      "  --full-outputs        samples write every file (default summary.json alone)\n"
+      "  --speed KMH, --set KEY=VALUE, --integrator NAME, --reduction modal, --modes N, --fmax HZ,\n"
+      "  --rtol R, --atol M, --no-static-correction, --static-correction STEP_M, --modes-cache DIR,\n"
+      "  --no-modes-cache, --modes-cache-max SIZE, --snapshot X[,X...], --all-forces, --pantographs N,\n"
+      "  --allow-short-window  passed to every sample's run\n"
+      "                        (every option of run but --out, --json, --no-plots, --summary-only and --ideal)\n"
+      "  --no-plots            no histograms.png, running_mean.png\n"
       "  --quiet               no progress lines\n",
       ACCEPT_OWN, 1 },
     { "compare",
@@ -178,8 +215,16 @@ int ole_cli_takes(const char *cmd, const char *o)
     return -1;
 }
 
-/* o is an option of some command: in an accepted list or at the start of a line of some
- * command's options help (sweep's --vary, compare's --shared-basis, rainflow's --column) */
+int ole_cli_run_passes(const char *o, const char *const *kept)
+{
+    for (int k = 0; kept[k]; k++)
+        if (!strcmp(o, kept[k])) return -1;
+    return ole_cli_takes("run", o);
+}
+
+/* o is an option of some command: in an accepted list or in the list that starts a line of some
+ * command's options help ("  --partition P, --time T, --mem MB  its ...": sweep's --vary,
+ * compare's --shared-basis, rainflow's --column) */
 int ole_cli_option_of_any(const char *o)
 {
     size_t n = strlen(o);
@@ -187,7 +232,14 @@ int ole_cli_option_of_any(const char *o)
         if (ole_cli_takes(COMMANDS[i].name, o) >= 0) return 1;
         for (const char *l = COMMANDS[i].options; l && *l; l = strchr(l, '\n') ? strchr(l, '\n') + 1 : "") {
             while (*l == ' ') l++;
-            if (!strncmp(l, o, n) && (l[n] == ' ' || l[n] == ',' || l[n] == '\n')) return 1;
+            size_t len = strcspn(l, "\n"), list = len;   /* the list ends at two spaces */
+            for (size_t k = 0; k + 1 < len; k++) if (l[k] == ' ' && l[k + 1] == ' ') { list = k; break; }
+            for (size_t k = 0; k < list && l[k] == '-'; ) {   /* each "--opt [VALUE]" of "--a X, --b Y" */
+                if (!strncmp(l + k, o, n) && (k + n == list || l[k + n] == ' ' || l[k + n] == ',')) return 1;
+                const char *c = strstr(l + k, ", ");
+                if (!c || (size_t)(c - l) >= list) break;
+                k = (size_t)(c - l) + 2;
+            }
         }
     }
     return 0;

@@ -25,6 +25,15 @@ int ole_cli_limit_pantographs(const char *path, int *n_panto)
     return OLE_OK;
 }
 
+/* --ideal: the random inputs off */
+int ole_cli_ideal = 0;
+void ole_cli_make_ideal(ole_desc *d)
+{
+    d->random_geometry.on = 0;
+    d->random_geometry.psd.kind = OLE_PSD_NONE;
+    for (int p = 0; p < OLE_MAX_PANTO; p++) d->panto[p].base.kind = OLE_BASE_NONE;
+}
+
 /* load, override, validate, compile */
 const char *ole_cli_load_context = "";   /* "CASE: " while a validation case loads its model */
 
@@ -36,6 +45,7 @@ int ole_cli_load(const char *path, const char *const *sets, int n_sets, ole_desc
     int rc = ole_desc_load(path, sets, n_sets, d, err, sizeof err);
     if (rc) { fprintf(stderr, "olesim: %s%s\n", ole_cli_load_context, err); return rc; }
     if ((rc = ole_cli_limit_pantographs(path, &d->n_panto))) { ole_desc_free(d); return rc; }
+    if (ole_cli_ideal) ole_cli_make_ideal(d);
     double t1 = ole_now_s();
     rc = ole_model_build(d, m, err, sizeof err);
     if (rc) { fprintf(stderr, "olesim: %s: %s\n", path, err); ole_desc_free(d); return rc; }
@@ -126,6 +136,7 @@ int ole_cli_simulate(const ole_model *m, const ole_cli_opts *a, double speed, co
     o->fmax_hz = a->fmax_hz;
     if (a->no_static) o->modal_static = 0;
     o->allow_short_window = a->short_window;
+    o->summary_only = a->summary_only;
     o->modes_cache_dir = a->no_modes_cache ? NULL : a->modes_cache ? a->modes_cache : default_cache(a);
     if (!isnan(a->modes_cache_max_bytes)) o->modes_cache_max_bytes = a->modes_cache_max_bytes;
     else if (ole_modes_cache_max_env(&o->modes_cache_max_bytes, err, sizeof err)) {
