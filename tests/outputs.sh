@@ -25,9 +25,9 @@ p=""; run_small --out "$D" --snapshot 20 || p+="first run: exit $?: $(head -2 "$
 for f in snapshots.csv snapshots.png force_position.svg summary.json; do [ -f "$D/$f" ] || p+="no $f; "; done
 [ "$(head -n 1 "$D/olesim-outputs.txt")" = "# olesim: the files olesim wrote in this folder; the next run into it removes them" ] ||
     p+="olesim-outputs.txt's first line: $(head -n 1 "$D/olesim-outputs.txt"); "
-want=$(cd "$D" && ls | grep -v '^olesim-outputs.txt$' | sort | tr '\n' ' ')
+want=$(cd "$D" && ls | grep -v '^olesim-outputs.txt$\|^summary.json$' | sort | tr '\n' ' ')
 [ "$(listed "$D")" = "$want" ] || p+="listed: $(listed "$D") against the folder: $want; "
-check "a run with --snapshot and plots: every file it wrote listed in olesim-outputs.txt" "$p"
+check "a run with --snapshot and plots: every file it wrote listed in olesim-outputs.txt (but summary.json)" "$p"
 
 echo "my notes" > "$D/notes.txt"; mkdir -p "$D/mine"; echo 1 > "$D/mine/data.csv"
 p=""; run_small --out "$D" --no-plots || p+="second run: exit $?; "

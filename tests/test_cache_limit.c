@@ -164,6 +164,7 @@ TEST(ledger_removes_what_it_lists)
     make_file(dir, "a.csv", 10, 100);
     make_file(dir, "mine.txt", 10, 100);       /* the user's */
     make_file(p, "b.csv", 10, 100);
+    CHECK(ole_ledger_add(dir, "summary.json") == 0 && !exists(dir, OLE_LEDGER_NAME));   /* not listed: removed anyway */
     CHECK(ole_ledger_add(dir, "a.csv") == 0);
     CHECK(ole_ledger_add(dir, "gone.csv") == 0);   /* listed, already removed: fine */
     CHECK(ole_ledger_add(dir, "sub/") == 0);

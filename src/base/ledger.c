@@ -25,6 +25,8 @@ static int is_ledger(int fd)
 
 int ole_ledger_add(const char *dir, const char *name)
 {
+    if (!strcmp(name, "summary.json")) return 0;   /* a run removes it in any case (ole_output_prepare): a folder of
+                                                      summary.json alone (run --summary-only) needs no ledger */
     char path[4200], line[4200];
     snprintf(path, sizeof path, "%s/" OLE_LEDGER_NAME, dir);
     int n = snprintf(line, sizeof line, "%s\n", name);

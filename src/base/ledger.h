@@ -9,8 +9,8 @@
 /* its first line: a ledger is read (and removed) only when it starts with this line */
 #define OLE_LEDGER_HEAD "# olesim: the files olesim wrote in this folder; the next run into it removes them"
 /* records DIR/NAME as written by olesim (NAME a file, or a folder when it ends in '/': a folder
- * olesim created, with a ledger of its own); 0, or -1 with errno (EEXIST: DIR holds a file of
- * the ledger's name that is not a ledger) */
+ * olesim created, with a ledger of its own; summary.json is not listed: every run removes it
+ * first); 0, or -1 with errno (EEXIST: DIR holds a file of the ledger's name that is not a ledger) */
 int ole_ledger_add(const char *dir, const char *name);
 /* removes every file the ledger of DIR lists, and every folder it lists once that folder's own
  * ledger is cleared and the folder is empty, then the ledger itself; a missing ledger or
