@@ -50,8 +50,8 @@ static int whole(const char *opt, const char *s, double lo, double hi, double *v
 
 static int parse_opts(int argc, char **argv, mc_t *m)
 {
-    static const char *const pass1[] = { "--set", "--integrator", "--reduction", "--modes", "--fmax", "--rtol", "--atol",
-                                         "--speed", "--modes-cache", NULL };
+    /* every other option of run goes to every sample's run, but its outputs' (montecarlo sets those) and --ideal */
+    static const char *const kept[] = { "--out", "--json", "--no-plots", "--summary-only", "--ideal", NULL };
     sw_opts *o = &m->o;
     long nproc = sysconf(_SC_NPROCESSORS_ONLN);
     double v;
@@ -61,13 +61,13 @@ static int parse_opts(int argc, char **argv, mc_t *m)
     m->plots = 1;
     for (int i = 2; i < argc; i++) {
         const char *a = argv[i];
-        int takes = !strcmp(a, "--samples") || !strcmp(a, "--seed") || !strcmp(a, "-j") || !strcmp(a, "--jobs")
-                 || !strcmp(a, "--out") || !strcmp(a, "--collect") || !strcmp(a, "--case");
-        for (int k = 0; pass1[k]; k++) takes |= !strcmp(a, pass1[k]);
-        if (takes && i + 1 >= argc) return usage("%s needs a value", a);
         int so = sw_scheduler_opt(argc, argv, &i, o);
         if (so < 0) return OLE_EINPUT;
         if (so) continue;
+        int own = !strcmp(a, "--samples") || !strcmp(a, "--seed") || !strcmp(a, "-j") || !strcmp(a, "--jobs")
+                 || !strcmp(a, "--out") || !strcmp(a, "--collect") || !strcmp(a, "--case");
+        int run = own ? -1 : ole_cli_run_passes(a, kept), takes = own || run == 1;
+        if (takes && i + 1 >= argc) return usage("%s needs a value", a);
         if (!strcmp(a, "--samples")) { if (whole(a, argv[++i], 1, SW_MAX_CASES - 1, &v)) return OLE_EINPUT; o->samples = (int)v; }
         else if (!strcmp(a, "--seed")) { if (whole(a, argv[++i], 0, 9007199254740992.0 - SW_MAX_CASES, &v)) return OLE_EINPUT; o->seed = (long long)v; }
         else if (!strcmp(a, "-j") || !strcmp(a, "--jobs")) { if (whole("-j", argv[++i], 1, SW_MAX_JOBS, &v)) return OLE_EINPUT; o->jobs = (int)v; }
@@ -76,10 +76,9 @@ static int parse_opts(int argc, char **argv, mc_t *m)
         else if (!strcmp(a, "--case")) o->case_file = argv[++i];
         else if (!strcmp(a, "--no-plots")) m->plots = 0;
         else if (!strcmp(a, "--full-outputs")) o->summary_only = 0;
-        else if (!strcmp(a, "--no-modes-cache") || !strcmp(a, "--no-static-correction") || !strcmp(a, "--allow-short-window"))
-            sw_sv_push(&o->pass, a);
-        else if (takes) { sw_sv_push(&o->pass, a); sw_sv_push(&o->pass, argv[++i]); }
-        else if (a[0] == '-' && a[1]) return usage("unknown option '%s'", a);
+        else if (run == 0) sw_sv_push(&o->pass, a);   /* a flag of run */
+        else if (run == 1) { sw_sv_push(&o->pass, a); sw_sv_push(&o->pass, argv[++i]); }
+        else if (a[0] == '-' && a[1]) return ole_cli_bad_option("montecarlo", a);
         else if (!o->model) o->model = a;
         else return usage("unexpected argument '%s'", a);
     }
