@@ -155,7 +155,7 @@ static int basis(FILE *f, int n, int distinct, double fmax, int reps)
     int cls = 0, nx = 0;
     for (int k = 0; k < reps && k < 8; k++) {
         ole_cms c;
-        ole_cms_opts co = { fmax, 1, 1, NULL };
+        ole_cms_opts co = { fmax, 1, 1, NULL, 0 };
         double t0 = ole_now_s();
         if (ole_cms_build(m, &s, &co, &c, err, sizeof err)) { fprintf(stderr, "bench_cms: %s\n", err); return 3; }
         t[k] = ole_now_s() - t0;

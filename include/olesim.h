@@ -164,6 +164,12 @@ typedef struct { double range, cycles, slope, knee, slope2; } ole_sn_def;
 typedef enum { OLE_FILTER_FFT = 0, OLE_FILTER_BUTTER = 1 } ole_filter_kind;
 typedef enum { OLE_INT_IDA = 0, OLE_INT_NEWMARK = 1, OLE_INT_CVODE = 2 } ole_integrator_kind;
 typedef enum { OLE_RED_NONE = 0, OLE_RED_MODAL = 1, OLE_RED_CMS = 2 } ole_reduction_kind;
+/* the names of the integrators and reductions (the command line's --integrator / --reduction, the handle API's
+ * integrator= / reduction=; run.c): the kind, or -1 for an unknown name; the names as a list for messages */
+int ole_integrator_of_name(const char *name);
+int ole_reduction_of_name(const char *name);
+const char *ole_integrator_names(void);   /* "ida, newmark, cvode" */
+const char *ole_reduction_names(void);    /* "none, modal, cms" */
 
 typedef struct {
     char name[128];
@@ -324,6 +330,9 @@ typedef struct ole_model {
 } ole_model;
 
 int ole_model_compile(const ole_desc *d, ole_model **out, char *err, size_t errlen);
+/* d checked against the machine's memory, then compiled; a dropper that would need compression to
+ * hold the designed profile is a failure (OLE_ENUM, naming it): what every run builds (model_build.c) */
+int ole_model_build(const ole_desc *d, ole_model **out, char *err, size_t errlen);
 void ole_model_free(ole_model *m);
 /* contact-wire element containing x: returns the node pair index (into nodes) and
  * Hermite shape values N[4] for (u_i, r_i, u_j, r_j) and the element length */
@@ -363,7 +372,16 @@ int ole_eig_slice(const ole_csc *K, const ole_csc *M, int nev, double lambda_max
                   char *err, size_t errlen);
 void ole_slice_info_free(ole_slice_info *info);
 
-enum { OLE_MODES_CACHE_OFF = 0, OLE_MODES_CACHE_MISS, OLE_MODES_CACHE_HIT, OLE_MODES_CACHE_STALE };
+enum { OLE_MODES_CACHE_OFF = 0, OLE_MODES_CACHE_MISS, OLE_MODES_CACHE_HIT, OLE_MODES_CACHE_STALE,
+       OLE_MODES_CACHE_FOREIGN };   /* FOREIGN: the entry was written on a machine of the other byte order: not read,
+                                       the basis computed here, the entry left as it is */
+/* the cache's size limit (bytes; 0: none): after a run writes an entry, the least recently used entries are
+ * removed while the cache's folder holds more (modes_cache_limit.c) */
+#define OLE_MODES_CACHE_MAX_DEFAULT 4294967296.0   /* 4 GiB: about 55 bases of 1800 modes of the reference model */
+/* SIZE: bytes, or a number with K, M, G or T (x 1024^k), e.g. "4G", "500M"; 0: no limit */
+int ole_modes_cache_parse_size(const char *s, double *bytes, char *err, size_t errlen);
+/* $OLESIM_MODES_CACHE_MAX when set (a bad value: OLE_EINPUT with a message naming it), else the default */
+int ole_modes_cache_max_env(double *bytes, char *err, size_t errlen);
 
 /* modal basis of the catenary (droppers taut, pantographs excluded; src/reduce/modal.c):
  * the lowest modes of K x = w^2 M x, M-normalised (phi^T M phi = I) */
@@ -426,6 +444,7 @@ typedef struct {
     double fmax_hz;             /* modal: every mode up to this frequency when n_modes == 0; cms: each span's modes up to it */
     const ole_modes *modes;     /* modal: precomputed basis (NULL: computed in ole_simulate); its first modes are used */
     const char *modes_cache_dir;/* modal, modes == NULL: the basis cache's directory (NULL: no cache; modes_cache.c) */
+    double modes_cache_max_bytes;/* its size limit (0: none; ole_run_opts_default: OLE_MODES_CACHE_MAX_DEFAULT) */
     void (*eigen_progress)(double fraction, void *ctx);  /* modal: called during the eigen-solve (may be NULL) */
     void *eigen_progress_ctx;
     int modal_static;           /* modal: 1 (default) = static correction: the droppers' correction vectors in the basis and
@@ -493,7 +512,7 @@ typedef struct {
                                    supports (1/m; line_forces.c, once before the time loop) */
     int *sup_dof;               /* n_masts x OLE_SUP_ROW: free DOFs of each support's dynamic reaction (ole_support_functionals: a fixed support's row of K, or -k_s at a spring's DOF; -1: unused) */
     double *sup_k;              /* n_masts x OLE_SUP_ROW: their coefficients (N/m) */
-    int modes_cache;            /* modal run: OLE_MODES_CACHE_OFF / _MISS / _HIT / _STALE (an invalid entry recomputed) */
+    int modes_cache;            /* modal run: OLE_MODES_CACHE_OFF / _MISS / _HIT / _STALE (an invalid entry recomputed) / _FOREIGN */
     int cms_components;         /* component-mode run: distinct span components (each one eigen-solve) */
     int cms_interface;          /* component-mode run: interface unknowns (the masts' DOFs, kept physical) */
     int cms_cache_hits;         /* component-mode run: components read from the basis cache */
@@ -505,15 +524,21 @@ void ole_run_opts_default(const ole_desc *d, ole_run_opts *o);
 int ole_simulate(const ole_model *m, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
 /* filter and EN 50318 statistics over the model's window */
 int ole_postprocess(const ole_model *m, ole_results *r, char *err, size_t errlen);
+/* a run as every front end makes it: the memory the run needs checked (OLE_EINPUT), ole_simulate,
+ * ole_postprocess; r->t_integration_s (less a modal run's t_eigen_s) and r->t_post_s set */
+int ole_run_model(const ole_model *m, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
 void ole_results_free(ole_results *r);
 /* output folder: summary.json, contact.csv, supports.csv, geometry.csv, events.csv (atomic writes) */
 int ole_write_outputs(const ole_model *m, const ole_run_opts *o, const ole_results *r,
                       const char *dir, char *err, size_t errlen);
 int ole_write_summary_json(const ole_model *m, const ole_run_opts *o, const ole_results *r,
                            FILE *f);
+/* the whole folder of a run (olesim run's, without the plots): snapshots.csv when taken, then ole_write_outputs */
+int ole_write_run(const ole_model *m, const ole_run_opts *o, const ole_results *r, const char *dir, char *err, size_t errlen);
 /* mkdir -p DIR: 0 on success (or if it exists), -1 with errno set */
 int ole_mkdir_p(const char *dir);
-/* before a run into dir: removes dir/summary.json of an earlier run (absent: fine) */
+/* before a run into dir: removes every file an earlier run wrote there (its ledger, olesim-outputs.txt, and a
+ * summary.json of an olesim without one), nothing else (docs/commands.md, "Output folder of run") */
 int ole_output_prepare(const char *dir, char *err, size_t errlen);
 
 /* ---------------------------------------------------------------- elasticity */
@@ -541,6 +566,8 @@ void ole_case_free(ole_case *c);
 const ole_key_group *ole_case_file_keys(int *n_groups);
 /* the 8 row values of pantograph 0 in the order of ole_quantity_names */
 void ole_case_values(const ole_results *r, double v[OLE_NQ]);
+/* a row's verdict: 1 when the band is NAN (none) or v lies in it (1e-9 of slack) */
+int ole_case_row_pass(const double band[2], double v);
 
 /* ---------------------------------------------------------------- data folder */
 /* The folder of the shipped data (scripts/plot-run.sh, scripts/plots/, models/,
@@ -672,5 +699,119 @@ typedef struct {
 int ole_route_section_writer(void *ctx, int sec, const ole_model *m, const ole_results *r, char *err, size_t errlen);
 /* DATADIR/scripts/plot-route.sh DIR (ole_datadir); OLE_EIO with the script's message when a plot is not written */
 int ole_route_plot(const char *dir, char *err, size_t errlen);
+
+/* ---------------------------------------------------------------- stepping from outside (src/integrate/step.c)
+ * The catenary stepped by a caller at a fixed step, for hardware-in-the-loop rigs and co-simulation with an
+ * outside pantograph or multibody model (docs/stepping.md).  The physics of a full Newmark run (ole_simulate
+ * with OLE_INT_NEWMARK): the same system (penalty contact, tension-only droppers, Rayleigh damping), the same
+ * Newmark / HHT step; each pantograph of the model is moved from outside or by its own mass chain.  Each
+ * step: every head's end-of-step state in (ole_head_in), every contact's force and the wire's height out
+ * (ole_head_out).  Nothing is allocated and no file is touched in a step; a step's work is bounded (at most 8
+ * active-set passes, a band refactorization from the first changed row when a dropper slackens or tautens). */
+enum {
+    OLE_HEAD_CHAIN = 0,     /* the model's own pantograph (its mass chain), as a run */
+    OLE_HEAD_MOTION,        /* the head's end-of-step displacement given (a rig's measured head; an outside model stepped
+                               with the force it predicts, force_next_N) */
+    OLE_HEAD_COMPLIANT,     /* z(t1) = z_m - compliance_m_N F(t1): an outside model's response to the end-of-step contact
+                               force, solved with the catenary's step (no coupling lag) */
+    OLE_HEAD_FORCE          /* the contact force given (a rig's measured force); out: the wire's height to follow */
+};
+typedef struct {
+    int mode;               /* OLE_HEAD_* */
+    double z_m;             /* the head's displacement from its static position at the step's end (m, up +);
+                               COMPLIANT: the displacement it would have were the end-of-step contact force 0 */
+    double zd_m_s;          /* its velocity (m/s; MOTION, COMPLIANT: the one force_next_N extrapolates with) */
+    double compliance_m_N;  /* COMPLIANT: dz(t1) / dF(t1) of the head, taken > 0 for a head the force pushes down */
+    double force_N;         /* FORCE: the contact force on the wire (N, upward; 0: no contact) */
+} ole_head_in;
+typedef struct {
+    double x_m;             /* the contact point at the step's end */
+    double force_N;         /* the contact force at the step's end (N) */
+    double force_next_N;    /* the contact force extrapolated to the next step's end, F + h dF/dt (dF/dt from the head's
+                               velocity and the wire's under the moving point; >= 0): what an explicit coupling applies */
+    double wire_m;          /* the contact wire's height at the contact point (m, absolute) */
+    double wire_rate_m_s;   /* its rate along the moving contact point: N(x) v + V d(height)/dx (m/s) */
+    double head_m;          /* the head's height used (m, absolute; FORCE: the wire's plus the penalty spring's) */
+    int contact;            /* 1: in contact (force > 0) */
+} ole_head_out;
+typedef struct {
+    double dt_s;            /* the fixed step (s); <= 0: simulation.newmark_dt_s (1 ms) */
+    double speed_kmh;       /* <= 0: simulation.speed_kmh */
+} ole_step_opts;
+typedef struct {
+    int n_panto;
+    double dt_s, speed_m_s;
+    double duration_s;      /* the duration of ole_simulate's run of this model at this speed */
+    double x0_m[OLE_MAX_PANTO];            /* each contact point at t = 0 (simulation.start_x_m - offset_m) */
+    double static_force_N[OLE_MAX_PANTO];  /* the static contact force (the static force and the aerodynamic uplift) */
+    double head_static_m[OLE_MAX_PANTO];   /* the head's height at z = 0 */
+    double contact_stiffness_N_m[OLE_MAX_PANTO];
+} ole_step_info;
+typedef struct ole_stepper ole_stepper;
+void ole_step_opts_default(ole_step_opts *o);
+/* the stepper at t = 0: the catenary in its static equilibrium, every head at z = 0 (static); m must outlive it */
+int ole_step_open(const ole_model *m, const ole_step_opts *o, ole_stepper **out, char *err, size_t errlen);
+void ole_step_free(ole_stepper *st);
+void ole_step_get_info(const ole_stepper *st, ole_step_info *info);
+/* one step t -> t + dt: in[p], out[p] for every pantograph p; OLE_ENUM with when and where on a numerical failure
+ * (the stepper then stays at t), OLE_EINPUT for a bad mode or value */
+int ole_step(ole_stepper *st, const ole_head_in *in, ole_head_out *out, char *err, size_t errlen);
+/* the time reached (s) and the steps taken */
+double ole_step_time_s(const ole_stepper *st);
+long ole_step_count(const ole_stepper *st);
+/* the work so far: active-set passes (each: the catenary's two sweeps) and band (re)factorizations (a dropper
+ * slackened or tautened: the rows from its DOF on) */
+void ole_step_counters(const ole_stepper *st, long *passes, long *factorizations);
+
+/* ---------------------------------------------------------------- handles (src/api/handle.c)
+ * The library through opaque handles, "KEY=VALUE" text and flat arrays, for bindings that cannot
+ * mirror the structs above (Python's ctypes: python/olesim, docs/python.md).  The functions that open
+ * a handle return OLE_OK and set *out, or an OLE_E* code with a message in err (*out NULL).  Whoever opens a handle frees it; the strings
+ * and arrays a handle returns are its own and live as long as it.  A run handle made from a model
+ * handle needs that model handle alive; one made from a case handle owns its model. */
+/* OLESIM_VERSION of the library (a binding checks it against its own) */
+const char *ole_version(void);
+typedef struct ole_hmodel ole_hmodel;   /* a model file read, its keys set, built as every run's (ole_model_build) */
+typedef struct ole_hrun ole_hrun;       /* a post-processed run (ole_run_model) */
+typedef struct ole_hcase ole_hcase;     /* a validation case file */
+
+/* model file path with n_sets "KEY=VALUE" overrides in order, its first n_panto pantographs (0: all) */
+int ole_hmodel_open(const char *path, const char *const *sets, int n_sets, int n_panto, ole_hmodel **out, char *err,
+                    size_t errlen);
+void ole_hmodel_free(ole_hmodel *h);
+/* JSON: name, path, speed_kmh, integrator, window_m, pantographs, spans, unknowns, line_m, wave_speed_m_s,
+ * mast_x_m [..], dropper_x_m [..] (the droppers present) */
+const char *ole_hmodel_info(const ole_hmodel *h);
+/* a run with the n_opts "KEY=VALUE" options, each as olesim run's option of that meaning (the defaults are
+ * run's, but no modes cache): speed_kmh, integrator (ida | newmark | cvode), reduction (none | modal), modes,
+ * fmax_hz, static_correction_m (--static-correction), modal_static (0: --no-static-correction), modes_cache
+ * (a folder), modes_cache_max (SIZE), rtol, atol_m, all_forces (0 | 1), allow_short_window (0 | 1),
+ * snapshots (X,X,...); an unknown key is OLE_EINPUT */
+int ole_hrun_new(const ole_hmodel *h, const char *const *opts, int n_opts, ole_hrun **out, char *err, size_t errlen);
+void ole_hrun_free(ole_hrun *r);
+/* summary.json of the run, as olesim run writes it */
+const char *ole_hrun_summary(const ole_hrun *r);
+/* a recorded quantity as a rows x cols row-major array (NULL: no such name): t_s (1 x samples); x_m, force_N,
+ * force_filtered_N, head_m, head_filtered_m, wire_m (pantographs x samples); uplift_m, support_N, arm_N
+ * (masts x samples); mast_x_m (1 x masts); dropper_N (droppers present x samples); dropper_x_m (1 x droppers
+ * present); events (events x 4: t_s, x_m, kind OLE_EV_*, index); case_values (1 x OLE_NQ, ole_case_values) */
+const double *ole_hrun_array(const ole_hrun *r, const char *name, int *rows, long *cols);
+/* the names ole_hrun_array knows, comma-separated */
+const char *ole_hrun_arrays(void);
+/* the run's folder as olesim run writes it, without the plots (an earlier run's files there removed first) */
+int ole_hrun_write(const ole_hrun *r, const char *dir, char *err, size_t errlen);
+
+int ole_hcase_open(const char *path, ole_hcase **out, char *err, size_t errlen);
+void ole_hcase_free(ole_hcase *c);
+/* JSON: name, model (resolved), speed_kmh, sets [..], measured (the record's file or null), bands { QUANTITY: [min, max]
+ * or null } */
+const char *ole_hcase_info(const ole_hcase *c);
+/* the case run as olesim validate runs it (its model with its keys, then the n_sets given; its speed; the options as
+ * ole_hrun_new's), with its verdict */
+int ole_hcase_run(const ole_hcase *c, const char *const *sets, int n_sets, const char *const *opts, int n_opts,
+                  ole_hrun **out, char *err, size_t errlen);
+/* a case run's verdict, JSON as a case of olesim validate --json: name, speed_kmh, rows [{ quantity, value, min, max, pass }
+ * (a measured record's: also measured, diff_pct, assessed)], contact_range_mm or the alignments, pass; NULL for a plain run */
+const char *ole_hrun_verdict(const ole_hrun *r);
 
 #endif

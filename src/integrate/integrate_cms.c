@@ -52,7 +52,8 @@ int ole_integrate_cms(const ole_system *s, const ole_run_opts *o, ole_results *r
     int nthreads = openblas_get_num_threads();
     openblas_set_num_threads(1);
     double t0 = ole_now_s();
-    int rc = ole_csys_init(&cs, s, o->fmax_hz, o->modal_static, o->modes_cache_dir, err, errlen);
+    const ole_cms_opts co = { o->fmax_hz, o->modal_static, o->modal_static, o->modes_cache_dir, o->modes_cache_max_bytes };
+    int rc = ole_csys_init(&cs, s, &co, err, errlen);
     r->t_eigen_s = ole_now_s() - t0;
     if (!rc) {
         const ole_cms *c = &cs.c;
@@ -65,7 +66,7 @@ int ole_integrate_cms(const ole_system *s, const ole_run_opts *o, ole_results *r
         r->cms_components = c->n_cls;
         r->cms_interface = c->nB;
         r->cms_cache_hits = c->n_cached;
-        r->modes_cache = !o->modes_cache_dir ? OLE_MODES_CACHE_OFF : c->n_stale ? OLE_MODES_CACHE_STALE
+        r->modes_cache = !o->modes_cache_dir ? OLE_MODES_CACHE_OFF : c->n_foreign ? OLE_MODES_CACHE_FOREIGN : c->n_stale ? OLE_MODES_CACHE_STALE
                        : c->n_cached == c->n_cls ? OLE_MODES_CACHE_HIT : OLE_MODES_CACHE_MISS;
         switch (o->integrator) {
         case OLE_INT_NEWMARK: rc = ole_csys_newmark(&cs, o, r, err, errlen); break;

@@ -75,7 +75,8 @@ int route_join(rrun *R, int i, double t_on, size_t k0, char *err, size_t errlen)
     if (!rc) ole_system_use_base(&q->s, R->base);   /* over the route's chainage, the same in every section */
     if (!rc && so.reduction == OLE_RED_CMS) {   /* its components: identical spans of every section share them (the cache) */
         q->red = calloc(1, sizeof(ole_csys));
-        rc = !q->red ? OLE_ENUM : ole_csys_init(q->red, &q->s, so.fmax_hz, so.modal_static, so.modes_cache_dir, err, errlen);
+        const ole_cms_opts co = { so.fmax_hz, so.modal_static, so.modal_static, so.modes_cache_dir, so.modes_cache_max_bytes };
+        rc = !q->red ? OLE_ENUM : ole_csys_init(q->red, &q->s, &co, err, errlen);
         if (rc) { free(q->red); q->red = NULL; if (!*err) snprintf(err, errlen, "out of memory (components)"); }
     }
     if (!rc) {

@@ -11,17 +11,20 @@
 #include "base/json_write.h"
 #include "olesim.h"
 #include "base/atomic_file.h"
+#include "base/ledger.h"
 #include "post/contact_loss.h"
 #include "output/line_output.h"
 #include "post/spans.h"
 #include "post/wear.h"
+#include "system/snapshot.h"
 #include "output/random_output.h"
 
 #define OLE_WORST_SPANS 5   /* spans listed in worst_spans */
 
 static const char *ole_modes_cache_name(int c)
 {
-    return c == OLE_MODES_CACHE_HIT ? "hit" : c == OLE_MODES_CACHE_MISS ? "miss" : c == OLE_MODES_CACHE_STALE ? "stale" : "off";
+    return c == OLE_MODES_CACHE_HIT ? "hit" : c == OLE_MODES_CACHE_MISS ? "miss" : c == OLE_MODES_CACHE_STALE ? "stale"
+         : c == OLE_MODES_CACHE_FOREIGN ? "other-byte-order" : "off";
 }
 
 static const char *integrator_name(int k) { return k == OLE_INT_NEWMARK ? "newmark" : k == OLE_INT_CVODE ? "cvode" : "ida"; }
@@ -191,12 +194,25 @@ int ole_write_outputs(const ole_model *m, const ole_run_opts *o, const ole_resul
     return rc;
 }
 
-/* before a run into dir: remove a summary.json left there by an earlier run, so that a run
- * that then fails does not leave the folder looking complete (its CSVs without a summary
- * are incomplete by definition) */
+int ole_write_run(const ole_model *m, const ole_run_opts *o, const ole_results *r, const char *dir, char *err, size_t errlen)
+{
+    if (r->n_snap) {   /* before the summary, whose presence marks a complete folder */
+        if (ole_mkdir_p(dir)) { snprintf(err, errlen, "%s: cannot create the output folder: %s", dir, strerror(errno)); return OLE_EIO; }
+        int rc = ole_write_snapshots(m, r, dir, err, errlen);
+        if (rc) return rc;
+    }
+    return ole_write_outputs(m, o, r, dir, err, errlen);
+}
+
+/* before a run into dir: the files an earlier run wrote there go (its ledger, ledger.c: the CSV
+ * files, summary.json, the plots, a route's section folders), the user's own stay; and a
+ * summary.json of an earlier olesim without a ledger, so that a run that then fails does not
+ * leave the folder looking complete (its CSVs without a summary are incomplete by definition) */
 int ole_output_prepare(const char *dir, char *err, size_t errlen)
 {
     char path[4096];
+    int rc = ole_ledger_clear(dir, err, errlen);
+    if (rc) return rc;
     snprintf(path, sizeof path, "%s/summary.json", dir);
     if (remove(path) == 0 || errno == ENOENT || errno == ENOTDIR) return OLE_OK;
     snprintf(err, errlen, "%s: cannot remove the summary of an earlier run: %s", path, strerror(errno));

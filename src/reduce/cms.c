@@ -580,14 +580,18 @@ int ole_cms_build(const ole_model *m, const ole_system *s, const ole_cms_opts *o
     c->resflex = o->resflex;
     int rc = partition(c, err, errlen);
     if (!rc) rc = classify(c, s, err, errlen);
+    uint64_t saved = 0;   /* the last entry written (kept by the size limit) */
     for (int k = 0; !rc && k < c->n_cls; k++) {   /* each component from the cache, or computed (and saved) */
         uint64_t key = o->cache_dir ? ole_cms_class_key(c, k) : 0;
         int got = o->cache_dir ? ole_cms_cache_load(o->cache_dir, key, c->resflex, &c->cl[k]) : OLE_CACHE_ABSENT;
         if (got == OLE_CACHE_HIT) { c->n_cached++; continue; }
         c->n_stale += got == OLE_CACHE_INVALID;
+        c->n_foreign += got == OLE_CACHE_FOREIGN;
         rc = class_basis(c, &c->cl[k], err, errlen);
-        if (!rc && o->cache_dir) (void)ole_cms_cache_save(o->cache_dir, key, &c->cl[k]);   /* best effort */
+        if (!rc && o->cache_dir && got != OLE_CACHE_FOREIGN && !ole_cms_cache_save(o->cache_dir, key, &c->cl[k]))   /* best effort */
+            saved = key;
     }
+    if (!rc && saved && o->cache_max_bytes > 0) (void)ole_modes_cache_trim(o->cache_dir, o->cache_max_bytes, saved);
     if (!rc && interface_matrices(c)) rc = fail(err, errlen, "out of memory");
     if (!rc) {
         layout(c);

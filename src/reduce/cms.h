@@ -64,6 +64,7 @@ typedef struct {
     int static_vectors, resflex;
     int n_eig, n_static;        /* summed over the spans */
     int n_cached, n_stale;      /* components read from the cache; entries found invalid (recomputed) */
+    int n_foreign;              /* entries of the other byte order (recomputed, left as they are) */
     double t_build_s;           /* the whole build (wall s) */
 } ole_cms;
 
@@ -73,6 +74,7 @@ typedef struct {
     double fmax_hz;
     int static_vectors, resflex;
     const char *cache_dir;      /* the basis cache (modes_cache.c's folder; NULL: none): a component found there is read, a new one saved */
+    double cache_max_bytes;     /* the folder's size limit after the new components are saved (0: none; ole_modes_cache_trim) */
 } ole_cms_opts;
 /* the components of m (s: its droppers' DOF pairs) */
 int ole_cms_build(const ole_model *m, const ole_system *s, const ole_cms_opts *o, ole_cms *c, char *err, size_t errlen);

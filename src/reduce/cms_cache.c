@@ -13,7 +13,7 @@
 
 static const char MAGIC[8] = { 'O', 'L', 'E', 'C', 'M', 'S', '0', '1' };
 
-static uint64_t hint(uint64_t h, int64_t v) { return ole_cache_fnv(h, &v, sizeof v); }
+static uint64_t hint(uint64_t h, int64_t v) { return ole_cache_fnv_int(h, v); }
 
 static uint64_t hcsc(uint64_t h, const ole_csc *A)
 {

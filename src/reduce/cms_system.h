@@ -91,7 +91,7 @@ typedef struct {
 #define OLE_CMS_QCAP 64
 
 /* the components (cache_dir: the basis cache, NULL: none) and the rows */
-int ole_csys_init(ole_csys *cs, const ole_system *s, double fmax_hz, int static_correction, const char *cache_dir,
+int ole_csys_init(ole_csys *cs, const ole_system *s, const ole_cms_opts *co,
                   char *err, size_t errlen);
 void ole_csys_free(ole_csys *cs);
 /* the pool rows of every span in motion on x into ypool (all: 1 every row, 2 all but the droppers'; 0 the droppers' only) */
