@@ -177,8 +177,9 @@ static int basis(FILE *f, int n, int distinct, double fmax, int reps)
     return 0;
 }
 
-/* the 100-span line: full and CMS Newmark over the first `travel` m, per simulated second */
-static int long_line(FILE *f, int spans, double travel, double fmax)
+/* the 100-span line: full and CMS Newmark over the first `travel` m, per simulated second, `rounds` pairs in
+ * turn (full, CMS, full, CMS, ...): each pair's ratio, their median */
+static int long_line(FILE *f, int spans, double travel, double fmax, int rounds)
 {
     ole_desc d;
     ole_model *m;
@@ -188,19 +189,22 @@ static int long_line(FILE *f, int spans, double travel, double fmax)
     snprintf(s3, sizeof s3, "simulation.window_m=[%g,%g]", travel - 240, travel - 120);
     const char *sets[3] = { s1, s2, s3 };
     if (load(sets, 3, &d, &m)) return 2;
-    double per[2];
-    for (int c = 0; c < 2; c++) {
-        one o;
-        fprintf(stderr, "bench_cms: %d spans, %g m, %s Newmark ...\n", spans, travel, c ? "CMS" : "full");
-        if (run(m, 300, OLE_INT_NEWMARK, c ? fmax : 0, NULL, &o)) return 3;
-        double sim = travel / (300 / 3.6);
-        per[c] = o.integ / sim;
-        fprintf(f, "%d,%g,newmark,%s,%g,%d,%.3f,%.3f,%.4f,%.4f\n", spans, travel, c ? "cms" : "none", c ? fmax : 0, m->n_dof, sim,
-                o.integ, o.eigen, per[c]);
-        fflush(f);
+    double sim = travel / (300 / 3.6), per[2][MAX_ROUNDS], q[MAX_ROUNDS];
+    for (int k = 0; k < rounds; k++) {
+        for (int c = 0; c < 2; c++) {
+            one o;
+            fprintf(stderr, "bench_cms: %d spans, %g m, %s Newmark, round %d ...\n", spans, travel, c ? "CMS" : "full", k + 1);
+            if (run(m, 300, OLE_INT_NEWMARK, c ? fmax : 0, NULL, &o)) return 3;
+            per[c][k] = o.integ / sim;
+        }
+        q[k] = per[0][k] / per[1][k];
     }
+    double pf = bench_median(per[0], rounds), pc = bench_median(per[1], rounds), r = bench_median(q, rounds);
+    fprintf(f, "%d,%g,newmark,%g,%d,%d,%.3f,%.3f,%.3f,%.4f,%.4f,%.2f\n", spans, travel, fmax, rounds, m->n_dof, sim, pf * sim, pc * sim,
+            pf, pc, r);
+    fflush(f);
     printf("%d spans, contact point over [0, %g] m at 300 km/h: Newmark integration per simulated second full %.4f s, CMS %.4f s: "
-           "%.1f x cheaper\n", spans, travel, per[0], per[1], per[0] / per[1]);
+           "%.1f x cheaper (median of %d pairs in turn)\n", spans, travel, pf, pc, r, rounds);
     ole_model_free(m);
     ole_desc_free(&d);
     return 0;
@@ -230,9 +234,10 @@ int main(int argc, char **argv)
         snprintf(path, sizeof path, "%s-cms-long.csv", argv[1]);
         if (!(f = fopen(path, "w"))) { perror(path); rc = 4; }
         else {
-            fprintf(f, "spans,travel_m,integrator,reduction,fmax_hz,dofs,simulated_s,integration_s,eigen_s,integration_per_simulated_s\n");
-            rc = long_line(f, 100, 1200, fmax);
-            if (!rc) rc = long_line(f, 100, 6000, fmax);
+            fprintf(f, "spans,travel_m,integrator,cms_fmax_hz,rounds,dofs,simulated_s,full_integration_s,cms_integration_s,"
+                       "full_per_simulated_s,cms_per_simulated_s,full_over_cms\n");
+            rc = long_line(f, 100, 1200, fmax, 3);
+            if (!rc) rc = long_line(f, 100, 6000, fmax, 2);
             fclose(f);
         }
     }

@@ -18,8 +18,8 @@ if [ "${CMS_PROFILE_ONLY:-0}" = 0 ]; then
   awk -F, 'NR == 1 { print "| spans | kind | components | FE DOFs | CMS unknowns | build s | of which bases s |"; print "|---|---|---|---|---|---|---|"; next }
            { printf "| %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7 }' "$out-cms-basis.csv"
   echo; echo "a 100-span line at 300 km/h, Newmark 1 ms: $(basename "$out")-cms-long.csv"; echo;
-  awk -F, 'NR == 1 { print "| travel m | reduction | DOFs | simulated s | integration s | per simulated s |"; print "|---|---|---|---|---|---|"; next }
-           { printf "| %s | %s | %s | %s | %s | %s |\n", $2, $4, $6, $7, $8, $10 }' "$out-cms-long.csv"; } >> "$out.md"
+  awk -F, 'NR == 1 { print "| travel m | pairs in turn | FE DOFs | simulated s | full integration s | CMS integration s | full per simulated s | CMS per simulated s | full / CMS (median of pairs) |"; print "|---|---|---|---|---|---|---|---|---|"; next }
+           { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $2, $5, $6, $7, $8, $9, $10, $11, $12 }' "$out-cms-long.csv"; } >> "$out.md"
 fi
 if command -v perf > /dev/null && perf record -o /dev/null true > /dev/null 2>&1; then
     tmp=$(mktemp -d)
