@@ -76,6 +76,20 @@ ole_model *fx_compile(const ole_desc *d)
 /* ---------------------------------------------------------------- spectral peaks */
 /* (moved from tests/test_dynamics.c, generalised from two peaks to k) */
 
+double fx_max_abs_diff(const double *a, const double *b, size_t n)
+{
+    double w = 0;
+    for (size_t k = 0; k < n; k++) w = fmax(w, fabs(a[k] - b[k]));
+    return w;
+}
+
+double fx_max_abs(const double *a, size_t n)
+{
+    double w = 0;
+    for (size_t k = 0; k < n; k++) w = fmax(w, fabs(a[k]));
+    return w;
+}
+
 /* a rotating phasor keeps it O(n) */
 double fx_dft_mag(const double *x, size_t n, double fs, double f_hz)
 {

@@ -11,6 +11,9 @@ void fx_single_wire(ole_desc *d, double L, double T, double rho, double EI);
 /* n_spans uniform spans of the reference type */
 void fx_reference_spans(ole_desc *d, int n_spans);
 ole_model *fx_compile(const ole_desc *d);
+/* max |a - b| and max |a| over n values */
+double fx_max_abs_diff(const double *a, const double *b, size_t n);
+double fx_max_abs(const double *a, size_t n);
 /* spectral peaks of a sampled signal (fs Hz), e.g. the free response of a pantograph */
 /* |DFT| of x at f_hz (the limit of infinite zero padding) */
 double fx_dft_mag(const double *x, size_t n, double fs, double f_hz);

@@ -23,20 +23,6 @@ static int build(const ole_model *m, double fmax, int stat, ole_system *s, ole_c
     return rc;
 }
 
-static double max_abs_diff(const double *a, const double *b, size_t n)
-{
-    double w = 0;
-    for (size_t k = 0; k < n; k++) w = fmax(w, fabs(a[k] - b[k]));
-    return w;
-}
-
-static double max_abs(const double *a, size_t n)
-{
-    double w = 0;
-    for (size_t k = 0; k < n; k++) w = fmax(w, fabs(a[k]));
-    return w;
-}
-
 /* one span, its masts' DOFs fixed: the component's modes are the eigenpairs of the FE model
  * restricted to the span's interior (every DOF off the masts) */
 TEST(cms_span_fixed_interface_modes)
@@ -116,7 +102,7 @@ TEST(cms_all_modes_reproduce_the_model)
             ole_cms_add_row(&c, dof, 100.0, x, &lo, &hi);   /* T^T f */
             ole_klu_solve(Fr, x, 1);
             ole_cms_expand(&c, x, u);
-            worst = fmax(worst, max_abs_diff(u, f, (size_t)n) / max_abs(f, (size_t)n));
+            worst = fmax(worst, fx_max_abs_diff(u, f, (size_t)n) / fx_max_abs(f, (size_t)n));
         }
         ole_klu_free(F); ole_klu_free(Fr);
         free(f); free(x); free(u);
@@ -195,10 +181,10 @@ TEST(cms_newmark_all_modes_is_full_newmark)
     CHECK(simulate(m, &o, &rc) == 0);
     size_t ns = rf.n_samples, nm = (size_t)m->n_masts;
     CHECK(rc.n_samples == ns);
-    double fmx = max_abs(rf.force_N, ns), df = max_abs_diff(rf.force_N, rc.force_N, ns);
-    double dd = max_abs_diff(rf.dropper_N, rc.dropper_N, ns * (size_t)rf.n_live);
-    double dsup = max_abs_diff(rf.support_N, rc.support_N, ns * nm), dup = max_abs_diff(rf.uplift_m, rc.uplift_m, ns * nm);
-    double dk = max_abs_diff(rf.cw_kappa, rc.cw_kappa, ns * (size_t)rf.n_sloc), dm = max_abs_diff(rf.msg_kappa, rc.msg_kappa, ns * nm);
+    double fmx = fx_max_abs(rf.force_N, ns), df = fx_max_abs_diff(rf.force_N, rc.force_N, ns);
+    double dd = fx_max_abs_diff(rf.dropper_N, rc.dropper_N, ns * (size_t)rf.n_live);
+    double dsup = fx_max_abs_diff(rf.support_N, rc.support_N, ns * nm), dup = fx_max_abs_diff(rf.uplift_m, rc.uplift_m, ns * nm);
+    double dk = fx_max_abs_diff(rf.cw_kappa, rc.cw_kappa, ns * (size_t)rf.n_sloc), dm = fx_max_abs_diff(rf.msg_kappa, rc.msg_kappa, ns * nm);
     long slack = rf.ev_count[OLE_EV_DROPPER_SLACK];
     NOTE("contact force max %.1f N, CMS - full %.1e N; droppers %.1e N, supports %.1e N, uplift %.1e m, curvatures %.1e / %.1e 1/m; "
          "slack events %ld / %ld, contact losses %ld / %ld", fmx, df, dd, dsup, dup, dk, dm, slack,

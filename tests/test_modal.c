@@ -18,20 +18,6 @@ static int simulate(const ole_model *m, const ole_run_opts *o, ole_results *r)
     return rc;
 }
 
-static double max_abs_diff(const double *a, const double *b, size_t n)
-{
-    double w = 0;
-    for (size_t k = 0; k < n; k++) w = fmax(w, fabs(a[k] - b[k]));
-    return w;
-}
-
-static double max_abs(const double *a, size_t n)
-{
-    double w = 0;
-    for (size_t k = 0; k < n; k++) w = fmax(w, fabs(a[k]));
-    return w;
-}
-
 /* Phi^T M Phi = I and Phi^T K Phi = diag(w^2) */
 TEST(modal_basis_orthonormal)
 {
@@ -304,9 +290,9 @@ TEST(modal_linear_all_modes)
         long ev = 0;
         for (int k = 0; k < OLE_EV_KINDS; k++) ev += rf.ev_count[k] + rm.ev_count[k];
         CHECK(ev == 0);                           /* linear: no dropper went slack */
-        double wmax = max_abs(rf.wire_m, ns), dw = max_abs_diff(rf.wire_m, rm.wire_m, ns);
-        double umax = max_abs(rf.uplift_m, ns * (size_t)m->n_masts);
-        double du = max_abs_diff(rf.uplift_m, rm.uplift_m, ns * (size_t)m->n_masts);
+        double wmax = fx_max_abs(rf.wire_m, ns), dw = fx_max_abs_diff(rf.wire_m, rm.wire_m, ns);
+        double umax = fx_max_abs(rf.uplift_m, ns * (size_t)m->n_masts);
+        double du = fx_max_abs_diff(rf.uplift_m, rm.uplift_m, ns * (size_t)m->n_masts);
         NOTE("%s, %d modes: wire at the contact point max %.3f mm, modal - full max %.2e mm; "
              "masts max %.4f mm, difference %.2e mm; steps full %ld, modal %ld",
              integ == 0 ? "IDA" : integ == 1 ? "CVODE" : "Newmark", rm.n_modes, 1e3 * wmax, 1e3 * dw, 1e3 * umax, 1e3 * du,
