@@ -55,14 +55,14 @@ plot "< grep '^ida,' '$csv'" using 4:(e($c)) with linespoints pt 7 lw 2 title 'f
      "< grep '^cms-newmark-2ms,' '$csv'" using 4:(e($c)) with linespoints pt 12 lw 2 lc rgb 'dark-green' title 'CMS Newmark 2 ms', \\
      "< grep '^cms-newmark-h0.5m,' '$csv'" using 4:(e($c)) with linespoints pt 14 dt 2 lc rgb 'olive' title 'CMS Newmark 1 ms, 0.5 m', \\
      "< grep '^cms-newmark-2ms-h0.5m,' '$csv'" using 4:(e($c)) with linespoints pt 15 dt 2 lc rgb 'sea-green' title 'CMS Newmark 2 ms, 0.5 m', \\
-     "< grep '^cms-ida,' '$csv'" using 4:(e($c)) with linespoints pt 5 lw 2 lc rgb 'web-blue' title 'CMS IDA', \\
-     "< grep '^cms-ida,' '$csv'" using 4:(e($c)):(sprintf('%g Hz', column(18))) with labels offset 0,-1 font ',8' tc rgb 'web-blue' notitle$cross
+     "< grep '^cms-ida,' '$csv'" using 4:(e($c)) with linespoints pt 3 ps 1.5 lw 2 lc rgb '#008080' title 'CMS IDA', \\
+     "< grep '^cms-ida,' '$csv'" using 4:(e($c)):(sprintf('%g Hz', column(18))) with labels offset 0,-1 font ',8' tc rgb '#008080' notitle$cross
 GP
         gnuplot "$gp"
         mv "$base.$term.tmp" "$base.$term"
     done
 }
 plot_one "$out" 5 'largest error of the 7 statistics (N, mm) against IDA rtol 1e-6' \
-    'Accuracy against cost: full (tolerance, step, element), modal (N modes) and CMS (f_max), labelled'
+    'Accuracy against cost: full (tolerance, step, element), modal (N modes), CMS (f_{max})'
 plot_one "$out-sigma" 7 'error of sigma (N) against IDA rtol 1e-6' \
-    'Accuracy of sigma against cost: full (tolerance, step, element), modal (N modes) and CMS (f_max), labelled'
+    'Accuracy of sigma against cost: full (tolerance, step, element), modal (N modes), CMS (f_{max})'
