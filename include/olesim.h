@@ -94,14 +94,56 @@ typedef struct {
     int n_droppers;
     double dropper_x_m[OLE_MAX_DROPPERS];     /* from the span's first mast, strictly inside, increasing */
     double presag_m[OLE_MAX_DROPPERS];        /* designed contact-wire sag below the chord at each dropper (down +) */
+    double presag_ratio;                      /* the sag's parabola 4 r L (x/L)(1 - x/L) (mid-span sag / length), which
+                                                 gave presag_m; 0: presag_m is the table (between the droppers, and at
+                                                 stitch droppers and hangers, the profile is linear in it, 0 at the masts) */
     double dropper_len_m[OLE_MAX_DROPPERS];   /* unstretched length override, NAN = computed (a fault) */
     int dropper_missing[OLE_MAX_DROPPERS];    /* 1 = absent (broken / missing) in the dynamic model */
+    int n_hangers;                            /* compound catenary: hangers from the auxiliary messenger to the contact
+                                                 wire, from the span's first mast, strictly inside, increasing */
+    double hanger_x_m[OLE_MAX_DROPPERS];
+    unsigned stitch_mask;                     /* bit i: extra wire i (a stitch wire, ole_xwire_def) hangs at this span's
+                                                 first mast */
 } ole_span_def;
 
-typedef enum { OLE_WIRE_CONTACT = 0, OLE_WIRE_MESSENGER = 1 } ole_wire_id;
+/* a wire of the description: the contact wire and the messenger, then the extra wires */
+typedef enum { OLE_WIRE_CONTACT = 0, OLE_WIRE_MESSENGER = 1, OLE_WIRE_EXTRA = 2 } ole_wire_id;
+typedef enum { OLE_ROLE_CONTACT = 0, OLE_ROLE_MESSENGER, OLE_ROLE_STITCH, OLE_ROLE_AUXILIARY } ole_wire_role;
+
+/* droppers of one kind: tension only, stiffness k or EA (then k = EA / unstretched length), self weight
+ * (lumped half at each end) and the clamps at the lower and upper wire */
+typedef struct {
+    double stiffness_N_m;     /* > 0, or 0 with axial_stiffness_N */
+    double axial_stiffness_N; /* EA (N), or 0 */
+    double mass_kg_m;
+    double clamp_lower_kg, clamp_upper_kg;
+} ole_dropper_def;
+
+/* a wire beyond the contact wire and the messenger (the model file's catenary.wires):
+ *  - OLE_ROLE_CONTACT: a twin contact wire, beside the contact wire (2-D: at the same x), held by the
+ *    same dropper clamps and steady arms (its vertical displacement shared there); its own penalty contact;
+ *  - OLE_ROLE_STITCH: a stitch wire at each support it is given for, from before_m before the support to
+ *    after_m after it, its ends clamped to the messenger (vertical displacement shared), with its stitch
+ *    droppers to the contact wire;
+ *  - OLE_ROLE_AUXILIARY: the auxiliary messenger of a compound catenary, anchored at both line ends, hung
+ *    from the messenger by the span droppers (spans[].droppers_m) and carrying the contact wire by the
+ *    hangers (spans[].hangers_m); designed height_m above the contact wire's designed profile. */
+#define OLE_MAX_XWIRES 8
+#define OLE_MAX_STITCH_DROPPERS 8
+typedef struct {
+    char name[32];                                    /* its name in the model file (catenary.wires[].name) */
+    ole_wire_role role;
+    ole_wire_def wire;
+    double before_m, after_m;                         /* stitch: clamps on the messenger (m from the support) */
+    int n_droppers;                                   /* stitch: its droppers, from the support (m; - before, + after) */
+    double dropper_m[OLE_MAX_STITCH_DROPPERS];
+    ole_dropper_def droppers;                         /* stitch: its droppers; auxiliary: the hangers */
+    double height_m;                                  /* auxiliary: above the contact wire's designed profile */
+} ole_xwire_def;
 
 typedef struct {
-    ole_wire_id wire;
+    int wire;                 /* OLE_WIRE_CONTACT, OLE_WIRE_MESSENGER or OLE_WIRE_EXTRA + i (ole_desc.xwires[i];
+                                 a stitch wire: the one at the support around x_m) */
     double x_m;               /* absolute position along the line */
     double mass_kg;           /* >= 0 */
     double stiffness_N_m;     /* >= 0: vertical spring to ground at the mass (a section insulator's or
@@ -139,11 +181,14 @@ typedef struct {
     double last_contact_lift_m;       /* the last mast's, as ole_span_def.contact_lift_m (0: last_mast_height_m - encumbrance_m) */
     double encumbrance_m;             /* messenger above contact wire at masts */
     ole_wire_def contact, messenger;
+    char contact_name[32], messenger_name[32]; /* their names in catenary.wires ("": contact, messenger) */
     double dropper_stiffness_N_m;     /* tension only */
     double dropper_axial_stiffness_N; /* EA (N); > 0: each dropper's stiffness is EA / its unstretched length
                                          (then dropper_stiffness_N_m is 0 and the model sets each one) */
     double dropper_mass_kg_m;         /* self weight, lumped half at each end */
     double clamp_contact_kg, clamp_messenger_kg;
+    int n_xwires;                     /* wires beyond the contact wire and the messenger */
+    ole_xwire_def xwires[OLE_MAX_XWIRES];
     double steady_arm_mass_kg;        /* at each inner mast, on the contact wire */
     double steady_arm_stiffness_N_m;  /* vertical, 0 = none (the arm then only holds the wire statically) */
     double messenger_support_stiffness_N_m; /* 0 = vertically fixed */
@@ -221,32 +266,64 @@ void ole_csc_mul(const ole_csc *A, const double *x, double *y);
 
 /* ---------------------------------------------------------------- model */
 typedef struct {
-    int wire;          /* ole_wire_id */
+    int wire;          /* index into ole_model.wires */
     double x_m;
     int dof_u, dof_r;  /* global DOF of displacement / rotation, -1 if constrained */
+    int tie;           /* the node whose vertical displacement this one shares (a clamp: a stitch wire's end on the
+                          messenger, a twin contact wire at a dropper clamp or steady arm); itself otherwise */
 } ole_node;
 
+/* a wire of the compiled model: the description's wires, a stitch wire once per support it hangs at.
+ * Order: the contact wires first (the contact wire, then a twin), then the messenger, then the rest. */
+typedef enum { OLE_END_ANCHORED = 0, OLE_END_SUPPORT, OLE_END_CLAMPED } ole_end_kind;
 typedef struct {
-    int span;               /* span index */
-    int k;                  /* index within span */
+    char name[32];
+    int role;               /* ole_wire_role */
+    int def;                /* its description: OLE_WIRE_CONTACT, OLE_WIRE_MESSENGER, OLE_WIRE_EXTRA + i */
+    ole_wire_def w;
+    double x0_m, x1_m;      /* extent */
+    int end[2];             /* ole_end_kind at x0_m and x1_m: anchored (vertically fixed), on the mast's support
+                               (the messenger), clamped to another wire (vertical displacement shared) */
+    int end_wire[2];        /* clamped: that wire; -1 */
+    int mast;               /* a stitch wire: the support it hangs at; -1 */
+    int first, end_node;    /* its nodes: [first, end_node) */
+    double height_m;        /* auxiliary: designed height above the contact wire's profile */
+} ole_model_wire;
+
+enum { OLE_DROPPER_SPAN = 0, OLE_DROPPER_STITCH, OLE_DROPPER_HANGER };
+typedef struct {
+    int span;               /* span index (a stitch dropper: the span it lies in) */
+    int k;                  /* index within span (a stitch dropper: within its stitch wire) */
     double x_m;             /* absolute */
-    int node_c, node_m;     /* contact / messenger node */
+    double xs_m;            /* from its span's first mast */
+    int node_c, node_m;     /* lower / upper node (the contact wire's / the messenger's in a simple catenary) */
     double stiffness_N_m;
     double static_force_N;  /* tension in the static equilibrium */
     double length_m;        /* unstretched length (computed or override) */
     double static_len_m;    /* stretched length in equilibrium = height difference */
     int missing;
+    int kind;               /* OLE_DROPPER_SPAN, _STITCH (to a stitch wire), _HANGER (compound: auxiliary to contact) */
+    int wire_lo, wire_up;   /* the wires it joins (ole_model.wires) */
+    int mast;               /* a stitch dropper: its stitch wire's support; -1 */
+    double presag_m;        /* the designed sag of the contact wire's profile below the chord there */
+    ole_dropper_def def;    /* stiffness or EA, self weight, clamp masses */
 } ole_dropper;
 
 typedef struct ole_model {
     ole_desc desc;                /* copy (owns its arrays) */
+    int n_wires;
+    ole_model_wire *wires;        /* ole_model_wire: the contact wires first */
+    int n_cw;                     /* contact wires (1, or 2: twin contact wires): wires 0 .. n_cw - 1 */
+    int wire_msg;                 /* the messenger's index in wires */
     int n_nodes;
-    ole_node *nodes;              /* contact wire nodes first (increasing x), then messenger */
-    int n_nodes_c;                /* nodes on the contact wire */
+    ole_node *nodes;              /* wire by wire in the order of wires, each by increasing x: the contact wires'
+                                     nodes first, then the messenger's, then the other wires' */
+    int n_nodes_c;                /* nodes on the contact wires */
     int n_dof;                    /* free catenary DOFs ("unknowns") */
     int n_masts;
     double *mast_x_m;             /* n_masts */
     int *mast_node_c;             /* contact-wire node at each mast */
+    int *mass_node;               /* desc.n_masses: the node of each extra lumped mass */
     int n_droppers;
     ole_dropper *droppers;
     /* sparse matrices on the free DOFs, droppers taut; same pattern */
@@ -256,6 +333,7 @@ typedef struct ole_model {
     double *steady_arm_force_N;   /* n_masts: static upward force the steady arm exerts (0 at end masts) */
     double *support_reaction_N;   /* n_masts: messenger support reactions */
     double contact_end_reaction_N[2];
+    double *end_reaction_N;       /* 2 n_wires: the vertical reaction at each end of each wire where anchored (0 elsewhere) */
     double total_weight_N;        /* wires, clamps, arms, masses */
     int *keep;                    /* 2*n_nodes: full DOF -> free DOF, -1 constrained */
     double wave_speed_m_s;
@@ -269,7 +347,9 @@ void ole_model_free(ole_model *m);
 /* contact-wire element containing x: returns the node pair index (into nodes) and
  * Hermite shape values N[4] for (u_i, r_i, u_j, r_j) and the element length */
 int ole_contact_element(const ole_model *m, double x_m, int *ni, int *nj, double N[4]);
-/* displacement (from static) of a wire at x, from a DOF vector */
+/* the same on any wire (an index into ole_model.wires) */
+int ole_wire_element(const ole_model *m, int wire, double x_m, int *ni, int *nj, double N[4]);
+/* displacement (from static) of a wire (an index into ole_model.wires) at x, from a DOF vector */
 double ole_wire_disp(const ole_model *m, int wire, double x_m, const double *u);
 
 /* ---------------------------------------------------------------- eigen */

@@ -30,7 +30,7 @@ int ole_cmd_static(int argc, char **argv)
         else {
             fprintf(f, "wire,x_m,height_m\n");
             for (int i = 0; i < m->n_nodes; i++)
-                fprintf(f, "%s,%.6f,%.9f\n", m->nodes[i].wire ? "messenger" : "contact", m->nodes[i].x_m, m->y_static[2 * i]);
+                fprintf(f, "%s,%.6f,%.9f\n", m->wires[m->nodes[i].wire].name, m->nodes[i].x_m, m->y_static[2 * i]);
             rc = ole_cli_commit_tmp("", f, tmp, a.csv);
         }
     }

@@ -13,6 +13,7 @@
 #include "olesim.h"
 #include "input/fields.h"
 #include "input/model_file.h"
+#include "input/wires_file.h"
 
 #define MAX_SPANS 100000
 #define MAX_ITEMS 100000      /* extra masses, faults */
@@ -46,6 +47,7 @@ static int presag(const mf_ctx *c, const ole_ynode *it, const char *f, ole_span_
         double x = s->dropper_x_m[k] / L;
         s->presag_m[k] = mm ? s->presag_m[k] * 1e-3 : 4.0 * r * L * x * (1.0 - x);
     }
+    s->presag_ratio = mm ? 0.0 : r;
     return 0;
 }
 
@@ -64,10 +66,10 @@ static const char *const dropper_sn_keys[] = { "range_N", "cycles", "slope", "kn
 static const char *const cw_sn_keys[] = { "range_MPa", "cycles", "slope", "knee_MPa", "slope2", NULL };
 static const char *const wear_keys[] = { "bin_m", "archard_k", "hardness_Pa", "arc_coeff_m3_As", "arc_current_A", NULL };
 static const char *const catenary_keys[] = { "encumbrance_m", "mast_height_m", "last_mast_height_m",
-    "last_contact_height_m", "spans", "contact_wire", "messenger_wire", "droppers", "steady_arm", "messenger_support",
-    "masses", "damping", "gravity_m_s2", "irregularities", NULL };
+    "last_contact_height_m", "spans", "contact_wire", "messenger_wire", "wires", "droppers", "steady_arm",
+    "messenger_support", "masses", "damping", "gravity_m_s2", "irregularities", NULL };
 static const char *const span_keys[] = { "repeat", "length_m", "mast_height_m", "contact_height_m", "droppers_m",
-                                         "presag_mm", "presag_ratio", NULL };
+                                         "presag_mm", "presag_ratio", "hangers_m", NULL };
 static const char *const wire_keys[] = { "tension_N", "mass_kg_m", "EI_Nm2", "youngs_modulus_Pa", "area_m2", NULL };
 static const char *const dropper_keys[] = { "stiffness_N_m", "axial_stiffness_N", "mass_kg_m", "clamp_contact_kg",
                                             "clamp_messenger_kg", NULL };
@@ -95,6 +97,17 @@ static int contact_lift(const mf_ctx *c, const ole_ynode *m, const char *pf, con
     return 0;
 }
 
+/* positions x[0..n) of list `key` strictly increase */
+static int increasing(const mf_ctx *c, const ole_ynode *it, const char *f, const char *key, const double *x, int n)
+{
+    for (int k = 1; k < n; k++)
+        if (x[k] <= x[k - 1])
+            return mf_fail(c, ole_ymap_get(it, key)->items[k], mf_idx_path(mf_key_path(f, key).s, k).s,
+                        "must be greater than the %s before it (%g m): positions strictly increase",
+                        strcmp(key, "hangers_m") ? "dropper" : "hanger", x[k - 1]);
+    return 0;
+}
+
 static int span_item(const mf_ctx *c, const ole_ynode *it, const char *f, double mast_h, double enc, ole_span_def *s)
 {
     const char *const *keys = span_keys;
@@ -107,11 +120,11 @@ static int span_item(const mf_ctx *c, const ole_ynode *it, const char *f, double
                     (mf_rng){ 0, s->length_m, 1, 1, "(strictly inside the span, 0 to length_m)" },
                     s->dropper_x_m, &s->n_droppers))
         return 1;
-    for (int k = 1; k < s->n_droppers; k++)
-        if (s->dropper_x_m[k] <= s->dropper_x_m[k - 1])
-            return mf_fail(c, ole_ymap_get(it, "droppers_m")->items[k], mf_idx_path(mf_key_path(f, "droppers_m").s, k).s,
-                        "must be greater than the dropper before it (%g m): positions strictly increase",
-                        s->dropper_x_m[k - 1]);
+    if (increasing(c, it, f, "droppers_m", s->dropper_x_m, s->n_droppers)
+        || mf_num_list(c, it, f, "hangers_m", 0, 0, OLE_MAX_DROPPERS,
+                       (mf_rng){ 0, s->length_m, 1, 1, "(strictly inside the span, 0 to length_m)" }, s->hanger_x_m, &s->n_hangers)
+        || increasing(c, it, f, "hangers_m", s->hanger_x_m, s->n_hangers))
+        return 1;
     for (int k = 0; k < s->n_droppers; k++) s->dropper_len_m[k] = NAN;
     return presag(c, it, f, s);
 }
@@ -146,27 +159,22 @@ static int spans(const mf_ctx *c, const ole_ynode *cat, const char *pf, double m
     return 0;
 }
 
-/* EI_Nm2, or youngs_modulus_Pa and area_m2 of a solid round section: I = A^2 / (4 pi) */
+/* contact_wire / messenger_wire: tension, mass, EI (mf_wire_props) */
 static int wire(const mf_ctx *c, const ole_ynode *cat, const char *pf, const char *key, ole_wire_def *w)
 {
     const char *const *keys = wire_keys;
     const ole_ynode *m;
     mf_path f = mf_key_path(pf, key);
-    double E = 0.0, A = 0.0;
-    if (mf_child(c, cat, pf, key, 1, OLE_YMAP, "a mapping", &m) || mf_check_keys(c, m, f.s, keys)
-        || mf_num(c, m, f.s, "tension_N", 1, 0.0, UPTO(1e6), &w->tension_N)
-        || mf_num(c, m, f.s, "mass_kg_m", 1, 0.0, UPTO(100), &w->mass_kg_m))
-        return 1;
-    int has_ei = ole_ymap_get(m, "EI_Nm2") != NULL;
-    int has_ea = ole_ymap_get(m, "youngs_modulus_Pa") || ole_ymap_get(m, "area_m2");
-    if (has_ei && has_ea)
-        return mf_fail(c, m, f.s, "EI_Nm2 and youngs_modulus_Pa/area_m2 both given: give one form");
-    if (!has_ea && !has_ei)
-        return mf_fail(c, m, mf_key_path(f.s, "EI_Nm2").s, "missing required key (or give youngs_modulus_Pa and area_m2)");
-    if (has_ei) return mf_num(c, m, f.s, "EI_Nm2", 1, 0.0, NONNEG, &w->EI_Nm2);
-    if (mf_num(c, m, f.s, "youngs_modulus_Pa", 1, 0.0, POS, &E) || mf_num(c, m, f.s, "area_m2", 1, 0.0, POS, &A)) return 1;
-    w->EI_Nm2 = E * A * A / (4.0 * PI);
-    return 0;
+    return mf_child(c, cat, pf, key, 1, OLE_YMAP, "a mapping", &m) || mf_check_keys(c, m, f.s, keys)
+        || mf_wire_props(c, m, f.s, w);
+}
+
+/* the wires: catenary.wires, or contact_wire and messenger_wire */
+static int the_wires(const mf_ctx *c, const ole_ynode *cat, const char *pf, ole_desc *d)
+{
+    int given = 0;
+    if (mf_wires(c, cat, pf, d, &given)) return 1;
+    return !given && (wire(c, cat, pf, "contact_wire", &d->contact) || wire(c, cat, pf, "messenger_wire", &d->messenger));
 }
 
 static int messenger_support(const mf_ctx *c, const ole_ynode *cat, const char *pf, ole_desc *d)
@@ -186,9 +194,19 @@ static int messenger_support(const mf_ctx *c, const ole_ynode *cat, const char *
     return 0;
 }
 
+/* masses[].wire: contact, messenger or a name of catenary.wires */
+static int mass_wire(const mf_ctx *c, const ole_ynode *it, const char *f, const ole_desc *d, int *w)
+{
+    const ole_ynode *n;
+    char names[512];
+    mf_path p = mf_key_path(f, "wire");
+    if (mf_child(c, it, f, "wire", 1, OLE_YSCALAR, "a wire's name", &n)) return 1;
+    if ((*w = mf_wire_by_name(d, n->scalar, names, sizeof names)) >= 0) return 0;
+    return mf_fail(c, n, p.s, "must be one of %s, got '%.40s'", names, n->scalar);
+}
+
 static int masses(const mf_ctx *c, const ole_ynode *cat, const char *pf, ole_desc *d)
 {
-    static const char *const wires[] = { "contact", "messenger", NULL };
     const char *const *keys = mass_keys;
     const ole_ynode *l;
     mf_path f = mf_key_path(pf, "masses");
@@ -202,12 +220,12 @@ static int masses(const mf_ctx *c, const ole_ynode *cat, const char *pf, ole_des
         ole_mass_def *m = &d->masses[i];
         int w = 0;
         if (mf_want(c, it, fi.s, OLE_YMAP, "a mapping") || mf_check_keys(c, it, fi.s, keys)
-            || mf_choice(c, it, fi.s, "wire", 1, wires, 0, &w)
+            || mass_wire(c, it, fi.s, d, &w)
             || mf_num(c, it, fi.s, "x_m", 1, 0.0, on_line, &m->x_m)
             || mf_num(c, it, fi.s, "mass_kg", 1, 0.0, NONNEG, &m->mass_kg)
             || mf_num(c, it, fi.s, "stiffness_N_m", 0, 0.0, NONNEG, &m->stiffness_N_m))
             return 1;
-        m->wire = (ole_wire_id)w;
+        m->wire = w;
         d->n_masses = i + 1;
     }
     return 0;
@@ -289,8 +307,9 @@ static int catenary(const mf_ctx *c, const ole_ynode *root, ole_desc *d)
         || contact_lift(c, cat, f, "last_contact_height_m", d->last_mast_height_m, d->encumbrance_m,
                         &d->last_contact_lift_m)
         || spans(c, cat, f, mast_h, d)
-        || wire(c, cat, f, "contact_wire", &d->contact) || wire(c, cat, f, "messenger_wire", &d->messenger)
+        || the_wires(c, cat, f, d)
         || mf_num_map(c, cat, f, "droppers", 1, dropper_keys, drop) || dropper_stiffness(c, cat, f, d)
+        || mf_wires_finish(c, cat, f, d)
         || mf_num_map(c, cat, f, "steady_arm", 0, steady_arm_keys, arm)
         || messenger_support(c, cat, f, d) || masses(c, cat, f, d) || mf_num_map(c, cat, f, "damping", 0, damping_keys, damp)
         || mf_num(c, cat, f, "gravity_m_s2", 0, 9.81, POS, &d->gravity_m_s2) || irregularities(c, cat, f, d);
@@ -573,6 +592,9 @@ static const ole_key_group key_groups[] = {
     GROUP("catenary.spans[]", span_keys),
     GROUP("catenary.contact_wire", wire_keys),
     GROUP("catenary.messenger_wire", wire_keys),
+    GROUP("catenary.wires[]", mf_wire_item_keys),
+    GROUP("catenary.wires[].droppers", mf_wire_dropper_keys),
+    GROUP("catenary.wires[].hangers", mf_wire_dropper_keys),
     GROUP("catenary.droppers", dropper_keys),
     GROUP("catenary.steady_arm", steady_arm_keys),
     GROUP("catenary.messenger_support", support_keys),

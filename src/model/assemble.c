@@ -153,16 +153,19 @@ static void beam_matrices(double h, double EI, double T, double rho, double Ke[1
     }
 }
 
+/* full DOF of node i's vertical displacement: its clamp owner's (mesh.c: ole_node.tie) */
+static int64_t full_u(const ole_model *m, int i) { return 2 * (int64_t)m->nodes[i].tie; }
+
 static int add_wire(const ole_model *m, int wire, ole_triplets *tk, ole_triplets *tm, double *f)
 {
-    const ole_wire_def *w = wire == OLE_WIRE_CONTACT ? &m->desc.contact : &m->desc.messenger;
+    const ole_wire_def *w = &m->wires[wire].w;
     double g = m->desc.gravity_m_s2;
     int first, end, rc = 0;
     ole_mesh_wire_range(m, wire, &first, &end);
     for (int e = first; e + 1 < end; e++) {
         double h = m->nodes[e + 1].x_m - m->nodes[e].x_m, Ke[16], Me[16];
         beam_matrices(h, w->EI_Nm2, w->tension_N, w->mass_kg_m, Ke, Me);
-        int64_t dof[4] = { 2 * e, 2 * e + 1, 2 * e + 2, 2 * e + 3 };
+        int64_t dof[4] = { full_u(m, e), 2 * e + 1, full_u(m, e + 1), 2 * e + 3 };
         for (int a = 0; a < 4; a++)
             for (int b = 0; b < 4; b++) {
                 rc |= ole_trip_add(tk, dof[a], dof[b], Ke[4 * a + b]);
@@ -177,19 +180,22 @@ static int add_wire(const ole_model *m, int wire, ole_triplets *tk, ole_triplets
     return rc;
 }
 
-static int add_point_mass(ole_triplets *tm, double *f, int node, double mass_kg, double g)
+static int add_point_mass(const ole_model *m, ole_triplets *tm, double *f, int node, double mass_kg, double g)
 {
-    f[2 * node] -= mass_kg * g;
-    return ole_trip_add(tm, 2 * node, 2 * node, mass_kg);
+    int64_t u = full_u(m, node);
+    f[u] -= mass_kg * g;
+    return ole_trip_add(tm, u, u, mass_kg);
 }
 
-static int add_spring(ole_triplets *tk, int a, int b, double k)
+static int add_spring(const ole_model *m, ole_triplets *tk, int a, int b, double k)
 {
-    int rc = ole_trip_add(tk, 2 * a, 2 * a, k);
+    int64_t ua = full_u(m, a);
+    int rc = ole_trip_add(tk, ua, ua, k);
     if (b < 0) return rc;
-    rc |= ole_trip_add(tk, 2 * b, 2 * b, k);
-    rc |= ole_trip_add(tk, 2 * a, 2 * b, -k);
-    rc |= ole_trip_add(tk, 2 * b, 2 * a, -k);
+    int64_t ub = full_u(m, b);
+    rc |= ole_trip_add(tk, ub, ub, k);
+    rc |= ole_trip_add(tk, ua, ub, -k);
+    rc |= ole_trip_add(tk, ub, ua, -k);
     return rc;
 }
 
@@ -202,16 +208,14 @@ static int add_masses(const ole_model *m, ole_triplets *tm, double *f)
     for (int i = 0; i < m->n_droppers; i++) {
         const ole_dropper *dr = &m->droppers[i];
         if (dr->missing) continue;
-        double half = 0.5 * d->dropper_mass_kg_m * dr->static_len_m;
-        rc |= add_point_mass(tm, f, dr->node_c, d->clamp_contact_kg + half, g);
-        rc |= add_point_mass(tm, f, dr->node_m, d->clamp_messenger_kg + half, g);
+        double half = 0.5 * dr->def.mass_kg_m * dr->static_len_m;
+        rc |= add_point_mass(m, tm, f, dr->node_c, dr->def.clamp_lower_kg + half, g);
+        rc |= add_point_mass(m, tm, f, dr->node_m, dr->def.clamp_upper_kg + half, g);
     }
     for (int s = 1; s + 1 < m->n_masts; s++)
-        rc |= add_point_mass(tm, f, m->mast_node_c[s], d->steady_arm_mass_kg, g);
-    for (int i = 0; i < d->n_masses; i++) {
-        int nd = ole_mesh_find_node(m, d->masses[i].wire, d->masses[i].x_m);
-        rc |= add_point_mass(tm, f, nd, d->masses[i].mass_kg, g);
-    }
+        rc |= add_point_mass(m, tm, f, m->mast_node_c[s], d->steady_arm_mass_kg, g);
+    for (int i = 0; i < d->n_masses; i++)
+        rc |= add_point_mass(m, tm, f, m->mass_node[i], d->masses[i].mass_kg, g);
     return rc;
 }
 
@@ -222,24 +226,23 @@ static int add_springs(const ole_model *m, const unsigned char *dropper_on, int 
     for (int i = 0; i < m->n_droppers; i++) {
         const ole_dropper *dr = &m->droppers[i];
         double on = dropper_on && dropper_on[i] && !dr->missing;
-        rc |= add_spring(tk, dr->node_c, dr->node_m, on * dr->stiffness_N_m);
+        rc |= add_spring(m, tk, dr->node_c, dr->node_m, on * dr->stiffness_N_m);
     }
     for (int s = 1; s + 1 < m->n_masts; s++)
-        rc |= add_spring(tk, m->mast_node_c[s], -1, d->steady_arm_stiffness_N_m);
+        rc |= add_spring(m, tk, m->mast_node_c[s], -1, d->steady_arm_stiffness_N_m);
     for (int i = 0; dynamic && i < d->n_masses; i++)   /* insulators: about the static position */
         if (d->masses[i].stiffness_N_m > 0)
-            rc |= add_spring(tk, ole_mesh_find_node(m, d->masses[i].wire, d->masses[i].x_m), -1,
-                             d->masses[i].stiffness_N_m);
+            rc |= add_spring(m, tk, m->mass_node[i], -1, d->masses[i].stiffness_N_m);
     if (d->messenger_support_stiffness_N_m > 0)
         for (int s = 0; s < m->n_masts; s++)
-            rc |= add_spring(tk, ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[s]), -1,
+            rc |= add_spring(m, tk, ole_mesh_find_node(m, m->wire_msg, m->mast_x_m[s]), -1,
                              d->messenger_support_stiffness_N_m);
     return rc;
 }
 
 int ole_assemble_node_row(const ole_model *m, int node, int *dof, double *val)
 {
-    const ole_wire_def *w = m->nodes[node].wire == OLE_WIRE_CONTACT ? &m->desc.contact : &m->desc.messenger;
+    const ole_wire_def *w = &m->wires[m->nodes[node].wire].w;
     int first, end, n = 0;
     double acc[6] = { 0, 0, 0, 0, 0, 0 };   /* full DOFs 2 node - 2 .. 2 node + 3, summed in add_wire's element order */
     ole_mesh_wire_range(m, m->nodes[node].wire, &first, &end);
@@ -252,7 +255,9 @@ int ole_assemble_node_row(const ole_model *m, int node, int *dof, double *val)
     }
     for (int j = 0; j < 6; j++) {
         int64_t full = 2 * (int64_t)node - 2 + j;
-        if (full < 0 || full >= 2 * (int64_t)m->n_nodes || acc[j] == 0.0 || m->keep[full] < 0) continue;
+        if (full < 0 || full >= 2 * (int64_t)m->n_nodes || acc[j] == 0.0) continue;
+        if (!(full & 1)) full = full_u(m, (int)(full / 2));   /* a neighbour clamped to another wire: its owner's */
+        if (m->keep[full] < 0) continue;
         dof[n] = m->keep[full];
         val[n++] = acc[j];
     }
@@ -265,8 +270,8 @@ int ole_assemble_full(const ole_model *m, const unsigned char *dropper_on, int d
     int64_t n = 2 * (int64_t)m->n_nodes;
     ole_triplets tk = { .n = n }, tm = { .n = n };
     memset(f_grav, 0, sizeof *f_grav * (size_t)n);
-    int rc = add_wire(m, OLE_WIRE_CONTACT, &tk, &tm, f_grav);
-    rc |= add_wire(m, OLE_WIRE_MESSENGER, &tk, &tm, f_grav);
+    int rc = 0;
+    for (int w = 0; w < m->n_wires; w++) rc |= add_wire(m, w, &tk, &tm, f_grav);
     rc |= add_masses(m, &tm, f_grav);
     rc |= add_springs(m, dropper_on, dynamic, &tk);
     if (!rc) rc = ole_csc_from_triplets(&tk, K);

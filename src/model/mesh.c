@@ -8,6 +8,7 @@
 #include <string.h>
 #include "base/error.h"
 #include "model/mesh.h"
+#include "model/wires.h"
 
 #define X_EPS 1e-9   /* m: key points closer than this are one node */
 #define OLE_MESH_MAX_NODES 2e8   /* both wires; far beyond any machine's memory (3 kB a node) */
@@ -18,24 +19,36 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* key points of a wire: masts, droppers, lumped masses on that wire */
-static double *wire_keys(const ole_model *m, int wire, int *nk)
+/* key points of model wire w: its ends, the masts it passes, its droppers' ends, the clamps on it, its
+ * lumped masses (mass_wire: each mass's wire); a twin contact wire also the contact wire's dropper clamps.
+ * With more than two wires every wire gets every wire's key points inside its extent: the wires' nodes
+ * then lie at the same x, which keeps the band of the DOFs numbered along the line narrowest (mesh.c's
+ * numbering: 2 DOFs a node, the element couplings reach 2 n_wires + 1 rows) */
+static double *wire_keys(const ole_model *m, int w, const int *mass_wire, int *nk)
 {
     const ole_desc *d = &m->desc;
-    int cap = d->n_spans + 1 + d->n_masses;
-    for (int s = 0; s < d->n_spans; s++) cap += d->spans[s].n_droppers;
-    double *k = malloc(sizeof *k * (size_t)cap);
+    const ole_model_wire *mw = &m->wires[w];
+    int cap = 2 + m->n_masts + 2 * m->n_wires + d->n_masses + m->n_droppers, all = m->n_wires > 2;
+    double *k = malloc(sizeof *k * (size_t)cap), a = mw->x0_m - X_EPS, b = mw->x1_m + X_EPS;
     if (!k) return NULL;
     int n = 0;
-    double x0 = 0.0;
-    for (int s = 0; s < d->n_spans; s++) {
-        k[n++] = x0;
-        for (int j = 0; j < d->spans[s].n_droppers; j++) k[n++] = x0 + d->spans[s].dropper_x_m[j];
-        x0 += d->spans[s].length_m;
+    k[n++] = mw->x0_m;
+    k[n++] = mw->x1_m;
+    for (int s = 0; s < m->n_masts; s++)
+        if (m->mast_x_m[s] >= a && m->mast_x_m[s] <= b) k[n++] = m->mast_x_m[s];
+    for (int i = 0; i < m->n_droppers; i++) {
+        const ole_dropper *dr = &m->droppers[i];
+        if (dr->wire_lo == w || dr->wire_up == w || (mw->role == OLE_ROLE_CONTACT && dr->wire_lo == 0) ||
+            (all && dr->x_m >= a && dr->x_m <= b)) k[n++] = dr->x_m;
     }
-    k[n++] = x0;
+    for (int v = 0; v < m->n_wires; v++)
+        for (int e = 0; e < 2; e++) {
+            double xe = e ? m->wires[v].x1_m : m->wires[v].x0_m;
+            if ((m->wires[v].end[e] == OLE_END_CLAMPED && m->wires[v].end_wire[e] == w) || (all && v != w && xe >= a && xe <= b))
+                k[n++] = xe;
+        }
     for (int i = 0; i < d->n_masses; i++)
-        if ((int)d->masses[i].wire == wire) k[n++] = d->masses[i].x_m;
+        if (mass_wire[i] == w || (all && d->masses[i].x_m >= a && d->masses[i].x_m <= b)) k[n++] = d->masses[i].x_m;
     qsort(k, (size_t)n, sizeof *k, cmp_double);
     int u = 0;
     for (int i = 0; i < n; i++)
@@ -52,7 +65,7 @@ static int count_nodes(const double *k, int nk, double hmax)
     return n;
 }
 
-static int fill_nodes(ole_node *nodes, int wire, const double *k, int nk, double hmax)
+static int fill_nodes(ole_node *nodes, int wire, int first, const double *k, int nk, double hmax)
 {
     int n = 0;
     for (int i = 0; i + 1 < nk; i++) {
@@ -61,18 +74,20 @@ static int fill_nodes(ole_node *nodes, int wire, const double *k, int nk, double
         for (int e = 0; e < ne; e++) {
             nodes[n].wire = wire;
             nodes[n].x_m = k[i] + (k[i + 1] - k[i]) * e / ne;
+            nodes[n].tie = first + n;
             n++;
         }
     }
     nodes[n].wire = wire;
     nodes[n].x_m = k[nk - 1];
+    nodes[n].tie = first + n;
     return n + 1;
 }
 
 void ole_mesh_wire_range(const ole_model *m, int wire, int *first, int *end)
 {
-    *first = wire == OLE_WIRE_CONTACT ? 0 : m->n_nodes_c;
-    *end = wire == OLE_WIRE_CONTACT ? m->n_nodes_c : m->n_nodes;
+    *first = m->wires[wire].first;
+    *end = m->wires[wire].end_node;
 }
 
 /* binary search: last node of the wire with x <= x_m */
@@ -111,8 +126,13 @@ void ole_hermite(double s, double h, double N[4])
 
 int ole_contact_element(const ole_model *m, double x_m, int *ni, int *nj, double N[4])
 {
-    int i = node_at_or_before(m, OLE_WIRE_CONTACT, x_m);
-    if (i >= m->n_nodes_c - 1) i = m->n_nodes_c - 2;
+    return ole_wire_element(m, 0, x_m, ni, nj, N);
+}
+
+int ole_wire_element(const ole_model *m, int wire, double x_m, int *ni, int *nj, double N[4])
+{
+    int i = node_at_or_before(m, wire, x_m), end = m->wires[wire].end_node;
+    if (i >= end - 1) i = end - 2;
     double h = m->nodes[i + 1].x_m - m->nodes[i].x_m;
     double s = x_m - m->nodes[i].x_m;
     if (s < 0) s = 0;
@@ -137,29 +157,28 @@ double ole_wire_disp(const ole_model *m, int wire, double x_m, const double *u)
            N[2] * dof_value(u, b->dof_u) + N[3] * dof_value(u, b->dof_r);
 }
 
-static int build_droppers(ole_model *m, char *err, size_t errlen)
+/* every dropper's end nodes; the twin contact wires' ties at the contact wire's dropper clamps and steady
+ * arms, the stitch wires' at their clamps; no two droppers on one point of their lower wire */
+static int place_droppers(ole_model *m, char *err, size_t errlen)
 {
-    const ole_desc *d = &m->desc;
-    int n = 0;
-    for (int s = 0; s < d->n_spans; s++) n += d->spans[s].n_droppers;
-    m->droppers = calloc((size_t)(n ? n : 1), sizeof *m->droppers);
-    if (!m->droppers) return OLE_ERR(err, errlen, "out of memory"), OLE_ENUM;
-    double x0 = 0.0;
-    for (int s = 0; s < d->n_spans; s++) {
-        const ole_span_def *sp = &d->spans[s];
-        for (int k = 0; k < sp->n_droppers; k++) {
-            ole_dropper *dr = &m->droppers[m->n_droppers++];
-            dr->span = s;
-            dr->k = k;
-            dr->x_m = x0 + sp->dropper_x_m[k];
-            dr->node_c = ole_mesh_find_node(m, OLE_WIRE_CONTACT, dr->x_m);
-            dr->node_m = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, dr->x_m);
-            dr->stiffness_N_m = d->dropper_stiffness_N_m;
-            dr->missing = sp->dropper_missing[k];
-            dr->length_m = sp->dropper_len_m[k];  /* NAN unless overridden */
-        }
-        x0 += sp->length_m;
+    for (int i = 0; i < m->n_droppers; i++) {
+        ole_dropper *dr = &m->droppers[i];
+        dr->node_c = ole_mesh_find_node(m, dr->wire_lo, dr->x_m);
+        dr->node_m = ole_mesh_find_node(m, dr->wire_up, dr->x_m);
+        for (int w = 1; dr->wire_lo == 0 && w < m->n_cw; w++) m->nodes[ole_mesh_find_node(m, w, dr->x_m)].tie = dr->node_c;
+        if (i > 0 && dr->node_c == m->droppers[i - 1].node_c)
+            return OLE_ERR(err, errlen, "two droppers meet the %s wire at x = %.3f m: give them different positions",
+                           m->wires[dr->wire_lo].name, dr->x_m), OLE_EINPUT;
     }
+    for (int s = 1; s + 1 < m->n_masts; s++)
+        for (int w = 1; w < m->n_cw; w++) m->nodes[ole_mesh_find_node(m, w, m->mast_x_m[s])].tie = m->mast_node_c[s];
+    for (int w = 0; w < m->n_wires; w++)
+        for (int e = 0; e < 2; e++) {
+            const ole_model_wire *mw = &m->wires[w];
+            if (mw->end[e] != OLE_END_CLAMPED) continue;
+            double x = e ? mw->x1_m : mw->x0_m;
+            m->nodes[e ? mw->end_node - 1 : mw->first].tie = ole_mesh_find_node(m, mw->end_wire[e], x);
+        }
     return OLE_OK;
 }
 
@@ -173,61 +192,134 @@ static int build_masts(ole_model *m, char *err, size_t errlen)
     double x = 0.0;
     for (int s = 0; s <= d->n_spans; s++) {
         m->mast_x_m[s] = x;
-        m->mast_node_c[s] = ole_mesh_find_node(m, OLE_WIRE_CONTACT, x);
         if (s < d->n_spans) x += d->spans[s].length_m;
     }
     return OLE_OK;
 }
 
-/* dynamic DOF numbering: contact wire ends and fixed messenger supports constrained.
- * The two wires' nodes are numbered together in order of x (the contact wire first
- * where both have a node), so every element, dropper and clamp couples DOFs a few
- * places apart: the matrices are narrow-banded and an envelope Cholesky factor of
- * the dynamic matrices has no fill outside that band (envelope.c). */
-static void number_dofs(ole_model *m)
+/* the nodes in DOF order: by x, and where several wires have a node at one x (within X_EPS) the
+ * wires in their order but the messenger last (the top wire: a stitch wire's clamp on it and an
+ * auxiliary messenger's droppers then reach across the fewest rows), so every element, dropper and
+ * clamp couples DOFs a few places apart */
+typedef struct { double x; int wire, node; } node_key;
+
+static int cmp_node_key(const void *a, const void *b)
 {
-    int n = 0, ic = 0, im = m->n_nodes_c, ms = 0;
-    double L = m->mast_x_m[m->n_masts - 1];
-    while (ic < m->n_nodes_c || im < m->n_nodes) {
-        int take_c = im >= m->n_nodes || (ic < m->n_nodes_c && m->nodes[ic].x_m <= m->nodes[im].x_m + X_EPS);
-        ole_node *nd = &m->nodes[take_c ? ic++ : im++];
-        int fixed = 0;
-        if (nd->wire == OLE_WIRE_CONTACT)
-            fixed = fabs(nd->x_m) <= X_EPS || fabs(nd->x_m - L) <= X_EPS;
-        else if (m->desc.messenger_support_stiffness_N_m <= 0.0) {   /* masts and nodes both by x */
-            while (ms < m->n_masts && m->mast_x_m[ms] < nd->x_m - X_EPS) ms++;
-            fixed = ms < m->n_masts && fabs(nd->x_m - m->mast_x_m[ms]) <= X_EPS;
-        }
-        nd->dof_u = fixed ? -1 : n++;
+    const node_key *p = a, *q = b;
+    if (p->x != q->x) return p->x < q->x ? -1 : 1;
+    if (p->wire != q->wire) return p->wire < q->wire ? -1 : 1;
+    return (p->node > q->node) - (p->node < q->node);
+}
+
+static int key_before(const node_key *p, const node_key *q)
+{
+    return p->wire < q->wire || (p->wire == q->wire && p->node < q->node);
+}
+
+static node_key *dof_order(const ole_model *m)
+{
+    node_key *o = malloc(sizeof *o * (size_t)(m->n_nodes ? m->n_nodes : 1));
+    if (!o) return NULL;
+    for (int i = 0; i < m->n_nodes; i++)
+        o[i] = (node_key){ m->nodes[i].x_m, m->nodes[i].wire == m->wire_msg ? m->n_wires : m->nodes[i].wire, i };
+    qsort(o, (size_t)m->n_nodes, sizeof *o, cmp_node_key);
+    for (int a = 0; a < m->n_nodes; ) {   /* nodes within X_EPS of a run's first: one point, by wire */
+        int b = a + 1;
+        while (b < m->n_nodes && o[b].x - o[a].x <= X_EPS) b++;
+        for (int i = a + 1; i < b; i++)
+            for (int j = i; j > a && key_before(&o[j], &o[j - 1]); j--) { node_key t = o[j]; o[j] = o[j - 1]; o[j - 1] = t; }
+        a = b;
+    }
+    return o;
+}
+
+/* is node i's vertical displacement fixed: an anchored end of its wire, or a fixed support of the messenger */
+static int node_fixed(const ole_model *m, int i, int *ms)
+{
+    const ole_node *nd = &m->nodes[i];
+    const ole_model_wire *w = &m->wires[nd->wire];
+    if ((i == w->first && w->end[0] == OLE_END_ANCHORED) || (i == w->end_node - 1 && w->end[1] == OLE_END_ANCHORED)) return 1;
+    if (w->role != OLE_ROLE_MESSENGER || m->desc.messenger_support_stiffness_N_m > 0.0) return 0;
+    while (*ms < m->n_masts && m->mast_x_m[*ms] < nd->x_m - X_EPS) ++*ms;   /* masts and nodes both by x */
+    return *ms < m->n_masts && fabs(nd->x_m - m->mast_x_m[*ms]) <= X_EPS;
+}
+
+/* dynamic DOF numbering: anchored ends and fixed messenger supports constrained, a clamped node on its
+ * owner's displacement.  The wires' nodes are numbered together in order of x (dof_order), so the
+ * matrices are narrow-banded: a band factor of the dynamic matrices has no fill outside that band. */
+static int number_dofs(ole_model *m)
+{
+    node_key *o = dof_order(m);
+    int n = 0, ms = 0;
+    if (!o) return OLE_ENUM;
+    for (int q = 0; q < m->n_nodes; q++) {
+        int i = o[q].node;
+        ole_node *nd = &m->nodes[i];
+        int fixed = m->wires[nd->wire].role == OLE_ROLE_MESSENGER ? node_fixed(m, i, &ms) : node_fixed(m, i, &(int){ 0 });
+        nd->dof_u = fixed || nd->tie != i ? -1 : n++;
         nd->dof_r = n++;
     }
+    for (int i = 0; i < m->n_nodes; i++)
+        if (m->nodes[i].tie != i) m->nodes[i].dof_u = m->nodes[m->nodes[i].tie].dof_u;
     m->n_dof = n;
+    free(o);
+    return OLE_OK;
+}
+
+/* each extra lumped mass's wire (ole_wire_of_def) and node */
+static int place_masses(ole_model *m, int **mass_wire, char *err, size_t errlen)
+{
+    const ole_desc *d = &m->desc;
+    *mass_wire = malloc(sizeof **mass_wire * (size_t)(d->n_masses + 1));
+    m->mass_node = malloc(sizeof *m->mass_node * (size_t)(d->n_masses + 1));
+    if (!*mass_wire || !m->mass_node) return OLE_ERR(err, errlen, "out of memory"), OLE_ENUM;
+    for (int i = 0; i < d->n_masses; i++) {
+        (*mass_wire)[i] = ole_wire_of_def(m, d->masses[i].wire, d->masses[i].x_m);
+        if ((*mass_wire)[i] < 0)
+            return OLE_ERR(err, errlen, "lumped mass %d: no wire of its kind at x = %.3f m", i + 1, d->masses[i].x_m),
+                   OLE_EINPUT;
+    }
+    return OLE_OK;
 }
 
 int ole_mesh_build(ole_model *m, char *err, size_t errlen)
 {
-    int nkc, nkm;
     double hmax = m->desc.element_max_m, est = ole_desc_mesh_nodes(&m->desc);
     if (!(est <= OLE_MESH_MAX_NODES)) {   /* node counts are ints: refuse before they overflow */
         OLE_ERR(err, errlen, "the mesh would have %.3g nodes, more than %.0f: fewer spans or a longer "
                 "simulation.element_max_m", est, OLE_MESH_MAX_NODES);
         return OLE_EINPUT;
     }
-    double *kc = wire_keys(m, OLE_WIRE_CONTACT, &nkc);
-    double *km = wire_keys(m, OLE_WIRE_MESSENGER, &nkm);
-    int rc = OLE_OK;
-    if (!kc || !km) { rc = OLE_ENUM; OLE_ERR(err, errlen, "out of memory"); goto done; }
-    m->n_nodes_c = count_nodes(kc, nkc, hmax);
-    m->n_nodes = m->n_nodes_c + count_nodes(km, nkm, hmax);
-    m->nodes = calloc((size_t)m->n_nodes, sizeof *m->nodes);
-    if (!m->nodes) { rc = OLE_ENUM; OLE_ERR(err, errlen, "out of memory: %d nodes", m->n_nodes); goto done; }
-    fill_nodes(m->nodes, OLE_WIRE_CONTACT, kc, nkc, hmax);
-    fill_nodes(m->nodes + m->n_nodes_c, OLE_WIRE_MESSENGER, km, nkm, hmax);
-    rc = build_masts(m, err, errlen);
-    if (!rc) rc = build_droppers(m, err, errlen);
-    if (!rc) number_dofs(m);
-done:
-    free(kc);
-    free(km);
+    int *mass_wire = NULL, rc = ole_wires_build(m, err, errlen);
+    if (!rc) rc = build_masts(m, err, errlen);
+    if (!rc) rc = ole_droppers_list(m, err, errlen);
+    if (!rc) rc = place_masses(m, &mass_wire, err, errlen);
+    double **keys = rc ? NULL : calloc((size_t)m->n_wires, sizeof *keys);
+    int *nk = rc ? NULL : calloc((size_t)m->n_wires, sizeof *nk);
+    if (!rc && (!keys || !nk)) { rc = OLE_ENUM; OLE_ERR(err, errlen, "out of memory"); }
+    m->n_nodes = 0;
+    for (int w = 0; !rc && w < m->n_wires; w++) {
+        if (!(keys[w] = wire_keys(m, w, mass_wire, &nk[w]))) { rc = OLE_ENUM; OLE_ERR(err, errlen, "out of memory"); break; }
+        m->wires[w].first = m->n_nodes;
+        m->n_nodes += count_nodes(keys[w], nk[w], hmax);
+        m->wires[w].end_node = m->n_nodes;
+        if (w + 1 == m->n_cw) m->n_nodes_c = m->n_nodes;
+    }
+    if (!rc && !(m->nodes = calloc((size_t)m->n_nodes, sizeof *m->nodes))) {
+        rc = OLE_ENUM;
+        OLE_ERR(err, errlen, "out of memory: %d nodes", m->n_nodes);
+    }
+    for (int w = 0; !rc && w < m->n_wires; w++)
+        fill_nodes(m->nodes + m->wires[w].first, w, m->wires[w].first, keys[w], nk[w], hmax);
+    if (!rc) {
+        for (int s = 0; s < m->n_masts; s++) m->mast_node_c[s] = ole_mesh_find_node(m, 0, m->mast_x_m[s]);
+        for (int i = 0; i < m->desc.n_masses; i++) m->mass_node[i] = ole_mesh_find_node(m, mass_wire[i], m->desc.masses[i].x_m);
+        rc = place_droppers(m, err, errlen);
+    }
+    if (!rc && number_dofs(m)) { rc = OLE_ENUM; OLE_ERR(err, errlen, "out of memory"); }
+    for (int w = 0; keys && w < m->n_wires; w++) free(keys[w]);
+    free(keys);
+    free(nk);
+    free(mass_wire);
     return rc;
 }

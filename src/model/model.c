@@ -41,7 +41,7 @@ static int dynamic_matrices(ole_model *m, char *err, size_t errlen)
     m->total_weight_N = 0;
     for (int64_t i = 0; i < nf; i += 2) m->total_weight_N -= f[i];
     for (int i = 0; i < m->n_nodes; i++) {
-        m->keep[2 * i] = m->nodes[i].dof_u;
+        m->keep[2 * i] = m->nodes[i].tie == i ? m->nodes[i].dof_u : -1;   /* a clamped node's row is empty */
         m->keep[2 * i + 1] = m->nodes[i].dof_r;
     }
     if (ole_csc_sub(&K, m->keep, m->n_dof, &m->K) || ole_csc_sub(&M, m->keep, m->n_dof, &Ms)) goto done;
@@ -81,14 +81,17 @@ int ole_model_compile(const ole_desc *d, ole_model **out, char *err, size_t errl
     m->keep = calloc(2 * (size_t)m->n_nodes, sizeof *m->keep);
     m->steady_arm_force_N = calloc((size_t)m->n_masts, sizeof *m->steady_arm_force_N);
     m->support_reaction_N = calloc((size_t)m->n_masts, sizeof *m->support_reaction_N);
-    if (!m->y_static || !m->keep || !m->steady_arm_force_N || !m->support_reaction_N) {
+    m->end_reaction_N = calloc(2 * (size_t)m->n_wires, sizeof *m->end_reaction_N);
+    if (!m->y_static || !m->keep || !m->steady_arm_force_N || !m->support_reaction_N || !m->end_reaction_N) {
         rc = OLE_ENUM;
         OLE_ERR(err, errlen, "out of memory");
         goto fail;
     }
     if ((rc = ole_static_solve(m, err, errlen))) goto fail;
     if ((rc = dynamic_matrices(m, err, errlen))) goto fail;
-    m->wave_speed_m_s = sqrt(d->contact.tension_N / d->contact.mass_kg_m);
+    double T = 0.0, rho = 0.0;   /* the contact wires together (one: its own sqrt(T / rho)) */
+    for (int w = 0; w < m->n_cw; w++) { T += m->wires[w].w.tension_N; rho += m->wires[w].w.mass_kg_m; }
+    m->wave_speed_m_s = sqrt(T / rho);
     *out = m;
     return OLE_OK;
 fail:
@@ -104,6 +107,9 @@ void ole_model_free(ole_model *m)
     free(m->desc.irreg_x_m);
     free(m->desc.irreg_h_m);
     free(m->nodes);
+    free(m->wires);
+    free(m->mass_node);
+    free(m->end_reaction_N);
     free(m->mast_x_m);
     free(m->mast_node_c);
     free(m->droppers);

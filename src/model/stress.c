@@ -129,7 +129,7 @@ static double element_loads(double xa, double xb, double lam, double beta, int s
 double ole_node_curvature_loaded(const ole_model *m, int i, const double *u, const double *load_x,
                                  const double *load_N, int n_loads)
 {
-    const ole_wire_def *w = m->nodes[i].wire == OLE_WIRE_CONTACT ? &m->desc.contact : &m->desc.messenger;
+    const ole_wire_def *w = &m->wires[m->nodes[i].wire].w;
     if (!(w->EI_Nm2 > 0) || !(w->tension_N > 0)) return ole_node_curvature(m, i, u);
     double lam = sqrt(w->EI_Nm2 / w->tension_N), beta = 0.5 / sqrt(w->tension_N * w->EI_Nm2);
     double qT = u ? 0.0 : w->mass_kg_m * m->desc.gravity_m_s2 / w->tension_N;
@@ -160,7 +160,7 @@ double ole_node_curvature_recovered(const ole_model *m, int i, const double *u)
 
 double ole_node_curvature_of_loads(const ole_model *m, int i, const double *load_x, const double *load_N, int n_loads)
 {
-    const ole_wire_def *w = m->nodes[i].wire == OLE_WIRE_CONTACT ? &m->desc.contact : &m->desc.messenger;
+    const ole_wire_def *w = &m->wires[m->nodes[i].wire].w;
     if (!(w->EI_Nm2 > 0) || !(w->tension_N > 0) || n_loads <= 0) return 0.0;
     double lam = sqrt(w->EI_Nm2 / w->tension_N), beta = 0.5 / sqrt(w->tension_N * w->EI_Nm2);
     int first, end, n = 0;

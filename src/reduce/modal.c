@@ -37,13 +37,14 @@ static int solve(const ole_model *m, int nev, int dense, double *lam, double *ph
                  : ole_eig_arpack(&m->K, &m->M, nev, 0.0, lam, phi, err, errlen);
 }
 
-/* modes of both wires of a taut-string model up to f: 2 L f / c per wire */
+/* modes of every wire of a taut-string model up to f: 2 L f / c per wire of length L */
 static int estimate_count(const ole_model *m, double fmax_hz)
 {
-    const ole_desc *d = &m->desc;
-    double L = m->mast_x_m[m->n_masts - 1];
-    double cc = sqrt(d->contact.tension_N / d->contact.mass_kg_m), cm = sqrt(d->messenger.tension_N / d->messenger.mass_kg_m);
-    double e = 2 * L * fmax_hz / cc + 2 * L * fmax_hz / cm;
+    double e = 0.0;
+    for (int w = 0; w < m->n_wires; w++) {
+        const ole_model_wire *mw = &m->wires[w];
+        e += 2 * (mw->x1_m - mw->x0_m) * fmax_hz / sqrt(mw->w.tension_N / mw->w.mass_kg_m);
+    }
     return (int)(1.1 * e) + 20;
 }
 
@@ -152,7 +153,7 @@ int ole_modes_static(const ole_model *m, const ole_modes *b, int N, double conta
     for (int i = 0; i < m->n_droppers; i++) nd += !m->droppers[i].missing;
     int ncw = 0;
     double L = m->mast_x_m[m->n_masts - 1];
-    if (contact_step_m > 0) ncw = (int)floor(L / contact_step_m) + 1;
+    if (contact_step_m > 0) ncw = m->n_cw * ((int)floor(L / contact_step_m) + 1);   /* on each contact wire */
     int cap = nd + ncw;
     if (cap == 0) return OLE_OK;
     double *X = calloc((size_t)n * (size_t)cap, sizeof(double));
@@ -166,11 +167,11 @@ int ole_modes_static(const ole_model *m, const ole_modes *b, int N, double conta
         if (mm >= 0) X[(size_t)nl * n + mm] = 1.0;
         nl++;
     }
-    int last = -1;
+    int last = -1, per = m->n_cw ? ncw / m->n_cw : 0;
     for (int k = 0; k < ncw; k++) {
         int ni, nj;
         double Nsh[4];
-        ole_contact_element(m, fmin(k * contact_step_m, L), &ni, &nj, Nsh);
+        ole_wire_element(m, k / per, fmin((k % per) * contact_step_m, L), &ni, &nj, Nsh);
         int node = Nsh[0] >= Nsh[2] ? ni : nj, dof = m->nodes[node].dof_u;
         if (dof < 0 || node == last) continue;
         last = node;

@@ -100,7 +100,7 @@ static int functional_rows(ole_msys *ms)
         int c = 0;
         while (c < W && ms->fun_dof[W * i + c] >= 0) c++;
         ms->fun_nc[i] = c;
-        int mn = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[i]);   /* line_forces.c's msg_node */
+        int mn = ole_mesh_find_node(m, m->wire_msg, m->mast_x_m[i]);   /* line_forces.c's msg_node */
         if (mn >= 0) ms->fun_nc[nm + i] = ole_curvature_functional(m, mn, scratch, ms->fun_dof + W * (nm + i), ms->fun_coef + W * (nm + i));
     }
     if (ok) {

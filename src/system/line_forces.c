@@ -28,7 +28,7 @@ double ole_arm_static_N(const ole_model *m, int s)
 static int fixed_support_rows(const ole_model *m, int *sup_dof, double *sup_k)
 {
     for (int s = 0; s < m->n_masts; s++) {
-        int nm = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[s]);
+        int nm = ole_mesh_find_node(m, m->wire_msg, m->mast_x_m[s]);
         int *dof = sup_dof + (size_t)s * OLE_SUP_ROW;
         double *kv = sup_k + (size_t)s * OLE_SUP_ROW;
         for (int j = 0; j < OLE_SUP_ROW; j++) { dof[j] = -1; kv[j] = 0; }
@@ -43,7 +43,7 @@ int ole_support_functionals(const ole_model *m, int *dof, double *coef)
     int rc = fixed_support_rows(m, dof, coef);
     double ks = m->desc.messenger_support_stiffness_N_m;
     for (int s = 0; !rc && ks > 0 && s < m->n_masts; s++) {   /* R - R_static = -ks u_m */
-        int nm = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[s]);
+        int nm = ole_mesh_find_node(m, m->wire_msg, m->mast_x_m[s]);
         if (nm < 0 || m->nodes[nm].dof_u < 0) continue;
         dof[(size_t)s * OLE_SUP_ROW] = m->nodes[nm].dof_u;
         coef[(size_t)s * OLE_SUP_ROW] = -ks;
@@ -73,7 +73,7 @@ int ole_line_forces_alloc(const ole_model *m, ole_results *r)
     if (!r->dropper_N || !r->support_N || !r->arm_N || !r->sup_dof || !r->sup_k || !r->sloc_node || !r->cw_kappa ||
         !r->msg_node || !r->msg_kappa || !r->kappa0)
         return OLE_ENUM;
-    for (int s = 0; s < m->n_masts; s++) r->msg_node[s] = ole_mesh_find_node(m, OLE_WIRE_MESSENGER, m->mast_x_m[s]);
+    for (int s = 0; s < m->n_masts; s++) r->msg_node[s] = ole_mesh_find_node(m, m->wire_msg, m->mast_x_m[s]);
     ole_stress_nodes(m, r->sloc_node);
     for (int i = 0; i < r->n_sloc; i++) r->kappa0[i] = ole_node_curvature_recovered(m, r->sloc_node[i], NULL);
     for (int s = 0; s < m->n_masts; s++)

@@ -63,7 +63,7 @@ static void write_one(FILE *f, const ole_model *m, const ole_results *r, int i)
         const ole_node *nd = &m->nodes[n];
         if (nd->x_m < a - 1e-9 || nd->x_m > b + 1e-9) continue;
         fprintf(f, "%d,%.4f,%.6f,%s,%.4f,%.9f,%.4f,,,\n", i, r->snap_at_m[i], r->snap_t_s[i],
-                nd->wire == OLE_WIRE_CONTACT ? "contact" : "messenger", nd->x_m, m->y_static[2 * n] + u[n], 1e3 * u[n]);
+                m->wires[nd->wire].name, nd->x_m, m->y_static[2 * n] + u[n], 1e3 * u[n]);
     }
     for (int d = 0; d < m->n_droppers; d++) {
         const ole_dropper *dr = &m->droppers[d];
