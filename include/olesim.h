@@ -217,6 +217,7 @@ typedef struct {
     double cw_area_m2, cw_fibre_m, cw_E_Pa;   /* contact wire's section for its stress: area, distance to the
                                                  extreme (bottom) fibre, Young's modulus */
     double msg_area_m2, msg_fibre_m, msg_E_Pa; /* the messenger's, for its stress at the supports */
+    double sw_area_m2, sw_fibre_m, sw_E_Pa;    /* the stitch wires', for their stress at their clamps, droppers, supports */
     ole_sn_def dropper_sn, cw_sn;     /* S-N curves of the droppers (N) and the contact wire (MPa) */
     /* wear index (optional section `wear:`) */
     double wear_bin_m;                /* position bin (m), default 0.5 */
@@ -465,6 +466,7 @@ typedef struct {
     double t_s, x_m;            /* time, position of the event (dropper / contact point) */
     int kind;                   /* OLE_EV_* */
     int index;                  /* dropper or pantograph index */
+    int wire;                   /* a contact event: the contact wire (0; twin contact wires 0 or 1) */
 } ole_event;
 
 typedef struct {
@@ -473,10 +475,13 @@ typedef struct {
     double sample_hz;
     double *t_s;                /* n_samples */
     double *x_m;                /* n_panto x n_samples (pantograph p at [p * n_samples + k]) */
-    double *force_N;            /* contact force, unfiltered */
+    double *force_N;            /* contact force, unfiltered (on twin contact wires: the sum of the two) */
     double *force_filt_N;       /* filtered (post-processing) */
     double *head_m;             /* head height (absolute) */
-    double *wire_m;             /* contact-wire displacement from static at the contact point */
+    double *wire_m;             /* contact-wire displacement from static at the contact point (twin contact wires: their mean) */
+    int n_cw;                   /* contact wires (ole_model.n_cw) */
+    double *wire_force_N;       /* n_cw > 1: (n_panto n_cw) x n_samples, each contact wire's share of the force
+                                   (pantograph p, wire w at [(p * n_cw + w) * n_samples + k]); NULL with one */
     double *uplift_m;           /* n_masts x n_samples: contact-wire displacement at every mast */
     ole_event *events;          /* logged events (capacity fixed before the run) */
     size_t n_events, cap_events;
@@ -505,11 +510,16 @@ typedef struct {
     double *support_N;          /* n_masts x n_samples: messenger support's vertical reaction (up +) */
     double *arm_N;              /* n_masts x n_samples: steady arm's vertical force on the contact wire (up +; 0 at end masts) */
     int n_sloc, *sloc_node;     /* contact-wire stress locations (stress.c: dropper clamps, then steady arms): nodes */
+    int *sloc_what;             /* n_sloc: the dropper whose clamp it is (index into ole_model.droppers), or -1 - mast */
+    int n_xloc, *xloc_node;     /* stitch-wire stress locations (stress.c: clamps, dropper clamps, supports): nodes */
+    int *xloc_what;             /* n_xloc: OLE_SLOC_CLAMP, _DROPPER, _SUPPORT (0, 1, 2) */
+    double *xw_kappa;           /* n_xloc x n_samples: the stitch wires' curvature there (1/m, static + dynamic) */
     double *cw_kappa;           /* n_sloc x n_samples: contact-wire curvature w'' there (1/m, static + dynamic) */
     int *msg_node;              /* n_masts: the messenger's node at each support (-1: none) */
     double *msg_kappa;          /* n_masts x n_samples: the messenger's curvature there (1/m, static + dynamic) */
-    double *kappa0;             /* n_sloc + n_masts: the static curvature at the stress locations, then at the messenger's
-                                   supports (1/m; line_forces.c, once before the time loop) */
+    double *kappa0;             /* n_sloc + n_masts + n_xloc: the static curvature at the stress locations, then at the
+                                   messenger's supports, then at the stitch wires' locations (1/m; line_forces.c, once
+                                   before the time loop) */
     int *sup_dof;               /* n_masts x OLE_SUP_ROW: free DOFs of each support's dynamic reaction (ole_support_functionals: a fixed support's row of K, or -k_s at a spring's DOF; -1: unused) */
     double *sup_k;              /* n_masts x OLE_SUP_ROW: their coefficients (N/m) */
     int modes_cache;            /* modal run: OLE_MODES_CACHE_OFF / _MISS / _HIT / _STALE (an invalid entry recomputed) */

@@ -60,7 +60,8 @@ static const char *const root_keys[] = { "name", "catenary", "faults", "pantogra
 /* a route file (src/input/route_file.c): route.sections[], each a tension section */
 static const char *const route_keys[] = { "sections", NULL };
 static const char *const route_section_keys[] = { "name", "include", "catenary", "faults", "overlap_spans", NULL };
-static const char *const fatigue_keys[] = { "contact_wire", "messenger_wire", "dropper_sn", "contact_wire_sn", NULL };
+static const char *const fatigue_keys[] = { "contact_wire", "messenger_wire", "stitch_wire", "dropper_sn", "contact_wire_sn",
+                                            NULL };
 static const char *const section_keys[] = { "area_m2", "fibre_m", "youngs_modulus_Pa", NULL };
 static const char *const dropper_sn_keys[] = { "range_N", "cycles", "slope", "knee_N", "slope2", NULL };
 static const char *const cw_sn_keys[] = { "range_MPa", "cycles", "slope", "knee_MPa", "slope2", NULL };
@@ -463,12 +464,16 @@ static int fatigue(const mf_ctx *c, const ole_ynode *root, ole_desc *d)
     mf_numfield msec[] = { { 1, 0.0, UPTO(0.01), &d->msg_area_m2 },
                         { 1, 0.0, UPTO(0.1), &d->msg_fibre_m },
                         { 1, 0.0, UPTO(1e13), &d->msg_E_Pa } };
-    for (int i = 0; i < 3; i++) { *sec[i].out = 0.0; *msec[i].out = 0.0; }
+    mf_numfield ssec[] = { { 1, 0.0, UPTO(0.01), &d->sw_area_m2 },
+                        { 1, 0.0, UPTO(0.1), &d->sw_fibre_m },
+                        { 1, 0.0, UPTO(1e13), &d->sw_E_Pa } };
+    for (int i = 0; i < 3; i++) { *sec[i].out = 0.0; *msec[i].out = 0.0; *ssec[i].out = 0.0; }
     d->dropper_sn = d->cw_sn = (ole_sn_def){ 0 };
     if (mf_child(c, root, "", "fatigue", 0, OLE_YMAP, "a mapping", &m)) return 1;
     if (!m) return 0;
     return mf_check_keys(c, m, "fatigue", fatigue_keys) || mf_num_map(c, m, "fatigue", "contact_wire", 0, section_keys, sec)
         || mf_num_map(c, m, "fatigue", "messenger_wire", 0, section_keys, msec)
+        || mf_num_map(c, m, "fatigue", "stitch_wire", 0, section_keys, ssec)
         || sn_curve(c, m, "dropper_sn", dropper_sn_keys, &d->dropper_sn)
         || sn_curve(c, m, "contact_wire_sn", cw_sn_keys, &d->cw_sn);
 }
@@ -607,6 +612,7 @@ static const ole_key_group key_groups[] = {
     GROUP("fatigue", fatigue_keys),
     GROUP("fatigue.contact_wire", section_keys),
     GROUP("fatigue.messenger_wire", section_keys),
+    GROUP("fatigue.stitch_wire", section_keys),
     GROUP("fatigue.dropper_sn", dropper_sn_keys),
     GROUP("fatigue.contact_wire_sn", cw_sn_keys),
     GROUP("wear", wear_keys),

@@ -27,13 +27,13 @@ typedef struct {
     const ole_system *s;
     double *Jval;               /* the full Jacobian's values at the last set-up */
     double *D, *L;              /* catenary block by diagonals; its factor */
-    double *Z, *W;              /* np x n each: U^-1 A_cz,p and U^-1 A_zc,p^T */
-    int64_t zr[OLE_MAX_PANTO][2], wr[OLE_MAX_PANTO][2];   /* their nonzero rows [lo, hi) */
+    double *Z, *W;              /* nct x n each: U^-1 A_cz,k and U^-1 A_zc,k^T (contact k) */
+    int64_t zr[OLE_MAX_CT][2], wr[OLE_MAX_CT][2];   /* their nonzero rows [lo, hi) */
     double *rhs;                /* n + P */
     double *S, *Sf;             /* P x P Schur complement; its LU factors */
     int *piv;
-    int cdof[OLE_MAX_PANTO][4]; /* contact element DOFs of each head at the set-up (-1 none) */
-    double acz[OLE_MAX_PANTO][4], azc[OLE_MAX_PANTO][4];
+    int cdof[OLE_MAX_CT][4];    /* contact element DOFs of each contact at the set-up (-1 none) */
+    double acz[OLE_MAX_CT][4], azc[OLE_MAX_CT][4];
     double cj;                  /* cj of the last set-up */
     int ok;                     /* a factorization is in place */
 } reduced_t;
@@ -64,7 +64,7 @@ int ole_ida_reduced_jac(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vect
     const ole_system *s = r->s;
     const ole_csc *K = &s->m->K;
     const double *yv = N_VGetArrayPointer(y);
-    int n = s->n, P = s->P, w = 2 * P;
+    int P = s->P, w = 2 * P;
     (void)yp; (void)res; (void)ud; (void)t1; (void)t2; (void)t3;
     r->cj = cj;
     ole_system_jacobian(s, t, cj, yv, r->Jval);
@@ -72,20 +72,27 @@ int ole_ida_reduced_jac(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vect
     memset(r->D, 0, sizeof *r->D * ole_band_dsize(&s->band));
     for (int64_t p = 0; p < K->nnz; p++)
         if (s->band_map[p] >= 0) r->D[s->band_map[p]] = Jv[s->pos_Kvu[p]] + cj * Jv[s->pos_Kvv[p]];
-    for (int p = 0; p < s->np; p++) {
-        ole_contact c;
-        ole_system_contact(s, p, t, yv, &c);
-        for (int a = 0; a < 4; a++) {
-            int dof = c.dof[a];
-            r->cdof[p][a] = dof;
-            r->acz[p][a] = dof >= 0 ? Jv[s->pos_vz[(size_t)p * n + dof]] : 0.0;
-            r->azc[p][a] = dof >= 0 ? Jv[s->pos_zu[(size_t)p * n + dof]] : 0.0;
-        }
-    }
+    ole_ida_cat_couplings(s, t, yv, r->cdof, r->acz, r->azc, NULL);
     for (int a = 0; a < P; a++)
         for (int b = 0; b < P; b++)
             r->S[a * P + b] = Jv[s->pos_pp[(P + a) * w + b]] + cj * Jv[s->pos_pp[(P + a) * w + P + b]];
     return 0;
+}
+
+void ole_ida_cat_couplings(const ole_system *s, double t, const double *y, int (*cdof)[4], double (*acz)[4],
+                           double (*azc)[4], double *kc)
+{
+    for (int k = 0; k < s->nct; k++) {   /* the contact law's -kc N (system.c's Jacobian), 0 out of contact */
+        ole_contact c;
+        ole_system_contact(s, k, t, y, &c);
+        double kk = (!s->moving_force && c.force_N > 0) ? s->m->desc.panto[ole_system_contact_panto(s, k)].contact_stiffness_N_m : 0.0;
+        for (int a = 0; a < 4; a++) {
+            int dof = c.dof[a];
+            cdof[k][a] = dof;
+            acz[k][a] = azc[k][a] = dof >= 0 && kk > 0 ? 0.0 - kk * c.N[a] : 0.0;
+        }
+        if (kc) kc[k] = kk;
+    }
 }
 
 int ole_ida_cat_schur(const ole_ida_cat *c, double *Sf, int P)
@@ -93,16 +100,17 @@ int ole_ida_cat_schur(const ole_ida_cat *c, double *Sf, int P)
     const ole_system *s = c->s;
     int64_t n = s->n;
     if (ole_band_factor(&s->band, c->D, c->L, 0)) return 1;   /* recoverable: IDA retries, smaller step */
-    for (int p = 0; p < s->np; p++) {                        /* Z_p, W_p */
+    for (int p = 0; p < s->nct; p++) {                       /* Z_k, W_k */
         ole_ida_coupling(&s->band, c->L, c->cdof[p], c->acz[p], c->Z + (size_t)p * n, c->zr[p]);
         ole_ida_coupling(&s->band, c->L, c->cdof[p], c->azc[p], c->W + (size_t)p * n, c->wr[p]);
     }
-    for (int p = 0; p < s->np; p++)                          /* S -= W^T D^-1 Z */
-        for (int q = 0; q < s->np; q++) {
+    for (int p = 0; p < s->nct; p++)                         /* S -= W^T D^-1 Z at the contacts' heads */
+        for (int q = 0; q < s->nct; q++) {
             const double *zp = c->Z + (size_t)p * n, *wq = c->W + (size_t)q * n;
             int64_t lo = c->zr[p][0] > c->wr[q][0] ? c->zr[p][0] : c->wr[q][0];
             int64_t hi = c->zr[p][1] < c->wr[q][1] ? c->zr[p][1] : c->wr[q][1];
-            Sf[s->zoff[q] * P + s->zoff[p]] -= ole_band_dot_dinv(&s->band, c->L, wq, zp, lo, hi);
+            Sf[s->zoff[ole_system_contact_panto(s, q)] * P + s->zoff[ole_system_contact_panto(s, p)]] -=
+                ole_band_dot_dinv(&s->band, c->L, wq, zp, lo, hi);
         }
     return 0;
 }
@@ -124,17 +132,18 @@ void ole_ida_cat_up(const ole_ida_cat *c, double cj, const double *bu, double *r
 void ole_ida_cat_rz(const ole_ida_cat *c, const double *rr, double *rz)
 {
     const ole_system *s = c->s;
-    for (int p = 0; p < s->np; p++)
-        rz[s->zoff[p]] -= ole_band_dot_dinv(&s->band, c->L, c->W + (size_t)p * s->n, rr, c->wr[p][0], c->wr[p][1]);
+    for (int p = 0; p < s->nct; p++)
+        rz[s->zoff[ole_system_contact_panto(s, p)]] -= ole_band_dot_dinv(&s->band, c->L, c->W + (size_t)p * s->n, rr,
+                                                                         c->wr[p][0], c->wr[p][1]);
 }
 
 void ole_ida_cat_down(const ole_ida_cat *c, const double *rz, double cj, const double *bu, double *rr, double *xu)
 {
     const ole_system *s = c->s;
     int64_t n = s->n;
-    for (int p = 0; p < s->np; p++) {                          /* y -= Z z_head */
+    for (int p = 0; p < s->nct; p++) {                         /* y -= Z z_head */
         const double *zp = c->Z + (size_t)p * n;
-        double zh = rz[s->zoff[p]];
+        double zh = rz[s->zoff[ole_system_contact_panto(s, p)]];
         for (int64_t i = c->zr[p][0]; i < c->zr[p][1]; i++) rr[i] -= zp[i] * zh;
     }
     for (int64_t hi = n; hi > 0; hi -= CHUNK) {                /* du = U^-T D^-1 y, dv = cj du - b_u */
@@ -232,8 +241,8 @@ int ole_ida_reduced_create(const ole_system *s, SUNContext ctx, SUNLinearSolver 
     r->Jval = malloc(sizeof *r->Jval * (size_t)s->J.nnz);
     r->D = calloc(ole_band_dsize(&s->band), sizeof *r->D);
     r->L = calloc(ole_band_lsize(&s->band), sizeof *r->L);
-    r->Z = malloc(sizeof *r->Z * (n * (size_t)s->np + 1));
-    r->W = malloc(sizeof *r->W * (n * (size_t)s->np + 1));
+    r->Z = malloc(sizeof *r->Z * (n * (size_t)s->nct + 1));
+    r->W = malloc(sizeof *r->W * (n * (size_t)s->nct + 1));
     r->rhs = malloc(sizeof *r->rhs * (n + P));
     r->S = calloc(P * P + 1, sizeof *r->S);
     r->Sf = calloc(P * P + 1, sizeof *r->Sf);

@@ -12,7 +12,7 @@ int ole_ida_reduced_create(const ole_system *s, SUNContext ctx, SUNLinearSolver 
 int ole_ida_reduced_jac(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector res, SUNMatrix J,
                         void *ud, N_Vector t1, N_Vector t2, N_Vector t3);
 /* one catenary's block of the Newton matrix, a view onto its owner's arrays (ida_reduced.c, route_ida.c):
- * the band values D and factor L, the head couplings Z = U^-1 A_cz,p and W = U^-1 A_zc,p^T (np x n) with
+ * the band values D and factor L, the head couplings Z = U^-1 A_cz,k and W = U^-1 A_zc,k^T (nct x n, contact k) with
  * their nonzero rows zr, wr, the contact elements' DOFs cdof and coupling values acz, azc at the set-up */
 typedef struct {
     const ole_system *s;
@@ -21,6 +21,10 @@ typedef struct {
     int (*cdof)[4];
     double (*acz)[4], (*azc)[4];
 } ole_ida_cat;
+/* each contact's element DOFs and head couplings at (t, y): the contact law's -kc N where it is in contact
+ * (A_cz and A_zc of the Newton matrix, nct x 4), and its kc (0 out of contact; kc may be NULL) */
+void ole_ida_cat_couplings(const ole_system *s, double t, const double *y, int (*cdof)[4], double (*acz)[4],
+                           double (*azc)[4], double *kc);
 /* factor D, form Z and W, and Sf -= W^T D^-1 Z at the pantographs' head rows (P x P); 1: singular */
 int ole_ida_cat_schur(const ole_ida_cat *c, double *Sf, int P);
 /* the solve's three parts: rr = U^-1 (b_v + B_uv b_u) (bu: u, then v); rz -= W^T D^-1 rr;

@@ -79,7 +79,8 @@ void ole_ida_bands_of(const ole_system *s, const double *g, signed char *side, d
 {
     for (int i = 0, nr = ole_system_nroots(s); i < nr; i++) {
         side[i] = g[i] >= 0 ? 1 : -1;
-        band[i] = i < s->nd ? OLE_EVENT_BAND_N : OLE_EVENT_BAND_N / s->m->desc.panto[i - s->nd].contact_stiffness_N_m;
+        band[i] = i < s->nd ? OLE_EVENT_BAND_N
+                            : OLE_EVENT_BAND_N / s->m->desc.panto[ole_system_contact_panto(s, i - s->nd)].contact_stiffness_N_m;
     }
 }
 

@@ -103,7 +103,7 @@ static int ida_jac(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector r,
 static void banded_roots(ole_msys *ms, double t, const double *y, double *g)
 {
     ole_msys_roots(ms, t, y, g);
-    if (ms->ev_side) ole_ida_band_roots(g, ms->ev_side, ms->ev_band, ms->nd + ms->np);
+    if (ms->ev_side) ole_ida_band_roots(g, ms->ev_side, ms->ev_band, ms->nd + ms->nct);
 }
 
 static int ida_root(realtype t, N_Vector y, N_Vector yp, realtype *g, void *ud)

@@ -29,14 +29,16 @@ typedef struct {
     const ole_system *s;
     void *owner;
     int n, N, nd, nr;
+    int nct, off;                           /* its contacts (one per pantograph and contact wire); the first's
+                                             * unknown in the condensed system */
     int64_t *dpos;                          /* per dropper: (c,c) (m,m) (c,m) in Dk, -1 none */
     double *Db, *Dk, *L;                    /* K_eff of all droppers taut / of the slack set, by
                                              * diagonals; its band factor U D U^T */
-    int64_t zr[2 * OLE_MAX_PANTO];          /* Z_p = U^-1 N_p^T is nonzero on [zr[2p], zr[2p+1]) */
-    unsigned char *sl_f, *sl_u, on_u[OLE_MAX_PANTO];  /* slack droppers factorized / in use; contacts in use */
+    int64_t zr[2 * OLE_MAX_CT];             /* Z_k = U^-1 N_k^T is nonzero on [zr[2k], zr[2k+1]) */
+    unsigned char *sl_f, *sl_u, on_u[OLE_MAX_CT];     /* slack droppers factorized / in use; contacts in use */
     double *y0, *y1, *A0, *A1, *F0, *B, *g0, *g1, *yi, *ex, *az;   /* az: n zeros */
-    double G[OLE_MAX_PANTO * OLE_MAX_PANTO];
-    ole_contact ct[OLE_MAX_PANTO];
+    double G[OLE_MAX_CT * OLE_MAX_CT];
+    ole_contact ct[OLE_MAX_CT];
     int xdirty;
     double nonfinite;                       /* NaN if the last pass met a non-finite value */
 } nm_cat;
@@ -44,6 +46,7 @@ typedef struct {
 #define NM_MAXCAT 8
 struct ole_nm {
     int P, np, nq, ncat, started;
+    int nct;                                /* contacts of every catenary: the condensed system's first unknowns */
     double h, al, sc, be, ga, ca, bh, ka;   /* sc = 1 + alpha, ca = 1/(beta h^2), bh = 1/(beta h), ka = 1/(2 beta) - 1 */
     const ole_system *s0;                   /* the pantographs' data (any catenary's system) */
     double z0[2 * OLE_MAX_PANTO * OLE_MAX_PMASS], z1[2 * OLE_MAX_PANTO * OLE_MAX_PMASS];   /* z, zd */
@@ -175,10 +178,10 @@ static int oom(char *err, size_t errlen, int n)
     return OLE_ENUM;
 }
 
-/* the condensed system's storage for ncat catenaries */
-static int size_dense(ole_nm *w, int ncat)
+/* the condensed system's storage for nct contacts */
+static int size_dense(ole_nm *w, int nct)
 {
-    size_t nq = (size_t)(ncat * w->np + w->P);
+    size_t nq = (size_t)(nct + w->P);
     free(w->D); free(w->db);
     w->D = calloc(nq * nq + 1, sizeof(double));
     w->db = calloc(nq + 1, sizeof(double));
@@ -213,7 +216,7 @@ int ole_nm_create(ole_nm **out, const ole_system *s, const ole_run_opts *o, char
         }
     }
     for (int i = 0; i < P; i++) w->z0[i] = w->z1[i] = o->panto_z0_m;
-    if (size_dense(w, 1)) { ole_nm_free(w); return oom(err, errlen, s->N); }
+    if (size_dense(w, s->nct)) { ole_nm_free(w); return oom(err, errlen, s->N); }
     *out = w;
     return OLE_OK;
 }
@@ -256,6 +259,8 @@ int ole_nm_add(ole_nm *w, const ole_system *s, void *owner, char *err, size_t er
     nm_cat *c = calloc(1, sizeof *c);
     if (!c) return oom(err, errlen, s->N);
     c->s = s; c->owner = owner; c->n = n; c->N = s->N; c->nd = s->nd; c->nr = ole_system_nroots(s);
+    c->nct = s->nct;
+    if (c->nct > OLE_MAX_CT) { free(c); snprintf(err, errlen, "Newmark: %d contacts, at most %d", s->nct, OLE_MAX_CT); return OLE_EINPUT; }
     size_t N = (size_t)s->N, nr = (size_t)c->nr + 1;
     c->Db = calloc(ole_band_dsize(&s->band), sizeof(double));
     c->Dk = calloc(ole_band_dsize(&s->band), sizeof(double));
@@ -265,13 +270,13 @@ int ole_nm_add(ole_nm *w, const ole_system *s, void *owner, char *err, size_t er
     c->y0 = calloc(N, sizeof(double)); c->y1 = calloc(N, sizeof(double)); c->yi = calloc(N, sizeof(double));
     c->F0 = calloc(N, sizeof(double));
     c->A0 = calloc((size_t)(n + P), sizeof(double)); c->A1 = calloc((size_t)(n + P), sizeof(double));
-    c->B = calloc((size_t)n * (size_t)(1 + w->np), sizeof(double));
+    c->B = calloc((size_t)n * (size_t)(1 + c->nct), sizeof(double));
     c->g0 = calloc(nr, sizeof(double)); c->g1 = calloc(nr, sizeof(double));
     c->dpos = malloc(sizeof(int64_t) * (size_t)(3 * c->nd + 1));
     c->sl_f = calloc((size_t)c->nd + 1, 1); c->sl_u = calloc((size_t)c->nd + 1, 1);
     double *ke = malloc(sizeof(double) * (size_t)(K->nnz ? K->nnz : 1));
     if (!c->az || !c->ex || !c->Db || !c->Dk || !c->L || !c->y0 || !c->y1 || !c->yi || !c->F0 || !c->A0 || !c->A1 || !c->B ||
-        !c->g0 || !c->g1 || !c->dpos || !c->sl_f || !c->sl_u || !ke || size_dense(w, w->ncat + 1)) {
+        !c->g0 || !c->g1 || !c->dpos || !c->sl_f || !c->sl_u || !ke || size_dense(w, w->nct + c->nct)) {
         free(ke); cat_free(c);
         return oom(err, errlen, s->N);
     }
@@ -288,6 +293,8 @@ int ole_nm_add(ole_nm *w, const ole_system *s, void *owner, char *err, size_t er
     ole_band_gather(&s->band, K, s->band_map, ke, c->Db);
     free(ke);
     if (!w->ncat) w->s0 = s;    /* the pantographs' data: the first catenary's system (all have the same) */
+    c->off = w->nct;
+    w->nct += c->nct;
     w->cat[w->ncat++] = c;
     mirror(w, c);
     /* its state: static (zero) catenary, the pantographs' as they are; the droppers' slack set from it */
@@ -331,9 +338,11 @@ int ole_nm_start(ole_nm *w, char *err, size_t errlen)
 
 void ole_nm_remove(ole_nm *w, int k)
 {
+    w->nct -= w->cat[k]->nct;
     cat_free(w->cat[k]);
     for (int j = k + 1; j < w->ncat; j++) w->cat[j - 1] = w->cat[j];
     w->ncat--;
+    for (int j = 0, off = 0; j < w->ncat; j++) { w->cat[j]->off = off; off += w->cat[j]->nct; }
     if (w->ncat) w->s0 = w->cat[0]->s;
 }
 
@@ -530,20 +539,20 @@ static int active_sets(ole_nm *w, double t1, int it)
             same &= sl == c->sl_u[d];
             c->sl_u[d] = sl;
         }
-        for (int p = 0; p < w->np; p++) {
-            unsigned char on = !s->moving_force && c->g1[c->nd + p] > 0;
-            same &= on == c->on_u[p];
-            c->on_u[p] = on;
+        for (int k2 = 0; k2 < c->nct; k2++) {
+            unsigned char on = !s->moving_force && c->g1[c->nd + k2] > 0;
+            same &= on == c->on_u[k2];
+            c->on_u[k2] = on;
         }
     }
     return same;
 }
 
 /* Z_p = U^-1 N_p^T of catenary c's contacts and G = Z^T D^-1 Z (when the contact elements or the factor changed) */
-static void contact_flex(ole_nm *w, nm_cat *c)
+static void contact_flex(nm_cat *c)
 {
     const ole_system *s = c->s;
-    int n = c->n, np = w->np;
+    int n = c->n, np = c->nct;
     for (int p = 0; p < np; p++) {
         double *x = c->B + (size_t)(1 + p) * n;
         int64_t lo = n, hi = -1;
@@ -579,7 +588,7 @@ static void contact_flex(ole_nm *w, nm_cat *c)
  * du_c = U^-T D^-1 (y - Z l_c). */
 int ole_nm_step(ole_nm *w, double t1, char *err, size_t errlen)
 {
-    int P = w->P, np = w->np, nc = w->ncat, nq = nc * np + P;
+    int P = w->P, np = w->np, nc = w->ncat, NC = w->nct, nq = NC + P;
     double zdd[OLE_MAX_PANTO * OLE_MAX_PMASS];
     const ole_system *s0 = w->s0;
     panto_update(w, NULL);
@@ -588,7 +597,7 @@ int ole_nm_step(ole_nm *w, double t1, char *err, size_t errlen)
         const ole_system *s = c->s;
         c->xdirty = 1;
         for (int d = 0; d < c->nd; d++) { predict_dof(w, c, s->d_c[d]); predict_dof(w, c, s->d_m[d]); }
-        for (int p = 0; p < np; p++) {
+        for (int p = 0; p < c->nct; p++) {
             ole_system_contact(s, p, t1, c->y1, &c->ct[p]);
             for (int j = 0; j < 4; j++) predict_dof(w, c, c->ct[p].dof[j]);
         }
@@ -625,27 +634,29 @@ int ole_nm_step(ole_nm *w, double t1, char *err, size_t errlen)
                 if (s->d_c[d] >= 0) c->ex[s->d_c[d]] = 0;
                 if (s->d_m[d] >= 0) c->ex[s->d_m[d]] = 0;
             }
-            for (int p = 0; p < np; p++)
+            for (int p = 0; p < c->nct; p++)
                 for (int j = 0; j < 4; j++) if (c->ct[p].dof[j] >= 0) c->ex[c->ct[p].dof[j]] = 0;
-            if (c->xdirty) contact_flex(w, c);
-            /* unknowns: contact force increments lambda (np per catenary), pantograph displacement increments (P) */
-            for (int p = 0; p < np; p++) {
-                int r = k * np + p;
+            if (c->xdirty) contact_flex(c);
+            /* unknowns: contact force increments lambda (one per contact of each catenary), pantograph
+             * displacement increments (P) */
+            for (int q0 = 0; q0 < c->nct; q0++) {
+                int r = c->off + q0, p = ole_system_contact_panto(s, q0);
                 double *row = w->D + (size_t)r * nq;
                 w->db[r] = 0;
-                if (!c->on_u[p]) { row[r] = 1; continue; }
-                for (int q = 0; q < np; q++) row[k * np + q] = c->G[p * np + q];
+                if (!c->on_u[q0]) { row[r] = 1; continue; }
+                for (int q = 0; q < c->nct; q++) row[c->off + q] = c->G[q0 * c->nct + q];
                 row[r] += 1 / (w->sc * s->m->desc.panto[p].contact_stiffness_N_m);
-                row[nc * np + s0->zoff[p]] = 1;
-                w->db[r] = ole_band_dot_dinv(&s->band, c->L, c->B + (size_t)(1 + p) * n, c->B, c->zr[2 * p], c->zr[2 * p + 1]);
+                row[NC + s0->zoff[p]] = 1;
+                w->db[r] = ole_band_dot_dinv(&s->band, c->L, c->B + (size_t)(1 + q0) * n, c->B, c->zr[2 * q0], c->zr[2 * q0 + 1]);
             }
         }
         for (int i = 0; i < P; i++) {
-            memcpy(w->D + (size_t)(nc * np + i) * nq + nc * np, w->App + (size_t)i * P, sizeof(double) * (size_t)P);
-            w->db[nc * np + i] = -w->Rz[i];
+            memcpy(w->D + (size_t)(NC + i) * nq + NC, w->App + (size_t)i * P, sizeof(double) * (size_t)P);
+            w->db[NC + i] = -w->Rz[i];
         }
         for (int k = 0; k < nc; k++)
-            for (int p = 0; p < np; p++) w->D[(size_t)(nc * np + s0->zoff[p]) * nq + k * np + p] = -1;
+            for (int q0 = 0; q0 < w->cat[k]->nct; q0++)
+                w->D[(size_t)(NC + s0->zoff[ole_system_contact_panto(w->cat[k]->s, q0)]) * nq + w->cat[k]->off + q0] = -1;
         if (dense_solve(nq, w->D, w->db)) {
             snprintf(err, errlen, "Newmark: singular pantograph-contact system at t = %.6f s", t1);
             return OLE_ENUM;
@@ -654,16 +665,16 @@ int ole_nm_step(ole_nm *w, double t1, char *err, size_t errlen)
             nm_cat *c = w->cat[k];
             int n = c->n;
             double *y = c->B;
-            for (int p = 0; p < np; p++) {
+            for (int p = 0; p < c->nct; p++) {
                 const double *x = c->B + (size_t)(1 + p) * n;
-                double l = w->db[k * np + p];
+                double l = w->db[c->off + p];
                 for (int64_t i = c->zr[2 * p]; i < c->zr[2 * p + 1]; i++) y[i] -= l * x[i];
             }
             nm_pass kp;
             nm_pass_init(w, c, &kp, it == 0, NULL);
             c->nonfinite = pass2(&kp);
         }
-        panto_update(w, w->db + nc * np);
+        panto_update(w, w->db + NC);
     }
 }
 

@@ -28,16 +28,16 @@ typedef struct {
     double h, h2, h4;          /* step, h/2, h^2/4 */
     double *inv_den, *beta;    /* N: 1 / den_k, h^2/4 / den_k */
     double *P, *vt, *ab, *F;   /* N: the end state without the low-rank forces, vt, abar, sum theta_j w_j */
-    ole_mgeom g[OLE_MAX_PANTO];
-    double uP[OLE_MAX_PANTO][4];   /* the contact rows on P */
-    /* the low-rank set: kind[j] = p (contact of pantograph p) or -1 - d (slack dropper d) */
+    ole_mgeom g[OLE_MAX_CT];
+    double uP[OLE_MAX_CT][4];      /* the contact rows on P */
+    /* the low-rank set: kind[j] = k (contact k) or -1 - d (slack dropper d) */
     int nw, *kind;
     const double **wv;         /* its vectors */
     double *c, *G, *S, *X;     /* w_i . P; w_i . beta w_j; the small system and its solution */
     int *piv;
     double *zr;                /* 2P: the pantograph state the contact law is linearized at */
     unsigned char *slack, *slack_new;   /* nd: the droppers' states assumed / found */
-    int on[OLE_MAX_PANTO], on_new[OLE_MAX_PANTO];
+    int on[OLE_MAX_CT], on_new[OLE_MAX_CT];
     long solves, checks;
 } nm_t;
 
@@ -59,7 +59,7 @@ static void nm_free(nm_t *w)
 
 static int nm_alloc(nm_t *w, ole_msys *ms, double h)
 {
-    int N = ms->N, cap = ms->nd + ms->np, n = cap + 2 * ms->P;
+    int N = ms->N, cap = ms->nd + ms->nct, n = cap + 2 * ms->P;
     memset(w, 0, sizeof *w);
     w->ms = ms;
     w->h = h; w->h2 = h / 2; w->h4 = h * h / 4;
@@ -96,7 +96,7 @@ static void predict(nm_t *w, double t1, const double *y0, const double *f0)
         w->ab[k] = ab;
         w->P[k] = qt + h4 * ab;
     }
-    for (int p = 0; p < ms->np; p++) {   /* a_p = sum_s w_s row_s and its rows on P */
+    for (int p = 0; p < ms->nct; p++) {   /* a_k = sum_s w_s row_s and its rows on P */
         ole_msys_contact_geom(ms, p, t1, &w->g[p]);
         ole_msys_contact_rows(ms, &w->g[p], w->P, w->uP[p], ms->a + (size_t)p * N);
     }
@@ -108,7 +108,7 @@ static void lowrank(nm_t *w)
     ole_msys *ms = w->ms;
     const ole_system *s = ms->s;
     int N = ms->N, nw = 0;
-    for (int p = 0; p < ms->np; p++)
+    for (int p = 0; p < ms->nct; p++)
         if (s->moving_force || w->on[p]) { w->kind[nw] = p; w->wv[nw++] = ms->a + (size_t)p * N; }
     for (int d = 0; d < ms->nd; d++)
         if (w->slack[d]) { w->kind[nw] = -1 - d; w->wv[nw++] = ms->B + (size_t)d * N; }
@@ -131,16 +131,21 @@ static int solve_small(nm_t *w, const double *y0, const double *f0, const double
     double *S = w->S, *X = w->X, cj = 2.0 / w->h;
     const double *z0 = y0 + 2 * N, *zd0 = y0 + 2 * N + P, *fzd0 = f0 + 2 * N + P;
     memset(S, 0, sizeof(double) * (size_t)n * (size_t)n);
-    int col_of[OLE_MAX_PANTO];
-    for (int p = 0; p < ms->np; p++) col_of[p] = -1;
+    int col_of[OLE_MAX_CT];
+    for (int p = 0; p < ms->nct; p++) col_of[p] = -1;
     for (int i = 0; i < nw; i++) {
         double *row = S + (size_t)i * n;
-        int kd = w->kind[i];
-        if (kd >= 0 && s->moving_force) { row[i] = 1.0; X[i] = de->panto[kd].static_force_N; col_of[kd] = i; continue; }
+        int kd = w->kind[i], pk = kd >= 0 ? ole_system_contact_panto(s, kd) : -1;
+        if (kd >= 0 && s->moving_force) {
+            row[i] = 1.0;
+            X[i] = s->ncw > 1 ? de->panto[pk].static_force_N / s->ncw : de->panto[pk].static_force_N;
+            col_of[kd] = i;
+            continue;
+        }
         if (kd >= 0) {   /* Fc = kcs (pen(P, zr) + z1_head - zr_head - a . (q1 - P)), q1 - P = beta sum theta_j w_j */
-            double kcs = de->panto[kd].contact_stiffness_N_m * mc[kd].kc_scale;
+            double kcs = de->panto[pk].contact_stiffness_N_m * mc[kd].kc_scale;
             double pen = mc[kd].c.pen_m + mc[kd].rx * mc[kd].c.force_N;   /* the modal penetration (before the series compliance) */
-            int hz = s->zoff[kd];
+            int hz = s->zoff[pk];
             for (int j = 0; j < nw; j++) row[j] = kcs * w->G[i * nw + j];
             row[i] += 1.0;
             row[nw + hz] = -kcs;
@@ -165,7 +170,10 @@ static int solve_small(nm_t *w, const double *y0, const double *f0, const double
             X[nw + a] = cj * z0[a] + zd0[a];
             X[nw + P + a] = cj * zd0[a] + fzd0[a];
         }
-        if (col_of[p] >= 0) S[(size_t)(nw + P + o) * n + col_of[p]] += 1.0 / pd->mass_kg[0];
+        for (int j = 0; j < s->ncw; j++) {   /* its contacts' forces on the head */
+            int k = p * s->ncw + j;
+            if (col_of[k] >= 0) S[(size_t)(nw + P + o) * n + col_of[k]] += 1.0 / pd->mass_kg[0];
+        }
         X[nw + P + o] += s->fc0_N[p] / pd->mass_kg[0];
     }
     w->solves++;
@@ -212,7 +220,8 @@ static int check(nm_t *w, double t1, double *y1, double *f1, double *g1)
         g1[d] = flin;
         if (w->slack_new[d] != w->slack[d]) same = 0;
     }
-    for (int p = 0; p < ms->np; p++) {
+    double fc[OLE_MAX_PANTO] = { 0 };
+    for (int p = 0; p < ms->nct; p++) {
         const ole_mgeom *g = &w->g[p];
         double u[4];
         ole_msys_contact_rows(ms, g, y1, u, NULL);
@@ -221,8 +230,10 @@ static int check(nm_t *w, double t1, double *y1, double *f1, double *g1)
         w->on_new[p] = !s->moving_force && mc.c.force_N > 0;
         g1[ms->nd + p] = s->moving_force ? 1.0 : mc.c.pen_m;
         if (w->on_new[p] != w->on[p]) same = 0;
-        ole_msys_pantograph_rhs(ms, p, mc.c.force_N, y1 + 2 * N, y1 + 2 * N + P, f1 + 2 * N, f1 + 2 * N + P);
+        fc[ole_system_contact_panto(s, p)] += mc.c.force_N;
     }
+    for (int p = 0; p < ms->np; p++)
+        ole_msys_pantograph_rhs(ms, p, fc[p], y1 + 2 * N, y1 + 2 * N + P, f1 + 2 * N, f1 + 2 * N + P);
     return same;
 }
 
@@ -233,9 +244,9 @@ static int step(nm_t *w, double t1, const double *y0, const double *f0, double *
     int N = ms->N, P = ms->P;
     predict(w, t1, y0, f0);
     double *zr = w->zr;
-    ole_mcontact mc[OLE_MAX_PANTO];
+    ole_mcontact mc[OLE_MAX_CT];
     for (int i = 0; i < P; i++) { zr[i] = y0[2 * N + i] + w->h * y0[2 * N + P + i]; zr[P + i] = y0[2 * N + P + i]; }
-    for (int p = 0; p < ms->np; p++)   /* the law at (P, zr): its value and slope define it within the set */
+    for (int p = 0; p < ms->nct; p++)   /* the law at (P, zr): its value and slope define it within the set */
         ole_msys_contact_eval(ms, p, t1, &w->g[p], w->uP[p], zr, &mc[p]);
     *cycled = 1;
     for (int it = 0; it < NM_MAXIT; it++) {
@@ -274,7 +285,7 @@ int ole_msys_newmark(ole_msys *ms, const ole_run_opts *o, ole_results *r, char *
         ole_msys_roots(ms, 0.0, y0, g0);
         r->res_evals++;
         memcpy(w.slack, ms->act, (size_t)ms->nd);
-        for (int p = 0; p < ms->np; p++) w.on[p] = ms->act[ms->nd + p];
+        for (int p = 0; p < ms->nct; p++) w.on[p] = ms->act[ms->nd + p];
         rc = ole_msys_sample(ms, r, 0, 0.0, y0, err, errlen);
     }
     for (long st = 0, k = 1; !rc && (size_t)k < r->n_samples; st++) {

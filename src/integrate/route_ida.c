@@ -30,9 +30,9 @@ typedef struct {          /* one active section in IDA's vector */
     int n, off, goff, nr; /* its u at off, v at off + n; its event functions at goff */
     double *yc, *ypc;     /* its full-layout state (system.h) */
     double *Jval, *D, *L, *Z, *W, *rr;
-    int64_t zr[OLE_MAX_PANTO][2], wr[OLE_MAX_PANTO][2];
-    int cdof[OLE_MAX_PANTO][4];
-    double acz[OLE_MAX_PANTO][4], azc[OLE_MAX_PANTO][4];
+    int64_t zr[OLE_MAX_CT][2], wr[OLE_MAX_CT][2];
+    int cdof[OLE_MAX_CT][4];
+    double acz[OLE_MAX_CT][4], azc[OLE_MAX_CT][4];
 } ri_cat;
 
 typedef struct {
@@ -111,28 +111,19 @@ static int jac_fn(realtype t, realtype cj, N_Vector yv, N_Vector ypv, N_Vector r
         ri_cat *c = &w->c[k];
         const ole_system *s = c->s;
         const ole_csc *K = &s->m->K;
-        int n = c->n;
         gather(w, c, N_VGetArrayPointer(yv), c->yc);
         ole_system_jacobian(s, t, cj, c->yc, c->Jval);
         const double *Jv = c->Jval;
         memset(c->D, 0, sizeof *c->D * ole_band_dsize(&s->band));
         for (int64_t p = 0; p < K->nnz; p++)
             if (s->band_map[p] >= 0) c->D[s->band_map[p]] = Jv[s->pos_Kvu[p]] + cj * Jv[s->pos_Kvv[p]];
-        for (int p = 0; p < s->np; p++) {
-            ole_contact ct;
-            ole_system_contact(s, p, t, c->yc, &ct);
-            for (int a = 0; a < 4; a++) {
-                int dof = ct.dof[a];
-                c->cdof[p][a] = dof;
-                c->acz[p][a] = dof >= 0 ? Jv[s->pos_vz[(size_t)p * n + dof]] : 0.0;
-                c->azc[p][a] = dof >= 0 ? Jv[s->pos_zu[(size_t)p * n + dof]] : 0.0;
-            }
-            /* the head row: the chain and this section's spring from the first section's Jacobian, the others'
-             * springs added */
-            if (k > 0 && !s->moving_force && ct.force_N > 0) {
-                int h = s->zoff[p];
-                w->S[h * P + h] += s->m->desc.panto[p].contact_stiffness_N_m;
-            }
+        double kc[OLE_MAX_CT];
+        ole_ida_cat_couplings(s, t, c->yc, c->cdof, c->acz, c->azc, kc);
+        /* the head row: the chain and this section's springs from the first section's Jacobian, the others'
+         * springs added */
+        for (int p = 0; k > 0 && p < s->nct; p++) {
+            int h = s->zoff[ole_system_contact_panto(s, p)];
+            if (kc[p] > 0) w->S[h * P + h] += kc[p];
         }
         if (k == 0)
             for (int a = 0; a < P; a++)
@@ -228,7 +219,7 @@ static void ida_drop(ri_t *w)
 static int cat_alloc(ri_t *w, ri_cat *c, rsec *q)
 {
     const ole_system *s = &q->s;
-    size_t n = (size_t)s->n, N = (size_t)s->N, np = (size_t)s->np;
+    size_t n = (size_t)s->n, N = (size_t)s->N, np = (size_t)s->nct;
     c->q = q; c->s = s; c->n = s->n; c->nr = ole_system_nroots(s);
     c->yc = calloc(N, sizeof(double)); c->ypc = calloc(N, sizeof(double));
     c->Jval = calloc((size_t)s->J.nnz + 1, sizeof(double));

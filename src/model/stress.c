@@ -42,12 +42,40 @@ double ole_node_curvature(const ole_model *m, int i, const double *u)
     return n ? sum / n : 0.0;
 }
 
-int ole_stress_nodes(const ole_model *m, int *nodes)
+int ole_stress_nodes(const ole_model *m, int *nodes, int *what)
 {
     int n = 0;
     for (int i = 0; i < m->n_droppers; i++)
-        if (!m->droppers[i].missing) { if (nodes) nodes[n] = m->droppers[i].node_c; n++; }
-    for (int s = 1; s + 1 < m->n_masts; s++) { if (nodes) nodes[n] = m->mast_node_c[s]; n++; }
+        if (!m->droppers[i].missing && m->droppers[i].wire_lo == 0) {
+            if (nodes) nodes[n] = m->droppers[i].node_c;
+            if (what) what[n] = i;
+            n++;
+        }
+    for (int s = 1; s + 1 < m->n_masts; s++) {
+        if (nodes) nodes[n] = m->mast_node_c[s];
+        if (what) what[n] = -1 - s;
+        n++;
+    }
+    return n;
+}
+
+int ole_stitch_stress_nodes(const ole_model *m, int *nodes, int *what)
+{
+    int n = 0;
+    for (int w = 0; w < m->n_wires; w++) {
+        const ole_model_wire *mw = &m->wires[w];
+        if (mw->role != OLE_ROLE_STITCH) continue;
+        for (int i = mw->first; i < mw->end_node; i++) {   /* its clamps, its droppers' clamps, the support */
+            int at = i == mw->first ? OLE_SLOC_CLAMP : i == mw->end_node - 1 ? OLE_SLOC_CLAMP
+                   : fabs(m->nodes[i].x_m - m->mast_x_m[mw->mast]) < 1e-9 ? OLE_SLOC_SUPPORT : -1;
+            for (int d = 0; at < 0 && d < m->n_droppers; d++)
+                if (m->droppers[d].node_m == i && !m->droppers[d].missing) at = OLE_SLOC_DROPPER;
+            if (at < 0) continue;
+            if (nodes) nodes[n] = i;
+            if (what) what[n] = at;
+            n++;
+        }
+    }
     return n;
 }
 

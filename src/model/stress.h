@@ -17,9 +17,14 @@ double ole_node_curvature_recovered(const ole_model *m, int node, const double *
  * contact forces): a load on an adjacent element enters through its own exact solution */
 double ole_node_curvature_loaded(const ole_model *m, int node, const double *u, const double *load_x,
                                  const double *load_N, int n_loads);
-/* the contact-wire nodes where the stress is recorded: every live dropper's clamp in
- * model order, then every inner mast's steady arm; into nodes (NULL: count); returns the count */
-int ole_stress_nodes(const ole_model *m, int *nodes);
+/* the contact-wire nodes where the stress is recorded: the clamp of every live dropper on the contact
+ * wire in model order, then every inner mast's steady arm; into nodes and what (either NULL: count; what:
+ * the dropper's index in m->droppers, or -1 - mast for a steady arm); returns the count */
+int ole_stress_nodes(const ole_model *m, int *nodes, int *what);
+/* the stitch wires' nodes where their stress is recorded: each stitch wire's clamps on the messenger, its
+ * droppers' clamps and its node at the support, wire by wire along it; what: OLE_SLOC_* */
+enum { OLE_SLOC_CLAMP = 0, OLE_SLOC_DROPPER, OLE_SLOC_SUPPORT };
+int ole_stitch_stress_nodes(const ole_model *m, int *nodes, int *what);
 /* the free DOFs ole_node_curvature reads at node i (u and r of it and its two neighbours); returns the count (<= 6) */
 int ole_curvature_dofs(const ole_model *m, int node, int *dofs);
 /* ole_node_curvature_loaded is linear in u and in the loads:

@@ -19,6 +19,7 @@
 #include "post/wear.h"
 #include "post/contact_loss.h"
 #include "output/line_output.h"
+#include "model/wires.h"
 
 static void range_of(const double *x, size_t n, double *mx, double *mn)
 {
@@ -120,6 +121,16 @@ double ole_cw_damage_passage(const ole_model *m, const ole_results *r, int i, in
 
 static void dnum(FILE *f, double v) { if (isfinite(v)) fprintf(f, "%.6g", v); }
 
+/* "KIND,span,number,mast," of dropper i: dropper (a span dropper), stitch (mast: its stitch wire's), hanger */
+static void dropper_cols(FILE *f, const ole_model *m, int i, const char *kind)
+{
+    const ole_dropper *dr = &m->droppers[i];
+    fprintf(f, "%s,%d,%d,", kind ? kind : ole_dropper_kind_name(dr->kind), dr->span + 1, dr->k + 1);
+    if (dr->mast >= 0) fprintf(f, "%d", dr->mast + 1);
+    fputc(',', f);
+}
+
+
 int ole_write_cw_stress_csv(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f)
 {
     (void)o;
@@ -129,10 +140,8 @@ int ole_write_cw_stress_csv(const ole_model *m, const ole_run_opts *o, const ole
         int node = r->sloc_node[i];
         double kmx, kmn;
         range_of(r->cw_kappa + (size_t)i * ns, ns, &kmx, &kmn);
-        if (i < r->n_live) {
-            const ole_dropper *dr = &m->droppers[r->live_dropper[i]];
-            fprintf(f, "dropper,%d,%d,,", dr->span + 1, dr->k + 1);
-        } else fprintf(f, "steady_arm,,,%d,", i - r->n_live + 2);
+        if (r->sloc_what[i] >= 0) dropper_cols(f, m, r->sloc_what[i], NULL);
+        else fprintf(f, "steady_arm,,,%d,", -r->sloc_what[i]);
         fprintf(f, "%.4f,%.4f,%.4f,%.4f,%.4f,", m->nodes[node].x_m, stress_MPa(m, ole_node_curvature_recovered(m, node, NULL)),
                 stress_MPa(m, kmx), stress_MPa(m, kmn), stress_MPa(m, kmx) - stress_MPa(m, kmn));
         dnum(f, ole_cw_damage(m, r, i));
@@ -153,10 +162,9 @@ int ole_write_damage_csv(const ole_model *m, const ole_run_opts *o, const ole_re
         for (int p = 0; p < r->n_panto; p++) {
             size_t k0, k1;
             ole_passage_samples(r, x, p, &k0, &k1);
-            if (dr) fprintf(f, "dropper,%d,%d,,", m->droppers[r->live_dropper[j]].span + 1, m->droppers[r->live_dropper[j]].k + 1);
-            else if (j < r->n_live) fprintf(f, "contact_wire_clamp,%d,%d,,", m->droppers[r->live_dropper[j]].span + 1,
-                                            m->droppers[r->live_dropper[j]].k + 1);
-            else fprintf(f, "contact_wire_steady_arm,,,%d,", j - r->n_live + 2);
+            if (dr) dropper_cols(f, m, r->live_dropper[j], NULL);
+            else if (r->sloc_what[j] >= 0) dropper_cols(f, m, r->sloc_what[j], "contact_wire_clamp");
+            else fprintf(f, "contact_wire_steady_arm,,,%d,", -r->sloc_what[j]);
             fprintf(f, "%.4f,%d,", x, p);
             if (k1 > k0) fprintf(f, "%.6f,%.6f,", r->t_s[k0], r->t_s[k1 - 1]); else fputs(",,", f);
             double D = dr ? ole_dropper_damage_passage(m, r, j, p) : ole_cw_damage_passage(m, r, j, p);
@@ -173,7 +181,9 @@ int ole_write_droppers_csv(const ole_model *m, const ole_run_opts *o, const ole_
 {
     (void)o;
     size_t ns = r->n_samples;
-    fputs("span,number,x_m,static_N,max_N,min_N,range_N,slack_episodes,slack_s,damage\n", f);
+    int more = m->n_wires > 2;   /* beyond a simple catenary: each dropper's kind and wires */
+    fputs(more ? "span,number,x_m,static_N,max_N,min_N,range_N,slack_episodes,slack_s,damage,kind,mast,upper,lower\n"
+               : "span,number,x_m,static_N,max_N,min_N,range_N,slack_episodes,slack_s,damage\n", f);
     for (int d = 0; d < r->n_live; d++) {
         const ole_dropper *dr = &m->droppers[r->live_dropper[d]];
         double mx, mn, ts;
@@ -183,7 +193,37 @@ int ole_write_droppers_csv(const ole_model *m, const ole_run_opts *o, const ole_
         fprintf(f, "%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%.6f,", dr->span + 1, dr->k + 1, dr->x_m,
                 ole_dropper_static_N(m, r->live_dropper[d]), mx, mn, mx - mn, ep, ts);
         dnum(f, ole_dropper_damage(m, r, d));
+        if (more) {
+            fprintf(f, ",%s,", ole_dropper_kind_name(dr->kind));
+            if (dr->mast >= 0) fprintf(f, "%d", dr->mast + 1);
+            fprintf(f, ",%s,%s", m->wires[dr->wire_up].name, m->wires[dr->wire_lo].name);
+        }
         fputc('\n', f);
+    }
+    return ferror(f) ? OLE_EIO : OLE_OK;
+}
+
+int ole_has_stitch_stress(const ole_model *m, const ole_results *r)
+{
+    return r->n_xloc > 0 && m->desc.sw_area_m2 > 0 && m->desc.sw_fibre_m > 0 && m->desc.sw_E_Pa > 0;
+}
+
+/* stitch_stress.csv: each stitch wire's bottom-fibre stress T/A + E c w'' at its clamps, droppers and support */
+int ole_write_stitch_stress_csv(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f)
+{
+    static const char *const at[] = { "clamp", "dropper", "support" };
+    const ole_desc *d = &m->desc;
+    size_t ns = r->n_samples;
+    (void)o;
+    fputs("mast,location,x_m,static_MPa,max_MPa,min_MPa,range_MPa\n", f);
+    for (int i = 0; i < r->n_xloc; i++) {
+        const ole_node *nd = &m->nodes[r->xloc_node[i]];
+        const ole_model_wire *w = &m->wires[nd->wire];
+        double kmx, kmn, a = w->w.tension_N / d->sw_area_m2, b = d->sw_E_Pa * d->sw_fibre_m;
+        double k0 = r->kappa0[r->n_sloc + m->n_masts + i];
+        range_of(r->xw_kappa + (size_t)i * ns, ns, &kmx, &kmn);
+        fprintf(f, "%d,%s,%.4f,%.4f,%.4f,%.4f,%.4f\n", w->mast + 1, at[r->xloc_what[i]], nd->x_m, 1e-6 * (a + b * k0),
+                1e-6 * (a + b * kmx), 1e-6 * (a + b * kmn), 1e-6 * b * (kmx - kmn));
     }
     return ferror(f) ? OLE_EIO : OLE_OK;
 }
@@ -226,8 +266,9 @@ int ole_write_line_forces_csv(const ole_model *m, const ole_run_opts *o, const o
     int all = o->forces_all;
     fputs("t_s", f);
     for (int i = 0; i < r->n_live; i++) {
-        const ole_dropper *dr = &m->droppers[r->live_dropper[i]];
-        if (all || in_window(d, dr->x_m)) fprintf(f, ",dropper_%d_%d_N", dr->span + 1, dr->k + 1);
+        char lab[64];
+        ole_dropper_label(m, r->live_dropper[i], lab, sizeof lab);
+        if (all || in_window(d, m->droppers[r->live_dropper[i]].x_m)) fprintf(f, ",%s_N", lab);
     }
     for (int i = 0; i < m->n_masts; i++)
         if (all || in_window(d, m->mast_x_m[i])) fprintf(f, ",support_%d_N,arm_%d_N", i + 1, i + 1);
@@ -272,7 +313,9 @@ void ole_line_summary_json(const ole_model *m, const ole_results *r, FILE *f)
         if (d < 0) fputs("null", f);
         else {
             const ole_dropper *dr = &m->droppers[r->live_dropper[d]];
-            fprintf(f, "{ \"span\": %d, \"number\": %d, \"x_m\": %.4f }", dr->span + 1, dr->k + 1, dr->x_m);
+            fprintf(f, "{ \"span\": %d, \"number\": %d, \"x_m\": %.4f", dr->span + 1, dr->k + 1, dr->x_m);
+            if (dr->kind != OLE_DROPPER_SPAN) fprintf(f, ", \"kind\": \"%s\"", ole_dropper_kind_name(dr->kind));
+            fputs(" }", f);
         }
     }
     double srange = NAN, dmax = NAN;

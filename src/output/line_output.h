@@ -10,6 +10,9 @@ int ole_write_line_forces_csv(const ole_model *m, const ole_run_opts *o, const o
 /* contact-wire stress (needs the section: fatigue.contact_wire) */
 int ole_has_stress(const ole_model *m);
 int ole_write_cw_stress_csv(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f);
+/* 1 when the model has stitch wires and their section (fatigue.stitch_wire); stitch_stress.csv */
+int ole_has_stitch_stress(const ole_model *m, const ole_results *r);
+int ole_write_stitch_stress_csv(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f);
 /* Miner damage per passage of live dropper d / stress location i (NAN: no S-N curve in the model) */
 double ole_dropper_damage(const ole_model *m, const ole_results *r, int d);
 double ole_cw_damage(const ole_model *m, const ole_results *r, int i);

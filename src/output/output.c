@@ -15,6 +15,7 @@
 #include "output/line_output.h"
 #include "post/spans.h"
 #include "post/wear.h"
+#include "model/wires.h"
 
 #define OLE_WORST_SPANS 5   /* spans listed in worst_spans */
 
@@ -80,15 +81,19 @@ typedef int (*writer_fn)(const ole_model *, const ole_run_opts *, const ole_resu
 
 static int write_contact(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f)
 {
-    (void)m; (void)o;
+    (void)o;
     size_t ns = r->n_samples;
+    int nw = r->wire_force_N ? r->n_cw : 0;   /* twin contact wires: each one's share after the pantographs' */
     fputs("t_s,x_m", f);
     for (int p = 0; p < r->n_panto; p++) fprintf(f, ",force_N_%d,force_filtered_N_%d,head_m_%d", p, p, p);
+    for (int p = 0; p < r->n_panto; p++)
+        for (int w = 0; w < nw; w++) fprintf(f, ",force_N_%d_%s", p, m->wires[w].name);
     fputc('\n', f);
     for (size_t k = 0; k < ns; k++) {
         fprintf(f, "%.6f,%.6f", r->t_s[k], r->x_m[k]);
         for (int p = 0; p < r->n_panto; p++)
             fprintf(f, ",%.6f,%.6f,%.9f", r->force_N[p * ns + k], r->force_filt_N[p * ns + k], r->head_m[p * ns + k]);
+        for (int j = 0; j < r->n_panto * nw; j++) fprintf(f, ",%.6f", r->wire_force_N[(size_t)j * ns + k]);
         fputc('\n', f);
     }
     return ferror(f) ? OLE_EIO : OLE_OK;
@@ -122,10 +127,30 @@ static int write_geometry(const ole_model *m, const ole_run_opts *o, const ole_r
 static int write_events(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f)
 {
     static const char *kinds[] = { "dropper_slack", "dropper_taut", "contact_loss", "contact_restore" };
-    (void)m; (void)o;
-    fputs("t_s,x_m,event,index\n", f);
-    for (size_t i = 0; i < r->n_events; i++)
-        fprintf(f, "%.7f,%.4f,%s,%d\n", r->events[i].t_s, r->events[i].x_m, kinds[r->events[i].kind], r->events[i].index);
+    int wc = m->n_cw > 1;   /* twin contact wires: the wire of a contact event */
+    (void)o;
+    fputs(wc ? "t_s,x_m,event,index,wire\n" : "t_s,x_m,event,index\n", f);
+    for (size_t i = 0; i < r->n_events; i++) {
+        const ole_event *e = &r->events[i];
+        fprintf(f, "%.7f,%.4f,%s,%d", e->t_s, e->x_m, kinds[e->kind], e->index);
+        if (wc) fprintf(f, ",%s", e->kind >= OLE_EV_CONTACT_LOSS ? m->wires[e->wire].name : "");
+        fputc('\n', f);
+    }
+    return ferror(f) ? OLE_EIO : OLE_OK;
+}
+
+/* wires.csv: the model's wires (name, role, drawing level, extent, tension, mass, EI) */
+static int write_wires(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f)
+{
+    (void)o; (void)r;
+    fputs("wire,role,level,x0_m,x1_m,mast,tension_N,mass_kg_m,EI_Nm2\n", f);
+    for (int w = 0; w < m->n_wires; w++) {
+        const ole_model_wire *mw = &m->wires[w];
+        int level = mw->role == OLE_ROLE_CONTACT ? 0 : mw->role == OLE_ROLE_MESSENGER ? 2 : 1;
+        fprintf(f, "%s,%s,%d,%.4f,%.4f,", mw->name, ole_role_name(mw->role), level, mw->x0_m, mw->x1_m);
+        if (mw->mast >= 0) fprintf(f, "%d", mw->mast + 1);
+        fprintf(f, ",%.10g,%.10g,%.10g\n", mw->w.tension_N, mw->w.mass_kg_m, mw->w.EI_Nm2);
+    }
     return ferror(f) ? OLE_EIO : OLE_OK;
 }
 
@@ -170,6 +195,9 @@ int ole_write_outputs(const ole_model *m, const ole_run_opts *o, const ole_resul
     if (!rc) rc = write_atomic(dir, "support_forces.csv", ole_write_support_forces_csv, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "line_forces.csv", ole_write_line_forces_csv, m, o, r, err, errlen);
     if (!rc && ole_has_stress(m)) rc = write_atomic(dir, "cw_stress.csv", ole_write_cw_stress_csv, m, o, r, err, errlen);
+    if (!rc && ole_has_stitch_stress(m, r))
+        rc = write_atomic(dir, "stitch_stress.csv", ole_write_stitch_stress_csv, m, o, r, err, errlen);
+    if (!rc) rc = write_atomic(dir, "wires.csv", write_wires, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "wear.csv", ole_write_wear_csv, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "contact_losses.csv", ole_write_contact_losses_csv, m, o, r, err, errlen);
     if (!rc) rc = write_atomic(dir, "spans.csv", ole_write_spans_csv, m, o, r, err, errlen);

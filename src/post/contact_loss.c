@@ -9,12 +9,27 @@
 
 static double run_end_s(const ole_results *r) { return r->n_samples ? r->t_s[r->n_samples - 1] : 0.0; }
 
-/* the i-th loss episode (in log order) of any pantograph; 0 when there is none */
+/* pantograph p's contact wires in contact before event i (every one at the start, the static state) */
+static int touching_before(const ole_results *r, size_t i, int p)
+{
+    int n = r->n_cw > 1 ? r->n_cw : 1;
+    for (size_t j = 0; j < i; j++) {
+        const ole_event *e = &r->events[j];
+        if (e->index != p) continue;
+        if (e->kind == OLE_EV_CONTACT_LOSS) n--;
+        else if (e->kind == OLE_EV_CONTACT_RESTORE) n++;
+    }
+    return n;
+}
+
+/* the i-th loss episode (in log order) of any pantograph; 0 when there is none.  On twin contact wires an
+ * episode starts when the head leaves the last wire it touched and ends when it touches one again */
 int ole_loss_next(const ole_results *r, size_t *pos, ole_loss *ep)
 {
     for (size_t i = *pos; i < r->n_events; i++) {
         const ole_event *e = &r->events[i];
         if (e->kind != OLE_EV_CONTACT_LOSS) continue;
+        if (r->n_cw > 1 && touching_before(r, i, e->index) != 1) continue;   /* another wire still touched */
         *ep = (ole_loss){ e->index, e->t_s, run_end_s(r), e->x_m, NAN, 1 };
         for (size_t j = i + 1; j < r->n_events; j++) {
             const ole_event *g = &r->events[j];

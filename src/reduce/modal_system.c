@@ -83,9 +83,10 @@ static int mast_rows(ole_msys *ms)
 static int functional_rows(ole_msys *ms)
 {
     const ole_model *m = ms->m;
-    int nm = m->n_masts, ns = ole_stress_nodes(m, NULL), W = OLE_MSYS_FUN_W;
-    ms->n_fun = 2 * nm + ns;
-    int *node = malloc(sizeof *node * ((size_t)ns + 1));
+    int nm = m->n_masts, ns = ole_stress_nodes(m, NULL, NULL), nx = ole_stitch_stress_nodes(m, NULL, NULL), W = OLE_MSYS_FUN_W;
+    ms->n_fun = 2 * nm + ns + nx;
+    ms->n_cloc = ns;
+    int *node = malloc(sizeof *node * ((size_t)(ns + nx) + 1));
     double *scratch = calloc((size_t)m->n_dof + 1, sizeof *scratch);
     ms->fun_nc = calloc((size_t)ms->n_fun + 1, sizeof *ms->fun_nc);
     ms->fun_dof = malloc(sizeof *ms->fun_dof * ((size_t)W * (size_t)ms->n_fun + 1));
@@ -104,8 +105,9 @@ static int functional_rows(ole_msys *ms)
         if (mn >= 0) ms->fun_nc[nm + i] = ole_curvature_functional(m, mn, scratch, ms->fun_dof + W * (nm + i), ms->fun_coef + W * (nm + i));
     }
     if (ok) {
-        ole_stress_nodes(m, node);
-        for (int i = 0; i < ns; i++)
+        ole_stress_nodes(m, node, NULL);
+        ole_stitch_stress_nodes(m, node + ns, NULL);
+        for (int i = 0; i < ns + nx; i++)
             ms->fun_nc[2 * nm + i] = ole_curvature_functional(m, node[i], scratch, ms->fun_dof + W * (2 * nm + i),
                                                              ms->fun_coef + W * (2 * nm + i));
     }
@@ -124,9 +126,9 @@ int ole_msys_alloc(ole_msys *ms, const ole_system *s, int n_modes, int ns, int o
     int N = n_modes + ns, n = m->n_dof, nc = m->n_nodes_c;
     ms->n_eig = n_modes;
     ms->n_static = ns;
-    ms->s = s; ms->m = m; ms->N = N; ms->P = s->P; ms->np = s->np; ms->nd = s->nd; ms->n = n;
+    ms->s = s; ms->m = m; ms->N = N; ms->P = s->P; ms->np = s->np; ms->nct = s->nct; ms->nd = s->nd; ms->n = n;
     ms->ny = 2 * N + 2 * s->P;
-    ms->cap_w = s->np + s->nd;
+    ms->cap_w = s->nct + s->nd;
     size_t Nz = (size_t)N, cw = (size_t)ms->cap_w + 1, nsm = cw + 2 * (size_t)s->P;
     ms->cd = malloc(sizeof(double) * Nz);
     if (mast_rows(ms) != OLE_OK || functional_rows(ms) != OLE_OK) { ole_msys_free(ms); snprintf(err, errlen, "modal reduction: out of memory"); return OLE_ENUM; }
@@ -154,7 +156,7 @@ int ole_msys_alloc(ole_msys *ms, const ole_system *s, int n_modes, int ns, int o
     ms->du = calloc((size_t)s->nd + 1, sizeof(double));
     ms->du_q = malloc(sizeof(double) * Nz);
     if (ms->du_q) for (int k = 0; k < N; k++) ms->du_q[k] = NAN;   /* du is not B q of any state yet */
-    ms->a = calloc((size_t)(s->np + 1) * Nz, sizeof(double));
+    ms->a = calloc((size_t)(s->nct + 1) * Nz, sizeof(double));
     ms->wkind = calloc(cw, sizeof(int));
     ms->W = calloc(cw * Nz, sizeof(double));
     ms->Y = calloc(cw * Nz, sizeof(double));
@@ -321,7 +323,7 @@ void ole_msys_contact_eval(ole_msys *ms, int p, double t, const ole_mgeom *g, co
     double rx = g->wFw - g->a2w;
     if (rx < 0) rx = 0;
     mc->rx = rx;
-    double kc = ms->m->desc.panto[p].contact_stiffness_N_m, sc = 1.0 / (1.0 + kc * rx);
+    double kc = ms->m->desc.panto[ole_system_contact_panto(s, p)].contact_stiffness_N_m, sc = 1.0 / (1.0 + kc * rx);
     double fc = c->force_N * sc, dl = rx * fc;
     mc->kc_scale = sc;
     if (dl == 0.0) return;
@@ -413,14 +415,16 @@ static void contacts_rhs(ole_msys *ms, double t, const double *y, double *f)
 {
     const ole_system *s = ms->s;
     int N = ms->N, P = ms->P;
-    for (int p = 0; p < ms->np; p++) {
+    double fc[OLE_MAX_PANTO] = { 0 };
+    for (int k = 0; k < ms->nct; k++) {
         mcontact c;
         ole_mgeom g;
-        contact_g(ms, p, t, y, &c, NULL, &g);
+        contact_g(ms, k, t, y, &c, NULL, &g);
         if (c.c.force_N != 0.0) add_contact_force(N, c.c.force_N, &g, f + N);
-        ms->act[ms->nd + p] = !s->moving_force && c.c.force_N > 0;
-        ole_msys_pantograph_rhs(ms, p, c.c.force_N, y + 2 * N, y + 2 * N + P, f + 2 * N, f + 2 * N + P);
+        ms->act[ms->nd + k] = !s->moving_force && c.c.force_N > 0;
+        fc[ole_system_contact_panto(s, k)] += c.c.force_N;
     }
+    for (int p = 0; p < ms->np; p++) ole_msys_pantograph_rhs(ms, p, fc[p], y + 2 * N, y + 2 * N + P, f + 2 * N, f + 2 * N + P);
 }
 
 void ole_msys_rhs(ole_msys *ms, double t, const double *y, double *f)
@@ -449,7 +453,7 @@ void ole_msys_roots(ole_msys *ms, double t, const double *y, double *g)
     const ole_system *s = ms->s;
     ole_msys_droppers(ms, y);
     for (int d = 0; d < ms->nd; d++) g[d] = s->d_flin0[d] + s->d_k[d] * ms->du[d];
-    for (int p = 0; p < ms->np; p++) {
+    for (int p = 0; p < ms->nct; p++) {
         mcontact c;
         contact(ms, p, t, y, &c, NULL);
         g[ms->nd + p] = s->moving_force ? 1.0 : c.c.pen_m;
@@ -461,7 +465,7 @@ const double *ole_msys_full(ole_msys *ms, double t, const double *y)
     int N = ms->N;
     for (int i = 0; i < ms->n_rec; i++)   /* the DOF rows first: a contact element's then sees its own value */
         ms->yfull[ms->rec_dof[i]] = ole_msys_dot(N, ms->phirec + (size_t)i * N, y);
-    for (int p = 0; p < ms->np; p++) {
+    for (int p = 0; p < ms->nct; p++) {
         mcontact c;
         contact(ms, p, t, y, &c, NULL);
     }
@@ -471,7 +475,7 @@ const double *ole_msys_full(ole_msys *ms, double t, const double *y)
 
 const double *ole_msys_contact_state(ole_msys *ms, double t, const double *y)
 {
-    for (int p = 0; p < ms->np; p++) {
+    for (int p = 0; p < ms->nct; p++) {
         mcontact c;
         contact(ms, p, t, y, &c, NULL);   /* writes the contact element's DOFs and the pantograph state */
     }
@@ -526,14 +530,14 @@ int ole_msys_flush(ole_msys *ms, ole_results *r, char *err, size_t errlen)
                 0.0, ms->qu, nq);
     dropper_rows(ms);
     ms->nq = 0;
-    const ole_line_rec rq = { ms->rdu, ms->kd, ms->kd + nm, ms->kd + 2 * nm };
+    const ole_line_rec rq = { ms->rdu, ms->kd, ms->kd + nm, ms->kd + 2 * nm, ms->kd + 2 * nm + ms->n_cloc };
     size_t nd = (size_t)ms->nd;
     for (int j = 0, u = 0; j < nq && !rc; j++) {
         const double *y = ms->qy + (size_t)j * ny;
         for (int i = 0; i < ms->n_rec; i++) ms->yfull[ms->rec_dof[i]] = ms->qu[(size_t)i * nq + j];
         for (int i = 0; i < ms->n_fun; i++) ms->kd[i] = ms->qu[((size_t)ms->n_rec + (size_t)i) * nq + j];
         memcpy(ms->rdu, ms->qhit[j] ? ms->qdh + (size_t)j * nd : ms->qdu + (size_t)u++ * nd, sizeof(double) * nd);
-        for (int p = 0; p < ms->np; p++) {   /* after the DOF rows: a contact element's sees its own value */
+        for (int p = 0; p < ms->nct; p++) {   /* after the DOF rows: a contact element's sees its own value */
             mcontact c;
             contact(ms, p, ms->qt[j], y, &c, NULL);
             if (c.lift != 0.0) lift_rows(ms, &c);
@@ -601,11 +605,11 @@ int ole_msys_lin_setup(ole_msys *ms, double t, double cj, const double *y)
         for (int k = 0; k < N; k++) ms->Dinv[k] = 1.0 / (ms->w2[k] + cj * (cj + ms->cd[k]));
     ms->cj = cj;
     ms->setups++;
-    double kc[OLE_MAX_PANTO] = { 0 };
-    for (int p = 0; p < ms->np; p++) {
+    double kc[OLE_MAX_CT] = { 0 };
+    for (int p = 0; p < ms->nct; p++) {
         mcontact c;
         contact(ms, p, t, y, &c, ms->W + (size_t)nw * N);
-        kc[p] = (!s->moving_force && c.c.force_N > 0) ? d->panto[p].contact_stiffness_N_m * c.kc_scale : 0.0;
+        kc[p] = (!s->moving_force && c.c.force_N > 0) ? d->panto[ole_system_contact_panto(s, p)].contact_stiffness_N_m * c.kc_scale : 0.0;
         if (kc[p] > 0) {   /* off the line a_p = 0: lambda = -x_zhead keeps the head's kc */ ms->wkind[nw] = p; ms->sig[nw] = -kc[p]; nw++; }
     }
     if (memcmp(ms->du_q, y, sizeof(double) * (size_t)N)) ole_msys_droppers(ms, y);   /* not the last product's q */
@@ -630,13 +634,13 @@ int ole_msys_lin_setup(ole_msys *ms, double t, double cj, const double *y)
             double g = ole_msys_dot(N, ms->W + (size_t)i * N, ms->Y + (size_t)j * N);
             S[i * n + j] = (i == j) - g * ms->sig[j];
         }
-        if (ms->wkind[i] >= 0) S[i * n + nw + s->zoff[ms->wkind[i]]] = 1.0;
+        if (ms->wkind[i] >= 0) S[i * n + nw + s->zoff[ole_system_contact_panto(s, ms->wkind[i])]] = 1.0;
     }
     ole_msys_pantograph_block(ms, cj, S, n, nw);
     for (int j = 0; j < nw; j++) {
-        int p = ms->wkind[j];
-        if (p < 0) continue;
-        S[(nw + P + s->zoff[p]) * n + j] = -kc[p] / d->panto[p].mass_kg[0];
+        int k = ms->wkind[j], p = k >= 0 ? ole_system_contact_panto(s, k) : -1;
+        if (k < 0) continue;
+        S[(nw + P + s->zoff[p]) * n + j] = -kc[k] / d->panto[p].mass_kg[0];
     }
     return ole_lu_factor(n, S, ms->piv);
 }

@@ -27,7 +27,8 @@
 typedef struct {
     const ole_system *s;
     const ole_model *m;
-    int N, P, np, ny, nd, n;   /* basis vectors, pantograph masses, state size, droppers, FE DOFs */
+    int N, P, np, ny, nd, n;   /* basis vectors, pantograph masses, pantographs, state size, droppers, FE DOFs */
+    int nct;                   /* contacts (system.h: one per pantograph and contact wire) */
     int n_eig, n_static;       /* of which eigenmodes, static correction vectors */
     double *w2, *cd;           /* w^2, modal damping alpha + beta w^2 */
     double *phic;              /* (2 n_nodes_c) x N row-major: rows of Phi at contact-wire node i's u (2i) and r (2i+1); 0 if fixed */
@@ -36,7 +37,9 @@ typedef struct {
     int n_rec, *rec_dof;       /* DOF rows: the contact wire's u at every mast (uplift_m, arm_N), written into yfull */
     int n_fun;                 /* functional rows sum_c coef_c Phi[dof_c, :]: n_masts support reactions' dynamic part
                                   (ole_support_functionals), n_masts messenger curvatures at the masts, then the
-                                  contact wire's n_fun - 2 n_masts stress locations' curvatures (ole_curvature_functional) */
+                                  contact wire's n_cloc stress locations' curvatures (ole_curvature_functional), then the
+                                  stitch wires' n_fun - 2 n_masts - n_cloc */
+    int n_cloc;
     int *fun_nc, *fun_dof;     /* n_fun; n_fun x OLE_MSYS_FUN_W */
     double *fun_coef, *kd;     /* n_fun x OLE_MSYS_FUN_W; n_fun: one sample's values of the functionals */
     double *phirec;            /* (n_rec + n_fun) x N row-major: the DOF rows, then the functional rows */
@@ -64,12 +67,12 @@ typedef struct {
     double *rgram;             /* (n_nodes_c - 1) x 16: sum_k row_s,k row_t,k / w_k^2 over element i's four rows of Phi,
                                   filled when the contact first reaches the element (rgram_ok); sum a^2 / w^2 = w^T R w */
     unsigned char *rgram_ok;
-    double *a;                 /* np x N: contact vectors (scratch) */
+    double *a;                 /* nct x N: contact vectors (scratch) */
     /* Newton matrix (modal_lin_setup) */
     double cj;
     double lin_scale;          /* integrate_modal.c: factor on b before a solve (CVODE: 1 / gamma) */
     int nw;                    /* low-rank columns in use */
-    int *wkind;                /* nw: pantograph index (contact) or -1 - d (slack dropper d) */
+    int *wkind;                /* nw: contact index k or -1 - d (slack dropper d) */
     double *W, *Y, *sig;       /* nw x N rows w_j, Y_j = D^-1 w_j; sign sigma_j */
     double *Dinv;              /* N */
     double *S;                 /* (nw + 2P)^2 LU factors, row-major */

@@ -64,28 +64,36 @@ int ole_line_forces_alloc(const ole_model *m, ole_results *r)
     r->arm_N = malloc(sizeof *r->arm_N * ns * nm);
     r->sup_dof = malloc(sizeof *r->sup_dof * nm * OLE_SUP_ROW);
     r->sup_k = malloc(sizeof *r->sup_k * nm * OLE_SUP_ROW);
-    r->n_sloc = ole_stress_nodes(m, NULL);
+    r->n_sloc = ole_stress_nodes(m, NULL, NULL);
     r->sloc_node = malloc(sizeof *r->sloc_node * (size_t)(r->n_sloc + 1));
+    r->sloc_what = malloc(sizeof *r->sloc_what * (size_t)(r->n_sloc + 1));
     r->cw_kappa = malloc(sizeof *r->cw_kappa * ns * (size_t)(r->n_sloc + 1));
     r->msg_node = malloc(sizeof *r->msg_node * nm);
     r->msg_kappa = malloc(sizeof *r->msg_kappa * ns * nm);
-    r->kappa0 = malloc(sizeof *r->kappa0 * ((size_t)r->n_sloc + nm + 1));
-    if (!r->dropper_N || !r->support_N || !r->arm_N || !r->sup_dof || !r->sup_k || !r->sloc_node || !r->cw_kappa ||
-        !r->msg_node || !r->msg_kappa || !r->kappa0)
+    r->n_xloc = ole_stitch_stress_nodes(m, NULL, NULL);
+    r->xloc_node = malloc(sizeof *r->xloc_node * (size_t)(r->n_xloc + 1));
+    r->xloc_what = malloc(sizeof *r->xloc_what * (size_t)(r->n_xloc + 1));
+    r->xw_kappa = malloc(sizeof *r->xw_kappa * ns * (size_t)(r->n_xloc + 1));
+    r->kappa0 = malloc(sizeof *r->kappa0 * ((size_t)r->n_sloc + nm + (size_t)r->n_xloc + 1));
+    if (!r->dropper_N || !r->support_N || !r->arm_N || !r->sup_dof || !r->sup_k || !r->sloc_node || !r->sloc_what ||
+        !r->cw_kappa || !r->msg_node || !r->msg_kappa || !r->xloc_node || !r->xloc_what || !r->xw_kappa || !r->kappa0)
         return OLE_ENUM;
     for (int s = 0; s < m->n_masts; s++) r->msg_node[s] = ole_mesh_find_node(m, m->wire_msg, m->mast_x_m[s]);
-    ole_stress_nodes(m, r->sloc_node);
+    ole_stress_nodes(m, r->sloc_node, r->sloc_what);
+    ole_stitch_stress_nodes(m, r->xloc_node, r->xloc_what);
     for (int i = 0; i < r->n_sloc; i++) r->kappa0[i] = ole_node_curvature_recovered(m, r->sloc_node[i], NULL);
     for (int s = 0; s < m->n_masts; s++)
         r->kappa0[r->n_sloc + s] = r->msg_node[s] < 0 ? 0.0 : ole_node_curvature_recovered(m, r->msg_node[s], NULL);
+    for (int i = 0; i < r->n_xloc; i++)
+        r->kappa0[r->n_sloc + nm + (size_t)i] = ole_node_curvature_recovered(m, r->xloc_node[i], NULL);
     return ole_support_functionals(m, r->sup_dof, r->sup_k);
 }
 
 void ole_line_forces_free(ole_results *r)
 {
     free(r->live_dropper); free(r->dropper_N); free(r->support_N); free(r->arm_N);
-    free(r->sup_dof); free(r->sup_k); free(r->sloc_node); free(r->cw_kappa);
-    free(r->msg_node); free(r->msg_kappa); free(r->kappa0);
+    free(r->sup_dof); free(r->sup_k); free(r->sloc_node); free(r->sloc_what); free(r->cw_kappa);
+    free(r->msg_node); free(r->msg_kappa); free(r->kappa0); free(r->xloc_node); free(r->xloc_what); free(r->xw_kappa);
 }
 
 static double dofv(const double *y, int dof) { return dof >= 0 ? y[dof] : 0.0; }
@@ -111,6 +119,9 @@ static void from_dofs(const ole_system *s, ole_results *r, size_t k, const doubl
         int mn = r->msg_node[i];
         r->msg_kappa[(size_t)i * ns + k] = mn < 0 ? 0.0 : r->kappa0[r->n_sloc + i] + ole_node_curvature_recovered(m, mn, y);
     }
+    const double *k0 = r->kappa0 + r->n_sloc + m->n_masts;
+    for (int i = 0; i < r->n_xloc; i++)
+        r->xw_kappa[(size_t)i * ns + k] = k0[i] + ole_node_curvature_recovered(m, r->xloc_node[i], y);
 }
 
 /* the same quantities recovered by a reduced model */
@@ -124,6 +135,8 @@ static void from_recovered(const ole_system *s, ole_results *r, size_t k, const 
         r->support_N[(size_t)i * ns + k] = ole_support_static_N(m, i) + rq->sup_dyn[i];
         r->msg_kappa[(size_t)i * ns + k] = r->msg_node[i] < 0 ? 0.0 : r->kappa0[r->n_sloc + i] + rq->msg_kd[i];
     }
+    const double *k0 = r->kappa0 + r->n_sloc + m->n_masts;
+    for (int i = 0; i < r->n_xloc; i++) r->xw_kappa[(size_t)i * ns + k] = k0[i] + rq->xw_kd[i];
 }
 
 void ole_line_forces_sample_rq(const ole_system *s, ole_results *r, size_t k, const double *y, const ole_line_rec *rq)
@@ -139,7 +152,10 @@ void ole_line_forces_sample_rq(const ole_system *s, ole_results *r, size_t k, co
     }
     double px[OLE_MAX_PANTO], pf[OLE_MAX_PANTO];   /* the contact forces of this sample (record.c sets them first) */
     int np = r->force_N && r->x_m ? (r->n_panto < OLE_MAX_PANTO ? r->n_panto : OLE_MAX_PANTO) : 0;
-    for (int p = 0; p < np; p++) { px[p] = r->x_m[(size_t)p * ns + k]; pf[p] = r->force_N[(size_t)p * ns + k]; }
+    for (int p = 0; p < np; p++) {   /* on twin contact wires the first wire's share loads it */
+        px[p] = r->x_m[(size_t)p * ns + k];
+        pf[p] = r->wire_force_N ? r->wire_force_N[(size_t)(p * r->n_cw) * ns + k] : r->force_N[(size_t)p * ns + k];
+    }
     for (int i = 0; i < r->n_sloc; i++)   /* the static curvature plus the motion's */
         r->cw_kappa[(size_t)i * ns + k] = r->kappa0[i] + (rq ? rq->cw_kd[i] + ole_node_curvature_of_loads(m, r->sloc_node[i], px, pf, np)
                                                             : ole_node_curvature_loaded(m, r->sloc_node[i], y, px, pf, np));

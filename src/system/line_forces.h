@@ -18,6 +18,7 @@ typedef struct {
     const double *msg_kd;   /* n_masts: the messenger's dynamic curvature at the mast (ole_curvature_functional) */
     const double *cw_kd;    /* n_sloc: the contact wire's dynamic curvature at the stress locations, without the
                                loads (ole_curvature_functional) */
+    const double *xw_kd;    /* n_xloc: the stitch wires' dynamic curvature at their stress locations */
 } ole_line_rec;
 /* the same with those quantities given (rq; NULL: from y): y is then read only at the contact
  * wire's node at every mast (steady arms) */

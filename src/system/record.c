@@ -43,6 +43,7 @@ int ole_results_alloc_n(const ole_model *m, const ole_run_opts *o, size_t n_samp
     memset(r, 0, sizeof *r);
     r->n_panto = m->desc.n_panto;
     r->n_masts = m->n_masts;
+    r->n_cw = m->n_cw;
     r->sample_hz = m->desc.sample_hz;
     r->n_samples = n_samples ? n_samples : 1;
     r->simulated_s = (double)(r->n_samples - 1) / r->sample_hz;
@@ -57,8 +58,10 @@ int ole_results_alloc_n(const ole_model *m, const ole_run_opts *o, size_t n_samp
     r->uplift_m = malloc(sizeof *r->uplift_m * ns * (size_t)r->n_masts);
     r->support_uplift_max_m = calloc((size_t)r->n_masts, sizeof *r->support_uplift_max_m);
     r->events = malloc(sizeof *r->events * r->cap_events);
+    if (m->n_cw > 1) r->wire_force_N = malloc(sizeof *r->wire_force_N * ns * np * (size_t)m->n_cw);
     if (!r->t_s || !r->x_m || !r->force_N || !r->force_filt_N || !r->head_m || !r->wire_m ||
-        !r->uplift_m || !r->support_uplift_max_m || !r->events || ole_line_forces_alloc(m, r)) {
+        !r->uplift_m || !r->support_uplift_max_m || !r->events || (m->n_cw > 1 && !r->wire_force_N) ||
+        ole_line_forces_alloc(m, r)) {
         snprintf(err, errlen, "out of memory for %zu output samples", ns);
         ole_results_free(r);
         return OLE_ENUM;
@@ -74,7 +77,7 @@ void ole_results_free(ole_results *r)
     if (!r) return;
     free(r->t_s); free(r->x_m); free(r->force_N); free(r->force_filt_N);
     free(r->head_m); free(r->wire_m); free(r->uplift_m); free(r->support_uplift_max_m);
-    free(r->head_filt_m); free(r->snap_u);
+    free(r->head_filt_m); free(r->snap_u); free(r->wire_force_N);
     free(r->events);
     ole_line_forces_free(r);
     memset(r, 0, sizeof *r);
@@ -86,6 +89,21 @@ int ole_record_sample(const ole_system *s, ole_results *r, size_t k, double t, c
     return ole_record_sample_rq(s, r, k, t, y, NULL, err, errlen);
 }
 
+/* pantograph p on several contact wires: each wire's share into r->wire_force_N, c their sum (the
+ * force), the wires' mean displacement and the last contact's position */
+static void contact_sum(const ole_system *s, ole_results *r, int p, size_t k, double t, const double *y, ole_contact *c)
+{
+    double f = 0.0, w = 0.0;
+    for (int j = 0; j < s->ncw; j++) {
+        ole_system_contact(s, p * s->ncw + j, t, y, c);
+        r->wire_force_N[(size_t)(p * s->ncw + j) * r->n_samples + k] = c->force_N;
+        f += c->force_N;
+        w += c->wire_m;
+    }
+    c->force_N = f;
+    c->wire_m = w / s->ncw;
+}
+
 int ole_record_sample_rq(const ole_system *s, ole_results *r, size_t k, double t, const double *y, const ole_line_rec *rq,
                          char *err, size_t errlen)
 {
@@ -94,7 +112,8 @@ int ole_record_sample_rq(const ole_system *s, ole_results *r, size_t k, double t
     r->t_s[k] = t;
     for (int p = 0; p < s->np; p++) {
         ole_contact c;
-        ole_system_contact(s, p, t, y, &c);
+        if (s->ncw > 1) contact_sum(s, r, p, k, t, y, &c);
+        else ole_system_contact(s, p, t, y, &c);
         r->x_m[p * ns + k] = c.x_m;
         r->force_N[p * ns + k] = c.force_N;
         r->wire_m[p * ns + k] = c.wire_m;
@@ -130,9 +149,14 @@ int ole_record_sample_rq(const ole_system *s, ole_results *r, size_t k, double t
 
 void ole_record_event(ole_results *r, double t, double x, int kind, int index)
 {
+    ole_record_event_w(r, t, x, kind, index, 0);
+}
+
+void ole_record_event_w(ole_results *r, double t, double x, int kind, int index, int wire)
+{
     r->ev_count[kind]++;
     if (r->n_events == r->cap_events) return;   /* counted, not logged: the log has a fixed capacity */
-    r->events[r->n_events++] = (ole_event){ t, x, kind, index };
+    r->events[r->n_events++] = (ole_event){ t, x, kind, index, wire };
 }
 
 /* root i crossed in direction dir (+1 rising, -1 falling) */
@@ -142,8 +166,10 @@ void ole_record_root(const ole_system *s, ole_results *r, double t, const double
         ole_record_event(r, t, s->d_x[i], dir < 0 ? OLE_EV_DROPPER_SLACK : OLE_EV_DROPPER_TAUT, i);
     } else {
         ole_contact c;
-        ole_system_contact(s, i - s->nd, t, y, &c);
-        ole_record_event(r, t, c.x_m, dir < 0 ? OLE_EV_CONTACT_LOSS : OLE_EV_CONTACT_RESTORE, i - s->nd);
+        int k = i - s->nd;
+        ole_system_contact(s, k, t, y, &c);
+        ole_record_event_w(r, t, c.x_m, dir < 0 ? OLE_EV_CONTACT_LOSS : OLE_EV_CONTACT_RESTORE, ole_system_contact_panto(s, k),
+                           s->ncw > 1 ? k % s->ncw : 0);
     }
 }
 

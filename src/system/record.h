@@ -19,6 +19,8 @@ int ole_record_sample(const ole_system *s, ole_results *r, size_t k, double t, c
 int ole_record_sample_rq(const ole_system *s, ole_results *r, size_t k, double t, const double *y, const ole_line_rec *rq,
                          char *err, size_t errlen);
 void ole_record_event(ole_results *r, double t, double x, int kind, int index);
+/* the same for a contact event on contact wire `wire` */
+void ole_record_event_w(ole_results *r, double t, double x, int kind, int index, int wire);
 /* root i of ole_system_roots crossed in direction dir (+1 rising, -1 falling) */
 void ole_record_root(const ole_system *s, ole_results *r, double t, const double *y, int i, int dir);
 

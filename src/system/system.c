@@ -23,7 +23,7 @@ static int64_t find_pos(const ole_csc *A, int64_t row, int64_t col)
     return -1;
 }
 
-int ole_system_nroots(const ole_system *s) { return s->nd + s->np; }
+int ole_system_nroots(const ole_system *s) { return s->nd + s->nct; }
 
 /* Jacobian pattern: block structure of the DAE plus every head-to-contact-wire coupling */
 static int build_pattern(ole_system *s)
@@ -137,12 +137,26 @@ static double element_static_height(const ole_model *m, int i, int j, const doub
            N[2] * m->y_static[2 * j] + N[3] * m->y_static[2 * j + 1];
 }
 
-static double static_height(const ole_model *m, double x)
+static double static_height(const ole_model *m, int wire, double x)
 {
     int i, j;
     double N[4];
-    ole_contact_element(m, x, &i, &j, N);
+    ole_wire_element(m, wire, x, &i, &j, N);
     return element_static_height(m, i, j, N);
+}
+
+/* the head's static height above ys0 (wire 0's static height at x0): fc0 / kc on one contact wire; on
+ * several, the height h where kc sum_w max(0, h - ys_w) = fc0 (the lowest wires touched first) */
+static double head_offset(const ole_model *m, double x0, double ys0, double fc0, double kc)
+{
+    if (m->n_cw == 1) return fc0 / kc;
+    double ys[2] = { 0, 0 };
+    int n = m->n_cw < 2 ? m->n_cw : 2;
+    for (int w = 0; w < n; w++) ys[w] = static_height(m, w, x0);
+    if (n == 2 && ys[1] < ys[0]) { double t = ys[0]; ys[0] = ys[1]; ys[1] = t; }
+    double h = ys[0] + fc0 / kc;                        /* the lowest wire alone */
+    if (n == 2 && h > ys[1]) h = 0.5 * (fc0 / kc + ys[0] + ys[1]);
+    return h - ys0;
 }
 
 static int init_band(ole_system *s)
@@ -172,6 +186,8 @@ int ole_system_init(ole_system *s, const ole_model *m, const ole_run_opts *o, ch
     s->m = m;
     s->n = m->n_dof;
     s->np = d->n_panto;
+    s->ncw = m->n_cw;
+    s->nct = s->np * s->ncw;
     s->v_m_s = o->speed_kmh / 3.6;
     s->moving_force = o->moving_force;
     s->line_m = m->mast_x_m[m->n_masts - 1];
@@ -188,7 +204,8 @@ int ole_system_init(ole_system *s, const ole_model *m, const ole_run_opts *o, ch
         s->P += pd->n_masses;
         s->fc0_N[p] = fc0;
         s->x0_m[p] = d->start_x_m - pd->offset_m;
-        s->ys0_m[p] = static_height(m, clampx(s->x0_m[p], s->line_m));
+        s->ys0_m[p] = static_height(m, 0, clampx(s->x0_m[p], s->line_m));
+        s->hoff_m[p] = head_offset(m, clampx(s->x0_m[p], s->line_m), s->ys0_m[p], fc0, pd->contact_stiffness_N_m);
         if (fc0 <= 0 && !s->moving_force) {
             snprintf(err, errlen, "pantograph %d: the static contact force is %g N; it must push the head up", p, fc0);
             return OLE_EINPUT;
@@ -212,9 +229,10 @@ void ole_system_free(ole_system *s)
     memset(s, 0, sizeof *s);
 }
 
-int ole_system_contact_where(const ole_system *s, int p, double t, ole_contact *c, int *ni, int *nj)
+int ole_system_contact_where(const ole_system *s, int k, double t, ole_contact *c, int *ni, int *nj)
 {
     const ole_model *m = s->m;
+    int p = ole_system_contact_panto(s, k), wire = s->ncw > 1 ? k % s->ncw : 0;
     c->x_m = s->x0_m[p] + s->v_m_s * t;
     c->on_line = c->x_m >= 0 && c->x_m <= s->line_m;
     if (!c->on_line && (c->x_m < 0 ? s->no_contact_before : s->no_contact_after)) {   /* no wire of this section */
@@ -223,7 +241,7 @@ int ole_system_contact_where(const ole_system *s, int p, double t, ole_contact *
     }
     double x = clampx(c->x_m, s->line_m);
     int i, j;
-    ole_contact_element(m, x, &i, &j, c->N);
+    ole_wire_element(m, wire, x, &i, &j, c->N);
     c->dof[0] = m->nodes[i].dof_u; c->dof[1] = m->nodes[i].dof_r;
     c->dof[2] = m->nodes[j].dof_u; c->dof[3] = m->nodes[j].dof_r;
     if (!c->on_line)   /* off the line the wire is rigid and level */
@@ -233,12 +251,12 @@ int ole_system_contact_where(const ole_system *s, int p, double t, ole_contact *
     return 1;
 }
 
-void ole_system_contact(const ole_system *s, int p, double t, const double *y, ole_contact *c)
+void ole_system_contact(const ole_system *s, int k, double t, const double *y, ole_contact *c)
 {
     const ole_model *m = s->m;
+    int p = ole_system_contact_panto(s, k), i, j;
     const ole_panto_def *pd = &m->desc.panto[p];
-    int i, j;
-    if (!ole_system_contact_where(s, p, t, c, &i, &j)) {
+    if (!ole_system_contact_where(s, k, t, c, &i, &j)) {
         c->wire_m = 0;
         c->pen_m = -1.0;
         c->force_N = 0;
@@ -249,15 +267,14 @@ void ole_system_contact(const ole_system *s, int p, double t, const double *y, o
         if (c->dof[k] >= 0) c->wire_m += c->N[k] * y[c->dof[k]];
     double zh = y[2 * s->n + s->zoff[p]];
     double ys = element_static_height(m, i, j, c->N) - s->ys0_m[p];
-    c->pen_m = s->fc0_N[p] / pd->contact_stiffness_N_m + zh - ys - c->wire_m;
-    if (s->moving_force) c->force_N = pd->static_force_N;
+    c->pen_m = s->hoff_m[p] + zh - ys - c->wire_m;
+    if (s->moving_force) c->force_N = s->ncw > 1 ? pd->static_force_N / s->ncw : pd->static_force_N;
     else c->force_N = c->pen_m > 0 ? pd->contact_stiffness_N_m * c->pen_m : 0.0;
 }
 
 double ole_system_head_m(const ole_system *s, int p, const double *y)
 {
-    const ole_panto_def *pd = &s->m->desc.panto[p];
-    return s->ys0_m[p] + s->fc0_N[p] / pd->contact_stiffness_N_m + y[2 * s->n + s->zoff[p]];
+    return s->ys0_m[p] + s->hoff_m[p] + y[2 * s->n + s->zoff[p]];
 }
 
 static double dofv(const double *u, int dof) { return dof >= 0 ? u[dof] : 0.0; }
@@ -278,6 +295,11 @@ static void pantograph_residual(const ole_system *s, int p, double fc, const dou
 
 void ole_system_catenary_forces(const ole_system *s, double t, const double *y, double *rv, double *fc)
 {
+    ole_system_catenary_forces_k(s, t, y, rv, fc, NULL);
+}
+
+void ole_system_catenary_forces_k(const ole_system *s, double t, const double *y, double *rv, double *fc, double *fck)
+{
     const double *u = y;
     for (int d = 0; d < s->nd; d++) {
         double du = dofv(u, s->d_m[d]) - dofv(u, s->d_c[d]);
@@ -286,12 +308,14 @@ void ole_system_catenary_forces(const ole_system *s, double t, const double *y, 
         if (s->d_c[d] >= 0) rv[s->d_c[d]] -= corr;
         if (s->d_m[d] >= 0) rv[s->d_m[d]] += corr;
     }
-    for (int p = 0; p < s->np; p++) {
+    for (int p = 0; p < s->np; p++) fc[p] = 0.0;
+    for (int k = 0; k < s->nct; k++) {
         ole_contact c;
-        ole_system_contact(s, p, t, y, &c);
-        for (int k = 0; k < 4; k++)
-            if (c.dof[k] >= 0) rv[c.dof[k]] -= c.N[k] * c.force_N;
-        fc[p] = c.force_N;
+        ole_system_contact(s, k, t, y, &c);
+        for (int a = 0; a < 4; a++)
+            if (c.dof[a] >= 0) rv[c.dof[a]] -= c.N[a] * c.force_N;
+        fc[ole_system_contact_panto(s, k)] += c.force_N;
+        if (fck) fck[k] = c.force_N;
     }
 }
 
@@ -385,10 +409,13 @@ void ole_system_jacobian(const ole_system *s, double t, double cj, const double 
         double k = s->d_k[d];
         add(J, q[0], -k); add(J, q[1], -k); add(J, q[2], k); add(J, q[3], k);
     }
-    for (int p = 0; p < s->np; p++) {
+    double kc_sum[OLE_MAX_PANTO] = { 0 };
+    for (int k = 0; k < s->nct; k++) {
         ole_contact c;
-        ole_system_contact(s, p, t, y, &c);
+        int p = ole_system_contact_panto(s, k);
+        ole_system_contact(s, k, t, y, &c);
         double kc = (!s->moving_force && c.force_N > 0) ? m->desc.panto[p].contact_stiffness_N_m : 0.0;
+        kc_sum[p] += kc;
         for (int a = 0; a < 4 && kc > 0; a++) {
             if (c.dof[a] < 0) continue;
             for (int b = 0; b < 4; b++)                       /* -N^T Fc: d/du = kc N^T N */
@@ -396,17 +423,17 @@ void ole_system_jacobian(const ole_system *s, double t, double cj, const double 
             J[s->pos_vz[(size_t)p * n + c.dof[a]]] -= kc * c.N[a];  /* d/dz_head */
             J[s->pos_zu[(size_t)p * n + c.dof[a]]] -= kc * c.N[a];  /* head row: +Fc, dFc/du = -kc N */
         }
-        pantograph_jacobian(s, p, cj, kc, J);
     }
+    for (int p = 0; p < s->np; p++) pantograph_jacobian(s, p, cj, kc_sum[p], J);
 }
 
 void ole_system_roots(const ole_system *s, double t, const double *y, double *g)
 {
     for (int d = 0; d < s->nd; d++)
         g[d] = s->d_flin0[d] + s->d_k[d] * (dofv(y, s->d_m[d]) - dofv(y, s->d_c[d]));
-    for (int p = 0; p < s->np; p++) {
+    for (int k = 0; k < s->nct; k++) {
         ole_contact c;
-        ole_system_contact(s, p, t, y, &c);
-        g[s->nd + p] = s->moving_force ? 1.0 : c.pen_m;
+        ole_system_contact(s, k, t, y, &c);
+        g[s->nd + k] = s->moving_force ? 1.0 : c.pen_m;
     }
 }

@@ -9,10 +9,17 @@
 #include "olesim.h"
 #include "numeric/band.h"
 
+/* contacts: one per pantograph and contact wire, pantograph by pantograph (contact k: pantograph
+ * k / ncw, contact wire k % ncw; with one contact wire contact k is pantograph k) */
+#define OLE_MAX_CT (2 * OLE_MAX_PANTO)
+
 typedef struct {
     const ole_model *m;
     int n, P, N;               /* catenary DOFs, pantograph masses, state size */
     int np;                    /* pantographs */
+    int ncw, nct;              /* contact wires (ole_model.n_cw), contacts np ncw */
+    double hoff_m[OLE_MAX_PANTO];  /* the head's static height above ys0_m: fc0 / kc on one wire; on twin wires
+                                      the height at which the contacts' penalty forces add up to fc0 */
     int zoff[OLE_MAX_PANTO];   /* index of pantograph p's head in z */
     double v_m_s;              /* train speed */
     double x0_m[OLE_MAX_PANTO];    /* pantograph position at t = 0 */
@@ -46,12 +53,15 @@ typedef struct {
 
 int ole_system_init(ole_system *s, const ole_model *m, const ole_run_opts *o, char *err, size_t errlen);
 void ole_system_free(ole_system *s);
-/* contact of pantograph p: position, force, penetration, element DOFs (free, -1 fixed) and shape values */
+/* contact k (its pantograph ole_system_contact_panto): position, force, penetration, element DOFs (free, -1
+ * fixed) and shape values */
 typedef struct { double x_m, force_N, pen_m, wire_m, N[4]; int dof[4]; int on_line; } ole_contact;
-void ole_system_contact(const ole_system *s, int p, double t, const double *y, ole_contact *c);
-/* where pantograph p's contact is at t: x_m, on_line, the element's shape values N and free DOFs
- * (-1: fixed or off the line), its nodes ni, nj; 0 (and nothing else) where this model has no wire */
-int ole_system_contact_where(const ole_system *s, int p, double t, ole_contact *c, int *ni, int *nj);
+void ole_system_contact(const ole_system *s, int k, double t, const double *y, ole_contact *c);
+/* where contact k is at t: x_m, on_line, the element's shape values N and free DOFs (-1: fixed or off
+ * the line), its nodes ni, nj (on contact wire k % ncw); 0 (and nothing else) where this model has no wire */
+int ole_system_contact_where(const ole_system *s, int k, double t, ole_contact *c, int *ni, int *nj);
+/* contact k's pantograph */
+static inline int ole_system_contact_panto(const ole_system *s, int k) { return s->ncw > 1 ? k / s->ncw : k; }
 void ole_system_residual(const ole_system *s, double t, const double *y, const double *yp, double *r);
 /* the force rows of the residual alone: rv (n) = M a + C v + K u + droppers - contacts and
  * rzd (P) = pantograph mass rows, for the state y, catenary accelerations a, pantograph zdd */
@@ -61,14 +71,16 @@ void ole_system_force_rows(const ole_system *s, double t, const double *y, const
  * (only at dropper and contact DOFs), pantograph rows set in rzd */
 void ole_system_sparse_forces(const ole_system *s, double t, const double *y, const double *zdd,
                               double *rv, double *rzd);
-/* its two halves: droppers and contacts into rv, each pantograph's contact force into fc (np);
+/* its two halves: droppers and contacts into rv, each pantograph's contact force (the sum over its
+ * contacts) into fc (np), and each contact's into fck (nct; may be NULL);
  * the pantograph rows rzd for given contact forces fc (the sum over the wires of a route) */
 void ole_system_catenary_forces(const ole_system *s, double t, const double *y, double *rv, double *fc);
+void ole_system_catenary_forces_k(const ole_system *s, double t, const double *y, double *rv, double *fc, double *fck);
 /* the catenary rows of ole_system_force_rows alone (fc: each pantograph's contact force) */
 void ole_system_catenary_rows(const ole_system *s, double t, const double *y, const double *a, double *rv, double *fc);
 void ole_system_panto_rows(const ole_system *s, const double *fc, const double *y, const double *zdd, double *rzd);
 void ole_system_jacobian(const ole_system *s, double t, double cj, const double *y, double *Jval);
-/* g[0..nd-1]: dropper tension (N); g[nd + p]: contact penetration (m) */
+/* g[0..nd-1]: dropper tension (N); g[nd + k]: contact k's penetration (m) */
 void ole_system_roots(const ole_system *s, double t, const double *y, double *g);
 int ole_system_nroots(const ole_system *s);
 /* absolute head height of pantograph p */
