@@ -244,6 +244,65 @@ static int node_fixed(const ole_model *m, int i, int *ms)
     return *ms < m->n_masts && fabs(nd->x_m - m->mast_x_m[*ms]) <= X_EPS;
 }
 
+/* the DOFs at one point of several wires (pt: its nodes) where some are clamped together: numbered in the
+ * order of the slots they hold that reaches least far (the widest coupling of one of them to any DOF, its
+ * wires' elements and its droppers), every order of at most 6 DOFs tried.  A clamp shares one displacement
+ * between wires: which neighbours it reaches depends on the wires, e.g. a stitch wire's start clamp
+ * reaches the next point, its end clamp the last one */
+#define PT_MAX 6
+static int pt_reach(const ole_model *m, const node_key *pt, int np, const int *dof, const int *num, int nd)
+{
+    int reach = 0;
+    for (int q = 0; q < np; q++) {
+        int i = pt[q].node;
+        const ole_model_wire *w = &m->wires[m->nodes[i].wire];
+        int mine[2] = { m->nodes[m->nodes[i].tie].dof_u, m->nodes[i].dof_r };
+        for (int j = i - 1; j <= i + 1; j++) {   /* the node itself and its elements' other ends */
+            if (j < w->first || j >= w->end_node) continue;
+            int other[2] = { m->nodes[m->nodes[j].tie].dof_u, m->nodes[j].dof_r };
+            for (int a = 0; a < 2; a++)
+                for (int b = 0; b < 2; b++) {
+                    if (mine[a] < 0 || other[b] < 0) continue;
+                    int x = mine[a], y = other[b];
+                    int x0 = x, y0 = y;
+                    for (int k = 0; k < nd; k++) { if (dof[k] == x0) x = num[k]; if (dof[k] == y0) y = num[k]; }
+                    if (abs(x - y) > reach) reach = abs(x - y);
+                }
+        }
+    }
+    return reach;
+}
+
+static void tighten_point(ole_model *m, const node_key *pt, int np)
+{
+    int dof[PT_MAX], nd = 0;
+    for (int q = 0; q < np; q++) {
+        const ole_node *nd_ = &m->nodes[pt[q].node];
+        int cand[2] = { nd_->tie == pt[q].node ? nd_->dof_u : -1, nd_->dof_r };
+        for (int c = 0; c < 2; c++)
+            if (cand[c] >= 0) { if (nd == PT_MAX) return; dof[nd++] = cand[c]; }
+    }
+    int perm[PT_MAX], best[PT_MAX], num[PT_MAX], best_reach = 1 << 30;
+    for (int k = 0; k < nd; k++) perm[k] = dof[k];   /* dof[] is ascending: the slots in order, the current one first */
+    for (;;) {   /* every permutation of the slots (lexicographic order, the current one first) */
+        for (int k = 0; k < nd; k++) num[k] = perm[k];
+        int r = pt_reach(m, pt, np, dof, num, nd);
+        if (r < best_reach) { best_reach = r; memcpy(best, perm, sizeof best); }
+        int i = nd - 2;
+        while (i >= 0 && perm[i] >= perm[i + 1]) i--;
+        if (i < 0) break;
+        int j = nd - 1;
+        while (perm[j] <= perm[i]) j--;
+        int t = perm[i]; perm[i] = perm[j]; perm[j] = t;
+        for (int a = i + 1, b = nd - 1; a < b; a++, b--) { t = perm[a]; perm[a] = perm[b]; perm[b] = t; }
+    }
+    for (int q = 0; q < np; q++) {   /* renumber the point's nodes (a clamp's nodes are all at it): dof[k] -> best[k] */
+        ole_node *x = &m->nodes[pt[q].node];
+        for (int k = 0; k < nd; k++) if (x->dof_u == dof[k]) { x->dof_u = best[k]; break; }
+        for (int k = 0; k < nd; k++) if (x->dof_r == dof[k]) { x->dof_r = best[k]; break; }
+    }
+}
+
 /* dynamic DOF numbering: anchored ends and fixed messenger supports constrained, a clamped node on its
  * owner's displacement.  The wires' nodes are numbered together in order of x (dof_order), so the
  * matrices are narrow-banded: a band factor of the dynamic matrices has no fill outside that band. */
@@ -262,6 +321,12 @@ static int number_dofs(ole_model *m)
     for (int i = 0; i < m->n_nodes; i++)
         if (m->nodes[i].tie != i) m->nodes[i].dof_u = m->nodes[m->nodes[i].tie].dof_u;
     m->n_dof = n;
+    for (int a = 0; a < m->n_nodes; ) {   /* the points where wires are clamped together */
+        int b = a + 1, tied = m->nodes[o[a].node].tie != o[a].node;
+        while (b < m->n_nodes && o[b].x - o[a].x <= X_EPS) tied |= m->nodes[o[b].node].tie != o[b].node, b++;
+        if (tied) tighten_point(m, o + a, b - a);
+        a = b;
+    }
     free(o);
     return OLE_OK;
 }
