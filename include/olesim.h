@@ -350,6 +350,9 @@ void ole_model_free(ole_model *m);
 int ole_contact_element(const ole_model *m, double x_m, int *ni, int *nj, double N[4]);
 /* the same on any wire (an index into ole_model.wires) */
 int ole_wire_element(const ole_model *m, int wire, double x_m, int *ni, int *nj, double N[4]);
+/* the description's wire (OLE_WIRE_CONTACT, OLE_WIRE_MESSENGER, OLE_WIRE_EXTRA + i) of a model wire's name, or
+ * of "contact" / "messenger"; -1 none */
+int ole_model_wire_def(const ole_model *m, const char *name);
 /* displacement (from static) of a wire (an index into ole_model.wires) at x, from a DOF vector */
 double ole_wire_disp(const ole_model *m, int wire, double x_m, const double *u);
 
@@ -546,6 +549,11 @@ int ole_output_prepare(const char *dir, char *err, size_t errlen);
 /* e(x) = uplift / force (m/N) at x0, x0 + step, ... <= x1 (at most n_max points) */
 int ole_elasticity(const ole_model *m, double x0, double x1, double step, double force_N,
                    double *x_out, double *e_out, int n_max, int *n_out, char *err, size_t errlen);
+/* the same on a wire of the description (OLE_WIRE_CONTACT: the contact wires, twin ones sharing the force
+ * equally, their mean uplift; OLE_WIRE_MESSENGER; OLE_WIRE_EXTRA + i: that wire, at the points where it
+ * runs: a stitch wire's only within its extents) */
+int ole_elasticity_on(const ole_model *m, int def, double x0, double x1, double step, double force_N,
+                      double *x_out, double *e_out, int n_max, int *n_out, char *err, size_t errlen);
 /* (max - min) / (max + min) */
 double ole_uniformity(const double *e, int n);
 

@@ -88,3 +88,19 @@ simulation:
   integrator: ida             #      [assumed] numerical choice of olesim
   newmark_dt_s: 1.0e-3        # s    [assumed] numerical choice of olesim
   hht_alpha: 0                # -    [assumed] numerical choice of olesim
+
+# fatigue: the wires' sections for their stresses (optional); every number [assumed]. No S-N curve
+# is given (dropper_sn, contact_wire_sn): without a source for one, damage is left out (null).
+fatigue:
+  contact_wire:               # section for sigma = T/A + E c w'' at the bottom fibre
+    area_m2: 1.2e-4           # m^2  [assumed] AC-120: 120 mm^2
+    fibre_m: 6.18e-3          # m    [assumed] radius of a round section of 120 mm^2, sqrt(A / pi); a grooved wire's differs
+    youngs_modulus_Pa: 1.2e11 # Pa   [assumed] as catenary.wires (contact)
+  messenger_wire:             # its stress at the supports (a stranded wire: a nominal bottom-fibre figure)
+    area_m2: 7.0e-5           # m^2  [assumed] Bz II 70: 70 mm^2
+    fibre_m: 4.72e-3          # m    [assumed] radius of a round section of 70 mm^2
+    youngs_modulus_Pa: 1.0e11 # Pa   [assumed] bronze
+  stitch_wire:                # its stress at its clamps, droppers and the support (stitch_stress.csv)
+    area_m2: 3.5e-5           # m^2  [assumed] Bz II 35: 35 mm^2
+    fibre_m: 3.34e-3          # m    [assumed] radius of a round section of 35 mm^2
+    youngs_modulus_Pa: 1.0e11 # Pa   [assumed] bronze

@@ -76,3 +76,14 @@ simulation:
   integrator: ida             #      [assumed] numerical choice of olesim
   newmark_dt_s: 1.0e-3        # s    [assumed] numerical choice of olesim
   hht_alpha: 0                # -    [assumed] numerical choice of olesim
+
+# fatigue: the wires' sections for their stresses (optional); every number [assumed], as the stitched twin's.
+fatigue:
+  contact_wire:
+    area_m2: 1.2e-4           # m^2  [assumed] AC-120: 120 mm^2
+    fibre_m: 6.18e-3          # m    [assumed] radius of a round section of 120 mm^2, sqrt(A / pi)
+    youngs_modulus_Pa: 1.2e11 # Pa   [assumed] as catenary.wires (contact)
+  messenger_wire:
+    area_m2: 7.0e-5           # m^2  [assumed] Bz II 70: 70 mm^2
+    fibre_m: 4.72e-3          # m    [assumed] radius of a round section of 70 mm^2
+    youngs_modulus_Pa: 1.0e11 # Pa   [assumed] bronze

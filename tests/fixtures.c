@@ -65,6 +65,37 @@ void fx_single_wire(ole_desc *d, double L, double T, double rho, double EI)
     d->window_m[0] = 0; d->window_m[1] = L;
 }
 
+void fx_stitch(ole_desc *d, double before_m, double after_m, int nd, const double *x_m, double T, double rho, double EI)
+{
+    int i = d->n_xwires++;
+    ole_xwire_def *x = &d->xwires[i];
+    memset(x, 0, sizeof *x);
+    snprintf(x->name, sizeof x->name, "stitch");
+    x->role = OLE_ROLE_STITCH;
+    x->wire = (ole_wire_def){ T, rho, EI };
+    x->before_m = before_m;
+    x->after_m = after_m;
+    x->n_droppers = nd;
+    for (int k = 0; k < nd; k++) x->dropper_m[k] = x_m[k];
+    x->droppers = (ole_dropper_def){ d->dropper_stiffness_N_m, d->dropper_axial_stiffness_N, d->dropper_mass_kg_m,
+                                     d->clamp_contact_kg, d->clamp_messenger_kg };
+    for (int s = 1; s < d->n_spans; s++) d->spans[s].stitch_mask |= 1u << i;
+}
+
+void fx_twin(ole_desc *d, double share)
+{
+    int i = d->n_xwires++;
+    ole_xwire_def *x = &d->xwires[i];
+    memset(x, 0, sizeof *x);
+    snprintf(x->name, sizeof x->name, "contact_b");
+    x->role = OLE_ROLE_CONTACT;
+    d->contact.tension_N *= share;
+    d->contact.mass_kg_m *= share;
+    d->contact.EI_Nm2 *= share;
+    x->wire = d->contact;
+    for (int p = 0; p < d->n_panto; p++) d->panto[p].contact_stiffness_N_m *= share;
+}
+
 ole_model *fx_compile(const ole_desc *d)
 {
     ole_model *m = NULL;

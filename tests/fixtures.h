@@ -11,6 +11,12 @@ void fx_single_wire(ole_desc *d, double L, double T, double rho, double EI);
 /* n_spans uniform spans of the reference type */
 void fx_reference_spans(ole_desc *d, int n_spans);
 ole_model *fx_compile(const ole_desc *d);
+/* a stitch wire at every inner mast of d: its clamps before_m / after_m from the support, its droppers at
+ * x_m[0..nd) from the support (the catenary's dropper stiffness), tension T, mass rho, EI */
+void fx_stitch(ole_desc *d, double before_m, double after_m, int nd, const double *x_m, double T, double rho, double EI);
+/* d's contact wire as twin contact wires, each with a share `share` (0.5: half) of its tension, mass and EI
+ * and the pantographs' penalty stiffness scaled by the same share */
+void fx_twin(ole_desc *d, double share);
 /* spectral peaks of a sampled signal (fs Hz), e.g. the free response of a pantograph */
 /* |DFT| of x at f_hz (the limit of infinite zero padding) */
 double fx_dft_mag(const double *x, size_t n, double fs, double f_hz);

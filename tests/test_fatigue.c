@@ -191,10 +191,10 @@ TEST(curvature_functional_and_loads)
     ole_model *m = fx_compile(&d);
     CHECK(m != NULL);
     if (!m) { ole_desc_free(&d); return; }
-    int ns = ole_stress_nodes(m, NULL), n = m->n_dof;
+    int ns = ole_stress_nodes(m, NULL, NULL), n = m->n_dof;
     int *node = malloc(sizeof *node * (size_t)ns);
     double *u = calloc((size_t)n, sizeof *u), *scratch = calloc((size_t)n, sizeof *scratch), worst = 0, scale = 0;
-    ole_stress_nodes(m, node);
+    ole_stress_nodes(m, node, NULL);
     srand(11);
     for (int i = 0; i < n; i++) u[i] = 1e-2 * ((double)rand() / RAND_MAX - 0.5);
     int loaded = 0;
@@ -267,7 +267,7 @@ TEST(modal_recovery_rows_equal_dof_recovery)
         ole_msys ms;
         ole_model *m = recovery_model(&d, spring ? 2e6 : 0.0, &b, &s, &ms);
         int N = ms.N, n = m->n_dof, nm = m->n_masts;
-        CHECK(ms.n_fun == 2 * nm + ole_stress_nodes(m, NULL));
+        CHECK(ms.n_fun == 2 * nm + ole_stress_nodes(m, NULL, NULL));
         double *y = calloc((size_t)ms.ny, sizeof *y), *yu = calloc(2 * (size_t)n + 2 * (size_t)s.P, sizeof *yu);
         double *v = calloc((size_t)(ms.n_rec + ms.n_fun), sizeof *v), *du = calloc((size_t)s.nd + 1, sizeof *du);
         srand(3 + spring);
@@ -288,7 +288,7 @@ TEST(modal_recovery_rows_equal_dof_recovery)
         r.n_samples = rf.n_samples = 1;
         CHECK(ole_line_forces_alloc(m, &r) == 0 && ole_line_forces_alloc(m, &rf) == 0);
         const double *fv = v + ms.n_rec;
-        ole_line_rec rq = { du, fv, fv + nm, fv + 2 * nm };
+        ole_line_rec rq = { du, fv, fv + nm, fv + 2 * nm, fv + ms.n_fun };
         ole_line_forces_sample_rq(&s, &r, 0, yf, &rq);
         ole_line_forces_sample(&s, &rf, 0, yu);
         /* each functional row against its DOF-based value, relative to the largest such value */
@@ -518,7 +518,7 @@ TEST(wear_archard_and_arcing)
     ole_model *m = fx_compile(&d);
     enum { NS = 101 };
     double t[NS], x[NS], F[NS], mech[20], elec[20];
-    ole_event ev[2] = { { 0.2, 3.9, OLE_EV_CONTACT_LOSS, 0 }, { 0.21, 4.6, OLE_EV_CONTACT_RESTORE, 0 } };
+    ole_event ev[2] = { { 0.2, 3.9, OLE_EV_CONTACT_LOSS, 0, 0 }, { 0.21, 4.6, OLE_EV_CONTACT_RESTORE, 0, 0 } };
     for (int k = 0; k < NS; k++) { t[k] = 0.01 * k; x[k] = 0.1 * k; F[k] = 100; }
     ole_results r;
     memset(&r, 0, sizeof r);

@@ -84,6 +84,9 @@ int ole_cli_args(int argc, char **argv, int first, ole_cli_opts *a, int want_mod
             if (!ole_cli_need(i, argc, argv) || !ole_cli_num(o, argv[++i], &v)) return 0;
             if (v < 0) return ole_cli_usage("%s: a step in metres >= 0 (0: droppers only)", o), 0;
             a->static_step_m = v;
+        } else if (!strcmp(o, "--wire")) {
+            if (!ole_cli_need(i, argc, argv)) return 0;
+            a->wire = argv[++i];
         } else if (!strcmp(o, "--out") || !strcmp(o, "--csv")) {
             if (!ole_cli_need(i, argc, argv)) return 0;
             *(!strcmp(o, "--out") ? &a->out : &a->csv) = argv[++i];

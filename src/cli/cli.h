@@ -18,6 +18,7 @@ typedef struct {
     const char *out, *csv, *json_file;
     int quiet, json, plots, count, span;
     int forces_all;             /* --all-forces: line_forces.csv for every dropper and mast */
+    const char *wire;           /* elasticity --wire NAME: that wire's (NULL: the contact wire's) */
     int reduction, n_modes;     /* --reduction modal, --modes N (with --fmax HZ: every mode up to HZ) */
     int no_static;              /* --no-static-correction: modes only */
     int short_window;           /* --allow-short-window: statistics over the part of the window the run covers */

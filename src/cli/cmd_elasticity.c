@@ -9,6 +9,26 @@
 #include "cli/cli.h"
 #include "cli/cli_files.h"
 
+/* --wire: the elasticity of another wire over the part of the span it runs along */
+static int wire_report(const ole_cli_opts *a, const ole_desc *d, int span, int def, const double *x, const double *e, int n)
+{
+    char tmp[4200];
+    printf("%s: static elasticity of wire %s in span %d, force %g N on it, droppers taut\n", d->name, a->wire, span, a->force_N);
+    if (!n) { printf("  the wire does not run along this span\n"); return OLE_OK; }
+    int lo = 0, hi = 0;
+    for (int i = 0; i < n; i++) { if (e[i] < e[lo]) lo = i; if (e[i] > e[hi]) hi = i; }
+    printf("  from x = %.2f to %.2f m: least %.4f mm/N (x = %.2f m), most %.4f mm/N (x = %.2f m)\n", x[0], x[n - 1],
+           1e3 * e[lo], x[lo], 1e3 * e[hi], x[hi]);
+    printf("  uniformity (max - min) / (max + min): %.2f %%\n", 100 * ole_uniformity(e, n));
+    (void)def;
+    if (!a->csv) return OLE_OK;
+    FILE *f = ole_cli_open_tmp("", a->csv, tmp, sizeof tmp);
+    if (!f) return OLE_EIO;
+    fprintf(f, "x_m,elasticity_mm_N\n");
+    for (int i = 0; i < n; i++) fprintf(f, "%.4f,%.6f\n", x[i], e[i] * 1e3);
+    return ole_cli_commit_tmp("", f, tmp, a->csv);
+}
+
 int ole_cmd_elasticity(int argc, char **argv)
 {
     ole_cli_opts a;
@@ -24,11 +44,18 @@ int ole_cmd_elasticity(int argc, char **argv)
         ole_desc_free(&d);
         return OLE_EINPUT;
     }
+    int def = OLE_WIRE_CONTACT;
+    if (a.wire && (def = ole_model_wire_def(m, a.wire)) < 0) {
+        fprintf(stderr, "olesim: elasticity: --wire %s: the model has no such wire (its wires: olesim info)\n", a.wire);
+        ole_cli_close_model(&d, m);
+        return OLE_EINPUT;
+    }
     double x0 = m->mast_x_m[span - 1], x1 = m->mast_x_m[span], step = 0.5;
     int nmax = (int)((x1 - x0) / step) + 2, n = 0;
     double *x = malloc(sizeof *x * (size_t)nmax), *e = malloc(sizeof *e * (size_t)nmax);
-    rc = x && e ? ole_elasticity(m, x0, x1, step, a.force_N, x, e, nmax, &n, err, sizeof err) : OLE_ENUM;
+    rc = x && e ? ole_elasticity_on(m, def, x0, x1, step, a.force_N, x, e, nmax, &n, err, sizeof err) : OLE_ENUM;
     if (rc) fprintf(stderr, "olesim: %s: elasticity: %s\n", a.model, err);
+    else if (def != OLE_WIRE_CONTACT) rc = wire_report(&a, &d, span, def, x, e, n);
     else {
         int imid = 0;
         for (int i = 0; i < n; i++) if (fabs(x[i] - 0.5 * (x0 + x1)) < fabs(x[imid] - 0.5 * (x0 + x1))) imid = i;

@@ -60,9 +60,11 @@ static const cmd_help COMMANDS[] = {
       "  --csv FILE            write mode,frequency_hz to FILE\n"
       O_SET },
     { "elasticity",
-      "  olesim elasticity MODEL [--span K] [--force N] [--csv FILE] [--set KEY=VALUE]...\n",
+      "  olesim elasticity MODEL [--span K] [--force N] [--wire NAME] [--csv FILE] [--set KEY=VALUE]...\n",
       "  --span K              the span, counted from 1 (default the middle one, (spans + 1) / 2)\n"
       "  --force N             the static upward force, N (default 100)\n"
+      "  --wire NAME           the elasticity of that wire (catenary.wires[].name, or messenger), where it runs;\n"
+      "                        default the contact wire (twin contact wires: the force shared, their mean uplift)\n"
       "  --csv FILE            write x_m,elasticity_mm_N every 0.5 m to FILE\n"
       O_SET },
     { "info",

@@ -154,6 +154,8 @@ static int wire_item(const mf_ctx *c, const ole_ynode *it, const char *f, ole_de
         || mf_choice(c, it, f, "role", 1, roles, 0, &role) || mf_child(c, it, f, "name", 0, OLE_YSCALAR, "a name", &nm))
         return 1;
     char name[32];
+    if (role == OLE_ROLE_MESSENGER && *n_msg > 0) return mf_fail(c, it, f, "a second messenger: a catenary has one");
+    if (role == OLE_ROLE_CONTACT && *n_cw > 1) return mf_fail(c, it, f, "a third contact wire: one, or two (twin contact wires)");
     if (nm && (!nm->scalar[0] || strlen(nm->scalar) >= sizeof name))
         return mf_fail(c, nm, mf_key_path(f, "name").s, "must have 1 to %d characters", (int)sizeof name - 1);
     int twin = role == OLE_ROLE_CONTACT && *n_cw > 0;
@@ -169,13 +171,13 @@ static int wire_item(const mf_ctx *c, const ole_ynode *it, const char *f, ole_de
         if (only_for(c, it, f, aux_keys[k], "auxiliary")) return 1;
     if (role == OLE_ROLE_MESSENGER || (role == OLE_ROLE_CONTACT && !twin)) {
         ole_wire_def *w = role == OLE_ROLE_MESSENGER ? &d->messenger : &d->contact;
-        if (role == OLE_ROLE_MESSENGER && ++*n_msg > 1) return mf_fail(c, it, f, "a second messenger: a catenary has one");
+        if (role == OLE_ROLE_MESSENGER) ++*n_msg;
         if (role == OLE_ROLE_CONTACT) ++*n_cw;
         if (mf_wire_props(c, it, f, w)) return 1;
         snprintf(role == OLE_ROLE_MESSENGER ? d->messenger_name : d->contact_name, sizeof name, "%s", name);
         return 0;
     }
-    if (twin && ++*n_cw > 2) return mf_fail(c, it, f, "a third contact wire: one, or two (twin contact wires)");
+    if (twin) ++*n_cw;
     if (d->n_xwires == OLE_MAX_XWIRES) return mf_fail(c, it, f, "more than %d wires besides the contact wire and the messenger",
                                                       OLE_MAX_XWIRES);
     int i = d->n_xwires++;

@@ -25,6 +25,8 @@ typedef void (*ole_nm_event_fn)(void *ctx, int k, double t, const double *y, int
 void ole_nm_events(ole_nm *w, int k, double t0, ole_nm_event_fn fn, void *ctx);
 /* catenary k's full-layout state at t0 + th h within the last step (th near 1: the new state) */
 const double *ole_nm_state(ole_nm *w, int k, double th);
+/* catenary k's full-layout state at the last step's start (end 0) or end (end 1) */
+const double *ole_nm_y(const ole_nm *w, int k, int end);
 /* after the samples of a step: the new state becomes the old */
 void ole_nm_accept(ole_nm *w, double t1);
 double ole_nm_step_s(const ole_nm *w);

@@ -148,6 +148,14 @@ int ole_wire_of_def(const ole_model *m, int def, double x_m)
     return -1;
 }
 
+int ole_model_wire_def(const ole_model *m, const char *name)
+{
+    if (!strcmp(name, "contact")) return OLE_WIRE_CONTACT;
+    if (!strcmp(name, "messenger")) return OLE_WIRE_MESSENGER;
+    for (int w = 0; w < m->n_wires; w++) if (!strcmp(m->wires[w].name, name)) return m->wires[w].def;
+    return -1;
+}
+
 static int wire_of_role(const ole_model *m, int role)
 {
     for (int w = 0; w < m->n_wires; w++) if (m->wires[w].role == role) return w;
