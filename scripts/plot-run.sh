@@ -181,7 +181,21 @@ render histogram 1000 650
 render head_position 1500 600
 if [ -s "$out/snapshots.csv" ] && [ -r "$plotdir/snapshots.gp" ]; then
     nsnap=$(awk -F, 'NR > 1 { if (!($1 in s)) { s[$1] = 1; n++ } } END { print n + 0 }' "$out/snapshots.csv")
-    echo "snapshots = $(gp_quote "$out/snapshots.csv"); nsnap = $nsnap" >> "$tmp/params.gp"
+    # a numeric copy: each wire's level (wires.csv; without it contact 0, messenger 2), a blank line between wires
+    wires_csv="$out/wires.csv"; [ -r "$wires_csv" ] || wires_csv=/dev/null
+    awk -F, 'FNR == NR { if (FNR > 1) lv[$1] = $3; next }
+        FNR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+        function level(w) { return (w in lv) ? lv[w] : (w == "messenger" ? 2 : 0) }
+        $4 == "dropper" {
+            lo = ("lower" in col) ? level($(col["lower"])) : 0; up = ("upper" in col) ? level($(col["upper"])) : 2
+            if (last != "") print ""; last = ""
+            printf "%s %s %s 1 %d %s %s %d %s %s\n", $1, $2, $3, lo, $5, $7, up, $9, $10; next }
+        { key = $1 "," $4 "," (("mast" in col) ? $(col["mast"]) : ""); if (key != last && last != "") print ""; last = key
+          l = level($4); if (l == 1) mid = 1
+          printf "%s %s %s 0 %d %s %s 0 0 0\n", $1, $2, $3, l, $5, $7 }
+        END { printf "# mid %d\n", mid + 0 }' "$wires_csv" "$out/snapshots.csv" > "$tmp/snap.dat"
+    has_mid=$(awk '/^# mid/ { print $3 }' "$tmp/snap.dat")
+    echo "snap_dat = $(gp_quote "$tmp/snap.dat"); nsnap = $nsnap; has_mid = ${has_mid:-0}" >> "$tmp/params.gp"
     [ "$nsnap" -gt 0 ] && render snapshots 1500 $((220 + 260 * nsnap))
 fi
 # span_stats: one point per span and pantograph (spans.csv), when a span lies wholly in the window
