@@ -4,7 +4,7 @@
 # modal against full side by side, the accuracy-against-cost curve with the crossing point), the cost of a route's
 # outputs (bench/route_output.c) and of a route against its length (bench/route.c, Newmark and
 # IDA); writes bench/results/<date>.csv, -membw.csv, -eigen.csv, -cache.csv, -modal.csv,
-# -modal-summary.csv, -accuracy.csv, -crossing.csv, -route-output.csv, -route.csv
+# -modal-summary.csv, -accuracy.csv, -crossing.csv, -route-output.csv, -route.csv, -wires.csv (bench/wires.sh)
 # and .png, and a .md with the machine described.  Quote ratios from one run:
 # the machine is shared.  (The no-allocation-in-the-loop check is tests/valgrind.sh.)
 set -eu
@@ -34,5 +34,7 @@ bash bench/modal.sh "$out"   # the modal path: eigen-solve, cache, side by side,
 { echo; echo "route length against cost (tension sections of 20 x 60 m, 3-span overlaps, 200 km/h, one pantograph; ratio: cost per simulated second against the one-section route of the same integrator): $(basename "$out")-route.csv"; echo;
   awk -F, 'NR == 1 { print "| case | integrator | sections | route m | simulated s | wall s | wall / simulated | ratio | most active | peak MB |"; print "|---|---|---|---|---|---|---|---|---|---|"; next }
            { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10 }' "$out-route.csv"; } >> "$out.md"
+bash bench/wires.sh "$out-wires"   # stitched against unstitched (OLESIM_BEFORE=PROGRAM: the reference against an earlier build)
+cat "$out-wires.md" >> "$out.md" && rm -f "$out-wires.md"
 cat "$out.md"
-echo "bench: wrote $out.csv, $out-membw.csv, $out-eigen.csv, $out-cache.csv, $out-modal.csv, $out-modal-summary.csv, $out-accuracy.csv, $out-crossing.csv, $out-route-output.csv, $out-route.csv and $out.md"
+echo "bench: wrote $out.csv, $out-membw.csv, $out-eigen.csv, $out-cache.csv, $out-modal.csv, $out-modal-summary.csv, $out-accuracy.csv, $out-crossing.csv, $out-route-output.csv, $out-route.csv, $out-wires.csv and $out.md"

@@ -453,3 +453,127 @@ TEST(wires_file_errors)
     CHECK(load_text(z, &d, err, sizeof err) == OLE_EINPUT && strstr(err, "catenary.masses[0].wire") &&
           strstr(err, "must be one of contact, messenger, got 'yy'"));
 }
+
+/* a route whose tension sections are stitched: three sections of 6 spans with stitch wires at every inner
+ * support, 2-span overlaps (the leaving wire raised 0.3 m to its anchor, the arriving one mirrored); the
+ * sections joining as the pantograph reaches them give the run of every section integrated throughout,
+ * and a one-section route is the stitched model's own run */
+static void stitched_section(ole_route_section *s, double x0, const char *name, int first, int last)
+{
+    double xs[2] = { -4.5, 4.5 };
+    memset(s, 0, sizeof *s);
+    fx_reference_spans(&s->d, 6);
+    s->d.element_max_m = 0.5;
+    fx_stitch(&s->d, 9.0, 9.0, 2, xs, 2800, 0.31, 9.75);
+    if (!first) s->d.spans[0].contact_lift_m = 0.3;
+    if (!last) s->d.last_contact_lift_m = 0.3;
+    s->x0_m = x0;
+    s->length_m = ole_desc_line_length(&s->d);
+    s->overlap_spans = first ? 0 : 2;
+    snprintf(s->name, sizeof s->name, "%s", name);
+}
+
+static int route_run(ole_route_section *sec, int n, double end_m, int all_active, ole_route_results *res)
+{
+    ole_route rt;
+    memset(&rt, 0, sizeof rt);
+    rt.n_sec = n;
+    rt.sec = sec;
+    rt.d = sec[0].d;
+    rt.d.start_x_m = 0;
+    rt.d.end_x_m = end_m;
+    rt.d.integrator = OLE_INT_NEWMARK;
+    for (int i = 0; i < n; i++) if (sec[i].x0_m + sec[i].length_m > rt.length_m) rt.length_m = sec[i].x0_m + sec[i].length_m;
+    rt.d.window_m[0] = 60; rt.d.window_m[1] = end_m - 60;
+    ole_route_opts o;
+    char err[OLE_ERRLEN];
+    ole_route_opts_default(&rt, &o);
+    o.o.speed_kmh = 250;
+    o.all_active = all_active;
+    memset(res, 0, sizeof *res);
+    int rc = ole_route_simulate(&rt, &o, res, err, sizeof err);
+    if (rc) printf("    route: %s\n", err);
+    return rc;
+}
+
+TEST(wires_route_of_stitched_sections)
+{
+    ole_route_section s[3];
+    stitched_section(&s[0], 0.0, "A", 1, 0);
+    stitched_section(&s[1], 240.0, "B", 0, 0);
+    stitched_section(&s[2], 480.0, "C", 0, 1);
+    ole_route_results a, b;
+    CHECK(route_run(s, 3, 780.0, 0, &a) == 0);
+    CHECK(route_run(s, 3, 780.0, 1, &b) == 0);
+    double d = a.n_samples == b.n_samples ? max_diff(a.force_N, b.force_N, a.n_samples) : INFINITY;
+    NOTE("three stitched sections, 250 km/h: activated as reached against all integrated: max force difference %g N "
+         "(%ld dropper slackenings, at most %d sections at once)", d, a.ev_count[OLE_EV_DROPPER_SLACK], a.max_active);
+    CHECK(d <= 1e-9 && a.max_active == 2);
+    ole_route_results_free(&a);
+    ole_route_results_free(&b);
+    /* one section: the model's own run */
+    ole_route_results r1;
+    CHECK(route_run(s, 1, 300.0, 0, &r1) == 0);
+    ole_desc d0 = s[0].d;
+    d0.end_x_m = 300.0;
+    d0.window_m[0] = 60; d0.window_m[1] = 240;
+    ole_model *m = fx_compile(&d0);
+    ole_run_opts o;
+    ole_run_opts_default(&d0, &o);
+    o.speed_kmh = 250;
+    o.integrator = OLE_INT_NEWMARK;
+    ole_results r;
+    CHECK(m && run(m, &o, &r) == 0);
+    double d1 = r.n_samples == r1.n_samples ? max_diff(r.force_N, r1.force_N, r.n_samples) : INFINITY;
+    NOTE("one stitched section as a route against the model's run: max force difference %g N", d1);
+    CHECK(d1 <= 1e-9);
+    ole_results_free(&r);
+    ole_route_results_free(&r1);
+    ole_model_free(m);
+    for (int i = 0; i < 3; i++) ole_desc_free(&s[i].d);
+}
+
+/* the modal reduction of a stitched catenary: with every mode (a dense basis) the full model's run, for
+ * Newmark, IDA and CVODE against the full model (moving constant forces: linear, no dropper slackens) */
+TEST(wires_modal_stitched_all_modes)
+{
+    ole_desc d;
+    double xs[2] = { -4.5, 4.5 };
+    fx_reference_spans(&d, 2);
+    fx_stitch(&d, 9.0, 9.0, 2, xs, 2800, 0.31, 9.75);
+    d.panto[0].static_force_N = 10;
+    ole_model *m = fx_compile(&d);
+    if (!m) { CHECK(0); ole_desc_free(&d); return; }
+    char err[OLE_ERRLEN];
+    ole_modes b;
+    CHECK(ole_modes_compute(m, m->n_dof, 0, &b, err, sizeof err) == 0 && b.dense);
+    for (int integ = 0; integ < 3; integ++) {
+        static const int kinds[3] = { OLE_INT_NEWMARK, OLE_INT_IDA, OLE_INT_CVODE };
+        ole_run_opts o;
+        ole_run_opts_default(&d, &o);
+        o.moving_force = 1;
+        o.speed_kmh = 150;
+        o.rtol = 1e-8; o.atol_m = 1e-11;
+        o.integrator = kinds[integ] == OLE_INT_NEWMARK ? OLE_INT_NEWMARK : OLE_INT_IDA;
+        o.newmark_dt_s = 2.5e-4;
+        ole_results rf, rm;
+        memset(&rm, 0, sizeof rm);
+        CHECK(run(m, &o, &rf) == 0);
+        o.reduction = OLE_RED_MODAL;
+        o.n_modes = b.n_modes;
+        o.modes = &b;
+        o.integrator = kinds[integ];
+        CHECK(run(m, &o, &rm) == 0);
+        size_t ns = rf.n_samples;
+        double w = 0, dw = rm.n_samples == ns ? max_diff(rf.wire_m, rm.wire_m, ns) : INFINITY;
+        for (size_t k = 0; k < ns; k++) w = fmax(w, fabs(rf.wire_m[k]));
+        NOTE("stitched, %s, all %d modes: wire at the contact point max %.3f mm, modal - full %.2e mm", integ == 0 ? "Newmark" :
+             integ == 1 ? "IDA" : "CVODE", rm.n_modes, 1e3 * w, 1e3 * dw);
+        CHECK(w > 1e-3 && dw < (integ == 0 ? 1e-8 : 2e-5) * w);
+        ole_results_free(&rf);
+        ole_results_free(&rm);
+    }
+    ole_modes_free(&b);
+    ole_model_free(m);
+    ole_desc_free(&d);
+}
