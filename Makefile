@@ -128,7 +128,7 @@ fuzz: build-fuzz/fuzz_model
 # ---------------------------------------------------------------- install, dist
 # what goes under DATADIR: the plot scripts, the shipped models, the validation cases
 DATA_FILES := $(wildcard scripts/plot-*.sh) $(wildcard scripts/plots/*.gp) $(wildcard models/*.yaml) $(wildcard models/route/*.yaml) \
-              $(wildcard validation/en50318/*.yaml) validation/en50318/answers.csv \
+              $(wildcard validation/en50318/*.yaml) validation/en50318/answers.csv $(wildcard validation/en50318-2018/*.yaml) \
               $(wildcard validation/measured/*.yaml) $(wildcard validation/measured/*.csv) $(wildcard validation/measured/*.sh)
 MAN_PAGE := $(wildcard docs/olesim.1)
 D := $(DESTDIR)

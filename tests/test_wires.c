@@ -577,3 +577,20 @@ TEST(wires_modal_stitched_all_modes)
     ole_model_free(m);
     ole_desc_free(&d);
 }
+
+/* the stitched validation example: a case file like the EN 50318:2002 ones, its model a stitched catenary */
+TEST(wires_stitched_validation_case)
+{
+    ole_case c;
+    char err[OLE_ERRLEN];
+    int rc = ole_case_load("validation/en50318-2018/stitched-example.yaml", &c, err, sizeof err);
+    if (rc) { printf("    %s\n", err); CHECK(0); return; }
+    ole_desc d;
+    CHECK(ole_desc_load(c.model, NULL, 0, &d, err, sizeof err) == OLE_OK);
+    int stitch = 0;
+    for (int i = 0; i < d.n_xwires; i++) stitch += d.xwires[i].role == OLE_ROLE_STITCH;
+    CHECK(stitch == 1 && c.speed_kmh == 250);
+    for (int q = 0; q < OLE_NQ; q++) CHECK(!isnan(c.band[q][0]) && c.band[q][0] <= c.band[q][1]);
+    ole_desc_free(&d);
+    ole_case_free(&c);
+}
