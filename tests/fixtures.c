@@ -4,6 +4,7 @@
 #include <string.h>
 #include <stdio.h>
 #include "fixtures.h"
+#include "test.h"
 
 static void base(ole_desc *d, int n_spans)
 {
@@ -95,6 +96,84 @@ void fx_twin(ole_desc *d, double share)
     x->wire = d->contact;
     for (int p = 0; p < d->n_panto; p++) d->panto[p].contact_stiffness_N_m *= share;
 }
+
+int fx_simulate(const ole_model *m, const ole_run_opts *o, ole_results *r)
+{
+    char err[OLE_ERRLEN];
+    memset(r, 0, sizeof *r);
+    int rc = ole_simulate(m, o, r, err, sizeof err);
+    if (rc) printf("    simulate failed: %s\n", err);
+    return rc;
+}
+
+double fx_max_abs_diff(const double *a, const double *b, size_t n)
+{
+    double w = 0;
+    for (size_t k = 0; k < n; k++) w = fmax(w, fabs(a[k] - b[k]));
+    return w;
+}
+
+double fx_max_abs(const double *a, size_t n)
+{
+    double w = 0;
+    for (size_t k = 0; k < n; k++) w = fmax(w, fabs(a[k]));
+    return w;
+}
+
+/* a linear case (moving constant force, no dropper slackens): with every mode kept (LAPACK, n
+ * modes) the modal run is the same equations in another basis and agrees with the full run to
+ * the integration tolerance, for IDA, CVODE (against the full IDA) and Newmark */
+void fx_check_modal_all_modes(const ole_desc *d, const char *what)
+{
+    ole_model *m = fx_compile(d);
+    CHECK(m != NULL);
+    if (!m) return;
+    char err[OLE_ERRLEN];
+    ole_modes b;
+    int rc = ole_modes_compute(m, m->n_dof, 0, &b, err, sizeof err);
+    CHECK(rc == 0);
+    if (rc) { printf("    %s\n", err); ole_model_free(m); return; }
+    CHECK(b.n_modes == m->n_dof && b.dense);
+    ole_results rf, rm;
+    for (int integ = 0; integ < 3; integ++) {
+        static const int kinds[3] = { OLE_INT_IDA, OLE_INT_CVODE, OLE_INT_NEWMARK };
+        ole_run_opts o;
+        ole_run_opts_default(d, &o);
+        o.moving_force = 1;
+        o.rtol = 1e-8;
+        o.atol_m = 1e-11;
+        if (kinds[integ] == OLE_INT_NEWMARK) { o.integrator = OLE_INT_NEWMARK; o.newmark_dt_s = 2.5e-4; }
+        CHECK(fx_simulate(m, &o, &rf) == 0);         /* CVODE: the full reference is IDA */
+        o.reduction = OLE_RED_MODAL;
+        o.n_modes = b.n_modes;
+        o.modes = &b;
+        o.integrator = kinds[integ];
+        CHECK(fx_simulate(m, &o, &rm) == 0);
+        size_t ns = rf.n_samples;
+        CHECK(rm.n_samples == ns);
+        long ev = 0;
+        for (int k = 0; k < OLE_EV_KINDS; k++) ev += rf.ev_count[k] + rm.ev_count[k];
+        CHECK(ev == 0);                           /* linear: no dropper went slack */
+        double wmax = fx_max_abs(rf.wire_m, ns), dw = fx_max_abs_diff(rf.wire_m, rm.wire_m, ns);
+        double umax = fx_max_abs(rf.uplift_m, ns * (size_t)m->n_masts);
+        double du = fx_max_abs_diff(rf.uplift_m, rm.uplift_m, ns * (size_t)m->n_masts);
+        NOTE("%s%s, %d modes: wire at the contact point max %.3f mm, modal - full max %.2e mm; "
+             "masts max %.4f mm, difference %.2e mm; steps full %ld, modal %ld",
+             what, integ == 0 ? "IDA" : integ == 1 ? "CVODE" : "Newmark", rm.n_modes, 1e3 * wmax, 1e3 * dw, 1e3 * umax, 1e3 * du,
+             rf.steps, rm.steps);
+        CHECK(wmax > 1e-3);
+        /* IDA / CVODE: rtol 1e-8 on mm-sized displacements; Newmark: the same fixed step and
+         * method on both sides, so only round-off and the stopping test separate them */
+        double tol = kinds[integ] == OLE_INT_NEWMARK ? 1e-8 : 2e-5;
+        CHECK(dw < tol * wmax);
+        CHECK(du < tol * wmax);
+        ole_results_free(&rf);
+        ole_results_free(&rm);
+    }
+    ole_modes_free(&b);
+    ole_model_free(m);
+}
+
 
 ole_model *fx_compile(const ole_desc *d)
 {

@@ -11,6 +11,14 @@ void fx_single_wire(ole_desc *d, double L, double T, double rho, double EI);
 /* n_spans uniform spans of the reference type */
 void fx_reference_spans(ole_desc *d, int n_spans);
 ole_model *fx_compile(const ole_desc *d);
+/* ole_simulate into r (zeroed first, so ole_results_free is safe after any return); the message printed on failure */
+int fx_simulate(const ole_model *m, const ole_run_opts *o, ole_results *r);
+/* max |a[k] - b[k]|, max |a[k]| over n values */
+double fx_max_abs_diff(const double *a, const double *b, size_t n);
+double fx_max_abs(const double *a, size_t n);
+/* d's modal run with every mode (moving constant force: linear) against its full run, for IDA, CVODE and
+ * Newmark: the same to the integration tolerance (CHECKs; what: a label of the NOTEs) */
+void fx_check_modal_all_modes(const ole_desc *d, const char *what);
 /* a stitch wire at every inner mast of d: its clamps before_m / after_m from the support, its droppers at
  * x_m[0..nd) from the support (the catenary's dropper stiffness), tension T, mass rho, EI */
 void fx_stitch(ole_desc *d, double before_m, double after_m, int nd, const double *x_m, double T, double rho, double EI);

@@ -10,27 +10,6 @@
 #include "reduce/modal_system.h"
 /* (modal_system.h declares ole_modes_static, the static correction vectors) */
 
-static int simulate(const ole_model *m, const ole_run_opts *o, ole_results *r)
-{
-    char err[OLE_ERRLEN];
-    int rc = ole_simulate(m, o, r, err, sizeof err);
-    if (rc) printf("    simulate failed: %s\n", err);
-    return rc;
-}
-
-static double max_abs_diff(const double *a, const double *b, size_t n)
-{
-    double w = 0;
-    for (size_t k = 0; k < n; k++) w = fmax(w, fabs(a[k] - b[k]));
-    return w;
-}
-
-static double max_abs(const double *a, size_t n)
-{
-    double w = 0;
-    for (size_t k = 0; k < n; k++) w = fmax(w, fabs(a[k]));
-    return w;
-}
 
 /* Phi^T M Phi = I and Phi^T K Phi = diag(w^2) */
 TEST(modal_basis_orthonormal)
@@ -246,7 +225,7 @@ TEST(modal_newmark_is_the_trapezoidal_rule)
         o.newmark_step_fn = trap_step;
         o.newmark_step_ctx = &c;
         ole_results r;
-        CHECK(simulate(m, &o, &r) == 0);
+        CHECK(fx_simulate(m, &o, &r) == 0);
         long slack = r.ev_count[OLE_EV_DROPPER_SLACK];
         NOTE("%s: %ld steps, %ld dropper slackenings, %ld contact losses, %ld steps that changed the active set; "
              "worst |y1 - y0 - h/2 (f0 + f1)| / scale %.2e", st ? "with static vectors" : "modes only", c.steps, slack,
@@ -275,53 +254,7 @@ TEST(modal_linear_all_modes)
     fx_reference_spans(&d, 2);
     d.panto[0].static_force_N = 10;
     d.speed_kmh = 150;
-    ole_model *m = fx_compile(&d);
-    CHECK(m != NULL);
-    if (!m) { ole_desc_free(&d); return; }
-    char err[OLE_ERRLEN];
-    ole_modes b;
-    int rc = ole_modes_compute(m, m->n_dof, 0, &b, err, sizeof err);
-    CHECK(rc == 0);
-    if (rc) { printf("    %s\n", err); ole_model_free(m); ole_desc_free(&d); return; }
-    CHECK(b.n_modes == m->n_dof && b.dense);
-    ole_results rf, rm;
-    for (int integ = 0; integ < 3; integ++) {
-        static const int kinds[3] = { OLE_INT_IDA, OLE_INT_CVODE, OLE_INT_NEWMARK };
-        ole_run_opts o;
-        ole_run_opts_default(&d, &o);
-        o.moving_force = 1;
-        o.rtol = 1e-8;
-        o.atol_m = 1e-11;
-        if (kinds[integ] == OLE_INT_NEWMARK) { o.integrator = OLE_INT_NEWMARK; o.newmark_dt_s = 2.5e-4; }
-        CHECK(simulate(m, &o, &rf) == 0);         /* CVODE: the full reference is IDA */
-        o.reduction = OLE_RED_MODAL;
-        o.n_modes = b.n_modes;
-        o.modes = &b;
-        o.integrator = kinds[integ];
-        CHECK(simulate(m, &o, &rm) == 0);
-        size_t ns = rf.n_samples;
-        CHECK(rm.n_samples == ns);
-        long ev = 0;
-        for (int k = 0; k < OLE_EV_KINDS; k++) ev += rf.ev_count[k] + rm.ev_count[k];
-        CHECK(ev == 0);                           /* linear: no dropper went slack */
-        double wmax = max_abs(rf.wire_m, ns), dw = max_abs_diff(rf.wire_m, rm.wire_m, ns);
-        double umax = max_abs(rf.uplift_m, ns * (size_t)m->n_masts);
-        double du = max_abs_diff(rf.uplift_m, rm.uplift_m, ns * (size_t)m->n_masts);
-        NOTE("%s, %d modes: wire at the contact point max %.3f mm, modal - full max %.2e mm; "
-             "masts max %.4f mm, difference %.2e mm; steps full %ld, modal %ld",
-             integ == 0 ? "IDA" : integ == 1 ? "CVODE" : "Newmark", rm.n_modes, 1e3 * wmax, 1e3 * dw, 1e3 * umax, 1e3 * du,
-             rf.steps, rm.steps);
-        CHECK(wmax > 1e-3);
-        /* IDA / CVODE: rtol 1e-8 on mm-sized displacements; Newmark: the same fixed step and
-         * method on both sides, so only round-off and the stopping test separate them */
-        double tol = kinds[integ] == OLE_INT_NEWMARK ? 1e-8 : 2e-5;
-        CHECK(dw < tol * wmax);
-        CHECK(du < tol * wmax);
-        ole_results_free(&rf);
-        ole_results_free(&rm);
-    }
-    ole_modes_free(&b);
-    ole_model_free(m);
+    fx_check_modal_all_modes(&d, "");
     ole_desc_free(&d);
 }
 
@@ -349,13 +282,13 @@ TEST(modal_reference_convergence)
         double vf[OLE_NQ], vm[OLE_NQ], vp[OLE_NQ];
         ole_run_opts_default(&d, &o);
         o.speed_kmh = speed;
-        if (simulate(m, &o, &rf) || ole_postprocess(m, &rf, err, sizeof err)) { CHECK(0); continue; }
+        if (fx_simulate(m, &o, &rf) || ole_postprocess(m, &rf, err, sizeof err)) { CHECK(0); continue; }
         o.reduction = OLE_RED_MODAL;
         o.n_modes = 700;
         o.modes = &b;
-        if (simulate(m, &o, &rm) || ole_postprocess(m, &rm, err, sizeof err)) { CHECK(0); ole_results_free(&rf); continue; }
+        if (fx_simulate(m, &o, &rm) || ole_postprocess(m, &rm, err, sizeof err)) { CHECK(0); ole_results_free(&rf); continue; }
         o.modal_static = 0;
-        if (simulate(m, &o, &rp) || ole_postprocess(m, &rp, err, sizeof err)) { CHECK(0); ole_results_free(&rf); ole_results_free(&rm); continue; }
+        if (fx_simulate(m, &o, &rp) || ole_postprocess(m, &rp, err, sizeof err)) { CHECK(0); ole_results_free(&rf); ole_results_free(&rm); continue; }
         ole_case_values(&rf, vf);
         ole_case_values(&rm, vm);
         ole_case_values(&rp, vp);

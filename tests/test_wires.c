@@ -15,22 +15,6 @@
 #include "model/wires.h"
 #include "numeric/linsolve.h"
 
-static int run(const ole_model *m, const ole_run_opts *o, ole_results *r)
-{
-    char err[OLE_ERRLEN];
-    memset(r, 0, sizeof *r);
-    int rc = ole_simulate(m, o, r, err, sizeof err);
-    if (rc) printf("    simulate failed: %s\n", err);
-    return rc;
-}
-
-static double max_diff(const double *a, const double *b, size_t n)
-{
-    double w = 0;
-    for (size_t k = 0; k < n; k++) w = fmax(w, fabs(a[k] - b[k]));
-    return w;
-}
-
 static int load_text(const char *text, ole_desc *d, char *err, size_t errlen)
 {
     ole_ynode *root = ole_yaml_parse_string(text, "t.yaml", err, errlen);
@@ -75,7 +59,7 @@ TEST(wires_list_is_the_simple_catenary)
         o.integrator = OLE_INT_NEWMARK;
         ole_results ra, rb;
         memset(&rb, 0, sizeof rb);
-        CHECK(run(ma, &o, &ra) == 0 && run(mb, &o, &rb) == 0);
+        CHECK(fx_simulate(ma, &o, &ra) == 0 && fx_simulate(mb, &o, &rb) == 0);
         CHECK(ra.n_samples == rb.n_samples && !memcmp(ra.force_N, rb.force_N, sizeof *ra.force_N * ra.n_samples));
         CHECK(ra.n_events == rb.n_events);
         ole_results_free(&ra);
@@ -116,10 +100,10 @@ TEST(wires_twin_contact_is_the_single_wire)
         if (integ) { o.rtol = 1e-7; o.atol_m = 1e-10; }
         ole_results r1, r2;
         memset(&r2, 0, sizeof r2);
-        CHECK(run(m1, &o, &r1) == 0 && run(m2, &o, &r2) == 0);
+        CHECK(fx_simulate(m1, &o, &r1) == 0 && fx_simulate(m2, &o, &r2) == 0);
         size_t ns = r1.n_samples;
         if (r2.n_samples == ns && r2.wire_force_N) {
-            double df = max_diff(r1.force_N, r2.force_N, ns), dh = 0, fmx = 0;
+            double df = fx_max_abs_diff(r1.force_N, r2.force_N, ns), dh = 0, fmx = 0;
             for (size_t k = 0; k < ns; k++) {
                 dh = fmax(dh, fabs(r2.wire_force_N[k] - r2.wire_force_N[ns + k]));
                 fmx = fmax(fmx, r1.force_N[k]);
@@ -158,7 +142,7 @@ TEST(wires_stitch_without_droppers_tends_to_the_simple_catenary)
     ole_run_opts_default(&d0, &o);
     o.integrator = OLE_INT_NEWMARK;
     ole_results r0;
-    CHECK(m0 && run(m0, &o, &r0) == 0);
+    CHECK(m0 && fx_simulate(m0, &o, &r0) == 0);
     if (!m0) { ole_desc_free(&d0); return; }
     double diff[3], eps[3] = { 1, 1e-3, 1e-8 };
     for (int e = 0; e < 3; e++) {
@@ -171,9 +155,9 @@ TEST(wires_stitch_without_droppers_tends_to_the_simple_catenary)
         ole_model *m = fx_compile(&d);
         ole_results r;
         diff[e] = NAN;
-        if (m && run(m, &o, &r) == 0) {
+        if (m && fx_simulate(m, &o, &r) == 0) {
             /* the stitched mesh has the simple one's nodes and more: compare the contact force, sample by sample */
-            diff[e] = r.n_samples == r0.n_samples ? max_diff(r.force_N, r0.force_N, r.n_samples) : NAN;
+            diff[e] = r.n_samples == r0.n_samples ? fx_max_abs_diff(r.force_N, r0.force_N, r.n_samples) : NAN;
             ole_results_free(&r);
         }
         ole_model_free(m);
@@ -376,7 +360,7 @@ TEST(wires_stitch_droppers_events)
     o.integrator = OLE_INT_NEWMARK;
     o.speed_kmh = 300;
     ole_results r;
-    CHECK(run(m, &o, &r) == 0);
+    CHECK(fx_simulate(m, &o, &r) == 0);
     long stitch_slack = 0;
     for (size_t i = 0; i < r.n_events; i++)
         if (r.events[i].kind == OLE_EV_DROPPER_SLACK && m->droppers[r.live_dropper[r.events[i].index]].kind == OLE_DROPPER_STITCH)
@@ -505,7 +489,7 @@ TEST(wires_route_of_stitched_sections)
     ole_route_results a, b;
     CHECK(route_run(s, 3, 780.0, 0, &a) == 0);
     CHECK(route_run(s, 3, 780.0, 1, &b) == 0);
-    double d = a.n_samples == b.n_samples ? max_diff(a.force_N, b.force_N, a.n_samples) : INFINITY;
+    double d = a.n_samples == b.n_samples ? fx_max_abs_diff(a.force_N, b.force_N, a.n_samples) : INFINITY;
     NOTE("three stitched sections, 250 km/h: activated as reached against all integrated: max force difference %g N "
          "(%ld dropper slackenings, at most %d sections at once)", d, a.ev_count[OLE_EV_DROPPER_SLACK], a.max_active);
     CHECK(d <= 1e-9 && a.max_active == 2);
@@ -523,8 +507,8 @@ TEST(wires_route_of_stitched_sections)
     o.speed_kmh = 250;
     o.integrator = OLE_INT_NEWMARK;
     ole_results r;
-    CHECK(m && run(m, &o, &r) == 0);
-    double d1 = r.n_samples == r1.n_samples ? max_diff(r.force_N, r1.force_N, r.n_samples) : INFINITY;
+    CHECK(m && fx_simulate(m, &o, &r) == 0);
+    double d1 = r.n_samples == r1.n_samples ? fx_max_abs_diff(r.force_N, r1.force_N, r.n_samples) : INFINITY;
     NOTE("one stitched section as a route against the model's run: max force difference %g N", d1);
     CHECK(d1 <= 1e-9);
     ole_results_free(&r);
@@ -534,7 +518,7 @@ TEST(wires_route_of_stitched_sections)
 }
 
 /* the modal reduction of a stitched catenary: with every mode (a dense basis) the full model's run, for
- * Newmark, IDA and CVODE against the full model (moving constant forces: linear, no dropper slackens) */
+ * IDA, CVODE and Newmark (moving constant forces: linear, no dropper slackens) */
 TEST(wires_modal_stitched_all_modes)
 {
     ole_desc d;
@@ -542,39 +526,8 @@ TEST(wires_modal_stitched_all_modes)
     fx_reference_spans(&d, 2);
     fx_stitch(&d, 9.0, 9.0, 2, xs, 2800, 0.31, 9.75);
     d.panto[0].static_force_N = 10;
-    ole_model *m = fx_compile(&d);
-    if (!m) { CHECK(0); ole_desc_free(&d); return; }
-    char err[OLE_ERRLEN];
-    ole_modes b;
-    CHECK(ole_modes_compute(m, m->n_dof, 0, &b, err, sizeof err) == 0 && b.dense);
-    for (int integ = 0; integ < 3; integ++) {
-        static const int kinds[3] = { OLE_INT_NEWMARK, OLE_INT_IDA, OLE_INT_CVODE };
-        ole_run_opts o;
-        ole_run_opts_default(&d, &o);
-        o.moving_force = 1;
-        o.speed_kmh = 150;
-        o.rtol = 1e-8; o.atol_m = 1e-11;
-        o.integrator = kinds[integ] == OLE_INT_NEWMARK ? OLE_INT_NEWMARK : OLE_INT_IDA;
-        o.newmark_dt_s = 2.5e-4;
-        ole_results rf, rm;
-        memset(&rm, 0, sizeof rm);
-        CHECK(run(m, &o, &rf) == 0);
-        o.reduction = OLE_RED_MODAL;
-        o.n_modes = b.n_modes;
-        o.modes = &b;
-        o.integrator = kinds[integ];
-        CHECK(run(m, &o, &rm) == 0);
-        size_t ns = rf.n_samples;
-        double w = 0, dw = rm.n_samples == ns ? max_diff(rf.wire_m, rm.wire_m, ns) : INFINITY;
-        for (size_t k = 0; k < ns; k++) w = fmax(w, fabs(rf.wire_m[k]));
-        NOTE("stitched, %s, all %d modes: wire at the contact point max %.3f mm, modal - full %.2e mm", integ == 0 ? "Newmark" :
-             integ == 1 ? "IDA" : "CVODE", rm.n_modes, 1e3 * w, 1e3 * dw);
-        CHECK(w > 1e-3 && dw < (integ == 0 ? 1e-8 : 2e-5) * w);
-        ole_results_free(&rf);
-        ole_results_free(&rm);
-    }
-    ole_modes_free(&b);
-    ole_model_free(m);
+    d.speed_kmh = 150;
+    fx_check_modal_all_modes(&d, "stitched, ");
     ole_desc_free(&d);
 }
 
