@@ -164,6 +164,10 @@ int route_leave(rrun *R, int i, double t_off, char *err, size_t errlen)
             memmove(r->dropper_N + (size_t)p * q->nrec, r->dropper_N + (size_t)p * q->cap, sizeof(double) * q->nrec);
         for (int p = 1; r->cw_kappa && p < r->n_sloc; p++)
             memmove(r->cw_kappa + (size_t)p * q->nrec, r->cw_kappa + (size_t)p * q->cap, sizeof(double) * q->nrec);
+        for (int p = 1; r->xw_kappa && p < r->n_xloc; p++)
+            memmove(r->xw_kappa + (size_t)p * q->nrec, r->xw_kappa + (size_t)p * q->cap, sizeof(double) * q->nrec);
+        for (int p = 1; r->wire_force_N && p < r->n_panto * r->n_cw; p++)
+            memmove(r->wire_force_N + (size_t)p * q->nrec, r->wire_force_N + (size_t)p * q->cap, sizeof(double) * q->nrec);
     }
     if (!rc && R->o->section_done && q->nrec) {
         for (int p = 0; p < r->n_panto; p++)      /* the hook's force_filt_N: the model's low pass of the share */
