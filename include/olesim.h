@@ -150,6 +150,41 @@ typedef struct {
                                  neutral section's mounting), about the static position; 0 = none */
 } ole_mass_def;
 
+/* A one-sided power spectral density of a height profile along the line (src/numeric/random.c):
+ * S(Omega) in m^2/(rad/m) over Omega = 2 pi / lambda (rad/m), either the rational form
+ * S = A Omega_c^2 / ((Omega^2 + Omega_r^2)(Omega^2 + Omega_c^2)) or a table of (lambda, S) points
+ * interpolated log-log; realized over the band [lambda_min, lambda_max] with its own seed. */
+typedef enum { OLE_PSD_NONE = 0, OLE_PSD_RATIONAL = 1, OLE_PSD_TABLE = 2 } ole_psd_kind;
+typedef struct {
+    ole_psd_kind kind;
+    double A_m_rad, omega_r_rad_m, omega_c_rad_m;   /* rational: A (m rad), Omega_r, Omega_c (rad/m) */
+    int n_table;
+    double *table_omega_rad_m, *table_S;            /* table: n_table points, Omega increasing, S > 0 (allocated) */
+    double wavelength_m[2];                         /* band: lambda_min < lambda_max (m) */
+    int64_t seed;
+} ole_psd_def;
+
+/* random geometry of a catenary as built (catenary.random_geometry; src/model/random_geometry.c) */
+typedef enum { OLE_RG_DESIGN = 0, OLE_RG_CONSTRUCTION = 1 } ole_rg_apply;
+typedef struct {
+    int on;                           /* 1: the model file gives catenary.random_geometry */
+    int64_t seed;                     /* the errors' seed (the profile's is psd.seed, the same number) */
+    ole_psd_def psd;                  /* the contact wire's height-error profile (kind NONE: none) */
+    ole_rg_apply apply;               /* design: built into the static design; construction: droppers made for the
+                                         ideal profile, then installed with the deviation */
+    double dropper_length_sd_m, support_height_sd_m, dropper_position_sd_m;   /* Gaussian construction errors (m) */
+} ole_rgeom_def;
+
+/* vertical motion of a pantograph's base (the car-body roof), driving the chain's lowest spring and damper */
+typedef enum { OLE_BASE_NONE = 0, OLE_BASE_TIME = 1, OLE_BASE_POSITION = 2, OLE_BASE_PSD = 3 } ole_base_kind;
+typedef struct {
+    ole_base_kind kind;
+    int n;                            /* TIME / POSITION: table points */
+    double *s, *z_m;                  /* n: time (s) or the pantograph's position along the line (m), increasing;
+                                         the base's height from its static place (m, up +) (allocated) */
+    ole_psd_def psd;                  /* PSD: over the pantograph's position, its own seed */
+} ole_base_def;
+
 typedef struct {
     int n_masses;                     /* >= 1; mass 0 is the head (in contact) */
     double mass_kg[OLE_MAX_PMASS];
@@ -161,6 +196,7 @@ typedef struct {
     int aero_mass;
     double contact_stiffness_N_m;     /* penalty spring, compression only */
     double offset_m;                  /* distance behind the leading pantograph */
+    ole_base_def base;                /* base excitation (kind NONE: the base stands still) */
 } ole_panto_def;
 
 /* Basquin S-N curve: N(S) = cycles (range / S)^slope at S >= knee; below the knee slope2
@@ -170,6 +206,12 @@ typedef struct { double range, cycles, slope, knee, slope2; } ole_sn_def;
 typedef enum { OLE_FILTER_FFT = 0, OLE_FILTER_BUTTER = 1 } ole_filter_kind;
 typedef enum { OLE_INT_IDA = 0, OLE_INT_NEWMARK = 1, OLE_INT_CVODE = 2 } ole_integrator_kind;
 typedef enum { OLE_RED_NONE = 0, OLE_RED_MODAL = 1 } ole_reduction_kind;
+/* the names of the integrators and reductions (the command line's --integrator / --reduction, the handle API's
+ * integrator= / reduction=; run.c): the kind, or -1 for an unknown name; the names as a list for messages */
+int ole_integrator_of_name(const char *name);
+int ole_reduction_of_name(const char *name);
+const char *ole_integrator_names(void);   /* "ida, newmark, cvode" */
+const char *ole_reduction_names(void);    /* "none, modal" */
 
 typedef struct {
     char name[128];
@@ -196,6 +238,7 @@ typedef struct {
     ole_mass_def *masses;             /* extra lumped masses */
     int n_irreg;                      /* contact-wire height irregularity table, 0 = none */
     double *irreg_x_m, *irreg_h_m;    /* n_irreg points: absolute x (increasing), height error (m, up +) */
+    ole_rgeom_def random_geometry;    /* random geometry as built (on = 0: none) */
     double rayleigh_alpha_1_s, rayleigh_beta_s;
     double gravity_m_s2;
     /* pantographs */
@@ -236,6 +279,11 @@ const ole_key_group *ole_model_file_keys(int *n_groups);
 /* load + overrides (array of "KEY=VALUE") + validate */
 int ole_desc_load(const char *path, const char *const *sets, int n_sets, ole_desc *d, char *err, size_t errlen);
 void ole_desc_free(ole_desc *d);
+/* the tables a PSD or a base definition owns: freed (the struct zeroed where they were), copied deep */
+void ole_psd_def_free(ole_psd_def *p);
+void ole_base_def_free(ole_base_def *b);
+int ole_psd_def_copy(ole_psd_def *dst, const ole_psd_def *src);
+int ole_base_def_copy(ole_base_def *dst, const ole_base_def *src);
 double ole_desc_line_length(const ole_desc *d);
 /* designed contact-wire height (m) at mast s (0 .. n_spans; the irregularity not included):
  * its mast_height_m - encumbrance_m + contact_lift_m */
@@ -310,6 +358,22 @@ typedef struct {
     ole_dropper_def def;    /* stiffness or EA, self weight, clamp masses */
 } ole_dropper;
 
+/* the random geometry of a compiled model as realized from its description's random_geometry
+ * (src/model/random_geometry.c) */
+typedef struct ole_rgeom {
+    double dx_m;                  /* the height-error profile's grid: x = k dx_m from the first mast, k < n */
+    int64_t n;
+    double *h_m;                  /* n: the contact wire's height error (m, up +); NULL without a PSD */
+    double *surf_m;               /* n: the part of it the wire's held points (droppers, masts) do not carry: a
+                                     stress-free offset of its running surface in the contact law; NULL: none */
+    double sigma_m, psd_sigma_m;  /* the profile's RMS over the line; the PSD's sigma over its band */
+    int n_freq;                   /* frequencies of the spectral representation in the band */
+    double *dropper_dlen_m;       /* n_droppers: dropper length errors (made long +) */
+    double *dropper_dx_m;         /* n_droppers: dropper position errors along the line (as applied, m) */
+    double *mast_dh_m;            /* n_masts: support height errors (up +) */
+    double dlen_rms_m, dx_rms_m, dh_rms_m;   /* their RMS over the line */
+} ole_rgeom;
+
 typedef struct ole_model {
     ole_desc desc;                /* copy (owns its arrays) */
     int n_wires;
@@ -341,9 +405,13 @@ typedef struct ole_model {
     int warn_compression;         /* droppers needing compression in statics */
     int compression_dropper;      /* the one needing the most (index into droppers), -1 none */
     double compression_N;         /* the compression it needs (N, > 0) */
+    ole_rgeom *rg;                /* realized random geometry; NULL: none (catenary.random_geometry absent) */
 } ole_model;
 
 int ole_model_compile(const ole_desc *d, ole_model **out, char *err, size_t errlen);
+/* d checked against the machine's memory, then compiled; a dropper that would need compression to
+ * hold the designed profile is a failure (OLE_ENUM, naming it): what every run builds (model_build.c) */
+int ole_model_build(const ole_desc *d, ole_model **out, char *err, size_t errlen);
 void ole_model_free(ole_model *m);
 /* contact-wire element containing x: returns the node pair index (into nodes) and
  * Hermite shape values N[4] for (u_i, r_i, u_j, r_j) and the element length */
@@ -388,7 +456,16 @@ int ole_eig_slice(const ole_csc *K, const ole_csc *M, int nev, double lambda_max
                   char *err, size_t errlen);
 void ole_slice_info_free(ole_slice_info *info);
 
-enum { OLE_MODES_CACHE_OFF = 0, OLE_MODES_CACHE_MISS, OLE_MODES_CACHE_HIT, OLE_MODES_CACHE_STALE };
+enum { OLE_MODES_CACHE_OFF = 0, OLE_MODES_CACHE_MISS, OLE_MODES_CACHE_HIT, OLE_MODES_CACHE_STALE,
+       OLE_MODES_CACHE_FOREIGN };   /* FOREIGN: the entry was written on a machine of the other byte order: not read,
+                                       the basis computed here, the entry left as it is */
+/* the cache's size limit (bytes; 0: none): after a run writes an entry, the least recently used entries are
+ * removed while the cache's folder holds more (modes_cache_limit.c) */
+#define OLE_MODES_CACHE_MAX_DEFAULT 4294967296.0   /* 4 GiB: about 55 bases of 1800 modes of the reference model */
+/* SIZE: bytes, or a number with K, M, G or T (x 1024^k), e.g. "4G", "500M"; 0: no limit */
+int ole_modes_cache_parse_size(const char *s, double *bytes, char *err, size_t errlen);
+/* $OLESIM_MODES_CACHE_MAX when set (a bad value: OLE_EINPUT with a message naming it), else the default */
+int ole_modes_cache_max_env(double *bytes, char *err, size_t errlen);
 
 /* modal basis of the catenary (droppers taut, pantographs excluded; src/reduce/modal.c):
  * the lowest modes of K x = w^2 M x, M-normalised (phi^T M phi = I) */
@@ -450,6 +527,7 @@ typedef struct {
     double fmax_hz;             /* modal: every mode up to this frequency when n_modes == 0 */
     const ole_modes *modes;     /* modal: precomputed basis (NULL: computed in ole_simulate); its first modes are used */
     const char *modes_cache_dir;/* modal, modes == NULL: the basis cache's directory (NULL: no cache; modes_cache.c) */
+    double modes_cache_max_bytes;/* its size limit (0: none; ole_run_opts_default: OLE_MODES_CACHE_MAX_DEFAULT) */
     void (*eigen_progress)(double fraction, void *ctx);  /* modal: called during the eigen-solve (may be NULL) */
     void *eigen_progress_ctx;
     int modal_static;           /* modal: 1 (default) = static correction: the droppers' correction vectors in the basis and
@@ -460,6 +538,7 @@ typedef struct {
     void *progress_ctx;
     int n_snapshots;            /* wire shapes at these positions of the leading contact point (src/system/snapshot.c) */
     double snapshot_x_m[OLE_MAX_SNAP];
+    int summary_only;           /* ole_write_outputs: 1 = summary.json alone (a Monte Carlo sample); 0 = every file */
     int allow_short_window;     /* 0 (default): a window the run does not cover whole is refused (OLE_EINPUT) before
                                    the run; 1: the statistics use the part covered (it must still overlap the run) */
 } ole_run_opts;
@@ -525,7 +604,7 @@ typedef struct {
                                    before the time loop) */
     int *sup_dof;               /* n_masts x OLE_SUP_ROW: free DOFs of each support's dynamic reaction (ole_support_functionals: a fixed support's row of K, or -k_s at a spring's DOF; -1: unused) */
     double *sup_k;              /* n_masts x OLE_SUP_ROW: their coefficients (N/m) */
-    int modes_cache;            /* modal run: OLE_MODES_CACHE_OFF / _MISS / _HIT / _STALE (an invalid entry recomputed) */
+    int modes_cache;            /* modal run: OLE_MODES_CACHE_OFF / _MISS / _HIT / _STALE (an invalid entry recomputed) / _FOREIGN */
 } ole_results;
 #define OLE_SUP_ROW 8
 
@@ -534,15 +613,21 @@ void ole_run_opts_default(const ole_desc *d, ole_run_opts *o);
 int ole_simulate(const ole_model *m, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
 /* filter and EN 50318 statistics over the model's window */
 int ole_postprocess(const ole_model *m, ole_results *r, char *err, size_t errlen);
+/* a run as every front end makes it: the memory the run needs checked (OLE_EINPUT), ole_simulate,
+ * ole_postprocess; r->t_integration_s (less a modal run's t_eigen_s) and r->t_post_s set */
+int ole_run_model(const ole_model *m, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
 void ole_results_free(ole_results *r);
 /* output folder: summary.json, contact.csv, supports.csv, geometry.csv, events.csv (atomic writes) */
 int ole_write_outputs(const ole_model *m, const ole_run_opts *o, const ole_results *r,
                       const char *dir, char *err, size_t errlen);
 int ole_write_summary_json(const ole_model *m, const ole_run_opts *o, const ole_results *r,
                            FILE *f);
+/* the whole folder of a run (olesim run's, without the plots): snapshots.csv when taken, then ole_write_outputs */
+int ole_write_run(const ole_model *m, const ole_run_opts *o, const ole_results *r, const char *dir, char *err, size_t errlen);
 /* mkdir -p DIR: 0 on success (or if it exists), -1 with errno set */
 int ole_mkdir_p(const char *dir);
-/* before a run into dir: removes dir/summary.json of an earlier run (absent: fine) */
+/* before a run into dir: removes every file an earlier run wrote there (its ledger, olesim-outputs.txt, and a
+ * summary.json of an olesim without one), nothing else (docs/commands.md, "Output folder of run") */
 int ole_output_prepare(const char *dir, char *err, size_t errlen);
 
 /* ---------------------------------------------------------------- elasticity */
@@ -575,6 +660,8 @@ void ole_case_free(ole_case *c);
 const ole_key_group *ole_case_file_keys(int *n_groups);
 /* the 8 row values of pantograph 0 in the order of ole_quantity_names */
 void ole_case_values(const ole_results *r, double v[OLE_NQ]);
+/* a row's verdict: 1 when the band is NAN (none) or v lies in it (1e-9 of slack) */
+int ole_case_row_pass(const double band[2], double v);
 
 /* ---------------------------------------------------------------- data folder */
 /* The folder of the shipped data (scripts/plot-run.sh, scripts/plots/, models/,
@@ -706,5 +793,119 @@ typedef struct {
 int ole_route_section_writer(void *ctx, int sec, const ole_model *m, const ole_results *r, char *err, size_t errlen);
 /* DATADIR/scripts/plot-route.sh DIR (ole_datadir); OLE_EIO with the script's message when a plot is not written */
 int ole_route_plot(const char *dir, char *err, size_t errlen);
+
+/* ---------------------------------------------------------------- stepping from outside (src/integrate/step.c)
+ * The catenary stepped by a caller at a fixed step, for hardware-in-the-loop rigs and co-simulation with an
+ * outside pantograph or multibody model (docs/stepping.md).  The physics of a full Newmark run (ole_simulate
+ * with OLE_INT_NEWMARK): the same system (penalty contact, tension-only droppers, Rayleigh damping), the same
+ * Newmark / HHT step; each pantograph of the model is moved from outside or by its own mass chain.  Each
+ * step: every head's end-of-step state in (ole_head_in), every contact's force and the wire's height out
+ * (ole_head_out).  Nothing is allocated and no file is touched in a step; a step's work is bounded (at most 8
+ * active-set passes, a band refactorization from the first changed row when a dropper slackens or tautens). */
+enum {
+    OLE_HEAD_CHAIN = 0,     /* the model's own pantograph (its mass chain), as a run */
+    OLE_HEAD_MOTION,        /* the head's end-of-step displacement given (a rig's measured head; an outside model stepped
+                               with the force it predicts, force_next_N) */
+    OLE_HEAD_COMPLIANT,     /* z(t1) = z_m - compliance_m_N F(t1): an outside model's response to the end-of-step contact
+                               force, solved with the catenary's step (no coupling lag) */
+    OLE_HEAD_FORCE          /* the contact force given (a rig's measured force); out: the wire's height to follow */
+};
+typedef struct {
+    int mode;               /* OLE_HEAD_* */
+    double z_m;             /* the head's displacement from its static position at the step's end (m, up +);
+                               COMPLIANT: the displacement it would have were the end-of-step contact force 0 */
+    double zd_m_s;          /* its velocity (m/s; MOTION, COMPLIANT: the one force_next_N extrapolates with) */
+    double compliance_m_N;  /* COMPLIANT: dz(t1) / dF(t1) of the head, taken > 0 for a head the force pushes down */
+    double force_N;         /* FORCE: the contact force on the wire (N, upward; 0: no contact) */
+} ole_head_in;
+typedef struct {
+    double x_m;             /* the contact point at the step's end */
+    double force_N;         /* the contact force at the step's end (N) */
+    double force_next_N;    /* the contact force extrapolated to the next step's end, F + h dF/dt (dF/dt from the head's
+                               velocity and the wire's under the moving point; >= 0): what an explicit coupling applies */
+    double wire_m;          /* the contact wire's height at the contact point (m, absolute) */
+    double wire_rate_m_s;   /* its rate along the moving contact point: N(x) v + V d(height)/dx (m/s) */
+    double head_m;          /* the head's height used (m, absolute; FORCE: the wire's plus the penalty spring's) */
+    int contact;            /* 1: in contact (force > 0) */
+} ole_head_out;
+typedef struct {
+    double dt_s;            /* the fixed step (s); <= 0: simulation.newmark_dt_s (1 ms) */
+    double speed_kmh;       /* <= 0: simulation.speed_kmh */
+} ole_step_opts;
+typedef struct {
+    int n_panto;
+    double dt_s, speed_m_s;
+    double duration_s;      /* the duration of ole_simulate's run of this model at this speed */
+    double x0_m[OLE_MAX_PANTO];            /* each contact point at t = 0 (simulation.start_x_m - offset_m) */
+    double static_force_N[OLE_MAX_PANTO];  /* the static contact force (the static force and the aerodynamic uplift) */
+    double head_static_m[OLE_MAX_PANTO];   /* the head's height at z = 0 */
+    double contact_stiffness_N_m[OLE_MAX_PANTO];
+} ole_step_info;
+typedef struct ole_stepper ole_stepper;
+void ole_step_opts_default(ole_step_opts *o);
+/* the stepper at t = 0: the catenary in its static equilibrium, every head at z = 0 (static); m must outlive it */
+int ole_step_open(const ole_model *m, const ole_step_opts *o, ole_stepper **out, char *err, size_t errlen);
+void ole_step_free(ole_stepper *st);
+void ole_step_get_info(const ole_stepper *st, ole_step_info *info);
+/* one step t -> t + dt: in[p], out[p] for every pantograph p; OLE_ENUM with when and where on a numerical failure
+ * (the stepper then stays at t), OLE_EINPUT for a bad mode or value */
+int ole_step(ole_stepper *st, const ole_head_in *in, ole_head_out *out, char *err, size_t errlen);
+/* the time reached (s) and the steps taken */
+double ole_step_time_s(const ole_stepper *st);
+long ole_step_count(const ole_stepper *st);
+/* the work so far: active-set passes (each: the catenary's two sweeps) and band (re)factorizations (a dropper
+ * slackened or tautened: the rows from its DOF on) */
+void ole_step_counters(const ole_stepper *st, long *passes, long *factorizations);
+
+/* ---------------------------------------------------------------- handles (src/api/handle.c)
+ * The library through opaque handles, "KEY=VALUE" text and flat arrays, for bindings that cannot
+ * mirror the structs above (Python's ctypes: python/olesim, docs/python.md).  The functions that open
+ * a handle return OLE_OK and set *out, or an OLE_E* code with a message in err (*out NULL).  Whoever opens a handle frees it; the strings
+ * and arrays a handle returns are its own and live as long as it.  A run handle made from a model
+ * handle needs that model handle alive; one made from a case handle owns its model. */
+/* OLESIM_VERSION of the library (a binding checks it against its own) */
+const char *ole_version(void);
+typedef struct ole_hmodel ole_hmodel;   /* a model file read, its keys set, built as every run's (ole_model_build) */
+typedef struct ole_hrun ole_hrun;       /* a post-processed run (ole_run_model) */
+typedef struct ole_hcase ole_hcase;     /* a validation case file */
+
+/* model file path with n_sets "KEY=VALUE" overrides in order, its first n_panto pantographs (0: all) */
+int ole_hmodel_open(const char *path, const char *const *sets, int n_sets, int n_panto, ole_hmodel **out, char *err,
+                    size_t errlen);
+void ole_hmodel_free(ole_hmodel *h);
+/* JSON: name, path, speed_kmh, integrator, window_m, pantographs, spans, unknowns, line_m, wave_speed_m_s,
+ * mast_x_m [..], dropper_x_m [..] (the droppers present) */
+const char *ole_hmodel_info(const ole_hmodel *h);
+/* a run with the n_opts "KEY=VALUE" options, each as olesim run's option of that meaning (the defaults are
+ * run's, but no modes cache): speed_kmh, integrator (ida | newmark | cvode), reduction (none | modal), modes,
+ * fmax_hz, static_correction_m (--static-correction), modal_static (0: --no-static-correction), modes_cache
+ * (a folder), modes_cache_max (SIZE), rtol, atol_m, all_forces (0 | 1), allow_short_window (0 | 1),
+ * snapshots (X,X,...); an unknown key is OLE_EINPUT */
+int ole_hrun_new(const ole_hmodel *h, const char *const *opts, int n_opts, ole_hrun **out, char *err, size_t errlen);
+void ole_hrun_free(ole_hrun *r);
+/* summary.json of the run, as olesim run writes it */
+const char *ole_hrun_summary(const ole_hrun *r);
+/* a recorded quantity as a rows x cols row-major array (NULL: no such name): t_s (1 x samples); x_m, force_N,
+ * force_filtered_N, head_m, head_filtered_m, wire_m (pantographs x samples); uplift_m, support_N, arm_N
+ * (masts x samples); mast_x_m (1 x masts); dropper_N (droppers present x samples); dropper_x_m (1 x droppers
+ * present); events (events x 4: t_s, x_m, kind OLE_EV_*, index); case_values (1 x OLE_NQ, ole_case_values) */
+const double *ole_hrun_array(const ole_hrun *r, const char *name, int *rows, long *cols);
+/* the names ole_hrun_array knows, comma-separated */
+const char *ole_hrun_arrays(void);
+/* the run's folder as olesim run writes it, without the plots (an earlier run's files there removed first) */
+int ole_hrun_write(const ole_hrun *r, const char *dir, char *err, size_t errlen);
+
+int ole_hcase_open(const char *path, ole_hcase **out, char *err, size_t errlen);
+void ole_hcase_free(ole_hcase *c);
+/* JSON: name, model (resolved), speed_kmh, sets [..], measured (the record's file or null), bands { QUANTITY: [min, max]
+ * or null } */
+const char *ole_hcase_info(const ole_hcase *c);
+/* the case run as olesim validate runs it (its model with its keys, then the n_sets given; its speed; the options as
+ * ole_hrun_new's), with its verdict */
+int ole_hcase_run(const ole_hcase *c, const char *const *sets, int n_sets, const char *const *opts, int n_opts,
+                  ole_hrun **out, char *err, size_t errlen);
+/* a case run's verdict, JSON as a case of olesim validate --json: name, speed_kmh, rows [{ quantity, value, min, max, pass }
+ * (a measured record's: also measured, diff_pct, assessed)], contact_range_mm or the alignments, pass; NULL for a plain run */
+const char *ole_hrun_verdict(const ole_hrun *r);
 
 #endif

@@ -16,7 +16,7 @@ int ole_cmd_static(int argc, char **argv)
     ole_desc d;
     ole_model *m;
     char tmp[4200];
-    int rc = ole_cli_open_model(argc, argv, &a, &d, &m);
+    int rc = ole_cli_open_model(argc, argv, "static", &a, &d, &m);
     if (rc) return rc;
     printf("%s: static equilibrium, weight %.3f N\n", d.name, m->total_weight_N);
     int more = m->n_wires > 2;   /* beyond a simple catenary: each dropper's kind and wires */

@@ -16,6 +16,7 @@
 #include "numeric/linsolve.h"
 #include "model/static.h"
 #include "model/wires.h"
+#include "model/random_geometry.h"
 
 typedef struct {
     int64_t n;            /* full DOFs: 2 per node */
@@ -25,6 +26,8 @@ typedef struct {
     double *R;            /* K y - f: reactions at prescribed DOFs */
     int *presc;           /* 1 = prescribed DOF */
     const int *tie;       /* per node: its clamp owner (ole_node.tie) */
+    int *keep;            /* the free DOFs' numbers (-1 prescribed) and the factor of K on them, kept for */
+    ole_klu *F;           /* the next solve with the same K and prescribed set (the design's later rounds) */
 } sys_t;
 
 /* full DOF of node i's vertical displacement (assemble.c): its clamp owner's */
@@ -43,20 +46,37 @@ static double contact_design_height(const ole_desc *d, int s, double x_in_span, 
     return (1 - a) * ole_desc_contact_height_m(d, s) + a * ole_desc_contact_height_m(d, s + 1) - presag;
 }
 
-/* designed contact-wire height at mast s, with the height irregularity there */
+/* designed contact-wire height at mast s, with the height irregularity there (and the random
+ * profile's when it is built into the design) */
 static double contact_mast_height(const ole_model *m, int s)
 {
-    return ole_desc_contact_height_m(&m->desc, s) + ole_desc_irregularity_m(&m->desc, m->mast_x_m[s]);
+    return ole_desc_contact_height_m(&m->desc, s) + ole_desc_irregularity_m(&m->desc, m->mast_x_m[s])
+         + ole_rgeom_design_m(m, m->mast_x_m[s]);
 }
 
-/* y = solution with y[p] given at prescribed DOFs; R = K y - f */
+/* as installed (the actual stage): mast s stands ole_rgeom_mast_dh_m high, and a construction
+ * profile sets the contact wire's height at it */
+static double installed_mast_dh(const ole_model *m, int s, int installed)
+{
+    return installed ? ole_rgeom_mast_dh_m(m, s) : 0.0;
+}
+
+static double installed_contact_dh(const ole_model *m, int s, int installed)
+{
+    return installed ? ole_rgeom_mast_dh_m(m, s) + ole_rgeom_installed_m(m, m->mast_x_m[s]) : 0.0;
+}
+
+/* y = solution with y[p] given at prescribed DOFs; R = K y - f (K's factor on the free DOFs kept in S:
+ * a later call must have the same K and prescribed set) */
 static int solve_prescribed(sys_t *S, char *err, size_t errlen)
 {
-    int *keep = malloc(sizeof *keep * (size_t)S->n);
+    int first = !S->F;
+    int *keep = first ? malloc(sizeof *keep * (size_t)S->n) : S->keep;
     double *b = malloc(sizeof *b * (size_t)S->n);
     ole_csc Kff = { 0 };
-    ole_klu *F = NULL;
+    ole_klu *F = S->F;
     int rc = OLE_ENUM;
+    S->keep = keep;
     if (!keep || !b) { OLE_ERR(err, errlen, "out of memory"); goto done; }
     int64_t nf = 0;
     for (int64_t i = 0; i < S->n; i++) keep[i] = S->presc[i] ? -1 : (int)nf++;
@@ -68,9 +88,8 @@ static int solve_prescribed(sys_t *S, char *err, size_t errlen)
             if (r >= 0) b[r] -= S->K.val[p] * S->y[j];
         }
     }
-    if (ole_csc_sub(&S->K, keep, nf, &Kff)) { OLE_ERR(err, errlen, "out of memory"); goto done; }
-    F = ole_klu_factor(&Kff, err, errlen);
-    if (!F) goto done;
+    if (first && ole_csc_sub(&S->K, keep, nf, &Kff)) { OLE_ERR(err, errlen, "out of memory"); goto done; }
+    if (first && !(F = S->F = ole_klu_factor(&Kff, err, errlen))) goto done;
     if (ole_klu_solve(F, b, 1)) { OLE_ERR(err, errlen, "static solve failed"); goto done; }
     for (int64_t i = 0; i < S->n; i++) if (keep[i] >= 0) S->y[i] = b[keep[i]];
     for (int64_t i = 0; i < S->n; i += 2)   /* a clamped node: its owner's height (its own row is empty) */
@@ -79,9 +98,7 @@ static int solve_prescribed(sys_t *S, char *err, size_t errlen)
     for (int64_t i = 0; i < S->n; i++) S->R[i] -= S->f[i];
     rc = OLE_OK;
 done:
-    ole_klu_free(F);
     ole_csc_free(&Kff);
-    free(keep);
     free(b);
     return rc;
 }
@@ -95,6 +112,8 @@ static void sys_free(sys_t *S)
     free(S->R);
     free(S->presc);
     free((void *)S->tie);
+    free(S->keep);
+    ole_klu_free(S->F);
     memset(S, 0, sizeof *S);
 }
 
@@ -115,21 +134,24 @@ static int sys_init(sys_t *S, const ole_model *m, const unsigned char *on)
         if (tie[i] != i) S->presc[2 * i] = 1;   /* an empty row: held at 0, then its owner's height */
     }
     S->tie = tie;
-    return ole_assemble_full(m, on, 0, &S->K, &S->M, S->f);
+    return ole_assemble_full(m, on, 0, &S->K, NULL, S->f);   /* the statics need no mass matrix */
 }
 
 /* designed height of an anchored wire end at mast s (0 or the last): the contact wires' designed contact
- * height there (with its irregularity), an auxiliary messenger's its height above that */
-static double anchor_height(const ole_model *m, int w, int s)
+ * height there (with its irregularity; installed: with the mast's construction errors), an auxiliary
+ * messenger's its height above the designed chord (installed: the mast's error) */
+static double anchor_height(const ole_model *m, int w, int s, int installed)
 {
     const ole_model_wire *mw = &m->wires[w];
-    if (mw->role == OLE_ROLE_AUXILIARY) return ole_desc_contact_height_m(&m->desc, s) + mw->height_m;
-    return contact_mast_height(m, s);
+    if (mw->role == OLE_ROLE_AUXILIARY)
+        return ole_desc_contact_height_m(&m->desc, s) + mw->height_m + installed_mast_dh(m, s, installed);
+    return contact_mast_height(m, s) + installed_contact_dh(m, s, installed);
 }
 
 /* prescribe the supports both stages share: anchored wire ends, fixed messenger supports;
- * add the reference loads of the support springs (k * support height) */
-static void prescribe_supports(sys_t *S, const ole_model *m)
+ * add the reference loads of the support springs (k * support height); installed: the actual
+ * stage, with the masts' construction errors */
+static void prescribe_supports(sys_t *S, const ole_model *m, int installed)
 {
     const ole_desc *d = &m->desc;
     for (int w = 0; w < m->n_wires; w++)
@@ -138,18 +160,20 @@ static void prescribe_supports(sys_t *S, const ole_model *m)
             if (mw->end[e] != OLE_END_ANCHORED) continue;
             int nd = e ? mw->end_node - 1 : mw->first;
             S->presc[fu(m, nd)] = 1;
-            S->y[fu(m, nd)] = anchor_height(m, w, e ? d->n_spans : 0);
+            S->y[fu(m, nd)] = anchor_height(m, w, e ? d->n_spans : 0, installed);
         }
     for (int s = 0; s < m->n_masts; s++) {
         int nm = ole_mesh_find_node(m, m->wire_msg, m->mast_x_m[s]);
+        double hm = mast_height(d, s) + installed_mast_dh(m, s, installed);
         if (d->messenger_support_stiffness_N_m > 0) {
-            S->f[2 * nm] += d->messenger_support_stiffness_N_m * mast_height(d, s);
+            S->f[2 * nm] += d->messenger_support_stiffness_N_m * hm;
         } else {
             S->presc[2 * nm] = 1;
-            S->y[2 * nm] = mast_height(d, s);
+            S->y[2 * nm] = hm;
         }
         if (s > 0 && s + 1 < m->n_masts)   /* steady-arm spring acts about the designed height */
-            S->f[2 * m->mast_node_c[s]] += d->steady_arm_stiffness_N_m * contact_mast_height(m, s);
+            S->f[2 * m->mast_node_c[s]] += d->steady_arm_stiffness_N_m * (contact_mast_height(m, s)
+                                                                          + installed_contact_dh(m, s, installed));
     }
 }
 
@@ -160,7 +184,8 @@ static double lower_design_height(const ole_model *m, const ole_dropper *dr)
     const ole_desc *d = &m->desc;
     const ole_model_wire *w = &m->wires[dr->wire_lo];
     double h = contact_design_height(d, dr->span, dr->xs_m, dr->presag_m);
-    return w->role == OLE_ROLE_AUXILIARY ? h + w->height_m : h + ole_desc_irregularity_m(d, dr->x_m);
+    return w->role == OLE_ROLE_AUXILIARY ? h + w->height_m
+         : h + ole_desc_irregularity_m(d, dr->x_m) + ole_rgeom_design_m(m, dr->x_m);
 }
 
 /* each wire's level: 0 for the contact wires, one more than the highest wire hanging from it */
@@ -193,7 +218,7 @@ static int design(ole_model *m, char *err, size_t errlen)
     int rc = level ? sys_init(&S, m, NULL) : OLE_ENUM;
     if (rc) { OLE_ERR(err, errlen, "out of memory"); if (!level) return rc; goto done; }
     int top = wire_levels(m, level);
-    prescribe_supports(&S, m);
+    prescribe_supports(&S, m, 0);
     for (int s = 1; s + 1 < m->n_masts; s++) {
         int c = m->mast_node_c[s];
         S.presc[2 * c] = 1;
@@ -247,6 +272,7 @@ static int design(ole_model *m, char *err, size_t errlen)
         }
         if (EA > 0) dr->stiffness_N_m = EA / dr->length_m;
     }
+    if (m->rg) memcpy(m->y_static, S.y, sizeof *S.y * (size_t)S.n);   /* the design's shape: ole_rgeom_install_droppers */
 done:
     sys_free(&S);
     free(level);
@@ -265,7 +291,7 @@ static int actual(ole_model *m, char *err, size_t errlen)
     for (iter = 0; iter < 100; iter++) {
         sys_free(&S);
         if (sys_init(&S, m, on)) { OLE_ERR(err, errlen, "out of memory"); goto done; }
-        prescribe_supports(&S, m);
+        prescribe_supports(&S, m, 1);
         for (int s = 1; s + 1 < m->n_masts; s++) S.f[2 * m->mast_node_c[s]] += m->steady_arm_force_N[s];
         for (int i = 0; i < m->n_droppers; i++) {
             const ole_dropper *dr = &m->droppers[i];
@@ -301,7 +327,7 @@ static int actual(ole_model *m, char *err, size_t errlen)
     for (int s = 0; s < m->n_masts; s++) {   /* messenger support reactions */
         int nm = ole_mesh_find_node(m, m->wire_msg, m->mast_x_m[s]);
         double ks = d->messenger_support_stiffness_N_m;
-        m->support_reaction_N[s] = ks > 0 ? ks * (mast_height(d, s) - S.y[2 * nm]) : S.R[2 * nm];
+        m->support_reaction_N[s] = ks > 0 ? ks * (mast_height(d, s) + installed_mast_dh(m, s, 1) - S.y[2 * nm]) : S.R[2 * nm];
     }
     m->contact_end_reaction_N[0] = S.R[2 * m->mast_node_c[0]];
     m->contact_end_reaction_N[1] = S.R[2 * m->mast_node_c[m->n_masts - 1]];
@@ -325,6 +351,7 @@ int ole_static_solve(ole_model *m, char *err, size_t errlen)
     int heavy = 0;
     for (int i = 0; i < m->n_droppers; i++) heavy |= m->droppers[i].def.mass_kg_m > 0;
     if (!rc && heavy) rc = design(m, err, errlen);
+    if (!rc) rc = ole_rgeom_install_droppers(m, err, errlen);   /* the line as built (random_geometry.c) */
     if (!rc) rc = actual(m, err, errlen);
     return rc;
 }

@@ -2,11 +2,14 @@
  * contact force and its statistics over the analysis window (stats.c); the head height
  * filtered the same way, its mean and range (max - min: EN 50318's "range of the contact
  * point's vertical position"), the wire's largest uplift at the contact point over the window,
- * and the largest uplift at every mast. */
+ * and the largest uplift at every mast.  ole_run_model: a run and its post-processing as every
+ * front end makes them (the command line, the handle API of src/api/). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include "olesim.h"
+#include "base/wallclock.h"
 
 /* head height filtered as the force; its mean and range, and the wire's largest
  * uplift at the contact point, over the window (every pantograph) */
@@ -57,4 +60,21 @@ int ole_postprocess(const ole_model *m, ole_results *r, char *err, size_t errlen
             r->uplift_max_m = fmax(r->uplift_max_m, mx);
     }
     return OLE_OK;
+}
+
+int ole_run_model(const ole_model *m, const ole_run_opts *o, ole_results *r, char *err, size_t errlen)
+{
+    if (ole_check_memory(&m->desc, o->speed_kmh, err, errlen)) {   /* the run: before starting it */
+        memset(r, 0, sizeof *r);
+        return OLE_EINPUT;
+    }
+    double t0 = ole_now_s();
+    int rc = ole_simulate(m, o, r, err, errlen);
+    r->t_integration_s = ole_now_s() - t0 - r->t_eigen_s;   /* a modal run's eigen-solve is reported apart */
+    if (!rc) {
+        t0 = ole_now_s();
+        rc = ole_postprocess(m, r, err, errlen);
+        r->t_post_s = ole_now_s() - t0;
+    }
+    return rc;
 }

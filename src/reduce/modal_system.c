@@ -64,7 +64,8 @@ void ole_msys_free(ole_msys *ms)
     memset(ms, 0, sizeof *ms);
 }
 
-/* the DOF rows: the contact wire's u at every mast (uplift_m and arm_N read it from yfull) */
+/* the DOF rows: the contact wire's u at every mast (uplift_m and arm_N read it from yfull), each
+ * DOF once (masts that share a node share its row) */
 static int mast_rows(ole_msys *ms)
 {
     const ole_model *m = ms->m;
@@ -72,8 +73,9 @@ static int mast_rows(ole_msys *ms)
     if (!ms->rec_dof) return OLE_ENUM;
     ms->n_rec = 0;
     for (int i = 0; i < m->n_masts; i++) {
-        int dof = m->nodes[m->mast_node_c[i]].dof_u;
-        if (dof >= 0) ms->rec_dof[ms->n_rec++] = dof;
+        int dof = m->nodes[m->mast_node_c[i]].dof_u, seen = 0;
+        for (int j = 0; j < ms->n_rec && !seen; j++) seen = ms->rec_dof[j] == dof;
+        if (dof >= 0 && !seen) ms->rec_dof[ms->n_rec++] = dof;
     }
     return OLE_OK;
 }
@@ -281,7 +283,7 @@ void ole_msys_contact_geom(ole_msys *ms, int p, double t, ole_mgeom *g)
     ole_contact c;   /* the contact law's own element, shape values and free DOFs (-1: fixed or off the line) */
     if (!ole_system_contact_where(s, p, t, &c, &i, &j)) {   /* no wire here: the element's rows are never read */
         double x = clampx(c.x_m, s->line_m);
-        ole_contact_element(m, x, &i, &j, c.N);
+        ole_wire_element(m, s->ncw > 1 ? p % s->ncw : 0, x, &i, &j, c.N);
     }
     g->elem = i;
     g->dof[0] = m->nodes[i].dof_u; g->dof[1] = m->nodes[i].dof_r;
@@ -385,7 +387,8 @@ void ole_msys_droppers(ole_msys *ms, const double *q)
     memcpy(ms->du_q, q, sizeof(double) * (size_t)ms->N);   /* ms->du is B q at this q (setups reuse it) */
 }
 
-void ole_msys_pantograph_rhs(const ole_msys *ms, int p, double fc, const double *z, const double *zd, double *fz, double *fzd)
+void ole_msys_pantograph_rhs(const ole_msys *ms, int p, double t, double fc, const double *z, const double *zd, double *fz,
+                             double *fzd)
 {
     const ole_system *s = ms->s;
     const ole_panto_def *pd = &ms->m->desc.panto[p];
@@ -398,6 +401,7 @@ void ole_msys_pantograph_rhs(const ole_msys *ms, int p, double fc, const double 
         fz[o + i] = zd[o + i];
         below_prev = ds;
     }
+    if (s->base[p]) fzd[o + nm - 1] += ole_system_base_force(s, p, t) / pd->mass_kg[nm - 1];   /* the base's drive */
 }
 
 static void linear_rhs(const ole_msys *ms, const double *y, double *f)
@@ -424,7 +428,7 @@ static void contacts_rhs(ole_msys *ms, double t, const double *y, double *f)
         ms->act[ms->nd + k] = !s->moving_force && c.c.force_N > 0;
         fc[ole_system_contact_panto(s, k)] += c.c.force_N;
     }
-    for (int p = 0; p < ms->np; p++) ole_msys_pantograph_rhs(ms, p, fc[p], y + 2 * N, y + 2 * N + P, f + 2 * N, f + 2 * N + P);
+    for (int p = 0; p < ms->np; p++) ole_msys_pantograph_rhs(ms, p, t, fc[p], y + 2 * N, y + 2 * N + P, f + 2 * N, f + 2 * N + P);
 }
 
 void ole_msys_rhs(ole_msys *ms, double t, const double *y, double *f)
