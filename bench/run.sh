@@ -5,7 +5,7 @@
 # outputs (bench/route_output.c) and of a route against its length (bench/route.c, Newmark and
 # IDA); writes bench/results/<date>.csv, -membw.csv, -eigen.csv, -cache.csv, -modal.csv,
 # -modal-summary.csv, -accuracy.csv, -crossing.csv, -route-output.csv, -route.csv, -step.csv (the
-# step API's time per step, bench/step.c)
+# step API's time per step, bench/step.c), -wires.csv (bench/wires.sh)
 # and .png, and a .md with the machine described.  Quote ratios from one run:
 # the machine is shared.  (The no-allocation-in-the-loop check is tests/valgrind.sh.)
 set -eu
@@ -39,5 +39,7 @@ bash bench/modal.sh "$out"   # the modal path: eigen-solve, cache, side by side,
 { echo; echo "the step API (olesim.h, stepping from outside): each ole_step of the reference model's whole run timed, full Newmark 1 ms, one core: $(basename "$out")-step.csv"; echo;
   awk -F, 'NR == 1 { print "| case | km/h | steps | median us | 99th us | 99.9th us | worst us | 99.9th / 1 ms | allocations |"; print "|---|---|---|---|---|---|---|---|---|"; next }
            { printf "| %s | %s | %s | %s | %s | %s | %s | %.1f %% | %s |\n", $1, $3, $4, $5, $6, $7, $8, 100 * $10, $11 }' "$out-step.csv"; } >> "$out.md"
+bash bench/wires.sh "$out-wires"   # stitched against unstitched (OLESIM_BEFORE=PROGRAM: the reference against an earlier build)
+cat "$out-wires.md" >> "$out.md" && rm -f "$out-wires.md"
 cat "$out.md"
-echo "bench: wrote $out.csv, $out-membw.csv, $out-eigen.csv, $out-cache.csv, $out-modal.csv, $out-modal-summary.csv, $out-accuracy.csv, $out-crossing.csv, $out-route-output.csv, $out-route.csv, $out-step.csv and $out.md"
+echo "bench: wrote $out.csv, $out-membw.csv, $out-eigen.csv, $out-cache.csv, $out-modal.csv, $out-modal-summary.csv, $out-accuracy.csv, $out-crossing.csv, $out-route-output.csv, $out-route.csv, $out-step.csv, $out-wires.csv and $out.md"

@@ -17,7 +17,7 @@ static const char *const ACCEPT_RUN[] = { "--speed KMH", A_RUNOPTS, A_MODAL, "--
 static const char *const ACCEPT_VALIDATE[] = { "--json FILE", A_RUNOPTS, A_MODAL, "--allow-short-window", "--quiet", "--no-plots", NULL };
 static const char *const ACCEPT_STATIC[] = { "--csv FILE", "--set KEY=VALUE", NULL };
 static const char *const ACCEPT_MODES[] = { "--count N", "--fmax HZ", "--csv FILE", "--set KEY=VALUE", NULL };
-static const char *const ACCEPT_ELASTICITY[] = { "--span K", "--force N", "--csv FILE", "--set KEY=VALUE", NULL };
+static const char *const ACCEPT_ELASTICITY[] = { "--span K", "--force N", "--wire NAME", "--csv FILE", "--set KEY=VALUE", NULL };
 static const char *const ACCEPT_SET[] = { "--set KEY=VALUE", NULL };
 static const char *const ACCEPT_OWN[] = { NULL };   /* sweep, montecarlo, compare, rainflow: their own parsers */
 
@@ -83,9 +83,11 @@ static const cmd_help COMMANDS[] = {
       O_SET,
       ACCEPT_MODES, 1 },
     { "elasticity",
-      "  olesim elasticity MODEL [--span K] [--force N] [--csv FILE] [--set KEY=VALUE]...\n",
+      "  olesim elasticity MODEL [--span K] [--force N] [--wire NAME] [--csv FILE] [--set KEY=VALUE]...\n",
       "  --span K              the span, counted from 1 (default the middle one, (spans + 1) / 2)\n"
       "  --force N             the static upward force, N (default 100)\n"
+      "  --wire NAME           the elasticity of that wire (catenary.wires[].name, or messenger), where it runs;\n"
+      "                        default the contact wire (twin contact wires: the force shared, their mean uplift)\n"
       "  --csv FILE            write x_m,elasticity_mm_N every 0.5 m to FILE\n"
       O_SET,
       ACCEPT_ELASTICITY, 1 },

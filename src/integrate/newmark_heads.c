@@ -26,10 +26,10 @@ void ole_nm_heads_state(const ole_nm_heads *h, const ole_system *s, int predict,
     }
 }
 
-void ole_nm_heads_rows(const ole_nm_heads *h, const ole_system *s, int nc, int nq, const double *fc, const double *z,
-                       double *D, double *db)
+void ole_nm_heads_rows(const ole_nm_heads *h, const ole_system *s, int nct, const int *ct_panto, int nq, const double *fc,
+                       const double *z, double *D, double *db)
 {
-    int np = s->np, P = s->P, o = nc * np;
+    int np = s->np, P = s->P, o = nct;
     for (int p = 0; p < np; p++) {
         if (!outside(h, p)) continue;
         int a = s->zoff[p], end = p + 1 < np ? s->zoff[p + 1] : P;
@@ -40,7 +40,7 @@ void ole_nm_heads_rows(const ole_nm_heads *h, const ole_system *s, int nc, int n
         }
         if (h->mode[p] == OLE_HEAD_FORCE) continue;
         double c = h->mode[p] == OLE_HEAD_COMPLIANT ? h->compliance_m_N[p] : 0.0;
-        for (int k = 0; k < nc; k++) D[(size_t)(o + a) * nq + k * np + p] = -c;   /* l_k: the force's decrement */
+        for (int k = 0; k < nct; k++) if (ct_panto[k] == p) D[(size_t)(o + a) * nq + k] = -c;   /* l_k: the force's decrement */
         db[o + a] = h->z_m[p] - c * fc[p] - z[a];
     }
 }
