@@ -6,7 +6,8 @@
 # outputs (bench/route_output.c) and of a route against its length (bench/route.c, Newmark and
 # IDA); writes bench/results/<date>.csv, -membw.csv, -eigen.csv, -cache.csv, -modal.csv,
 # -modal-summary.csv, -accuracy.csv, -crossing.csv, -cms.csv, -cms-summary.csv, -cms-basis.csv, -cms-long.csv,
-# -cms-profile.csv, -route-output.csv, -route.csv, -step.csv (the step API's time per step, bench/step.c)
+# -cms-profile.csv, -route-output.csv, -route.csv, -step.csv (the step API's time per step, bench/step.c),
+# -wires.csv (bench/wires.sh)
 # and .png, and a .md with the machine described.  Quote ratios from one run:
 # the machine is shared.  (The no-allocation-in-the-loop check is tests/valgrind.sh.)
 set -eu
@@ -41,5 +42,7 @@ bash bench/cms.sh "$out"     # component modes: the targets, basis cost against 
 { echo; echo "the step API (olesim.h, stepping from outside): each ole_step of the reference model's whole run timed, full Newmark 1 ms, one core: $(basename "$out")-step.csv"; echo;
   awk -F, 'NR == 1 { print "| case | km/h | steps | median us | 99th us | 99.9th us | worst us | 99.9th / 1 ms | allocations |"; print "|---|---|---|---|---|---|---|---|---|"; next }
            { printf "| %s | %s | %s | %s | %s | %s | %s | %.1f %% | %s |\n", $1, $3, $4, $5, $6, $7, $8, 100 * $10, $11 }' "$out-step.csv"; } >> "$out.md"
+bash bench/wires.sh "$out-wires"   # stitched against unstitched (OLESIM_BEFORE=PROGRAM: the reference against an earlier build)
+cat "$out-wires.md" >> "$out.md" && rm -f "$out-wires.md"
 cat "$out.md"
-echo "bench: wrote $out.csv, $out-membw.csv, $out-eigen.csv, $out-cache.csv, $out-modal.csv, $out-modal-summary.csv, $out-accuracy.csv, $out-crossing.csv, $out-cms*.csv, $out-route-output.csv, $out-route.csv, $out-step.csv and $out.md"
+echo "bench: wrote $out.csv, $out-membw.csv, $out-eigen.csv, $out-cache.csv, $out-modal.csv, $out-modal-summary.csv, $out-accuracy.csv, $out-crossing.csv, $out-cms*.csv, $out-route-output.csv, $out-route.csv, $out-step.csv, $out-wires.csv and $out.md"

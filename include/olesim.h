@@ -94,14 +94,56 @@ typedef struct {
     int n_droppers;
     double dropper_x_m[OLE_MAX_DROPPERS];     /* from the span's first mast, strictly inside, increasing */
     double presag_m[OLE_MAX_DROPPERS];        /* designed contact-wire sag below the chord at each dropper (down +) */
+    double presag_ratio;                      /* the sag's parabola 4 r L (x/L)(1 - x/L) (mid-span sag / length), which
+                                                 gave presag_m; 0: presag_m is the table (between the droppers, and at
+                                                 stitch droppers and hangers, the profile is linear in it, 0 at the masts) */
     double dropper_len_m[OLE_MAX_DROPPERS];   /* unstretched length override, NAN = computed (a fault) */
     int dropper_missing[OLE_MAX_DROPPERS];    /* 1 = absent (broken / missing) in the dynamic model */
+    int n_hangers;                            /* compound catenary: hangers from the auxiliary messenger to the contact
+                                                 wire, from the span's first mast, strictly inside, increasing */
+    double hanger_x_m[OLE_MAX_DROPPERS];
+    unsigned stitch_mask;                     /* bit i: extra wire i (a stitch wire, ole_xwire_def) hangs at this span's
+                                                 first mast */
 } ole_span_def;
 
-typedef enum { OLE_WIRE_CONTACT = 0, OLE_WIRE_MESSENGER = 1 } ole_wire_id;
+/* a wire of the description: the contact wire and the messenger, then the extra wires */
+typedef enum { OLE_WIRE_CONTACT = 0, OLE_WIRE_MESSENGER = 1, OLE_WIRE_EXTRA = 2 } ole_wire_id;
+typedef enum { OLE_ROLE_CONTACT = 0, OLE_ROLE_MESSENGER, OLE_ROLE_STITCH, OLE_ROLE_AUXILIARY } ole_wire_role;
+
+/* droppers of one kind: tension only, stiffness k or EA (then k = EA / unstretched length), self weight
+ * (lumped half at each end) and the clamps at the lower and upper wire */
+typedef struct {
+    double stiffness_N_m;     /* > 0, or 0 with axial_stiffness_N */
+    double axial_stiffness_N; /* EA (N), or 0 */
+    double mass_kg_m;
+    double clamp_lower_kg, clamp_upper_kg;
+} ole_dropper_def;
+
+/* a wire beyond the contact wire and the messenger (the model file's catenary.wires):
+ *  - OLE_ROLE_CONTACT: a twin contact wire, beside the contact wire (2-D: at the same x), held by the
+ *    same dropper clamps and steady arms (its vertical displacement shared there); its own penalty contact;
+ *  - OLE_ROLE_STITCH: a stitch wire at each support it is given for, from before_m before the support to
+ *    after_m after it, its ends clamped to the messenger (vertical displacement shared), with its stitch
+ *    droppers to the contact wire;
+ *  - OLE_ROLE_AUXILIARY: the auxiliary messenger of a compound catenary, anchored at both line ends, hung
+ *    from the messenger by the span droppers (spans[].droppers_m) and carrying the contact wire by the
+ *    hangers (spans[].hangers_m); designed height_m above the contact wire's designed profile. */
+#define OLE_MAX_XWIRES 8
+#define OLE_MAX_STITCH_DROPPERS 8
+typedef struct {
+    char name[32];                                    /* its name in the model file (catenary.wires[].name) */
+    ole_wire_role role;
+    ole_wire_def wire;
+    double before_m, after_m;                         /* stitch: clamps on the messenger (m from the support) */
+    int n_droppers;                                   /* stitch: its droppers, from the support (m; - before, + after) */
+    double dropper_m[OLE_MAX_STITCH_DROPPERS];
+    ole_dropper_def droppers;                         /* stitch: its droppers; auxiliary: the hangers */
+    double height_m;                                  /* auxiliary: above the contact wire's designed profile */
+} ole_xwire_def;
 
 typedef struct {
-    ole_wire_id wire;
+    int wire;                 /* OLE_WIRE_CONTACT, OLE_WIRE_MESSENGER or OLE_WIRE_EXTRA + i (ole_desc.xwires[i];
+                                 a stitch wire: the one at the support around x_m) */
     double x_m;               /* absolute position along the line */
     double mass_kg;           /* >= 0 */
     double stiffness_N_m;     /* >= 0: vertical spring to ground at the mass (a section insulator's or
@@ -181,11 +223,14 @@ typedef struct {
     double last_contact_lift_m;       /* the last mast's, as ole_span_def.contact_lift_m (0: last_mast_height_m - encumbrance_m) */
     double encumbrance_m;             /* messenger above contact wire at masts */
     ole_wire_def contact, messenger;
+    char contact_name[32], messenger_name[32]; /* their names in catenary.wires ("": contact, messenger) */
     double dropper_stiffness_N_m;     /* tension only */
     double dropper_axial_stiffness_N; /* EA (N); > 0: each dropper's stiffness is EA / its unstretched length
                                          (then dropper_stiffness_N_m is 0 and the model sets each one) */
     double dropper_mass_kg_m;         /* self weight, lumped half at each end */
     double clamp_contact_kg, clamp_messenger_kg;
+    int n_xwires;                     /* wires beyond the contact wire and the messenger */
+    ole_xwire_def xwires[OLE_MAX_XWIRES];
     double steady_arm_mass_kg;        /* at each inner mast, on the contact wire */
     double steady_arm_stiffness_N_m;  /* vertical, 0 = none (the arm then only holds the wire statically) */
     double messenger_support_stiffness_N_m; /* 0 = vertically fixed */
@@ -215,6 +260,7 @@ typedef struct {
     double cw_area_m2, cw_fibre_m, cw_E_Pa;   /* contact wire's section for its stress: area, distance to the
                                                  extreme (bottom) fibre, Young's modulus */
     double msg_area_m2, msg_fibre_m, msg_E_Pa; /* the messenger's, for its stress at the supports */
+    double sw_area_m2, sw_fibre_m, sw_E_Pa;    /* the stitch wires', for their stress at their clamps, droppers, supports */
     ole_sn_def dropper_sn, cw_sn;     /* S-N curves of the droppers (N) and the contact wire (MPa) */
     /* wear index (optional section `wear:`) */
     double wear_bin_m;                /* position bin (m), default 0.5 */
@@ -269,21 +315,47 @@ void ole_csc_mul(const ole_csc *A, const double *x, double *y);
 
 /* ---------------------------------------------------------------- model */
 typedef struct {
-    int wire;          /* ole_wire_id */
+    int wire;          /* index into ole_model.wires */
     double x_m;
     int dof_u, dof_r;  /* global DOF of displacement / rotation, -1 if constrained */
+    int tie;           /* the node whose vertical displacement this one shares (a clamp: a stitch wire's end on the
+                          messenger, a twin contact wire at a dropper clamp or steady arm); itself otherwise */
 } ole_node;
 
+/* a wire of the compiled model: the description's wires, a stitch wire once per support it hangs at.
+ * Order: the contact wires first (the contact wire, then a twin), then the messenger, then the rest. */
+typedef enum { OLE_END_ANCHORED = 0, OLE_END_SUPPORT, OLE_END_CLAMPED } ole_end_kind;
 typedef struct {
-    int span;               /* span index */
-    int k;                  /* index within span */
+    char name[32];
+    int role;               /* ole_wire_role */
+    int def;                /* its description: OLE_WIRE_CONTACT, OLE_WIRE_MESSENGER, OLE_WIRE_EXTRA + i */
+    ole_wire_def w;
+    double x0_m, x1_m;      /* extent */
+    int end[2];             /* ole_end_kind at x0_m and x1_m: anchored (vertically fixed), on the mast's support
+                               (the messenger), clamped to another wire (vertical displacement shared) */
+    int end_wire[2];        /* clamped: that wire; -1 */
+    int mast;               /* a stitch wire: the support it hangs at; -1 */
+    int first, end_node;    /* its nodes: [first, end_node) */
+    double height_m;        /* auxiliary: designed height above the contact wire's profile */
+} ole_model_wire;
+
+enum { OLE_DROPPER_SPAN = 0, OLE_DROPPER_STITCH, OLE_DROPPER_HANGER };
+typedef struct {
+    int span;               /* span index (a stitch dropper: the span it lies in) */
+    int k;                  /* index within span (a stitch dropper: within its stitch wire) */
     double x_m;             /* absolute */
-    int node_c, node_m;     /* contact / messenger node */
+    double xs_m;            /* from its span's first mast */
+    int node_c, node_m;     /* lower / upper node (the contact wire's / the messenger's in a simple catenary) */
     double stiffness_N_m;
     double static_force_N;  /* tension in the static equilibrium */
     double length_m;        /* unstretched length (computed or override) */
     double static_len_m;    /* stretched length in equilibrium = height difference */
     int missing;
+    int kind;               /* OLE_DROPPER_SPAN, _STITCH (to a stitch wire), _HANGER (compound: auxiliary to contact) */
+    int wire_lo, wire_up;   /* the wires it joins (ole_model.wires) */
+    int mast;               /* a stitch dropper: its stitch wire's support; -1 */
+    double presag_m;        /* the designed sag of the contact wire's profile below the chord there */
+    ole_dropper_def def;    /* stiffness or EA, self weight, clamp masses */
 } ole_dropper;
 
 /* the random geometry of a compiled model as realized from its description's random_geometry
@@ -304,13 +376,19 @@ typedef struct ole_rgeom {
 
 typedef struct ole_model {
     ole_desc desc;                /* copy (owns its arrays) */
+    int n_wires;
+    ole_model_wire *wires;        /* ole_model_wire: the contact wires first */
+    int n_cw;                     /* contact wires (1, or 2: twin contact wires): wires 0 .. n_cw - 1 */
+    int wire_msg;                 /* the messenger's index in wires */
     int n_nodes;
-    ole_node *nodes;              /* contact wire nodes first (increasing x), then messenger */
-    int n_nodes_c;                /* nodes on the contact wire */
+    ole_node *nodes;              /* wire by wire in the order of wires, each by increasing x: the contact wires'
+                                     nodes first, then the messenger's, then the other wires' */
+    int n_nodes_c;                /* nodes on the contact wires */
     int n_dof;                    /* free catenary DOFs ("unknowns") */
     int n_masts;
     double *mast_x_m;             /* n_masts */
     int *mast_node_c;             /* contact-wire node at each mast */
+    int *mass_node;               /* desc.n_masses: the node of each extra lumped mass */
     int n_droppers;
     ole_dropper *droppers;
     /* sparse matrices on the free DOFs, droppers taut; same pattern */
@@ -320,6 +398,7 @@ typedef struct ole_model {
     double *steady_arm_force_N;   /* n_masts: static upward force the steady arm exerts (0 at end masts) */
     double *support_reaction_N;   /* n_masts: messenger support reactions */
     double contact_end_reaction_N[2];
+    double *end_reaction_N;       /* 2 n_wires: the vertical reaction at each end of each wire where anchored (0 elsewhere) */
     double total_weight_N;        /* wires, clamps, arms, masses */
     int *keep;                    /* 2*n_nodes: full DOF -> free DOF, -1 constrained */
     double wave_speed_m_s;
@@ -337,7 +416,12 @@ void ole_model_free(ole_model *m);
 /* contact-wire element containing x: returns the node pair index (into nodes) and
  * Hermite shape values N[4] for (u_i, r_i, u_j, r_j) and the element length */
 int ole_contact_element(const ole_model *m, double x_m, int *ni, int *nj, double N[4]);
-/* displacement (from static) of a wire at x, from a DOF vector */
+/* the same on any wire (an index into ole_model.wires) */
+int ole_wire_element(const ole_model *m, int wire, double x_m, int *ni, int *nj, double N[4]);
+/* the description's wire (OLE_WIRE_CONTACT, OLE_WIRE_MESSENGER, OLE_WIRE_EXTRA + i) of a model wire's name, or
+ * of "contact" / "messenger"; -1 none */
+int ole_model_wire_def(const ole_model *m, const char *name);
+/* displacement (from static) of a wire (an index into ole_model.wires) at x, from a DOF vector */
 double ole_wire_disp(const ole_model *m, int wire, double x_m, const double *u);
 
 /* ---------------------------------------------------------------- eigen */
@@ -465,6 +549,7 @@ typedef struct {
     double t_s, x_m;            /* time, position of the event (dropper / contact point) */
     int kind;                   /* OLE_EV_* */
     int index;                  /* dropper or pantograph index */
+    int wire;                   /* a contact event: the contact wire (0; twin contact wires 0 or 1) */
 } ole_event;
 
 typedef struct {
@@ -473,10 +558,13 @@ typedef struct {
     double sample_hz;
     double *t_s;                /* n_samples */
     double *x_m;                /* n_panto x n_samples (pantograph p at [p * n_samples + k]) */
-    double *force_N;            /* contact force, unfiltered */
+    double *force_N;            /* contact force, unfiltered (on twin contact wires: the sum of the two) */
     double *force_filt_N;       /* filtered (post-processing) */
     double *head_m;             /* head height (absolute) */
-    double *wire_m;             /* contact-wire displacement from static at the contact point */
+    double *wire_m;             /* contact-wire displacement from static at the contact point (twin contact wires: their mean) */
+    int n_cw;                   /* contact wires (ole_model.n_cw) */
+    double *wire_force_N;       /* n_cw > 1: (n_panto n_cw) x n_samples, each contact wire's share of the force
+                                   (pantograph p, wire w at [(p * n_cw + w) * n_samples + k]); NULL with one */
     double *uplift_m;           /* n_masts x n_samples: contact-wire displacement at every mast */
     ole_event *events;          /* logged events (capacity fixed before the run) */
     size_t n_events, cap_events;
@@ -505,11 +593,16 @@ typedef struct {
     double *support_N;          /* n_masts x n_samples: messenger support's vertical reaction (up +) */
     double *arm_N;              /* n_masts x n_samples: steady arm's vertical force on the contact wire (up +; 0 at end masts) */
     int n_sloc, *sloc_node;     /* contact-wire stress locations (stress.c: dropper clamps, then steady arms): nodes */
+    int *sloc_what;             /* n_sloc: the dropper whose clamp it is (index into ole_model.droppers), or -1 - mast */
+    int n_xloc, *xloc_node;     /* stitch-wire stress locations (stress.c: clamps, dropper clamps, supports): nodes */
+    int *xloc_what;             /* n_xloc: OLE_SLOC_CLAMP, _DROPPER, _SUPPORT (0, 1, 2) */
+    double *xw_kappa;           /* n_xloc x n_samples: the stitch wires' curvature there (1/m, static + dynamic) */
     double *cw_kappa;           /* n_sloc x n_samples: contact-wire curvature w'' there (1/m, static + dynamic) */
     int *msg_node;              /* n_masts: the messenger's node at each support (-1: none) */
     double *msg_kappa;          /* n_masts x n_samples: the messenger's curvature there (1/m, static + dynamic) */
-    double *kappa0;             /* n_sloc + n_masts: the static curvature at the stress locations, then at the messenger's
-                                   supports (1/m; line_forces.c, once before the time loop) */
+    double *kappa0;             /* n_sloc + n_masts + n_xloc: the static curvature at the stress locations, then at the
+                                   messenger's supports, then at the stitch wires' locations (1/m; line_forces.c, once
+                                   before the time loop) */
     int *sup_dof;               /* n_masts x OLE_SUP_ROW: free DOFs of each support's dynamic reaction (ole_support_functionals: a fixed support's row of K, or -k_s at a spring's DOF; -1: unused) */
     double *sup_k;              /* n_masts x OLE_SUP_ROW: their coefficients (N/m) */
     int modes_cache;            /* modal run: OLE_MODES_CACHE_OFF / _MISS / _HIT / _STALE (an invalid entry recomputed) / _FOREIGN */
@@ -545,6 +638,11 @@ int ole_output_prepare(const char *dir, char *err, size_t errlen);
 /* e(x) = uplift / force (m/N) at x0, x0 + step, ... <= x1 (at most n_max points) */
 int ole_elasticity(const ole_model *m, double x0, double x1, double step, double force_N,
                    double *x_out, double *e_out, int n_max, int *n_out, char *err, size_t errlen);
+/* the same on a wire of the description (OLE_WIRE_CONTACT: the contact wires, twin ones sharing the force
+ * equally, their mean uplift; OLE_WIRE_MESSENGER; OLE_WIRE_EXTRA + i: that wire, at the points where it
+ * runs: a stitch wire's only within its extents) */
+int ole_elasticity_on(const ole_model *m, int def, double x0, double x1, double step, double force_N,
+                      double *x_out, double *e_out, int n_max, int *n_out, char *err, size_t errlen);
 /* (max - min) / (max + min) */
 double ole_uniformity(const double *e, int n);
 

@@ -158,21 +158,16 @@ static int simulate(const ole_model *m, const ole_run_opts *o, ole_results *r)
     return rc;
 }
 
-/* every interior mode kept: CMS Newmark is the full Newmark in other coordinates (the trapezoidal rule is
- * invariant under a change of basis, the laws read exact rows of T), through droppers going slack and
- * contact: every recorded quantity and every event agree to round-off */
-TEST(cms_newmark_all_modes_is_full_newmark)
+/* d's CMS Newmark run with every interior mode kept against its full Newmark run: the same (contact force,
+ * droppers, supports, uplift, curvatures of the contact wire, the messenger and the stitch wires, events);
+ * n_cls components */
+static void all_modes_newmark(ole_desc *d, int n_cls, const char *what)
 {
-    ole_desc d;
-    fx_reference_spans(&d, 3);
-    d.element_max_m = 1.0;
-    d.speed_kmh = 300;
-    d.window_m[0] = 60; d.window_m[1] = 120;
-    ole_model *m = fx_compile(&d);
+    ole_model *m = fx_compile(d);
     CHECK(m != NULL);
-    if (!m) { ole_desc_free(&d); return; }
+    if (!m) return;
     ole_run_opts o;
-    ole_run_opts_default(&d, &o);
+    ole_run_opts_default(d, &o);
     o.integrator = OLE_INT_NEWMARK;
     ole_results rf, rc;
     CHECK(simulate(m, &o, &rf) == 0);
@@ -180,23 +175,74 @@ TEST(cms_newmark_all_modes_is_full_newmark)
     o.fmax_hz = 1e9;
     CHECK(simulate(m, &o, &rc) == 0);
     size_t ns = rf.n_samples, nm = (size_t)m->n_masts;
-    CHECK(rc.n_samples == ns);
+    CHECK(rc.n_samples == ns && rc.n_xloc == rf.n_xloc);
     double fmx = fx_max_abs(rf.force_N, ns), df = fx_max_abs_diff(rf.force_N, rc.force_N, ns);
     double dd = fx_max_abs_diff(rf.dropper_N, rc.dropper_N, ns * (size_t)rf.n_live);
     double dsup = fx_max_abs_diff(rf.support_N, rc.support_N, ns * nm), dup = fx_max_abs_diff(rf.uplift_m, rc.uplift_m, ns * nm);
     double dk = fx_max_abs_diff(rf.cw_kappa, rc.cw_kappa, ns * (size_t)rf.n_sloc), dm = fx_max_abs_diff(rf.msg_kappa, rc.msg_kappa, ns * nm);
+    double dx = fx_max_abs_diff(rf.xw_kappa, rc.xw_kappa, ns * (size_t)rf.n_xloc), xmx = fx_max_abs(rf.xw_kappa, ns * (size_t)rf.n_xloc);
     long slack = rf.ev_count[OLE_EV_DROPPER_SLACK];
-    NOTE("contact force max %.1f N, CMS - full %.1e N; droppers %.1e N, supports %.1e N, uplift %.1e m, curvatures %.1e / %.1e 1/m; "
-         "slack events %ld / %ld, contact losses %ld / %ld", fmx, df, dd, dsup, dup, dk, dm, slack,
-         rc.ev_count[OLE_EV_DROPPER_SLACK], rf.ev_count[OLE_EV_CONTACT_LOSS], rc.ev_count[OLE_EV_CONTACT_LOSS]);
+    NOTE("%s: contact force max %.1f N, CMS - full %.1e N; droppers %.1e N, supports %.1e N, uplift %.1e m, curvatures %.1e / %.1e 1/m; "
+         "stitch wires' curvatures (%d locations, max %.1e 1/m) %.1e 1/m; slack events %ld / %ld, contact losses %ld / %ld; %d components",
+         what, fmx, df, dd, dsup, dup, dk, dm, rf.n_xloc, xmx, dx, slack, rc.ev_count[OLE_EV_DROPPER_SLACK],
+         rf.ev_count[OLE_EV_CONTACT_LOSS], rc.ev_count[OLE_EV_CONTACT_LOSS], rc.cms_components);
     CHECK(slack > 10);   /* the case is non-linear */
     CHECK(df < 1e-7 * fmx);
-    CHECK(dd < 1e-6 && dsup < 1e-6 && dup < 1e-11 && dk < 1e-9 && dm < 1e-9);
+    CHECK(dd < 1e-6 && dsup < 1e-6 && dup < 1e-11 && dk < 1e-9 && dm < 1e-9 && dx < 1e-9);
     for (int k = 0; k < OLE_EV_KINDS; k++) CHECK(rc.ev_count[k] == rf.ev_count[k]);
-    CHECK(rc.n_modes + rc.cms_interface == m->n_dof && rc.cms_components == 1);
+    CHECK(rc.n_modes + rc.cms_interface == m->n_dof && rc.cms_components == n_cls);
     ole_results_free(&rf);
     ole_results_free(&rc);
     ole_model_free(m);
+}
+
+/* every interior mode kept: CMS Newmark is the full Newmark run, slack droppers and contact losses included */
+TEST(cms_newmark_all_modes_is_full_newmark)
+{
+    ole_desc d;
+    fx_reference_spans(&d, 3);
+    d.element_max_m = 1.0;
+    d.speed_kmh = 300;
+    d.window_m[0] = 60; d.window_m[1] = 120;
+    all_modes_newmark(&d, 1, "reference spans");
+    ole_desc_free(&d);
+}
+
+/* a stitch wire at each inner mast (18 m, a stitch dropper 4.5 m either side): its DOFs at the mast are
+ * that mast's interface, its two halves inside the adjacent spans' components; with every mode kept CMS
+ * is the full run, its curvatures included; spans 1 and 3 (one stitch half each) differ from each other */
+TEST(cms_stitch_wire)
+{
+    ole_desc d;
+    fx_reference_spans(&d, 3);
+    d.element_max_m = 1.0;
+    d.speed_kmh = 300;
+    d.window_m[0] = 60; d.window_m[1] = 120;
+    const double xs[2] = { -4.5, 4.5 };
+    fx_stitch(&d, 9.0, 9.0, 2, xs, 2800, 0.31, 9.7);
+    ole_model *m = fx_compile(&d);
+    CHECK(m != NULL);
+    if (!m) { ole_desc_free(&d); return; }
+    ole_system s;
+    ole_cms c;
+    CHECK(build(m, 1e9, 1, &s, &c) == 0);
+    int at_mast = 0, inside = 0, wrong = 0;
+    for (int i = 0; i < m->n_nodes; i++) {
+        const ole_node *nd = &m->nodes[i];
+        if (m->wires[nd->wire].role != OLE_ROLE_STITCH || nd->dof_r < 0) continue;
+        int mast = -1;
+        for (int j = 1; j + 1 < m->n_masts; j++) if (fabs(nd->x_m - m->mast_x_m[j]) < 1e-9) mast = j;
+        int span = c.dof_span[nd->dof_r];
+        if (mast >= 0) { at_mast++; wrong += span != -1; }
+        else { inside++; wrong += span < 0 || !(nd->x_m > m->mast_x_m[span] && nd->x_m < m->mast_x_m[span + 1]); }
+    }
+    NOTE("stitch wires: %d nodes at the masts (interface), %d inside spans, %d misplaced; %d components", at_mast, inside, wrong, c.n_cls);
+    CHECK(at_mast == 2 && inside > 30 && wrong == 0);
+    CHECK(c.n_cls == 3);
+    ole_cms_free(&c);
+    ole_system_free(&s);
+    ole_model_free(m);
+    all_modes_newmark(&d, 3, "stitched spans");
     ole_desc_free(&d);
 }
 

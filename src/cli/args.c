@@ -167,6 +167,7 @@ static const opt_def OPTS[] = {
     { "--count", 1, set_count, F(count) },
     { "--span", 1, set_count, F(span) },
     { "--force", 1, set_positive, F(force_N) },
+    { "--wire", 1, set_text, F(wire) },
 };
 #undef F
 #define N_OPTS ((int)(sizeof OPTS / sizeof OPTS[0]))

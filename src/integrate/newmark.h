@@ -25,6 +25,8 @@ typedef void (*ole_nm_event_fn)(void *ctx, int k, double t, const double *y, int
 void ole_nm_events(ole_nm *w, int k, double t0, ole_nm_event_fn fn, void *ctx);
 /* catenary k's full-layout state at t0 + th h within the last step (th near 1: the new state) */
 const double *ole_nm_state(ole_nm *w, int k, double th);
+/* catenary k's full-layout state at the last step's start (end 0) or end (end 1) */
+const double *ole_nm_y(const ole_nm *w, int k, int end);
 /* after the samples of a step: the new state becomes the old */
 void ole_nm_accept(ole_nm *w, double t1);
 double ole_nm_step_s(const ole_nm *w);
@@ -46,10 +48,10 @@ void ole_nm_set_heads(ole_nm *w, const ole_nm_heads *h);
 /* newmark_heads.c: the pantograph state z = [z (P), zd (P)] and accelerations za of the pantographs moved from
  * outside: the head at its predictor (predict) or as solved, with its given velocity; the rest at rest */
 void ole_nm_heads_state(const ole_nm_heads *h, const ole_system *s, int predict, double *z, double *za);
-/* their rows of the condensed system (nq unknowns: nc catenaries' contacts np each, then the P pantograph
- * masses) in place of the chains': the head's end-of-step condition, given the contact forces fc (summed
- * over the catenaries) and the head's displacement z of the current iterate */
-void ole_nm_heads_rows(const ole_nm_heads *h, const ole_system *s, int nc, int nq, const double *fc, const double *z,
-                       double *D, double *db);
+/* their rows of the condensed system (nq unknowns: the catenaries' nct contacts, contact k pantograph ct_panto[k]'s,
+ * then the P pantograph masses) in place of the chains': the head's end-of-step condition, given the contact forces fc
+ * (summed over the catenaries) and the head's displacement z of the current iterate */
+void ole_nm_heads_rows(const ole_nm_heads *h, const ole_system *s, int nct, const int *ct_panto, int nq, const double *fc,
+                       const double *z, double *D, double *db);
 
 #endif

@@ -43,6 +43,10 @@ int ole_step_open(const ole_model *m, const ole_step_opts *so, ole_stepper **out
 {
     *out = NULL;
     if (m->desc.n_panto < 1) { snprintf(err, errlen, "the model has no pantograph (pantographs: is empty)"); return OLE_EINPUT; }
+    if (m->n_cw > 1) {   /* a head's contact here is one contact (system.h): twin contact wires have two */
+        snprintf(err, errlen, "the step API takes a catenary with one contact wire (this one has %d)", m->n_cw);
+        return OLE_EINPUT;
+    }
     ole_stepper *st = calloc(1, sizeof *st);
     if (!st) { snprintf(err, errlen, "out of memory"); return OLE_ENUM; }
     st->m = m;

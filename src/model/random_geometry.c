@@ -92,11 +92,12 @@ int ole_rgeom_after_mesh(ole_model *m, char *err, size_t errlen)
     ole_rng rng;
     double ss = 0.0;
     ole_rng_seed(&rng, g->seed, OLE_STREAM_DROPPER_LENGTH);
-    for (int i = 0; i < m->n_droppers && g->dropper_length_sd_m > 0; i++) {
+    int nd = n_droppers_of(&m->desc);   /* the span droppers, in order (stitch droppers and hangers: as designed) */
+    for (int i = 0; i < nd && g->dropper_length_sd_m > 0; i++) {
         r->dropper_dlen_m[i] = g->dropper_length_sd_m * ole_rng_gauss(&rng);
         ss += r->dropper_dlen_m[i] * r->dropper_dlen_m[i];
     }
-    r->dlen_rms_m = m->n_droppers ? sqrt(ss / m->n_droppers) : 0.0;
+    r->dlen_rms_m = nd ? sqrt(ss / nd) : 0.0;
     ss = 0.0;
     ole_rng_seed(&rng, g->seed, OLE_STREAM_SUPPORT_HEIGHT);
     for (int s = 0; s < m->n_masts && g->support_height_sd_m > 0; s++) {
@@ -143,18 +144,20 @@ int ole_rgeom_install_droppers(ole_model *m, char *err, size_t errlen)
     const ole_rgeom *r = m->rg;
     const ole_desc *d = &m->desc;
     if (!r) return OLE_OK;
-    for (int i = 0; i < m->n_droppers; i++) {
+    for (int i = 0, j = -1; i < m->n_droppers; i++) {   /* j: the span dropper's index (span by span, as drawn) */
         ole_dropper *dr = &m->droppers[i];
+        if (dr->kind != OLE_DROPPER_SPAN) continue;                       /* stitch droppers and hangers: as designed */
+        j++;
         if (!isnan(d->spans[dr->span].dropper_len_m[dr->k])) continue;   /* a fault's length: as given */
         double sm = m->y_static[2 * dr->node_m + 1], sc = m->y_static[2 * dr->node_c + 1];
-        double L = dr->length_m + r->dropper_dlen_m[i] - ole_rgeom_installed_m(m, dr->x_m) - (sm - sc) * r->dropper_dx_m[i];
+        double L = dr->length_m + r->dropper_dlen_m[j] - ole_rgeom_installed_m(m, dr->x_m) - (sm - sc) * r->dropper_dx_m[j];
         if (!(L > 0)) {
             OLE_ERR(err, errlen, "random geometry: dropper %d of span %d (x = %.3f m) gets an installed length of %g m "
                     "(catenary.random_geometry: its errors exceed the dropper's length)", dr->k + 1, dr->span + 1, dr->x_m, L);
             return OLE_EINPUT;
         }
         dr->length_m = L;
-        if (d->dropper_axial_stiffness_N > 0) dr->stiffness_N_m = d->dropper_axial_stiffness_N / L;
+        if (dr->def.axial_stiffness_N > 0) dr->stiffness_N_m = dr->def.axial_stiffness_N / L;
     }
     return OLE_OK;
 }
@@ -169,8 +172,8 @@ int ole_rgeom_surface(ole_model *m, char *err, size_t errlen)
     if (!xh || !r->surf_m) { free(xh); OLE_ERR(err, errlen, "out of memory"); return OLE_ENUM; }
     for (int s = 0, i = 0; s < m->n_masts; s++) {       /* held points in order: masts and the droppers between */
         xh[nh++] = m->mast_x_m[s];
-        for (; i < m->n_droppers && m->droppers[i].span == s; i++)
-            if (!m->droppers[i].missing) xh[nh++] = m->droppers[i].x_m;
+        for (; i < m->n_droppers && m->droppers[i].span == s; i++)   /* those that hold the contact wire */
+            if (!m->droppers[i].missing && m->droppers[i].wire_lo == 0) xh[nh++] = m->droppers[i].x_m;
     }
     for (int64_t k = 0, j = 0; k < r->n; k++) {          /* h - its linear interpolation between them */
         double x = (double)k * r->dx_m;

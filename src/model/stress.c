@@ -42,12 +42,40 @@ double ole_node_curvature(const ole_model *m, int i, const double *u)
     return n ? sum / n : 0.0;
 }
 
-int ole_stress_nodes(const ole_model *m, int *nodes)
+int ole_stress_nodes(const ole_model *m, int *nodes, int *what)
 {
     int n = 0;
     for (int i = 0; i < m->n_droppers; i++)
-        if (!m->droppers[i].missing) { if (nodes) nodes[n] = m->droppers[i].node_c; n++; }
-    for (int s = 1; s + 1 < m->n_masts; s++) { if (nodes) nodes[n] = m->mast_node_c[s]; n++; }
+        if (!m->droppers[i].missing && m->droppers[i].wire_lo == 0) {
+            if (nodes) nodes[n] = m->droppers[i].node_c;
+            if (what) what[n] = i;
+            n++;
+        }
+    for (int s = 1; s + 1 < m->n_masts; s++) {
+        if (nodes) nodes[n] = m->mast_node_c[s];
+        if (what) what[n] = -1 - s;
+        n++;
+    }
+    return n;
+}
+
+int ole_stitch_stress_nodes(const ole_model *m, int *nodes, int *what)
+{
+    int n = 0;
+    for (int w = 0; w < m->n_wires; w++) {
+        const ole_model_wire *mw = &m->wires[w];
+        if (mw->role != OLE_ROLE_STITCH) continue;
+        for (int i = mw->first; i < mw->end_node; i++) {   /* its clamps, its droppers' clamps, the support */
+            int at = i == mw->first ? OLE_SLOC_CLAMP : i == mw->end_node - 1 ? OLE_SLOC_CLAMP
+                   : fabs(m->nodes[i].x_m - m->mast_x_m[mw->mast]) < 1e-9 ? OLE_SLOC_SUPPORT : -1;
+            for (int d = 0; at < 0 && d < m->n_droppers; d++)
+                if (m->droppers[d].node_m == i && !m->droppers[d].missing) at = OLE_SLOC_DROPPER;
+            if (at < 0) continue;
+            if (nodes) nodes[n] = i;
+            if (what) what[n] = at;
+            n++;
+        }
+    }
     return n;
 }
 
@@ -129,7 +157,7 @@ static double element_loads(double xa, double xb, double lam, double beta, int s
 double ole_node_curvature_loaded(const ole_model *m, int i, const double *u, const double *load_x,
                                  const double *load_N, int n_loads)
 {
-    const ole_wire_def *w = m->nodes[i].wire == OLE_WIRE_CONTACT ? &m->desc.contact : &m->desc.messenger;
+    const ole_wire_def *w = &m->wires[m->nodes[i].wire].w;
     if (!(w->EI_Nm2 > 0) || !(w->tension_N > 0)) return ole_node_curvature(m, i, u);
     double lam = sqrt(w->EI_Nm2 / w->tension_N), beta = 0.5 / sqrt(w->tension_N * w->EI_Nm2);
     double qT = u ? 0.0 : w->mass_kg_m * m->desc.gravity_m_s2 / w->tension_N;
@@ -170,7 +198,7 @@ int ole_node_loaded(const ole_model *m, int i, const double *load_x, const doubl
 
 double ole_node_curvature_of_loads(const ole_model *m, int i, const double *load_x, const double *load_N, int n_loads)
 {
-    const ole_wire_def *w = m->nodes[i].wire == OLE_WIRE_CONTACT ? &m->desc.contact : &m->desc.messenger;
+    const ole_wire_def *w = &m->wires[m->nodes[i].wire].w;
     if (!(w->EI_Nm2 > 0) || !(w->tension_N > 0) || n_loads <= 0) return 0.0;
     int first, end, n = 0;
     ole_mesh_wire_range(m, m->nodes[i].wire, &first, &end);

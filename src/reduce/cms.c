@@ -262,8 +262,9 @@ static int classify(ole_cms *c, const ole_system *sys, char *err, size_t errlen)
     if (!keep || !lay || !cnt || !c->sp || !c->cl) { free(keep); free(lay); free(cnt); return fail(err, errlen, "out of memory"); }
     for (int i = 0; i < n; i++) keep[i] = -1;
     for (int i = 0; i < m->n_nodes; i++) {
-        if (m->nodes[i].dof_u >= 0) lay[m->nodes[i].dof_u] = 2 * m->nodes[i].wire;
-        lay[m->nodes[i].dof_r] = 2 * m->nodes[i].wire + 1;
+        int role = (int)m->wires[m->nodes[i].wire].role;   /* (each stitch wire is a wire of its own) */
+        if (m->nodes[i].dof_u >= 0) lay[m->nodes[i].dof_u] = 2 * role;
+        lay[m->nodes[i].dof_r] = 2 * role + 1;
     }
     for (int d = 0; d < n; d++) if (c->dof_span[d] >= 0) cnt[c->dof_span[d]]++;
     for (int s = 0; s < ns && !rc; s++) {
@@ -569,6 +570,11 @@ int ole_cms_build(const ole_model *m, const ole_system *s, const ole_cms_opts *o
     memset(c, 0, sizeof *c);
     if (!(fmax_hz > 0)) {
         snprintf(err, errlen, "component modes: give the spans' highest frequency (--fmax HZ > 0)");
+        return OLE_EINPUT;
+    }
+    if (m->n_cw > 1) {   /* the contacts' rows are those of the first contact wire's elements */
+        snprintf(err, errlen, "component modes: twin contact wires are not supported (one contact wire; the modal reduction "
+                 "or the full model run them)");
         return OLE_EINPUT;
     }
     c->m = m;

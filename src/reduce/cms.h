@@ -15,8 +15,12 @@
 #include "system/system.h"
 
 /* two spans share a component when their interior and interface-coupling K and M agree entry by
- * entry within this fraction of the largest entry (with the same DOF layout and dropper DOFs) */
-#define OLE_CMS_SHARE_TOL 1e-9
+ * entry within this fraction of the largest entry (with the same DOF layout by wire role and the same
+ * dropper DOFs).  The static design leaves spans of one type a little different (the droppers' designed
+ * lengths, hence their lumped masses and, with EA given, their stiffness): 1e-5 takes spans whose
+ * droppers differ by up to about 0.1 mm (0.09 kg/m droppers, 0.4 kg largest mass entry) as one, and the
+ * shared basis then misses their own by that fraction of a frequency */
+#define OLE_CMS_SHARE_TOL 1e-5
 
 typedef struct {
     int ni;                     /* interior DOFs */
@@ -32,7 +36,7 @@ typedef struct {
     double *Mcc, *Kcc;          /* ncol x ncol row-major: the columns' parts of the interface M and K */
     ole_csc Kii, Mii;           /* the interior matrices (of its first span) */
     double kmax, mmax;          /* their largest |entry| (the sharing tolerance's scale) */
-    unsigned char *lay;         /* ni: 2 wire + (1 for a rotation) of each interior DOF */
+    unsigned char *lay;         /* ni: 2 role + (1 for a rotation) of each interior DOF (its wire's ole_wire_role) */
     int nl, *load;              /* dropper DOF pairs inside: nl x 2 local indices (c, m; -1: not inside) */
     int n_el, *el_loc;          /* contact-wire elements of its spans: n_el x 4 local indices of (u_i, r_i, u_j, r_j) */
     double *Rel;                /* n_el x 16: K_II^-1 - Phi diag(1/w^2) Phi^T on each element's DOFs (NULL: none) */

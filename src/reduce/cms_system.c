@@ -228,7 +228,7 @@ int ole_csys_init(ole_csys *cs, const ole_system *s, const ole_cms_opts *co, cha
         rc = make_row(cs, 2, dofs, cf, &cs->drow[d]);
     }
     for (int k = 0; !rc && k < c->n_cls; k++) cs->pool[k].nd = cs->pool[k].n;
-    if (!rc) rc = ole_recovery_functionals(m, &cs->n_fun, &cs->fun_nc, &cs->fun_dof, &cs->fun_coef);
+    if (!rc) rc = ole_recovery_functionals(m, &cs->n_fun, &cs->n_cloc, &cs->fun_nc, &cs->fun_dof, &cs->fun_coef);
     cs->frow = rc ? NULL : calloc((size_t)cs->n_fun + 1, sizeof *cs->frow);
     if (!rc && !cs->frow) rc = OLE_ENUM;
     for (int i = 0; !rc && i < cs->n_fun; i++)
@@ -688,9 +688,9 @@ int ole_csys_sample(ole_csys *cs, ole_results *r, size_t k, double t, const doub
 void ole_csys_flush(ole_csys *cs, ole_results *r)
 {
     if (!cs->nq) return;
-    int nm = cs->m->n_masts;
-    const ole_line_block b = { cs->nq, OLE_CMS_QCAP, cs->qdu, cs->qkd, cs->qkd + (size_t)nm * OLE_CMS_QCAP,
-                               cs->qkd + 2 * (size_t)nm * OLE_CMS_QCAP, cs->quc, NULL };
+    size_t nm = (size_t)cs->m->n_masts, L = OLE_CMS_QCAP;   /* the functionals: supports, messenger, contact wire, stitch wires */
+    const ole_line_block b = { .nq = cs->nq, .ld = OLE_CMS_QCAP, .du = cs->qdu, .sup_dyn = cs->qkd, .msg_kd = cs->qkd + nm * L,
+                               .cw_kd = cs->qkd + 2 * nm * L, .xw_kd = cs->qkd + (2 * nm + (size_t)cs->n_cloc) * L, .uc = cs->quc };
     ole_record_block(cs->s, r, cs->qk0, &b);
     cs->nq = 0;
 }

@@ -65,7 +65,7 @@ typedef struct {
     int nx, P, np, ny, nd, n, kmax, maxpool;
     ole_cpool *pool;            /* n_cls */
     ole_crow *drow;             /* nd: dropper elongations u(d_m) - u(d_c) */
-    int n_fun, *fun_nc, *fun_dof;   /* the recovery's functionals (ole_recovery_functionals) */
+    int n_fun, n_cloc, *fun_nc, *fun_dof;   /* the recovery's functionals (ole_recovery_functionals; n_cloc: the contact wire's) */
     double *fun_coef;
     ole_crow *frow;             /* n_fun */
     int n_rec, *rec_dof;        /* the contact wire's u at every mast (uplift_m, arm_N) */

@@ -18,6 +18,7 @@ typedef struct {
     const double *msg_kd;   /* n_masts: the messenger's dynamic curvature at the mast (ole_curvature_functional) */
     const double *cw_kd;    /* n_sloc: the contact wire's dynamic curvature at the stress locations, without the
                                loads (ole_curvature_functional) */
+    const double *xw_kd;    /* n_xloc: the stitch wires' dynamic curvature at their stress locations */
 } ole_line_rec;
 /* the same with those quantities given (rq; NULL: from y): y is then read only at the contact
  * wire's node at every mast (steady arms) */
@@ -27,7 +28,7 @@ void ole_line_forces_sample_rq(const ole_system *s, ole_results *r, size_t k, co
  * NULL with nq 1: from the full-layout state y.  The samples' contact forces must be recorded first */
 typedef struct {
     int nq, ld;                 /* samples; the arrays' series stride (>= nq) */
-    const double *du, *sup_dyn, *msg_kd, *cw_kd, *uc;
+    const double *du, *sup_dyn, *msg_kd, *cw_kd, *xw_kd, *uc;
     const double *y;
 } ole_line_block;
 void ole_line_forces_block(const ole_system *s, ole_results *r, size_t k0, const ole_line_block *b);
