@@ -116,19 +116,7 @@ check "cms: a corrupted or truncated component entry is detected (stale), recomp
 # 36 64-bit integers, then the FNV-1a checksum of the bytes before it), and the size limit
 p=""; e=$(ls "$TMP/c/.modes"/*.modes | head -1)
 if command -v python3 > /dev/null; then
-    python3 - "$e" <<'PY' || p+="could not rewrite the header; "
-import struct, sys
-with open(sys.argv[1], "r+b") as f:
-    h = bytearray(f.read(328))
-    for w in range(36):
-        v, = struct.unpack_from("<Q", h, 32 + 8 * w)
-        struct.pack_into(">Q", h, 32 + 8 * w, v)
-    s = 0xcbf29ce484222325
-    for b in h[:320]:
-        s = ((s ^ b) * 0x100000001b3) & 0xffffffffffffffff
-    struct.pack_into(">Q", h, 320, s)
-    f.seek(0); f.write(h)
-PY
+    python3 tests/foreign_entry.py "$e" 36 || p+="could not rewrite the header; "
     sum0=$(md5sum < "$e")
     "$OLESIM" run "$SMALL" --reduction cms --fmax 60 --integrator newmark --no-plots --out "$TMP/c/cfor" --set simulation.end_x_m=40 \
         --set "simulation.window_m=[10, 35]" >"$TMP/cfor.out" 2>"$TMP/cfor.err" || p+="exit $?; "

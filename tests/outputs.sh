@@ -89,20 +89,7 @@ check "OLESIM_MODES_CACHE_MAX without the option (1 byte: nothing kept), a bad v
 f=$(ls "$C"/*.modes | head -n 1)
 p=""
 if command -v python3 > /dev/null; then
-    python3 - "$f" <<'PY' || p+="could not rewrite the header; "
-import struct, sys
-p = sys.argv[1]
-with open(p, "r+b") as f:
-    h = bytearray(f.read(120))
-    for w in range(10):
-        v, = struct.unpack_from("<Q", h, 32 + 8 * w)
-        struct.pack_into(">Q", h, 32 + 8 * w, v)
-    s = 0xcbf29ce484222325
-    for b in h[:112]:
-        s = ((s ^ b) * 0x100000001b3) & 0xffffffffffffffff
-    struct.pack_into(">Q", h, 112, s)
-    f.seek(0); f.write(h)
-PY
+    python3 tests/foreign_entry.py "$f" 10 || p+="could not rewrite the header; "
     sum0=$(md5sum < "$f")
     "$OLESIM" run tests/cli/small.yaml --integrator newmark --set simulation.end_x_m=40 --set "simulation.window_m=[10, 35]" \
         --no-plots --reduction modal --modes 40 --modes-cache "$C" --out "$TMP/m" > "$TMP/out" 2> "$TMP/err" || p+="exit $?; "
