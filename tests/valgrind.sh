@@ -3,7 +3,7 @@
 # (20 m of travel, 0.5 m elements): no memory error and no definite or
 # indirect leak, with IDA and with Newmark.  Then the allocation count of two
 # runs of different length (20 m and 40 m) must be equal for each integrator:
-# nothing is allocated inside the time loop.  Those runs use the Butterworth
+# nothing is allocated inside the time loop (also on component modes).  Those runs use the Butterworth
 # filter, as FFTW's planner allocates according to the record length, once,
 # after the time loop.  Then a short route run with each integrator (a section joining).
 # Runs ${OLESIM_BUILD:-build}/olesim from the repository
@@ -53,6 +53,14 @@ for integ in ida newmark; do
     if [ -n "$a" ] && [ "$a" = "$b" ]; then ok "$integ: $a allocations for 20 m and for 40 m of travel: none in the time loop"
     else fail "$integ: allocations in the time loop" "$a allocations for 20 m, $b for 40 m"; fi
 done
+# component modes (each span's modes up to 120 Hz, computed: no cache): Newmark with its allocation count, and IDA
+CMS=(--reduction cms --fmax 120 --no-modes-cache)
+vg cms-newmark-20 20 newmark --set simulation.filter=butterworth "${CMS[@]}"
+vg cms-newmark-40 40 newmark --set simulation.filter=butterworth "${CMS[@]}"
+a=$(cat "$TMP/cms-newmark-20.allocs"); b=$(cat "$TMP/cms-newmark-40.allocs")
+if [ -n "$a" ] && [ "$a" = "$b" ]; then ok "cms newmark: $a allocations for 20 m and for 40 m of travel: none in the time loop"
+else fail "cms newmark: allocations in the time loop" "$a allocations for 20 m, $b for 40 m"; fi
+vg cms-ida 20 ida "${CMS[@]}"
 # a route: 60 m across the first overlap of models/route_3sections.yaml, so that a section joins
 # (and, with IDA, the integrator restarts) and the first section's record goes to the writer
 for integ in newmark ida; do
