@@ -35,14 +35,14 @@ TEST_SRC := $(wildcard tests/*.c)
 TEST_OBJ := $(TEST_SRC:tests/%.c=$(BUILD)/tobj/%.o)
 BENCH_SRC := $(wildcard bench/*.c)
 
-.PHONY: bench-montecarlo bench-modal all test demo demo-all validate route-example bench clean deps sanitize fuzz shared install uninstall dist FORCE
+.PHONY: bench-cms bench-montecarlo bench-modal all test demo demo-all validate route-example bench clean deps sanitize fuzz shared install uninstall dist FORCE
 all: $(BUILD)/olesim
 
 deps:
 	@bash scripts/install-deps.sh
 
 # the vector kernels and the band solver are streaming loops: let the compiler vectorize them
-FAST_OBJ := numeric/nvector_ops.o numeric/band.o integrate/integrate_newmark.o
+FAST_OBJ := numeric/nvector_ops.o numeric/band.o integrate/integrate_newmark.o integrate/cms_newmark.o reduce/cms_system.o reduce/cms_newton.o
 $(addprefix $(BUILD)/obj/,$(FAST_OBJ)) $(addprefix $(BUILD)/pobj/,$(FAST_OBJ)): CFLAGS += -O3 -ffp-contract=fast
 # the build-time data folder (src/base/datadir.c); the stamp changes only when DATADIR does
 $(BUILD)/obj/base/datadir.o $(BUILD)/pobj/base/datadir.o: CFLAGS += -DOLESIM_DATADIR_DEFAULT='"$(DATADIR)"'
@@ -104,6 +104,13 @@ validate: $(BUILD)/olesim
 
 bench: $(BUILD)/olesim $(BENCH_SRC:bench/%.c=$(BUILD)/bench_%)
 	@bash bench/run.sh
+
+# the component-mode benchmarks alone (bench/cms.sh): the targets against the full model, basis cost, long line, profile
+bench-cms: $(BUILD)/olesim $(BENCH_SRC:bench/%.c=$(BUILD)/bench_%)
+	@out=bench/results/$$(date -u +%Y%m%dT%H%MZ)-cms; \
+	{ echo "# olesim component-mode benchmark $$(basename $$out)"; echo; \
+	  echo "machine: $$(nproc) cores, $$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); one core per case"; } > $$out.md; \
+	bash bench/cms.sh $$out && cat $$out.md
 
 # the Monte Carlo's targets alone (bench/montecarlo.sh): per-sample overhead, 100 samples at -j 2, the ideal line's percentile
 bench-montecarlo: $(BUILD)/olesim $(BUILD)/bench_generator

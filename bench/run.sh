@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # run.sh: `make bench`: runs the benchmark cases (bench/bench.c), the one-core
 # streaming rate (bench/membw.c), the modal path (bench/modal.sh: eigen-solve, basis cache,
-# modal against full side by side, the accuracy-against-cost curve with the crossing point), the cost of a route's
+# modal against full side by side, the accuracy-against-cost curve with the crossing point), component modes
+# (bench/cms.sh: against full in turn, basis cost against the line, a 100-span line, profile), the cost of a route's
 # outputs (bench/route_output.c) and of a route against its length (bench/route.c, Newmark and
 # IDA); writes bench/results/<date>.csv, -membw.csv, -eigen.csv, -cache.csv, -modal.csv,
-# -modal-summary.csv, -accuracy.csv, -crossing.csv, -route-output.csv, -route.csv, -step.csv (the
-# step API's time per step, bench/step.c), -wires.csv (bench/wires.sh)
+# -modal-summary.csv, -accuracy.csv, -crossing.csv, -cms.csv, -cms-summary.csv, -cms-basis.csv, -cms-long.csv,
+# -cms-profile.csv, -route-output.csv, -route.csv, -step.csv (the step API's time per step, bench/step.c),
+# -wires.csv (bench/wires.sh)
 # and .png, and a .md with the machine described.  Quote ratios from one run:
 # the machine is shared.  (The no-allocation-in-the-loop check is tests/valgrind.sh.)
 set -eu
@@ -27,6 +29,7 @@ out=bench/results/$stamp
   awk -F, 'NR == 1 { print "| unknowns | working set MB | GB/s | floor us / step |"; print "|---|---|---|---|"; next }
            { printf "| %s | %s | %s | %s |\n", $1, $2, $3, $4 }' "$out-membw.csv"; } >> "$out.md"
 bash bench/modal.sh "$out"   # the modal path: eigen-solve, cache, side by side, accuracy and crossing
+bash bench/cms.sh "$out"     # component modes: the targets, basis cost against the line, the 100-span line, profile
 ./build/bench_route_output "$out-route-output.csv"
 { echo; echo "a route run's outputs (post-processing, files, plots) on synthetic routes of 1300 m sections, two pantographs, 200 km/h, 1 kHz: $(basename "$out")-route-output.csv"; echo;
   awk -F, 'NR == 1 { print "| sections | length m | samples | postprocess s | write s | plot s | folder MB |"; print "|---|---|---|---|---|---|---|"; next }
@@ -42,4 +45,4 @@ bash bench/modal.sh "$out"   # the modal path: eigen-solve, cache, side by side,
 bash bench/wires.sh "$out-wires"   # stitched against unstitched (OLESIM_BEFORE=PROGRAM: the reference against an earlier build)
 cat "$out-wires.md" >> "$out.md" && rm -f "$out-wires.md"
 cat "$out.md"
-echo "bench: wrote $out.csv, $out-membw.csv, $out-eigen.csv, $out-cache.csv, $out-modal.csv, $out-modal-summary.csv, $out-accuracy.csv, $out-crossing.csv, $out-route-output.csv, $out-route.csv, $out-step.csv, $out-wires.csv and $out.md"
+echo "bench: wrote $out.csv, $out-membw.csv, $out-eigen.csv, $out-cache.csv, $out-modal.csv, $out-modal-summary.csv, $out-accuracy.csv, $out-crossing.csv, $out-cms*.csv, $out-route-output.csv, $out-route.csv, $out-step.csv, $out-wires.csv and $out.md"

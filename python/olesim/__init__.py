@@ -81,7 +81,7 @@ class Model:
         self.name = self.info["name"]
 
     def run(self, **opts):
-        """A run: speed_kmh, integrator ("ida", "newmark", "cvode"), reduction ("none", "modal"),
+        """A run: speed_kmh, integrator ("ida", "newmark", "cvode"), reduction ("none", "modal", "cms"),
         modes, fmax_hz, static_correction_m, modal_static, modes_cache (a folder; default none),
         modes_cache_max ("4G"), rtol, atol_m, all_forces, allow_short_window, snapshots ([x, ...]);
         each as olesim run's option of that meaning; unset: the model's value."""

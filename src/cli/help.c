@@ -24,16 +24,17 @@ static const char *const ACCEPT_OWN[] = { NULL };   /* sweep, montecarlo, compar
 typedef ole_cli_cmd cmd_help;
 
 #define O_SET        "  --set KEY=VALUE       override a model-file field (dotted path; repeatable)\n"
-#define O_INTEGRATOR "  --integrator NAME     ida, newmark or cvode (cvode: modal only); default simulation.integrator\n"
+#define O_INTEGRATOR "  --integrator NAME     ida, newmark or cvode (cvode: modal and cms only); default simulation.integrator\n"
 #define O_TOL        "  --rtol R, --atol M    IDA / CVODE tolerances; default simulation.rtol, simulation.atol_m\n"
 #define O_MODAL      "  --reduction modal     modal reduction (default none), with --modes N or --fmax HZ\n" \
+                     "  --reduction cms       component modes per span (Craig-Bampton), with --fmax HZ\n" \
                      "  --modes N             the N lowest modes\n" \
-                     "  --fmax HZ             every mode up to HZ\n" \
+                     "  --fmax HZ             modal: every mode up to HZ; cms: each span's fixed-interface modes up to HZ\n" \
                      "  --static-correction STEP_M  also a contact-wire correction vector every STEP_M m (default 0: none)\n" \
                      "  --no-static-correction      the modes alone (no dropper correction vectors)\n" \
-                     "  --modes-cache DIR     modal: where the basis is cached (default .modes/ beside the output folder)\n" \
-                     "  --no-modes-cache      modal: compute the basis, neither read nor write the cache\n" \
-                     "  --modes-cache-max SIZE  modal: the cache's size limit, least recently used entries removed beyond it\n" \
+                     "  --modes-cache DIR     modal, cms: where the basis is cached (default .modes/ beside the output folder)\n" \
+                     "  --no-modes-cache      modal, cms: compute the basis, neither read nor write the cache\n" \
+                     "  --modes-cache-max SIZE  modal, cms: the cache's size limit, least recently used entries removed beyond it\n" \
                      "                        (bytes, or with K, M, G, T; 0: none; default $OLESIM_MODES_CACHE_MAX, else 4G)\n"
 #define O_QUIET      "  --quiet               no summary line, no progress, no warnings on stderr\n"
 #define O_NOPLOTS    "  --no-plots            do not call scripts/plot-run.sh\n"
@@ -45,8 +46,10 @@ static const cmd_help COMMANDS[] = {
       "                   [--rtol R] [--atol M] [--snapshot X[,X...]] [--allow-short-window] [--all-forces] [--quiet] [--json]\n"
       "                   [--no-plots] [--pantographs N] [--ideal] [--summary-only]\n"
       "  olesim run MODEL --reduction modal (--modes N | --fmax HZ) [--static-correction STEP_M | --no-static-correction] ...\n"
+      "  olesim run MODEL --reduction cms --fmax HZ [--no-static-correction] ...\n"
       "  olesim run ROUTE [--speed KMH] [--set KEY=VALUE]... [--integrator newmark|ida] [--out DIR] [--rtol R] [--atol M]\n"
-      "                   [--pantographs N] [--quiet] [--json] [--no-plots]\n",
+      "                   [--pantographs N] [--quiet] [--json] [--no-plots]\n"
+      "  olesim run ROUTE --reduction cms --fmax HZ --integrator newmark ...\n",
       "  --speed KMH           train speed (default simulation.speed_kmh)\n"
       O_SET O_INTEGRATOR O_TOL O_MODAL
       "  --out DIR             output folder (default out/MODEL-SPEEDkmh, MODEL the file's base name)\n"
@@ -58,13 +61,15 @@ static const cmd_help COMMANDS[] = {
       "  --ideal               the ideal line: without catenary.random_geometry and the pantographs' base motion\n"
       "  --summary-only        write summary.json alone (a Monte Carlo sample's folder)\n"
       "  ROUTE                 a route file (top-level route:): its tension sections integrated as the train\n"
-      "                        reaches them, Newmark or IDA, the route's output folder (docs/commands.md)\n"
+      "                        reaches them, Newmark or IDA (or Newmark on component modes), the route's output folder\n"
+      "                        (docs/commands.md)\n"
       O_SHORTWIN O_QUIET O_NOPLOTS,
       ACCEPT_RUN, 1 },
     { "validate",
       "  olesim validate [CASE ...] [--json FILE] [--set KEY=VALUE]... [--integrator ida|newmark|cvode]\n"
       "                   [--rtol R] [--atol M] [--allow-short-window] [--quiet] [--no-plots]\n"
-      "  olesim validate [CASE ...] --reduction modal (--modes N | --fmax HZ) ...\n",
+      "  olesim validate [CASE ...] --reduction modal (--modes N | --fmax HZ) ...\n"
+      "  olesim validate [CASE ...] --reduction cms --fmax HZ ...\n",
       "  CASE                  a validation case file (default every validation/en50318/*.yaml);\n"
       "                        each runs into out/NAME/, NAME the case's name\n"
       "  --json FILE           write the table as JSON to FILE\n"
@@ -154,8 +159,11 @@ static const cmd_help COMMANDS[] = {
     { "compare",
       "  olesim compare MODEL [--speed KMH] --modes N1,N2,... [--integrator ida|cvode|newmark] [--out DIR]\n"
       "                   [--rtol R] [--atol M] [--set KEY=VALUE]... [--shared-basis] [--no-plots] [--quiet]\n"
-      "                   [--static-correction STEP_M | --no-static-correction]\n",
+      "                   [--static-correction STEP_M | --no-static-correction]\n"
+      "  olesim compare MODEL [--modes N1,N2,...] --reduction cms --fmax F1,F2,... [options]\n",
       "  --modes N1,N2,...     the numbers of modes to compare with the full model (up to 64)\n"
+      "  --reduction cms       also component-mode rows, one per --fmax value\n"
+      "  --fmax F1,F2,...      with --reduction cms: each span's fixed-interface modes up to F Hz (up to 64)\n"
       "  --speed KMH           train speed (default simulation.speed_kmh)\n"
       O_INTEGRATOR O_TOL O_SET
       "                        (the statistics are the chosen integrator's; the full model and every N\n"

@@ -110,7 +110,7 @@ int ole_cli_plot(const char *dir, const char *script)
 
 /* ---------------------------------------------------------------- run */
 /* the modal basis cache under the output root: DIR/../.modes for --out DIR, else out/.modes */
-static const char *default_cache(const ole_cli_opts *a)
+const char *ole_cli_default_cache(const ole_cli_opts *a)
 {
     static char buf[4200];
     const char *s = a->out ? strrchr(a->out, '/') : NULL;
@@ -137,7 +137,7 @@ int ole_cli_simulate(const ole_model *m, const ole_cli_opts *a, double speed, co
     if (a->no_static) o->modal_static = 0;
     o->allow_short_window = a->short_window;
     o->summary_only = a->summary_only;
-    o->modes_cache_dir = a->no_modes_cache ? NULL : a->modes_cache ? a->modes_cache : default_cache(a);
+    o->modes_cache_dir = a->no_modes_cache ? NULL : a->modes_cache ? a->modes_cache : ole_cli_default_cache(a);
     if (!isnan(a->modes_cache_max_bytes)) o->modes_cache_max_bytes = a->modes_cache_max_bytes;
     else if (ole_modes_cache_max_env(&o->modes_cache_max_bytes, err, sizeof err)) {
         fprintf(stderr, "olesim: %s\n", err);
@@ -149,6 +149,11 @@ int ole_cli_simulate(const ole_model *m, const ole_cli_opts *a, double speed, co
     memcpy(o->snapshot_x_m, a->snapshot_x_m, sizeof o->snapshot_x_m);
     if (o->reduction == OLE_RED_MODAL && !o->n_modes && !(o->fmax_hz > 0)) {
         fprintf(stderr, "olesim: --reduction modal needs --modes N or --fmax HZ\n");
+        memset(r, 0, sizeof *r);
+        return OLE_EINPUT;
+    }
+    if (o->reduction == OLE_RED_CMS && (o->n_modes || !(o->fmax_hz > 0))) {
+        fprintf(stderr, "olesim: --reduction cms needs --fmax HZ (each span's fixed-interface modes up to HZ), not --modes\n");
         memset(r, 0, sizeof *r);
         return OLE_EINPUT;
     }

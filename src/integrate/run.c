@@ -12,7 +12,7 @@
 
 
 static const char *const INTEGRATORS[] = { "ida", "newmark", "cvode" };   /* by ole_integrator_kind */
-static const char *const REDUCTIONS[] = { "none", "modal" };              /* by ole_reduction_kind */
+static const char *const REDUCTIONS[] = { "none", "modal", "cms" };       /* by ole_reduction_kind */
 
 static int kind_of(const char *const *names, int n, const char *name)
 {
@@ -22,9 +22,9 @@ static int kind_of(const char *const *names, int n, const char *name)
 }
 
 int ole_integrator_of_name(const char *name) { return kind_of(INTEGRATORS, 3, name); }
-int ole_reduction_of_name(const char *name) { return kind_of(REDUCTIONS, 2, name); }
+int ole_reduction_of_name(const char *name) { return kind_of(REDUCTIONS, 3, name); }
 const char *ole_integrator_names(void) { return "ida, newmark, cvode"; }
-const char *ole_reduction_names(void) { return "none, modal"; }
+const char *ole_reduction_names(void) { return "none, modal, cms"; }
 
 void ole_run_opts_default(const ole_desc *d, ole_run_opts *o)
 {
@@ -90,7 +90,7 @@ int ole_simulate(const ole_model *m, const ole_run_opts *o, ole_results *r, char
         return OLE_EINPUT;
     }
     if ((rc = window_covered(m, o, err, errlen))) return rc;
-    if (o->reduction == OLE_RED_MODAL && o->n_snapshots > 0) {
+    if ((o->reduction == OLE_RED_MODAL || o->reduction == OLE_RED_CMS) && o->n_snapshots > 0) {
         /* a modal run recovers the displacement of the DOFs it records only, not of every node */
         snprintf(err, errlen, "--snapshot: a modal run recovers only the unknowns it records, not every node's "
                  "displacement that a wire shape needs; take snapshots from a full run (no --reduction)");
@@ -106,6 +106,7 @@ int ole_simulate(const ole_model *m, const ole_run_opts *o, ole_results *r, char
     _mm_setcsr(csr | 0x8040u);   /* flush-to-zero (bit 15) and denormals-are-zero (bit 6) */
 #endif
     if (o->reduction == OLE_RED_MODAL) rc = ole_integrate_modal(&s, o, r, err, errlen);
+    else if (o->reduction == OLE_RED_CMS) rc = ole_integrate_cms(&s, o, r, err, errlen);
     else switch (o->integrator) {
     case OLE_INT_IDA: rc = ole_integrate_ida(&s, o, r, err, errlen); break;
     case OLE_INT_NEWMARK: rc = ole_integrate_newmark(&s, o, r, err, errlen); break;

@@ -13,6 +13,7 @@
 #include <string.h>
 #include "model/assemble.h"
 #include "model/mesh.h"
+#include "base/series_alloc.h"
 #include "system/line_forces.h"
 #include "model/stress.h"
 
@@ -59,21 +60,21 @@ int ole_line_forces_alloc(const ole_model *m, ole_results *r)
     if (!r->live_dropper) return OLE_ENUM;
     for (int i = 0; i < m->n_droppers; i++)   /* the order of system.c's droppers */
         if (!m->droppers[i].missing) r->live_dropper[r->n_live++] = i;
-    r->dropper_N = malloc(sizeof *r->dropper_N * ns * (size_t)(r->n_live ? r->n_live : 1));
-    r->support_N = malloc(sizeof *r->support_N * ns * nm);
-    r->arm_N = malloc(sizeof *r->arm_N * ns * nm);
+    r->dropper_N = ole_series_alloc(sizeof *r->dropper_N * ns * (size_t)(r->n_live ? r->n_live : 1));
+    r->support_N = ole_series_alloc(sizeof *r->support_N * ns * nm);
+    r->arm_N = ole_series_alloc(sizeof *r->arm_N * ns * nm);
     r->sup_dof = malloc(sizeof *r->sup_dof * nm * OLE_SUP_ROW);
     r->sup_k = malloc(sizeof *r->sup_k * nm * OLE_SUP_ROW);
     r->n_sloc = ole_stress_nodes(m, NULL, NULL);
     r->sloc_node = malloc(sizeof *r->sloc_node * (size_t)(r->n_sloc + 1));
     r->sloc_what = malloc(sizeof *r->sloc_what * (size_t)(r->n_sloc + 1));
-    r->cw_kappa = malloc(sizeof *r->cw_kappa * ns * (size_t)(r->n_sloc + 1));
+    r->cw_kappa = ole_series_alloc(sizeof *r->cw_kappa * ns * (size_t)(r->n_sloc + 1));
     r->msg_node = malloc(sizeof *r->msg_node * nm);
-    r->msg_kappa = malloc(sizeof *r->msg_kappa * ns * nm);
+    r->msg_kappa = ole_series_alloc(sizeof *r->msg_kappa * ns * nm);
     r->n_xloc = ole_stitch_stress_nodes(m, NULL, NULL);
     r->xloc_node = malloc(sizeof *r->xloc_node * (size_t)(r->n_xloc + 1));
     r->xloc_what = malloc(sizeof *r->xloc_what * (size_t)(r->n_xloc + 1));
-    r->xw_kappa = malloc(sizeof *r->xw_kappa * ns * (size_t)(r->n_xloc + 1));
+    r->xw_kappa = ole_series_alloc(sizeof *r->xw_kappa * ns * (size_t)(r->n_xloc + 1));
     r->kappa0 = malloc(sizeof *r->kappa0 * ((size_t)r->n_sloc + nm + (size_t)r->n_xloc + 1));
     if (!r->dropper_N || !r->support_N || !r->arm_N || !r->sup_dof || !r->sup_k || !r->sloc_node || !r->sloc_what ||
         !r->cw_kappa || !r->msg_node || !r->msg_kappa || !r->xloc_node || !r->xloc_what || !r->xw_kappa || !r->kappa0)
@@ -124,27 +125,17 @@ static void from_dofs(const ole_system *s, ole_results *r, size_t k, const doubl
         r->xw_kappa[(size_t)i * ns + k] = k0[i] + ole_node_curvature_recovered(m, r->xloc_node[i], y);
 }
 
-/* the same quantities recovered by a reduced model */
-static void from_recovered(const ole_system *s, ole_results *r, size_t k, const ole_line_rec *rq)
-{
-    const ole_model *m = s->m;
-    size_t ns = r->n_samples;
-    for (int d = 0; d < s->nd; d++)
-        r->dropper_N[(size_t)d * ns + k] = fmax(0.0, s->d_flin0[d] + s->d_k[d] * rq->du[d]);
-    for (int i = 0; i < m->n_masts; i++) {
-        r->support_N[(size_t)i * ns + k] = ole_support_static_N(m, i) + rq->sup_dyn[i];
-        r->msg_kappa[(size_t)i * ns + k] = r->msg_node[i] < 0 ? 0.0 : r->kappa0[r->n_sloc + i] + rq->msg_kd[i];
-    }
-    const double *k0 = r->kappa0 + r->n_sloc + m->n_masts;
-    for (int i = 0; i < r->n_xloc; i++) r->xw_kappa[(size_t)i * ns + k] = k0[i] + rq->xw_kd[i];
-}
-
 void ole_line_forces_sample_rq(const ole_system *s, ole_results *r, size_t k, const double *y, const ole_line_rec *rq)
 {
     const ole_model *m = s->m;
     size_t ns = r->n_samples;
-    if (rq) from_recovered(s, r, k, rq);
-    else from_dofs(s, r, k, y);
+    if (rq) {   /* a reduced model's quantities: a block of one sample */
+        const ole_line_block b = { .nq = 1, .ld = 1, .du = rq->du, .sup_dyn = rq->sup_dyn, .msg_kd = rq->msg_kd, .cw_kd = rq->cw_kd,
+                                   .xw_kd = rq->xw_kd, .y = y };
+        ole_line_forces_block(s, r, k, &b);
+        return;
+    }
+    from_dofs(s, r, k, y);
     double ka = m->desc.steady_arm_stiffness_N_m;
     for (int i = 0; i < m->n_masts; i++) {
         double uc = dofv(y, m->nodes[m->mast_node_c[i]].dof_u);
@@ -157,6 +148,55 @@ void ole_line_forces_sample_rq(const ole_system *s, ole_results *r, size_t k, co
         pf[p] = r->wire_force_N ? r->wire_force_N[(size_t)(p * r->n_cw) * ns + k] : r->force_N[(size_t)p * ns + k];
     }
     for (int i = 0; i < r->n_sloc; i++)   /* the static curvature plus the motion's */
-        r->cw_kappa[(size_t)i * ns + k] = r->kappa0[i] + (rq ? rq->cw_kd[i] + ole_node_curvature_of_loads(m, r->sloc_node[i], px, pf, np)
-                                                            : ole_node_curvature_loaded(m, r->sloc_node[i], y, px, pf, np));
+        r->cw_kappa[(size_t)i * ns + k] = r->kappa0[i] + ole_node_curvature_loaded(m, r->sloc_node[i], y, px, pf, np);
+}
+
+/* a block's quantities series by series: each series' nq samples are written together (a series is
+ * n_samples long: one value per series per sample would touch a page per series and sample) */
+void ole_line_forces_block(const ole_system *s, ole_results *r, size_t k0, const ole_line_block *b)
+{
+    const ole_model *m = s->m;
+    size_t ns = r->n_samples, nq = (size_t)b->nq, ld = (size_t)b->ld;
+    for (int d = 0; d < s->nd; d++) {
+        const double *du = b->du + (size_t)d * ld;
+        double *o = r->dropper_N + (size_t)d * ns + k0;
+        for (size_t j = 0; j < nq; j++) o[j] = fmax(0.0, s->d_flin0[d] + s->d_k[d] * du[j]);
+    }
+    double ka = m->desc.steady_arm_stiffness_N_m;
+    for (int i = 0; i < m->n_masts; i++) {
+        const double *sd = b->sup_dyn + (size_t)i * ld, *mk = b->msg_kd + (size_t)i * ld;
+        double *os = r->support_N + (size_t)i * ns + k0, *om = r->msg_kappa + (size_t)i * ns + k0, *oa = r->arm_N + (size_t)i * ns + k0;
+        for (size_t j = 0; j < nq; j++) {
+            double uc = b->uc ? b->uc[(size_t)i * ld + j] : dofv(b->y, m->nodes[m->mast_node_c[i]].dof_u);
+            os[j] = ole_support_static_N(m, i) + sd[j];
+            om[j] = r->msg_node[i] < 0 ? 0.0 : r->kappa0[r->n_sloc + i] + mk[j];
+            oa[j] = i > 0 && i + 1 < m->n_masts ? ole_arm_static_N(m, i) - ka * uc : 0.0;
+        }
+    }
+    const double *k0x = r->kappa0 + r->n_sloc + m->n_masts;   /* the stitch wires' locations */
+    for (int i = 0; i < r->n_xloc; i++) {
+        const double *kd = b->xw_kd + (size_t)i * ld;
+        double *o = r->xw_kappa + (size_t)i * ns + k0;
+        for (size_t j = 0; j < nq; j++) o[j] = k0x[i] + kd[j];
+    }
+    int np = r->force_N && r->x_m ? (r->n_panto < OLE_MAX_PANTO ? r->n_panto : OLE_MAX_PANTO) : 0;
+    double lo = INFINITY, hi = -INFINITY;   /* where the block's contact points were: only the locations there carry loads */
+    for (int p = 0; p < np; p++)
+        for (size_t j = 0; j < nq; j++) { double x = r->x_m[(size_t)p * ns + k0 + j]; lo = fmin(lo, x); hi = fmax(hi, x); }
+    for (int i = 0; i < r->n_sloc; i++) {   /* the static curvature plus the motion's, with the contact forces of each sample */
+        const double *kd = b->cw_kd + (size_t)i * ld;
+        double *o = r->cw_kappa + (size_t)i * ns + k0, xn = m->nodes[r->sloc_node[i]].x_m;
+        int far = !(xn + 2 * m->desc.element_max_m >= lo && xn - 2 * m->desc.element_max_m <= hi);   /* no load on its elements */
+        for (size_t j = 0; j < nq; j++) {
+            double px[OLE_MAX_PANTO], pf[OLE_MAX_PANTO], fl = 0.0;   /* (record.c sets them first) */
+            if (!far) {
+                for (int p = 0; p < np; p++) {   /* on twin contact wires the first wire's share loads it */
+                    px[p] = r->x_m[(size_t)p * ns + k0 + j];
+                    pf[p] = r->wire_force_N ? r->wire_force_N[(size_t)(p * r->n_cw) * ns + k0 + j] : r->force_N[(size_t)p * ns + k0 + j];
+                }
+                fl = ole_node_curvature_of_loads(m, r->sloc_node[i], px, pf, np);
+            }
+            o[j] = r->kappa0[i] + (kd[j] + fl);
+        }
+    }
 }

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "base/error.h"
+#include "base/series_alloc.h"
 #include "system/record.h"
 #include "system/snapshot.h"
 #include "system/line_forces.h"
@@ -49,13 +50,13 @@ int ole_results_alloc_n(const ole_model *m, const ole_run_opts *o, size_t n_samp
     r->simulated_s = (double)(r->n_samples - 1) / r->sample_hz;
     size_t ns = r->n_samples, np = (size_t)(r->n_panto ? r->n_panto : 1);
     r->cap_events = 4096 + 64 * (size_t)m->n_droppers;
-    r->t_s = malloc(sizeof *r->t_s * ns);
-    r->x_m = malloc(sizeof *r->x_m * ns * np);
-    r->force_N = malloc(sizeof *r->force_N * ns * np);
-    r->force_filt_N = malloc(sizeof *r->force_filt_N * ns * np);
-    r->head_m = malloc(sizeof *r->head_m * ns * np);
-    r->wire_m = malloc(sizeof *r->wire_m * ns * np);
-    r->uplift_m = malloc(sizeof *r->uplift_m * ns * (size_t)r->n_masts);
+    r->t_s = ole_series_alloc(sizeof *r->t_s * ns);
+    r->x_m = ole_series_alloc(sizeof *r->x_m * ns * np);
+    r->force_N = ole_series_alloc(sizeof *r->force_N * ns * np);
+    r->force_filt_N = ole_series_alloc(sizeof *r->force_filt_N * ns * np);
+    r->head_m = ole_series_alloc(sizeof *r->head_m * ns * np);
+    r->wire_m = ole_series_alloc(sizeof *r->wire_m * ns * np);
+    r->uplift_m = ole_series_alloc(sizeof *r->uplift_m * ns * (size_t)r->n_masts);
     r->support_uplift_max_m = calloc((size_t)r->n_masts, sizeof *r->support_uplift_max_m);
     r->events = malloc(sizeof *r->events * r->cap_events);
     if (m->n_cw > 1) r->wire_force_N = malloc(sizeof *r->wire_force_N * ns * np * (size_t)m->n_cw);
@@ -109,6 +110,28 @@ int ole_record_sample_rq(const ole_system *s, ole_results *r, size_t k, double t
 {
     const ole_model *m = s->m;
     size_t ns = r->n_samples;
+    int rc = ole_record_sample_contacts(s, r, k, t, y, err, errlen);
+    if (rc) return rc;
+    for (int i = 0; i < m->n_masts; i++) {
+        int dof = m->nodes[m->mast_node_c[i]].dof_u;
+        r->uplift_m[(size_t)i * ns + k] = dof >= 0 ? y[dof] : 0.0;
+    }
+    ole_snapshot_take(s, r, k, y);
+    ole_line_forces_sample_rq(s, r, k, y, rq);
+    return OLE_OK;
+}
+
+void ole_record_block(const ole_system *s, ole_results *r, size_t k0, const ole_line_block *b)
+{
+    size_t ns = r->n_samples, nq = (size_t)b->nq;
+    for (int i = 0; i < s->m->n_masts; i++)
+        memcpy(r->uplift_m + (size_t)i * ns + k0, b->uc + (size_t)i * (size_t)b->ld, sizeof(double) * nq);
+    ole_line_forces_block(s, r, k0, b);
+}
+
+int ole_record_sample_contacts(const ole_system *s, ole_results *r, size_t k, double t, const double *y, char *err, size_t errlen)
+{
+    size_t ns = r->n_samples;
     r->t_s[k] = t;
     for (int p = 0; p < s->np; p++) {
         ole_contact c;
@@ -138,12 +161,6 @@ int ole_record_sample_rq(const ole_system *s, ole_results *r, size_t k, double t
             return OLE_ENUM;
         }
     }
-    for (int i = 0; i < m->n_masts; i++) {
-        int dof = m->nodes[m->mast_node_c[i]].dof_u;
-        r->uplift_m[(size_t)i * ns + k] = dof >= 0 ? y[dof] : 0.0;
-    }
-    ole_snapshot_take(s, r, k, y);
-    ole_line_forces_sample_rq(s, r, k, y, rq);
     return OLE_OK;
 }
 

@@ -95,6 +95,13 @@ void ole_system_jacobian(const ole_system *s, double t, double cj, const double 
 /* g[0..nd-1]: dropper tension (N); g[nd + k]: contact k's penetration (m) */
 void ole_system_roots(const ole_system *s, double t, const double *y, double *g);
 int ole_system_nroots(const ole_system *s);
+/* pantograph p's equations at t under the contact force fc as y' = f: fz = zd, fzd (its masses' rows; z, zd: P;
+ * the base's drive on the lowest mass included) */
+void ole_system_pantograph_rhs(const ole_system *s, int p, double t, double fc, const double *z, const double *zd, double *fz,
+                               double *fzd);
+/* cj I - J of the pantographs' own equations into rows and columns off .. off + 2P of the n x n
+ * row-major S (z, then zd), added to what is there (the contact coupling is the caller's) */
+void ole_system_pantograph_block(const ole_system *s, double cj, double *S, int n, int off);
 /* 1 when pantograph p's contact force is given from outside (force_given_N), not the penalty law's */
 static inline int ole_system_force_given(const ole_system *s, int p)
 {
