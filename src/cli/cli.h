@@ -110,4 +110,7 @@ int ole_cmd_sweep(int argc, char **argv);      /* cmd_sweep.c */
 int ole_cmd_montecarlo(int argc, char **argv); /* cmd_montecarlo.c */
 int ole_cmd_compare(int argc, char **argv);    /* cmd_compare.c */
 int ole_cmd_rainflow(int argc, char **argv);   /* cmd_rainflow.c */
+
+/* heap.c: the program's heap policy (freed memory kept, the heap on huge pages); main.c, first */
+void ole_cli_heap_policy(void);
 #endif

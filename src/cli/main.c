@@ -6,7 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <cblas.h>
-#include <malloc.h>
 #include "olesim.h"
 #include "cli/cli.h"
 
@@ -16,12 +15,7 @@ int main(int argc, char **argv)
      * side by side) and the eigen-solve's Lanczos products are too small to gain from threads
      * (1800 modes: 6.1 s CPU with OpenBLAS' default threads, 3.9 s with one, measured) */
     if (!getenv("OPENBLAS_NUM_THREADS")) openblas_set_num_threads(1);
-    /* keep freed memory in the process: the compile assembles and frees the same multi-megabyte
-     * arrays a few times (statics: design twice, the actual stage, the dynamic matrices), and with
-     * glibc's defaults each came back from the kernel page by page (page faults were a third of the
-     * reference model's compile, perf; bench/results: the Monte Carlo's per-sample overhead) */
-    mallopt(M_MMAP_THRESHOLD, 256 << 20);
-    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+    ole_cli_heap_policy();   /* freed memory kept, the heap on huge pages (heap.c) */
     if (argc < 2) { fprintf(stderr, "olesim: a command is needed\n\n"); ole_cli_print_help(stderr); return OLE_EINPUT; }
     const char *c = argv[1];
     int help = 0;
