@@ -4,6 +4,7 @@
 #define OLE_INTEGRATE_H
 #include "system/system.h"
 
+/* IDA on the full system: s with its Jacobian pattern (ole_system_pattern) */
 int ole_integrate_ida(const ole_system *s, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
 int ole_integrate_newmark(const ole_system *s, const ole_run_opts *o, ole_results *r, char *err, size_t errlen);
 /* modal reduction (integrate_modal.c): basis from o->modes or computed here (r->t_eigen_s) */

@@ -72,6 +72,9 @@ int route_join(rrun *R, int i, double t_on, size_t k0, char *err, size_t errlen)
     so.progress = NULL;
     so.newmark_step_fn = NULL;
     if (!rc) rc = ole_system_init(&q->s, q->m, &so, err, errlen);
+    /* the DAE's pattern with either integrator: route_ida.c's Newton systems, and the section's memory
+     * figure (sec_bytes, sections.csv's bytes) counts it */
+    if (!rc) rc = ole_system_pattern(&q->s, err, errlen);
     if (!rc) ole_system_use_base(&q->s, R->base);   /* over the route's chainage, the same in every section */
     if (!rc && so.reduction == OLE_RED_CMS) {   /* its components: identical spans of every section share them (the cache) */
         q->red = calloc(1, sizeof(ole_csys));

@@ -97,7 +97,11 @@ int ole_simulate(const ole_model *m, const ole_run_opts *o, ole_results *r, char
         return OLE_EINPUT;
     }
     if ((rc = ole_results_alloc(m, o, r, err, errlen))) return rc;
-    if ((rc = ole_system_init(&s, m, o, err, errlen))) { ole_system_free(&s); return rc; }
+    if ((rc = ole_system_init(&s, m, o, err, errlen))
+        || (o->reduction == OLE_RED_NONE && o->integrator == OLE_INT_IDA && (rc = ole_system_pattern(&s, err, errlen)))) {
+        ole_system_free(&s);   /* IDA forms the DAE's Jacobian on its pattern; Newmark and modal runs need none */
+        return rc;
+    }
 #if defined(__SSE2__)
     /* Ahead of the wave front the wire's motion decays to subnormal numbers (1e-308 m), which
      * cost a hundred cycles each in every product; they are flushed to zero during the time

@@ -226,7 +226,17 @@ int ole_system_init(ole_system *s, const ole_model *m, const ole_run_opts *o, ch
         if (rc) return rc;
         s->base[p] = s->base_own[p].on ? &s->base_own[p] : NULL;
     }
-    if (init_droppers(s) || build_pattern(s) || map_pattern(s) || init_band(s)) {
+    if (init_droppers(s) || init_band(s)) {
+        snprintf(err, errlen, "out of memory setting up the system (%d unknowns)", s->N);
+        return OLE_ENUM;
+    }
+    return OLE_OK;
+}
+
+int ole_system_pattern(ole_system *s, char *err, size_t errlen)
+{
+    if (s->J.colptr) return OLE_OK;
+    if (build_pattern(s) || map_pattern(s)) {
         snprintf(err, errlen, "out of memory building the Jacobian pattern (%d unknowns)", s->N);
         return OLE_ENUM;
     }

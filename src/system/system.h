@@ -39,7 +39,7 @@ typedef struct {
     int *d_c, *d_m;            /* free DOF of the contact / messenger end (-1 if fixed) */
     double *d_k, *d_flin0;     /* stiffness, linear-law tension in the static state */
     double *d_x;
-    /* Jacobian pattern and where each block lands in it */
+    /* Jacobian pattern and where each block lands in it: built by ole_system_pattern (empty until then) */
     ole_csc J;
     int64_t *pos_Kvu, *pos_Kvv;     /* K-pattern entry p -> J position (rows v, cols u / v) */
     int64_t *pos_uu, *pos_uv;       /* n: (i, i) and (i, n + i) */
@@ -59,6 +59,11 @@ typedef struct {
 } ole_system;
 
 int ole_system_init(ole_system *s, const ole_model *m, const ole_run_opts *o, char *err, size_t errlen);
+/* the DAE's Jacobian pattern J and the pos_* maps into it, once (a second call does nothing): for what forms
+ * the Jacobian (IDA: ole_system_jacobian, ida_reduced.c; a route's sections).  Newmark and the modal drivers
+ * step on K and M by diagonals and never need it: for the reference model it is most of the set-up's
+ * allocations (2 MB of triplets, 2 MB of pattern and maps) */
+int ole_system_pattern(ole_system *s, char *err, size_t errlen);
 void ole_system_free(ole_system *s);
 /* contact k (its pantograph ole_system_contact_panto): position, force, penetration, element DOFs (free, -1
  * fixed) and shape values */
