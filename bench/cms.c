@@ -9,7 +9,8 @@
  *    modes) timed alone;
  *  - a 100-span line at 300 km/h: full and CMS Newmark per simulated second, over its first 20 spans and
  *    over the whole line.
- * usage: bench_cms PREFIX [FMAX_HZ [ROUNDS [LONG]]]  (default 120 Hz, 5 rounds; LONG 0 skips the 100-span line)
+ * usage: bench_cms PREFIX [FMAX_HZ [ROUNDS [LONG [TRAVEL_M]]]]  (default 120 Hz, 5 rounds; LONG 0 skips the 100-span
+ * line, 2 runs it alone: its ROUNDS pairs over TRAVEL_M when given, else over 1200 m and 6000 m)
  * writes PREFIX-cms.csv, -cms-summary.csv, -cms-basis.csv, -cms-long.csv */
 #define _DEFAULT_SOURCE 1
 #include <math.h>
@@ -212,17 +213,17 @@ static int long_line(FILE *f, int spans, double travel, double fmax, int rounds)
 
 int main(int argc, char **argv)
 {
-    if (argc < 2) { fprintf(stderr, "usage: %s PREFIX [FMAX_HZ [ROUNDS [LONG]]]\n", argv[0]); return 2; }
-    double fmax = argc > 2 ? atof(argv[2]) : 120;
+    if (argc < 2) { fprintf(stderr, "usage: %s PREFIX [FMAX_HZ [ROUNDS [LONG [TRAVEL_M]]]]\n", argv[0]); return 2; }
+    double fmax = argc > 2 ? atof(argv[2]) : 120, travel = argc > 5 ? atof(argv[5]) : 0;
     int rounds = argc > 3 ? atoi(argv[3]) : 5, lng = argc > 4 ? atoi(argv[4]) : 1;
     if (!(fmax > 0) || rounds < 1 || rounds > MAX_ROUNDS) { fprintf(stderr, "bench_cms: FMAX > 0, 1 <= ROUNDS <= %d\n", MAX_ROUNDS); return 2; }
     char cache[] = "/tmp/olesim-bench-cms.XXXXXX", path[4200];
     if (!mkdtemp(cache)) { perror("mkdtemp"); return 4; }
-    int rc = reference(argv[1], fmax, rounds, cache);
+    int rc = lng == 2 ? 0 : reference(argv[1], fmax, rounds, cache);
     snprintf(path, sizeof path, "%s-cms-basis.csv", argv[1]);
-    FILE *f = rc ? NULL : fopen(path, "w");
-    if (!rc && !f) { perror(path); rc = 4; }
-    if (!rc) {
+    FILE *f = rc || lng == 2 ? NULL : fopen(path, "w");
+    if (!rc && lng != 2 && !f) { perror(path); rc = 4; }
+    if (!rc && f) {
         fprintf(f, "spans,kind,components,dofs,unknowns,build_s,bases_s\n");
         static const int ns[] = { 1, 2, 5, 10, 20, 50, 100, 200 };
         for (size_t i = 0; i < sizeof ns / sizeof ns[0] && !rc; i++) rc = basis(f, ns[i], 0, fmax, 5);
@@ -236,8 +237,11 @@ int main(int argc, char **argv)
         else {
             fprintf(f, "spans,travel_m,integrator,cms_fmax_hz,rounds,dofs,simulated_s,full_integration_s,cms_integration_s,"
                        "full_per_simulated_s,cms_per_simulated_s,full_over_cms\n");
-            rc = long_line(f, 100, 1200, fmax, 3);
-            if (!rc) rc = long_line(f, 100, 6000, fmax, 2);
+            if (lng == 2 && travel > 240) rc = long_line(f, 100, travel, fmax, rounds);
+            else {
+                rc = long_line(f, 100, 1200, fmax, lng == 2 ? rounds : 3);
+                if (!rc) rc = long_line(f, 100, 6000, fmax, lng == 2 ? rounds : 2);
+            }
             fclose(f);
         }
     }

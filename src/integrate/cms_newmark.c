@@ -118,7 +118,7 @@ static cnm_t *cnm_alloc(ole_csys *cs, double h, int own)
 
 /* the predictor of one span's nq basis coordinates: xt, vt, base = xt - D^-1 t (t = w^2 (xt + beta vt) + alpha vt)
  * and z = gm D^-1 t - alpha vt, the vector whose G^T product is the span's load on its interface */
-OLE_SIMD static void span_predict(int nq, const double *restrict x0, const double *restrict v0, const double *restrict a0,
+OLE_SIMD8 static void span_predict(int nq, const double *restrict x0, const double *restrict v0, const double *restrict a0,
                                   const double *restrict w2, const double *restrict di, const double *c6, double *restrict xt,
                                   double *restrict vt, double *restrict z, double *restrict base)
 {
@@ -133,7 +133,7 @@ OLE_SIMD static void span_predict(int nq, const double *restrict x0, const doubl
 }
 
 /* the end's rates from x1: a1 = c_a (x1 - xt), v1 = vt + c_v (x1 - xt) (f1 = [v1, a1, ...]) */
-OLE_SIMD static void rates(int n, double ca, double cv, const double *restrict x1, const double *restrict xt,
+OLE_SIMD8 static void rates(int n, double ca, double cv, const double *restrict x1, const double *restrict xt,
                            const double *restrict vt, double *restrict v1, double *restrict f1v, double *restrict a1)
 {
     for (int i = 0; i < n; i++) {

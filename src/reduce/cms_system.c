@@ -44,9 +44,14 @@ OLE_SIMD void ole_cms_dots(int nq, int nr, const double *const *row, const doubl
     }
 }
 
-OLE_SIMD void ole_cms_axpys(int nq, int nr, const double *const *row, const double *c, double *restrict y)
+OLE_SIMD8 void ole_cms_axpys(int nq, int nr, const double *const *row, const double *c, double *restrict y)
 {
     int q = 0;
+    for (; q + 8 <= nq; q += 8) {   /* (each element: y + c_0 row_0 + c_1 row_1 + ..., in that order) */
+        ole_v8 acc = OLE_LD8(y + q);
+        for (int j = 0; j < nr; j++) acc += c[j] * OLE_LD8(row[j] + q);
+        OLE_ST8(y + q, acc);
+    }
     for (; q + 4 <= nq; q += 4) {
         ole_v4 acc = OLE_LD(y + q);
         for (int j = 0; j < nr; j++) acc += c[j] * OLE_LD(row[j] + q);
@@ -124,27 +129,66 @@ static int make_row(ole_csys *cs, int nc, const int *dof, const double *coef, ol
     return OLE_OK;
 }
 
+/* span s's rows r0 .. r1 - 1 on the class columns (xc: the span's boundary values gathered), added to y */
+static void pool_cols(ole_csys *cs, int s, const double *x, int r0, int r1, double *y)
+{
+    const ole_cms *c = &cs->c;
+    const ole_cms_span *sp = &c->sp[s];
+    const ole_cms_class *k = &c->cl[sp->cls];
+    const ole_cpool *P = &cs->pool[sp->cls];
+    double *xc = cs->xc;
+    memset(xc, 0, sizeof(double) * (size_t)k->ncol);
+    for (int j = 0; j < sp->nb; j++) xc[sp->bcol[j]] += x[c->xB[sp->bif[j]]];
+    for (int r = r0; r < r1; r++) {
+        const double *b = P->A + (size_t)r * P->w + k->k;
+        double v = 0;
+        for (int col = 0; col < k->ncol; col++) v += b[col] * xc[col];
+        y[r] += v;
+    }
+}
+
+/* a sample's pool rows (all 2: from each pool's nd, 1: every row) of the spans in motion: one product per run
+ * of consecutive spans of one class in motion, their basis coordinates the rows of a matrix (a fixed stride
+ * apart in x) */
+static void pool_eval_runs(ole_csys *cs, const double *x, int all)
+{
+    const ole_cms *c = &cs->c;
+    for (int s = 0; s < c->n_spans;) {
+        if (cs->active && !cs->active[s]) { s++; continue; }
+        const ole_cms_span *sp = &c->sp[s];
+        const ole_cpool *P = &cs->pool[sp->cls];
+        int kk = c->cl[sp->cls].k, e = s + 1, stride = 0, r0 = all == 2 ? P->nd : 0;
+        if (e < c->n_spans) stride = c->sp[e].eo - sp->eo;
+        while (e < c->n_spans && c->sp[e].cls == sp->cls && c->sp[e].eo - c->sp[e - 1].eo == stride &&
+               (!cs->active || cs->active[e])) e++;
+        double *y = cs->ypool + (size_t)s * cs->maxpool + r0;
+        if (P->n > r0 && kk > 0)
+            cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, e - s, P->n - r0, kk, 1.0, x + sp->eo, e - s > 1 ? stride : kk,
+                        P->A + (size_t)r0 * P->w, P->w, 0.0, y, cs->maxpool);
+        for (int q = s; q < e && P->n > r0; q++) {
+            double *yq = cs->ypool + (size_t)q * cs->maxpool;
+            if (kk <= 0) memset(yq + r0, 0, sizeof(double) * (size_t)(P->n - r0));
+            pool_cols(cs, q, x, r0, P->n, yq);
+        }
+        s = e;
+    }
+}
+
 void ole_csys_pool_eval(ole_csys *cs, const double *x, int all)
 {
     const ole_cms *c = &cs->c;
+    if (all) { pool_eval_runs(cs, x, all); return; }   /* (the droppers' rows alone: span by span, below) */
     for (int s = 0; s < c->n_spans; s++) {
         const ole_cms_span *sp = &c->sp[s];
         const ole_cms_class *k = &c->cl[sp->cls];
         const ole_cpool *P = &cs->pool[sp->cls];
         int r0 = all == 2 ? P->nd : 0, r1 = all ? P->n : P->nd, kk = k->k;
         if (r1 <= r0 || (cs->active && !cs->active[s])) continue;   /* a span at rest: its rows stay 0 */
-        double *xc = cs->xc, *y = cs->ypool + (size_t)s * cs->maxpool;
-        memset(xc, 0, sizeof(double) * (size_t)k->ncol);
-        for (int j = 0; j < sp->nb; j++) xc[sp->bcol[j]] += x[c->xB[sp->bif[j]]];
+        double *y = cs->ypool + (size_t)s * cs->maxpool;
         if (kk > 0)   /* the rows on the basis coordinates (in place), then on the constraint columns */
             cblas_dgemv(CblasRowMajor, CblasNoTrans, r1 - r0, kk, 1.0, P->A + (size_t)r0 * P->w, P->w, x + sp->eo, 1, 0.0, y + r0, 1);
         else memset(y + r0, 0, sizeof(double) * (size_t)(r1 - r0));
-        for (int r = r0; r < r1; r++) {
-            const double *b = P->A + (size_t)r * P->w + kk;
-            double v = 0;
-            for (int col = 0; col < k->ncol; col++) v += b[col] * xc[col];
-            y[r] += v;
-        }
+        pool_cols(cs, s, x, r0, r1, y);
     }
 }
 
@@ -176,7 +220,7 @@ void ole_csys_free(ole_csys *cs)
     free(cs->pool); free(cs->drow); free(cs->fun_nc); free(cs->fun_dof); free(cs->fun_coef); free(cs->frow);
     free(cs->rec_dof); free(cs->rrow); free(cs->ypool); free(cs->xc); free(cs->du); free(cs->du_x); free(cs->kd);
     free(cs->rdu); free(cs->yfull); free(cs->umax); free(cs->act); free(cs->ce); free(cs->rtmp);
-    free(cs->qdu); free(cs->qkd); free(cs->quc);
+    free(cs->qdu); free(cs->qkd); free(cs->quc); free(cs->lfi); free(cs->ldi); free(cs->lfc);
     ole_cms_free(&cs->c);
     memset(cs, 0, sizeof *cs);
 }
@@ -260,7 +304,13 @@ int ole_csys_init(ole_csys *cs, const ole_system *s, const ole_cms_opts *co, cha
         cs->qdu = malloc(sizeof(double) * nd * OLE_CMS_QCAP);
         cs->qkd = malloc(sizeof(double) * ((size_t)cs->n_fun + 1) * OLE_CMS_QCAP);
         cs->quc = malloc(sizeof(double) * ((size_t)m->n_masts + 1) * OLE_CMS_QCAP);
-        if (!cs->ypool || !cs->xc || !cs->du || !cs->du_x || !cs->kd || !cs->rdu || !cs->yfull || !cs->umax || !cs->act || !cs->ce ||
+        size_t nlf = (size_t)W * (size_t)cs->n_fun + 1, np1 = (size_t)cs->np + 1;
+        cs->lfi = malloc(sizeof(int) * nlf * np1);
+        cs->lfc = malloc(sizeof(double) * nlf * np1);
+        cs->ldi = malloc(sizeof(int) * nd * np1);
+        for (int p = 0; p < OLE_MAX_PANTO; p++) cs->lkey[p][0] = cs->lkey[p][1] = -2;   /* (no DOF: none listed) */
+        if (!cs->lfi || !cs->lfc || !cs->ldi) rc = OLE_ENUM;
+        else if (!cs->ypool || !cs->xc || !cs->du || !cs->du_x || !cs->kd || !cs->rdu || !cs->yfull || !cs->umax || !cs->act || !cs->ce ||
             !cs->rtmp || !cs->qdu || !cs->qkd || !cs->quc)
             rc = OLE_ENUM;
         else {
@@ -656,6 +706,31 @@ const double *ole_csys_contact_state(ole_csys *cs, double t, const double *y)
     return cs->yfull;
 }
 
+/* ole_recovery_lift of pantograph p's contact c on kd and rdu: the same sums, in the same order, over the
+ * functionals and droppers listed for its element's DOFs (listed again when they change) */
+static void recovery_lift(ole_csys *cs, int p, const ole_mcontact *c)
+{
+    const int *ld = c->lift_dof;
+    size_t nlf = (size_t)W * (size_t)cs->n_fun + 1;
+    int *fi = cs->lfi + (size_t)p * nlf, *di = cs->ldi + (size_t)p * ((size_t)cs->nd + 1);
+    double *fc = cs->lfc + (size_t)p * nlf;
+    if (ld[0] != cs->lkey[p][0] || ld[1] != cs->lkey[p][1]) {
+        int nf = 0, nd = 0;
+        for (int i = 2 * cs->m->n_masts; i < cs->n_fun; i++)
+            for (int k = 0; k < cs->fun_nc[i]; k++) {
+                int d = cs->fun_dof[W * i + k];
+                if (d == ld[0] || d == ld[1]) { fi[nf] = i; fc[nf++] = cs->fun_coef[W * i + k]; }
+            }
+        for (int d = 0; d < cs->nd; d++) {
+            int dc = cs->s->d_c[d];
+            if (dc >= 0 && (dc == ld[0] || dc == ld[1])) di[nd++] = d;
+        }
+        cs->lkey[p][0] = ld[0]; cs->lkey[p][1] = ld[1]; cs->lnf[p] = nf; cs->lnd[p] = nd;
+    }
+    for (int j = 0; j < cs->lnf[p]; j++) cs->kd[fi[j]] += fc[j] * c->lift;
+    for (int j = 0; j < cs->lnd[p]; j++) cs->rdu[di[j]] -= c->lift;
+}
+
 int ole_csys_sample(ole_csys *cs, ole_results *r, size_t k, double t, const double *y, char *err, size_t errlen)
 {
     int nm = cs->m->n_masts;
@@ -669,7 +744,7 @@ int ole_csys_sample(ole_csys *cs, ole_results *r, size_t k, double t, const doub
     ole_mcontact mc[OLE_MAX_PANTO];
     contacts_into_yfull(cs, t, y, mc);
     for (int p = 0; p < cs->np; p++)
-        if (mc[p].lift != 0.0) ole_recovery_lift(cs->s, cs->n_fun, cs->fun_nc, cs->fun_dof, cs->fun_coef, &mc[p], cs->kd, cs->rdu);
+        if (mc[p].lift != 0.0) recovery_lift(cs, p, &mc[p]);
     if (cs->nq && cs->qk0 + (size_t)cs->nq != k) ole_csys_flush(cs, r);   /* (samples come in order) */
     int rc = ole_record_sample_contacts(cs->s, r, k, t, cs->yfull, err, errlen);
     if (rc) return rc;

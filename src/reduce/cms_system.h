@@ -86,9 +86,13 @@ typedef struct {
     /* the samples' line quantities queued and recorded as blocks (ole_record_block): [quantity][OLE_CMS_QCAP] */
     int nq;
     size_t qk0;                 /* the queue's first sample */
+    /* each pantograph's residual-flexibility uplift (ole_recovery_lift) on the functionals and droppers its
+     * contact element's two DOFs touch: those, listed for the element's DOFs lkey */
+    int lkey[OLE_MAX_PANTO][2], lnf[OLE_MAX_PANTO], lnd[OLE_MAX_PANTO], *lfi, *ldi;
+    double *lfc;
     double *qdu, *qkd, *quc;    /* nd, n_fun, n_masts series */
 } ole_csys;
-#define OLE_CMS_QCAP 64
+#define OLE_CMS_QCAP 16
 
 /* the components (cache_dir: the basis cache, NULL: none) and the rows */
 int ole_csys_init(ole_csys *cs, const ole_system *s, const ole_cms_opts *co,
