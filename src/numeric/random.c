@@ -46,24 +46,33 @@ double ole_rng_gauss(ole_rng *r)
 int ole_fft_inverse(int64_t n, double *re, double *im)
 {
     if (n < 1 || (n & (n - 1))) return -1;
+    /* the twiddles exp(+2 pi i k / n), k < n/2, once: stage len's exp(+2 pi i k / len) is entry k n/len,
+     * the same double (scaling k and len by the power of two n/len rounds alike) */
+    double *tw = n > 1 ? malloc(sizeof *tw * (size_t)n) : NULL;
+    if (n > 1 && !tw) return -2;
+    for (int64_t k = 0; k < n / 2; k++) {
+        double a = 2.0 * OLE_PI * (double)k / (double)n;
+        tw[2 * k] = cos(a);
+        tw[2 * k + 1] = sin(a);
+    }
     for (int64_t i = 1, j = 0; i < n; i++) {          /* bit reversal */
         int64_t bit = n >> 1;
         for (; j & bit; bit >>= 1) j ^= bit;
         j ^= bit;
         if (i < j) { double t = re[i]; re[i] = re[j]; re[j] = t; t = im[i]; im[i] = im[j]; im[j] = t; }
     }
-    for (int64_t len = 2; len <= n; len <<= 1) {
-        int64_t half = len / 2;
-        for (int64_t k = 0; k < half; k++) {          /* twiddle exp(+2 pi i k / len), from libm each time */
-            double a = 2.0 * OLE_PI * (double)k / (double)len, wr = cos(a), wi = sin(a);
-            for (int64_t i = k; i < n; i += len) {
-                int64_t j = i + half;
+    for (int64_t len = 2; len <= n; len <<= 1) {      /* each stage block by block: memory in order */
+        int64_t half = len / 2, step = 2 * (n / len);
+        for (int64_t i0 = 0; i0 < n; i0 += len)
+            for (int64_t k = 0; k < half; k++) {
+                double wr = tw[k * step], wi = tw[k * step + 1];
+                int64_t i = i0 + k, j = i + half;
                 double xr = re[j] * wr - im[j] * wi, xi = re[j] * wi + im[j] * wr;
                 re[j] = re[i] - xr; im[j] = im[i] - xi;
                 re[i] += xr; im[i] += xi;
             }
-        }
     }
+    free(tw);
     return 0;
 }
 
@@ -157,10 +166,10 @@ int ole_psd_realize(const ole_psd_def *p, int64_t seed, uint64_t stream, int64_t
         om = ar;
         if (!ar || !ai) goto done;
         for (int64_t j = 0; j < M; j++) { double w = j < M / 2 ? j * dw : 0.0; ar[j] = -w * im[j]; ai[j] = w * re[j]; }
-        ole_fft_inverse(M, ar, ai);
+        if (ole_fft_inverse(M, ar, ai)) goto done;
         for (int64_t k = 0; k < n; k++) dh[k] = ar[k];
     }
-    ole_fft_inverse(M, re, im);
+    if (ole_fft_inverse(M, re, im)) goto done;
     for (int64_t k = 0; k < n; k++) h[k] = re[k];
     if (n_freq) *n_freq = nf;
     rc = OLE_OK;

@@ -20,7 +20,8 @@ double ole_rng_uniform(ole_rng *r);
 /* standard normal (Box-Muller, one value per pair of uniforms) */
 double ole_rng_gauss(ole_rng *r);
 
-/* in place, n a power of two: x_k = sum_j X_j exp(+2 pi i j k / n) (unscaled inverse DFT) */
+/* in place, n a power of two: x_k = sum_j X_j exp(+2 pi i j k / n) (unscaled inverse DFT); -1 for an n that
+ * is not a power of two, -2 out of memory (the data untouched) */
 int ole_fft_inverse(int64_t n, double *re, double *im);
 
 /* S(Omega) (m^2/(rad/m)); 0 outside a table's range */
