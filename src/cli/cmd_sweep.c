@@ -140,6 +140,9 @@ static pid_t launch(const sw_opts *o, const sw_plan *P, int c, char *err, size_t
         dup2(fd, 2);
         signal(SIGINT, SIG_DFL);
         signal(SIGTERM, SIG_DFL);
+        /* a case runs on one core: without this, OpenBLAS starts a worker per core when the case loads
+         * it, and the idle workers spin (sched_yield) on the cores the other cases run on */
+        setenv("OPENBLAS_NUM_THREADS", "1", 0);
         execv("/proc/self/exe", args.v);
         fprintf(stderr, "olesim: sweep: cannot run %s: %s\n", o->exe, strerror(errno));
         _exit(127);
