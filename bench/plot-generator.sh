@@ -15,3 +15,5 @@ plot '$out-psd.csv' every ::1 using 1:(\$3 > 0 ? \$3 : 1/0) with points pt 7 ps 
 plot_render "$d" "$b-profile" 1200 400 "set datafile separator ','; set grid; set xlabel 'x (m)'; set ylabel 'height error (mm)';
 set title 'one realized contact-wire height-error profile (seed 0)';
 plot '$out-profile.csv' every ::1 using 1:2 with lines lc rgb '#203060' notitle"
+# bench/results is a record kept in git, not a run folder: no ledger of plot-lib's there
+rm -f "$d/olesim-outputs.txt"
