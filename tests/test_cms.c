@@ -1,7 +1,8 @@
 /* test_cms.c: component mode synthesis (cms.c, cms_system.c, cms_newmark.c, cms_newton.c): a span's
  * fixed-interface modes are its own eigen-solution; with every interior mode kept the reduced model is
  * the full one (static deflection, frequencies, a Newmark run and an IDA run); spans share a component
- * exactly when their component matrices agree; every output of a run exists and agrees. */
+ * exactly when their component matrices agree; every output of a run exists and agrees; a sample's pool rows
+ * by runs of spans are each span's own. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -277,6 +278,57 @@ TEST(cms_ida_cvode)
         ole_results_free(&rc);
     }
     ole_results_free(&rf);
+    ole_model_free(m);
+    ole_desc_free(&d);
+}
+
+/* a sample's pool rows, one product per run of consecutive spans of one class in motion, are each span's rows
+ * on its own coordinates: five spans, the middle one a component of its own, one at rest (its rows stay 0) */
+TEST(cms_pool_rows_by_runs)
+{
+    ole_desc d;
+    fx_reference_spans(&d, 5);
+    d.spans[2].dropper_x_m[4] += 0.5;
+    ole_model *m = fx_compile(&d);
+    CHECK(m != NULL);
+    if (!m) { ole_desc_free(&d); return; }
+    char err[OLE_ERRLEN];
+    ole_run_opts o;
+    ole_run_opts_default(&m->desc, &o);
+    ole_system s;
+    ole_csys cs;
+    ole_cms_opts co = { 40.0, 1, 1, NULL, 0 };
+    CHECK(ole_system_init(&s, m, &o, err, sizeof err) == 0);
+    CHECK(ole_csys_init(&cs, &s, &co, err, sizeof err) == 0);
+    CHECK(cs.c.n_cls == 2);
+    double *x = malloc(sizeof(double) * (size_t)cs.nx), worst = 0, big = 0;
+    unsigned char act[5] = { 1, 1, 1, 0, 1 };
+    for (int i = 0; i < cs.nx; i++) x[i] = sin(0.37 * i + 0.1) * 1e-3;
+    cs.active = act;
+    for (int all = 1; all <= 2; all++) {
+        memset(cs.ypool, 0, sizeof(double) * (size_t)cs.c.n_spans * (size_t)cs.maxpool);
+        ole_csys_pool_eval(&cs, x, all);
+        for (int sp = 0; sp < cs.c.n_spans; sp++) {
+            const ole_cms_span *p = &cs.c.sp[sp];
+            const ole_cms_class *k = &cs.c.cl[p->cls];
+            const ole_cpool *P = &cs.pool[p->cls];
+            for (int r = 0; r < P->n; r++) {
+                double v = 0, got = cs.ypool[(size_t)sp * cs.maxpool + r];
+                const double *a = P->A + (size_t)r * P->w;
+                for (int q = 0; q < k->k; q++) v += a[q] * x[p->eo + q];
+                for (int j = 0; j < p->nb; j++) v += a[k->k + p->bcol[j]] * x[cs.c.xB[p->bif[j]]];
+                if (!act[sp] || (all == 2 && r < P->nd)) v = 0;   /* (not evaluated) */
+                worst = fmax(worst, fabs(got - v));
+                big = fmax(big, fabs(v));
+            }
+        }
+    }
+    NOTE("5 spans, 2 components, span 4 at rest: pool rows by runs against each span's own sums: %.1e of %.1e", worst, big);
+    CHECK(big > 0 && worst <= 1e-12 * big);
+    cs.active = NULL;
+    free(x);
+    ole_csys_free(&cs);
+    ole_system_free(&s);
     ole_model_free(m);
     ole_desc_free(&d);
 }

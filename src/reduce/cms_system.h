@@ -92,6 +92,8 @@ typedef struct {
     double *lfc;
     double *qdu, *qkd, *quc;    /* nd, n_fun, n_masts series */
 } ole_csys;
+/* 16 samples: a long line's queue (2 200 series on 100 spans: 280 KB) stays in the core's cache; 64 (1.1 MB)
+ * made each sample's 2 200 strided stores miss it (the 100-span line 6 % slower) */
 #define OLE_CMS_QCAP 16
 
 /* the components (cache_dir: the basis cache, NULL: none) and the rows */
