@@ -12,6 +12,7 @@
 # folder (with its plots) is OUT-mc/.  The machine is shared: quote the ratios of one run.
 set -eu
 cd "$(dirname "$0")/.."
+export OPENBLAS_NUM_THREADS=1   # as montecarlo runs its samples (one core each)
 out=${1:-bench/results/$(date -u +%Y%m%dT%H%MZ)-montecarlo}
 M=models/en50318_2002_as_built.yaml
 O=build/olesim
