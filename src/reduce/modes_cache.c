@@ -123,6 +123,19 @@ static uint64_t fold(const uint64_t l[4])
     return h;
 }
 
+/* an entry's payload checksum: each of its nsec sections (p[k], n[k] words) summed on four lanes,
+ * folded, and the folds chained on four lanes */
+static uint64_t payload_sum(void *const *p, const size_t *n, int nsec)
+{
+    uint64_t l[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
+    for (int k = 0; k < nsec; k++) {
+        uint64_t lk[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
+        sum4(lk, p[k], n[k]);
+        for (int j = 0; j < 4; j++) l[j] = (l[j] ^ fold(lk)) * FNV_PRIME;
+    }
+    return fold(l);
+}
+
 static uint64_t head_sum(const cache_head *h)
 {
     return fnv_bytes(FNV_OFF, h, offsetof(cache_head, head_sum));
@@ -194,16 +207,12 @@ static int use_payload(void *map, size_t len, const cache_head *h, ole_msys *ms)
     size_t words = 0;
     for (int k = 0; k < NSEC; k++) words += sc.n[k];
     ok = ok && len == sizeof *h + 8 * words;   /* truncated or too long */
-    uint64_t l[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
     unsigned char *p = (unsigned char *)map + sizeof *h;
     for (int k = 0; ok && k < NSEC; k++) {
-        uint64_t lk[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
         sc.p[k] = p;
-        sum4(lk, p, sc.n[k]);
-        for (int j = 0; j < 4; j++) l[j] = (l[j] ^ fold(lk)) * FNV_PRIME;
         p += 8 * sc.n[k];
     }
-    ok = ok && fold(l) == h->checksum && !memcmp(sc.p[0], want, sizeof *want * nids);
+    ok = ok && payload_sum(sc.p, sc.n, NSEC) == h->checksum && !memcmp(sc.p[0], want, sizeof *want * nids);
     free(want);
     const double *w2 = ok ? sc.p[1] : NULL;
     for (int j = 1; ok && j < ms->n_eig; j++) ok = w2[j] >= w2[j - 1];
@@ -311,13 +320,7 @@ int ole_modes_cache_save(const char *dir, uint64_t key, const ole_msys *ms)
     h.n_rec = ms->n_rec;
     h.n_fun = ms->n_fun;
     h.nfel = (int64_t)sc.n[NSEC - 1];
-    uint64_t l[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
-    for (int k = 0; k < NSEC; k++) {
-        uint64_t lk[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
-        sum4(lk, sc.p[k], sc.n[k]);
-        for (int j = 0; j < 4; j++) l[j] = (l[j] ^ fold(lk)) * FNV_PRIME;
-    }
-    h.checksum = fold(l);
+    h.checksum = payload_sum(sc.p, sc.n, NSEC);
     h.head_sum = head_sum(&h);
     int rc = write_entry(path, tmp, &h, sizeof h, (void *const *)sc.p, sc.n, NSEC);
     free(ids);
@@ -342,16 +345,7 @@ uint64_t ole_cache_fnv_int(uint64_t h, int64_t v) { return fnv_int(h ? h : FNV_O
 
 static uint64_t blob_head_sum(const blob_head *h) { return fnv_bytes(FNV_OFF, h, offsetof(blob_head, head_sum)); }
 
-static uint64_t blob_checksum(const ole_cache_blob *b)
-{
-    uint64_t l[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
-    for (int k = 0; k < b->n_sec; k++) {
-        uint64_t lk[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
-        sum4(lk, b->sec[k], b->len[k]);
-        for (int j = 0; j < 4; j++) l[j] = (l[j] ^ fold(lk)) * FNV_PRIME;
-    }
-    return fold(l);
-}
+static uint64_t blob_checksum(const ole_cache_blob *b) { return payload_sum((void *const *)b->sec, b->len, b->n_sec); }
 
 int ole_cache_blob_save(const char *dir, uint64_t key, const char magic[8], const ole_cache_blob *b)
 {
