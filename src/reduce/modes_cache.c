@@ -281,11 +281,15 @@ static int make_dirs(const char *dir)
     return mkdir(p, 0777) != 0 && errno != EEXIST ? -1 : 0;
 }
 
-/* an entry: its header and sections of 8-byte words into tmp, renamed to path when all is written (0; else
- * -1 and nothing left behind) */
-static int write_entry(const char *path, const char *tmp, const void *head, size_t head_len, void *const *p, const size_t *n,
+/* the entry of key in dir (made if need be): its header and sections of 8-byte words into a temporary
+ * file, renamed to the entry's name when all is written (0; else -1 and nothing left behind) */
+static int write_entry(const char *dir, uint64_t key, const void *head, size_t head_len, void *const *p, const size_t *n,
                        int nsec)
 {
+    if (make_dirs(dir) != 0) return -1;
+    char path[4200], tmp[4300];
+    entry_path(path, sizeof path, dir, key);
+    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid());
     FILE *f = fopen(tmp, "wb");
     int ok = f && fwrite(head, head_len, 1, f) == 1;
     for (int k = 0; ok && k < nsec; k++) ok = n[k] == 0 || fwrite(p[k], 8, n[k], f) == n[k];
@@ -301,12 +305,9 @@ int ole_modes_cache_save(const char *dir, uint64_t key, const ole_msys *ms)
 {
     size_t nids;
     int64_t *ids = row_ids(ms, &nids);
-    if (!ids || make_dirs(dir) != 0) { free(ids); return -1; }
+    if (!ids) return -1;
     sections sc;
     msys_sections(ms, ids, nids, &sc);
-    char path[4200], tmp[4300];
-    entry_path(path, sizeof path, dir, key);
-    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid());
     cache_head h;
     memset(&h, 0, sizeof h);
     memcpy(h.magic, MAGIC, 8);
@@ -322,7 +323,7 @@ int ole_modes_cache_save(const char *dir, uint64_t key, const ole_msys *ms)
     h.nfel = (int64_t)sc.n[NSEC - 1];
     h.checksum = payload_sum(sc.p, sc.n, NSEC);
     h.head_sum = head_sum(&h);
-    int rc = write_entry(path, tmp, &h, sizeof h, (void *const *)sc.p, sc.n, NSEC);
+    int rc = write_entry(dir, key, &h, sizeof h, (void *const *)sc.p, sc.n, NSEC);
     free(ids);
     return rc;
 }
@@ -349,10 +350,7 @@ static uint64_t blob_checksum(const ole_cache_blob *b) { return payload_sum((voi
 
 int ole_cache_blob_save(const char *dir, uint64_t key, const char magic[8], const ole_cache_blob *b)
 {
-    if (b->n_sz > OLE_CACHE_MAXSEC || b->n_sec > OLE_CACHE_MAXSEC || make_dirs(dir) != 0) return -1;
-    char path[4200], tmp[4300];
-    entry_path(path, sizeof path, dir, key);
-    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid());
+    if (b->n_sz > OLE_CACHE_MAXSEC || b->n_sec > OLE_CACHE_MAXSEC) return -1;
     blob_head h;
     memset(&h, 0, sizeof h);
     memcpy(h.magic, magic, 8);
@@ -364,7 +362,7 @@ int ole_cache_blob_save(const char *dir, uint64_t key, const char magic[8], cons
     for (int k = 0; k < b->n_sec; k++) h.sec_words[k] = (int64_t)b->len[k];
     h.checksum = blob_checksum(b);
     h.head_sum = blob_head_sum(&h);
-    return write_entry(path, tmp, &h, sizeof h, (void *const *)b->sec, b->len, b->n_sec);
+    return write_entry(dir, key, &h, sizeof h, (void *const *)b->sec, b->len, b->n_sec);
 }
 
 int ole_cache_blob_load(const char *dir, uint64_t key, const char magic[8], ole_cache_blob *b)
