@@ -15,20 +15,12 @@ static const char MAGIC[8] = { 'O', 'L', 'E', 'C', 'M', 'S', '0', '1' };
 
 static uint64_t hint(uint64_t h, int64_t v) { return ole_cache_fnv_int(h, v); }
 
-static uint64_t hcsc(uint64_t h, const ole_csc *A)
-{
-    h = hint(h, A->n);
-    for (int64_t j = 0; j <= A->n; j++) h = hint(h, A->colptr[j]);
-    for (int64_t p = 0; p < A->nnz; p++) h = hint(h, A->rowind[p]);
-    return ole_cache_fnv_words(h, A->val, (size_t)A->nnz);
-}
-
 uint64_t ole_cms_class_key(const ole_cms *c, int cls)
 {
     const ole_cms_class *k = &c->cl[cls];
     uint64_t h = ole_cache_fnv(0, "OLECMS01" OLESIM_VERSION, sizeof "OLECMS01" OLESIM_VERSION);
-    h = hcsc(h, &k->Kii);
-    h = hcsc(h, &k->Mii);
+    h = ole_cache_fnv_csc(h, &k->Kii);
+    h = ole_cache_fnv_csc(h, &k->Mii);
     h = ole_cache_fnv(h, k->lay, (size_t)k->ni);
     h = hint(h, k->nl);
     for (int i = 0; i < 2 * k->nl; i++) h = hint(h, k->load[i]);

@@ -343,6 +343,7 @@ typedef struct {
 uint64_t ole_cache_fnv(uint64_t h, const void *p, size_t n) { return fnv_bytes(h ? h : FNV_OFF, p, n); }
 uint64_t ole_cache_fnv_words(uint64_t h, const double *p, size_t n) { return fnv_words(h ? h : FNV_OFF, p, n); }
 uint64_t ole_cache_fnv_int(uint64_t h, int64_t v) { return fnv_int(h ? h : FNV_OFF, v); }
+uint64_t ole_cache_fnv_csc(uint64_t h, const ole_csc *A) { return hash_csc(h ? h : FNV_OFF, A); }
 
 static uint64_t blob_head_sum(const blob_head *h) { return fnv_bytes(FNV_OFF, h, offsetof(blob_head, head_sum)); }
 

@@ -27,6 +27,7 @@ int ole_modes_cache_trim(const char *dir, double max_bytes, uint64_t keep);
 uint64_t ole_cache_fnv(uint64_t h, const void *p, size_t n);
 uint64_t ole_cache_fnv_words(uint64_t h, const double *p, size_t n);
 uint64_t ole_cache_fnv_int(uint64_t h, int64_t v);   /* by value: the same on either byte order */
+uint64_t ole_cache_fnv_csc(uint64_t h, const ole_csc *A);   /* its size, pattern (integers by value) and values */
 typedef struct {
     int64_t n_sz, sz[OLE_CACHE_MAXSEC];
     int n_sec;
