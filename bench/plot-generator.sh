@@ -5,6 +5,7 @@
 set -eu
 out=$1
 . "$(dirname "$0")/../scripts/plot-lib.sh"
+plot_ledger=0   # bench/results is a record kept in git, not a run folder: no ledger there
 plot_init
 d=$(dirname "$out"); b=$(basename "$out")
 plot_render "$d" "$b-psd" 1000 650 "set datafile separator ','; set logscale xy; set grid; set key bottom left;
@@ -15,5 +16,3 @@ plot '$out-psd.csv' every ::1 using 1:(\$3 > 0 ? \$3 : 1/0) with points pt 7 ps 
 plot_render "$d" "$b-profile" 1200 400 "set datafile separator ','; set grid; set xlabel 'x (m)'; set ylabel 'height error (mm)';
 set title 'one realized contact-wire height-error profile (seed 0)';
 plot '$out-profile.csv' every ::1 using 1:2 with lines lc rgb '#203060' notitle"
-# bench/results is a record kept in git, not a run folder: no ledger of plot-lib's there
-rm -f "$d/olesim-outputs.txt"

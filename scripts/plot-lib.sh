@@ -25,9 +25,12 @@ plot_complete() {
     else tail -c 64 "$1" | grep -q '</svg>'; fi
 }
 
-# OUTDIR NAME: NAME entered in OUTDIR's ledger (its first line as src/base/ledger.h writes it)
+# OUTDIR NAME: NAME entered in OUTDIR's ledger (its first line as src/base/ledger.h writes it);
+# a script that plots into a folder no run writes (a kept record: bench/results) sets plot_ledger=0
 LEDGER_HEAD="# olesim: the files olesim wrote in this folder; the next run into it removes them"
+plot_ledger=1
 ledger_add() {
+    [ "$plot_ledger" = 1 ] || return 0
     local f="$1/olesim-outputs.txt"
     if [ ! -s "$f" ]; then printf '%s\n' "$LEDGER_HEAD" > "$f" || return 1
     elif [ "$(head -n 1 "$f")" != "$LEDGER_HEAD" ]; then echo "$f: not olesim's list of outputs" >&2; return 1; fi
