@@ -123,6 +123,19 @@ static uint64_t fold(const uint64_t l[4])
     return h;
 }
 
+/* an entry's payload checksum: each of its nsec sections (p[k], n[k] words) summed on four lanes,
+ * folded, and the folds chained on four lanes */
+static uint64_t payload_sum(void *const *p, const size_t *n, int nsec)
+{
+    uint64_t l[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
+    for (int k = 0; k < nsec; k++) {
+        uint64_t lk[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
+        sum4(lk, p[k], n[k]);
+        for (int j = 0; j < 4; j++) l[j] = (l[j] ^ fold(lk)) * FNV_PRIME;
+    }
+    return fold(l);
+}
+
 static uint64_t head_sum(const cache_head *h)
 {
     return fnv_bytes(FNV_OFF, h, offsetof(cache_head, head_sum));
@@ -194,16 +207,12 @@ static int use_payload(void *map, size_t len, const cache_head *h, ole_msys *ms)
     size_t words = 0;
     for (int k = 0; k < NSEC; k++) words += sc.n[k];
     ok = ok && len == sizeof *h + 8 * words;   /* truncated or too long */
-    uint64_t l[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
     unsigned char *p = (unsigned char *)map + sizeof *h;
     for (int k = 0; ok && k < NSEC; k++) {
-        uint64_t lk[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
         sc.p[k] = p;
-        sum4(lk, p, sc.n[k]);
-        for (int j = 0; j < 4; j++) l[j] = (l[j] ^ fold(lk)) * FNV_PRIME;
         p += 8 * sc.n[k];
     }
-    ok = ok && fold(l) == h->checksum && !memcmp(sc.p[0], want, sizeof *want * nids);
+    ok = ok && payload_sum(sc.p, sc.n, NSEC) == h->checksum && !memcmp(sc.p[0], want, sizeof *want * nids);
     free(want);
     const double *w2 = ok ? sc.p[1] : NULL;
     for (int j = 1; ok && j < ms->n_eig; j++) ok = w2[j] >= w2[j - 1];
@@ -272,11 +281,15 @@ static int make_dirs(const char *dir)
     return mkdir(p, 0777) != 0 && errno != EEXIST ? -1 : 0;
 }
 
-/* an entry: its header and sections of 8-byte words into tmp, renamed to path when all is written (0; else
- * -1 and nothing left behind) */
-static int write_entry(const char *path, const char *tmp, const void *head, size_t head_len, void *const *p, const size_t *n,
+/* the entry of key in dir (made if need be): its header and sections of 8-byte words into a temporary
+ * file, renamed to the entry's name when all is written (0; else -1 and nothing left behind) */
+static int write_entry(const char *dir, uint64_t key, const void *head, size_t head_len, void *const *p, const size_t *n,
                        int nsec)
 {
+    if (make_dirs(dir) != 0) return -1;
+    char path[4200], tmp[4300];
+    entry_path(path, sizeof path, dir, key);
+    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid());
     FILE *f = fopen(tmp, "wb");
     int ok = f && fwrite(head, head_len, 1, f) == 1;
     for (int k = 0; ok && k < nsec; k++) ok = n[k] == 0 || fwrite(p[k], 8, n[k], f) == n[k];
@@ -292,12 +305,9 @@ int ole_modes_cache_save(const char *dir, uint64_t key, const ole_msys *ms)
 {
     size_t nids;
     int64_t *ids = row_ids(ms, &nids);
-    if (!ids || make_dirs(dir) != 0) { free(ids); return -1; }
+    if (!ids) return -1;
     sections sc;
     msys_sections(ms, ids, nids, &sc);
-    char path[4200], tmp[4300];
-    entry_path(path, sizeof path, dir, key);
-    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid());
     cache_head h;
     memset(&h, 0, sizeof h);
     memcpy(h.magic, MAGIC, 8);
@@ -311,15 +321,9 @@ int ole_modes_cache_save(const char *dir, uint64_t key, const ole_msys *ms)
     h.n_rec = ms->n_rec;
     h.n_fun = ms->n_fun;
     h.nfel = (int64_t)sc.n[NSEC - 1];
-    uint64_t l[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
-    for (int k = 0; k < NSEC; k++) {
-        uint64_t lk[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
-        sum4(lk, sc.p[k], sc.n[k]);
-        for (int j = 0; j < 4; j++) l[j] = (l[j] ^ fold(lk)) * FNV_PRIME;
-    }
-    h.checksum = fold(l);
+    h.checksum = payload_sum(sc.p, sc.n, NSEC);
     h.head_sum = head_sum(&h);
-    int rc = write_entry(path, tmp, &h, sizeof h, (void *const *)sc.p, sc.n, NSEC);
+    int rc = write_entry(dir, key, &h, sizeof h, (void *const *)sc.p, sc.n, NSEC);
     free(ids);
     return rc;
 }
@@ -339,26 +343,15 @@ typedef struct {
 uint64_t ole_cache_fnv(uint64_t h, const void *p, size_t n) { return fnv_bytes(h ? h : FNV_OFF, p, n); }
 uint64_t ole_cache_fnv_words(uint64_t h, const double *p, size_t n) { return fnv_words(h ? h : FNV_OFF, p, n); }
 uint64_t ole_cache_fnv_int(uint64_t h, int64_t v) { return fnv_int(h ? h : FNV_OFF, v); }
+uint64_t ole_cache_fnv_csc(uint64_t h, const ole_csc *A) { return hash_csc(h ? h : FNV_OFF, A); }
 
 static uint64_t blob_head_sum(const blob_head *h) { return fnv_bytes(FNV_OFF, h, offsetof(blob_head, head_sum)); }
 
-static uint64_t blob_checksum(const ole_cache_blob *b)
-{
-    uint64_t l[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
-    for (int k = 0; k < b->n_sec; k++) {
-        uint64_t lk[4] = { FNV_OFF, FNV_OFF ^ 1, FNV_OFF ^ 2, FNV_OFF ^ 3 };
-        sum4(lk, b->sec[k], b->len[k]);
-        for (int j = 0; j < 4; j++) l[j] = (l[j] ^ fold(lk)) * FNV_PRIME;
-    }
-    return fold(l);
-}
+static uint64_t blob_checksum(const ole_cache_blob *b) { return payload_sum((void *const *)b->sec, b->len, b->n_sec); }
 
 int ole_cache_blob_save(const char *dir, uint64_t key, const char magic[8], const ole_cache_blob *b)
 {
-    if (b->n_sz > OLE_CACHE_MAXSEC || b->n_sec > OLE_CACHE_MAXSEC || make_dirs(dir) != 0) return -1;
-    char path[4200], tmp[4300];
-    entry_path(path, sizeof path, dir, key);
-    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid());
+    if (b->n_sz > OLE_CACHE_MAXSEC || b->n_sec > OLE_CACHE_MAXSEC) return -1;
     blob_head h;
     memset(&h, 0, sizeof h);
     memcpy(h.magic, magic, 8);
@@ -370,7 +363,7 @@ int ole_cache_blob_save(const char *dir, uint64_t key, const char magic[8], cons
     for (int k = 0; k < b->n_sec; k++) h.sec_words[k] = (int64_t)b->len[k];
     h.checksum = blob_checksum(b);
     h.head_sum = blob_head_sum(&h);
-    return write_entry(path, tmp, &h, sizeof h, (void *const *)b->sec, b->len, b->n_sec);
+    return write_entry(dir, key, &h, sizeof h, (void *const *)b->sec, b->len, b->n_sec);
 }
 
 int ole_cache_blob_load(const char *dir, uint64_t key, const char magic[8], ole_cache_blob *b)
