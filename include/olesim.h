@@ -212,6 +212,8 @@ int ole_integrator_of_name(const char *name);
 int ole_reduction_of_name(const char *name);
 const char *ole_integrator_names(void);   /* "ida, newmark, cvode" */
 const char *ole_reduction_names(void);    /* "none, modal, cms" */
+const char *ole_integrator_name(int kind);   /* a kind's name; "ida" for any other number */
+const char *ole_reduction_name(int kind);    /* a kind's name; "none" for any other number */
 
 typedef struct {
     char name[128];

@@ -59,7 +59,7 @@ static int model_info(FILE *f, const void *a, const void *b)
     fputs("{ \"name\": ", f); ole_jstr(f, d->name);
     fputs(", \"path\": ", f); ole_jstr(f, d->path);
     fputs(", \"speed_kmh\": ", f); ole_jnum(f, d->speed_kmh);
-    fprintf(f, ", \"integrator\": \"%s\"", d->integrator == OLE_INT_NEWMARK ? "newmark" : d->integrator == OLE_INT_CVODE ? "cvode" : "ida");
+    fprintf(f, ", \"integrator\": \"%s\"", ole_integrator_name(d->integrator));
     fputs(", \"window_m\": [", f); ole_jnum(f, d->window_m[0]); fputs(", ", f); ole_jnum(f, d->window_m[1]); fputc(']', f);
     fprintf(f, ", \"pantographs\": %d, \"spans\": %d, \"unknowns\": %d", d->n_panto, d->n_spans, m->n_dof);
     fputs(", \"line_m\": ", f); ole_jnum(f, m->mast_x_m[m->n_masts - 1]);

@@ -24,6 +24,8 @@ static int kind_of(const char *const *names, int n, const char *name)
 int ole_integrator_of_name(const char *name) { return kind_of(INTEGRATORS, 3, name); }
 int ole_reduction_of_name(const char *name) { return kind_of(REDUCTIONS, 3, name); }
 const char *ole_integrator_names(void) { return "ida, newmark, cvode"; }
+const char *ole_integrator_name(int kind) { return INTEGRATORS[kind >= 0 && kind < 3 ? kind : OLE_INT_IDA]; }
+const char *ole_reduction_name(int kind) { return REDUCTIONS[kind >= 0 && kind < 3 ? kind : OLE_RED_NONE]; }
 const char *ole_reduction_names(void) { return "none, modal, cms"; }
 
 void ole_run_opts_default(const ole_desc *d, ole_run_opts *o)

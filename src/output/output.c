@@ -28,9 +28,6 @@ static const char *ole_modes_cache_name(int c)
          : c == OLE_MODES_CACHE_FOREIGN ? "other-byte-order" : "off";
 }
 
-static const char *integrator_name(int k) { return k == OLE_INT_NEWMARK ? "newmark" : k == OLE_INT_CVODE ? "cvode" : "ida"; }
-
-
 int ole_write_summary_json(const ole_model *m, const ole_run_opts *o, const ole_results *r, FILE *f)
 {
     const ole_desc *d = &m->desc;
@@ -40,8 +37,8 @@ int ole_write_summary_json(const ole_model *m, const ole_run_opts *o, const ole_
     fprintf(f, ", \"name\": ");
     ole_jstr(f, d->name);
     fprintf(f, ", \"speed_kmh\": "); ole_jnum(f, o->speed_kmh);
-    fprintf(f, ",\n  \"integrator\": \"%s\", \"reduction\": \"%s\", \"modes\": ", integrator_name(o->integrator),
-            o->reduction == OLE_RED_MODAL ? "modal" : o->reduction == OLE_RED_CMS ? "cms" : "none");
+    fprintf(f, ",\n  \"integrator\": \"%s\", \"reduction\": \"%s\", \"modes\": ", ole_integrator_name(o->integrator),
+            ole_reduction_name(o->reduction));
     if (o->reduction == OLE_RED_CMS)
         fprintf(f, "%d, \"modes_fmax_hz\": %.6g, \"cms_fmax_hz\": %.6g, \"static_vectors\": %d, \"components\": %d, "
                 "\"interface_unknowns\": %d, \"components_cached\": %d, \"modes_cache\": \"%s\"", r->n_modes, r->modes_fmax_hz,

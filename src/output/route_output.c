@@ -338,8 +338,6 @@ static void jevents(FILE *f, const long *ev)
             ev[OLE_EV_DROPPER_SLACK], ev[OLE_EV_DROPPER_TAUT], ev[OLE_EV_CONTACT_LOSS], ev[OLE_EV_CONTACT_RESTORE]);
 }
 
-static const char *integrator_name(int k) { return k == OLE_INT_NEWMARK ? "newmark" : k == OLE_INT_CVODE ? "cvode" : "ida"; }
-
 /* contact range: pantograph p's head height, filtered as the force, over the window */
 static void head_range(const route_out *c, int p, ole_range_stats *h)
 {
@@ -364,9 +362,9 @@ static void summary_head(const route_out *c, FILE *f)
     fputs(", \"speed_kmh\": ", f); ole_jnum(f, o->speed_kmh);
     if (o->reduction == OLE_RED_CMS)   /* every section on component modes: their sums over the sections are in sections[] */
         fprintf(f, ",\n  \"integrator\": \"%s\", \"reduction\": \"cms\", \"cms_fmax_hz\": %.6g, \"modes\": null, \"unknowns\": ",
-                integrator_name(o->integrator), o->fmax_hz);
+                ole_integrator_name(o->integrator), o->fmax_hz);
     else
-        fprintf(f, ",\n  \"integrator\": \"%s\", \"reduction\": \"none\", \"modes\": null, \"unknowns\": ", integrator_name(o->integrator));
+        fprintf(f, ",\n  \"integrator\": \"%s\", \"reduction\": \"none\", \"modes\": null, \"unknowns\": ", ole_integrator_name(o->integrator));
     if (unk >= 0) fprintf(f, "%ld,\n", unk); else fputs("null,\n", f);
     fprintf(f, "  \"rtol\": %.3g, \"atol_m\": %.3g, \"newmark_dt_s\": %.4g, \"hht_alpha\": %.4g, \"element_max_m\": %.4g,\n",
             o->rtol, o->atol_m, o->newmark_dt_s, o->hht_alpha, d->element_max_m);
