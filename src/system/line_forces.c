@@ -125,6 +125,23 @@ static void from_dofs(const ole_system *s, ole_results *r, size_t k, const doubl
         r->xw_kappa[(size_t)i * ns + k] = k0[i] + ole_node_curvature_recovered(m, r->xloc_node[i], y);
 }
 
+/* the contact points that load the contact wire: how many (none before record.c's contact series) */
+static int n_loads(const ole_results *r)
+{
+    return r->force_N && r->x_m ? (r->n_panto < OLE_MAX_PANTO ? r->n_panto : OLE_MAX_PANTO) : 0;
+}
+
+/* their positions and forces at sample k (record.c sets them first); on twin contact wires the
+ * first wire's share loads it */
+static void sample_loads(const ole_results *r, int np, size_t k, double *px, double *pf)
+{
+    size_t ns = r->n_samples;
+    for (int p = 0; p < np; p++) {
+        px[p] = r->x_m[(size_t)p * ns + k];
+        pf[p] = r->wire_force_N ? r->wire_force_N[(size_t)(p * r->n_cw) * ns + k] : r->force_N[(size_t)p * ns + k];
+    }
+}
+
 void ole_line_forces_sample_rq(const ole_system *s, ole_results *r, size_t k, const double *y, const ole_line_rec *rq)
 {
     const ole_model *m = s->m;
@@ -141,12 +158,9 @@ void ole_line_forces_sample_rq(const ole_system *s, ole_results *r, size_t k, co
         double uc = dofv(y, m->nodes[m->mast_node_c[i]].dof_u);
         r->arm_N[(size_t)i * ns + k] = i > 0 && i + 1 < m->n_masts ? ole_arm_static_N(m, i) - ka * uc : 0.0;
     }
-    double px[OLE_MAX_PANTO], pf[OLE_MAX_PANTO];   /* the contact forces of this sample (record.c sets them first) */
-    int np = r->force_N && r->x_m ? (r->n_panto < OLE_MAX_PANTO ? r->n_panto : OLE_MAX_PANTO) : 0;
-    for (int p = 0; p < np; p++) {   /* on twin contact wires the first wire's share loads it */
-        px[p] = r->x_m[(size_t)p * ns + k];
-        pf[p] = r->wire_force_N ? r->wire_force_N[(size_t)(p * r->n_cw) * ns + k] : r->force_N[(size_t)p * ns + k];
-    }
+    double px[OLE_MAX_PANTO], pf[OLE_MAX_PANTO];
+    int np = n_loads(r);
+    sample_loads(r, np, k, px, pf);
     for (int i = 0; i < r->n_sloc; i++)   /* the static curvature plus the motion's */
         r->cw_kappa[(size_t)i * ns + k] = r->kappa0[i] + ole_node_curvature_loaded(m, r->sloc_node[i], y, px, pf, np);
 }
@@ -179,7 +193,7 @@ void ole_line_forces_block(const ole_system *s, ole_results *r, size_t k0, const
         double *o = r->xw_kappa + (size_t)i * ns + k0;
         for (size_t j = 0; j < nq; j++) o[j] = k0x[i] + kd[j];
     }
-    int np = r->force_N && r->x_m ? (r->n_panto < OLE_MAX_PANTO ? r->n_panto : OLE_MAX_PANTO) : 0;
+    int np = n_loads(r);
     double lo = INFINITY, hi = -INFINITY;   /* where the block's contact points were: only the locations there carry loads */
     for (int p = 0; p < np; p++)
         for (size_t j = 0; j < nq; j++) { double x = r->x_m[(size_t)p * ns + k0 + j]; lo = fmin(lo, x); hi = fmax(hi, x); }
@@ -188,12 +202,9 @@ void ole_line_forces_block(const ole_system *s, ole_results *r, size_t k0, const
         double *o = r->cw_kappa + (size_t)i * ns + k0, xn = m->nodes[r->sloc_node[i]].x_m;
         int far = !(xn + 2 * m->desc.element_max_m >= lo && xn - 2 * m->desc.element_max_m <= hi);   /* no load on its elements */
         for (size_t j = 0; j < nq; j++) {
-            double px[OLE_MAX_PANTO], pf[OLE_MAX_PANTO], fl = 0.0;   /* (record.c sets them first) */
+            double px[OLE_MAX_PANTO], pf[OLE_MAX_PANTO], fl = 0.0;
             if (!far) {
-                for (int p = 0; p < np; p++) {   /* on twin contact wires the first wire's share loads it */
-                    px[p] = r->x_m[(size_t)p * ns + k0 + j];
-                    pf[p] = r->wire_force_N ? r->wire_force_N[(size_t)(p * r->n_cw) * ns + k0 + j] : r->force_N[(size_t)p * ns + k0 + j];
-                }
+                sample_loads(r, np, k0 + j, px, pf);
                 fl = ole_node_curvature_of_loads(m, r->sloc_node[i], px, pf, np);
             }
             o[j] = r->kappa0[i] + (kd[j] + fl);
