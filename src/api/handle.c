@@ -122,11 +122,9 @@ static int opt_num(const char *k, const char *v, double lo, double *out, char *e
     return OLE_OK;
 }
 
-static int opt_choice(const char *k, const char *v, const char *const *names, const int *vals, int n, int *out,
-                      char *err, size_t errlen)
+static int opt_flag(const char *k, const char *v, int *out, char *err, size_t errlen)
 {
-    for (int i = 0; i < n; i++)
-        if (!strcmp(v, names[i])) { *out = vals[i]; return OLE_OK; }
+    if (!strcmp(v, "0") || !strcmp(v, "1")) { *out = v[0] == '1'; return OLE_OK; }
     snprintf(err, errlen, "run option %s: unknown '%s'", k, v);
     return OLE_EINPUT;
 }
@@ -137,8 +135,6 @@ static int opt_choice(const char *k, const char *v, const char *const *names, co
 /* one "KEY=VALUE" into o (the defaults of the command line's run before it) */
 static int run_option(ole_run_opts *o, const char *kv, char *err, size_t errlen)
 {
-    static const char *const yn[] = { "0", "1" };
-    static const int yn_v[] = { 0, 1 };
     char k[64];
     const char *eq = strchr(kv, '=');
     if (!eq || eq == kv || (size_t)(eq - kv) >= sizeof k) { snprintf(err, errlen, "run option '%s': KEY=VALUE is needed", kv); return OLE_EINPUT; }
@@ -163,13 +159,13 @@ static int run_option(ole_run_opts *o, const char *kv, char *err, size_t errlen)
     }
     else if (!strcmp(k, "fmax_hz")) rc = opt_num(k, v, 1e-300, &o->fmax_hz, err, errlen);
     else if (!strcmp(k, "static_correction_m")) rc = opt_num(k, v, 0, &o->modal_contact_step_m, err, errlen);
-    else if (!strcmp(k, "modal_static")) rc = opt_choice(k, v, yn, yn_v, 2, &o->modal_static, err, errlen);
+    else if (!strcmp(k, "modal_static")) rc = opt_flag(k, v, &o->modal_static, err, errlen);
     else if (!strcmp(k, "modes_cache")) { o->modes_cache_dir = *v ? v : NULL; rc = OLE_OK; }
     else if (!strcmp(k, "modes_cache_max")) rc = ole_modes_cache_parse_size(v, &o->modes_cache_max_bytes, err, errlen);
     else if (!strcmp(k, "rtol")) rc = opt_num(k, v, 1e-300, &o->rtol, err, errlen);
     else if (!strcmp(k, "atol_m")) rc = opt_num(k, v, 1e-300, &o->atol_m, err, errlen);
-    else if (!strcmp(k, "all_forces")) rc = opt_choice(k, v, yn, yn_v, 2, &o->forces_all, err, errlen);
-    else if (!strcmp(k, "allow_short_window")) rc = opt_choice(k, v, yn, yn_v, 2, &o->allow_short_window, err, errlen);
+    else if (!strcmp(k, "all_forces")) rc = opt_flag(k, v, &o->forces_all, err, errlen);
+    else if (!strcmp(k, "allow_short_window")) rc = opt_flag(k, v, &o->allow_short_window, err, errlen);
     else if (!strcmp(k, "snapshots")) {
         rc = OLE_OK;
         o->n_snapshots = 0;
